@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from dlcrunner.campaign.tables import expand_tables
 from dlcrunner.post.kpi import frequency_response
 
 CASE = {
@@ -36,10 +37,27 @@ def nadir_of(result):
     return frequency_response(c["time"], c["grid_frequency"], CASE["event_time"], 50.0).nadir
 
 
-def test_identical_wind_for_every_controller(results):
-    np.testing.assert_array_equal(
-        results["baseline"].channels["wind_speed"], results["inertial"].channels["wind_speed"]
+def test_identical_wind_for_every_variant_of_a_case(runner, tmp_path):
+    # the seeds come from the table expansion: every controller/gearbox/event variant of a case
+    # (dlc, wind speed, seed index) gets the same turbulent wind, another seed index another wind
+    table = tmp_path / "variants.csv"
+    table.write_text(
+        "dlc,wind_speed,seeds,ti,duration,event_time,event_size,controller,gearbox,analysis\n"
+        "1.2-FS,7.5,2,0.1,20,10,0;0.08,baseline;inertial,2dof;4dof,ultimate\n"
     )
+    jobs = expand_tables([table])
+    assert len(jobs) == 2 * 2 * 2 * 2
+    winds = {}
+    for job in jobs:
+        case = job.case
+        wind = runner(**case).channels["wind_speed"]
+        winds.setdefault(job.seed_index, []).append(wind)
+    assert set(winds) == {1, 2}
+    for series in winds.values():
+        assert np.std(series[0]) > 0.1  # turbulent, not the mean wind
+        for other in series[1:]:
+            np.testing.assert_array_equal(other, series[0])
+    assert not np.allclose(winds[1][0], winds[2][0])
 
 
 def test_inertial_response_gives_a_shallower_nadir(results):
@@ -76,12 +94,32 @@ def test_larger_inertia_constant_gives_a_shallower_nadir(results):
     assert nadir_of(results["inertial_big_H"]) > nadir_of(results["inertial"])
 
 
-@pytest.mark.parametrize("controller", ["inertial", "inertial_comp", "droop", "power_setpoint"])
-def test_support_laws_are_idle_at_nominal_frequency(runner, controller):
-    # plant disconnected and no event: the frequency stays nominal, so no law may act
-    case = {**CASE, "duration": 20.0, "event_size": 0.0}
-    overrides = [("plant.n_turbines", 0)]
-    support = runner(overrides=overrides, controller=controller, **case).channels
-    baseline = runner(overrides=overrides, controller="baseline", **case).channels
-    assert np.all(support["grid_frequency"] == 50.0)
-    np.testing.assert_array_equal(support["lss_torque"], baseline["lss_torque"])
+@pytest.mark.parametrize(
+    ("controller", "reference"),
+    [
+        ("inertial", ("baseline", [])),
+        ("inertial_comp", ("baseline", [])),
+        ("droop", ("baseline", [])),
+        ("power_setpoint", ("baseline", [])),
+        ("deloaded", ("deloaded", [("control.deloaded.k_dr", 0.0)])),
+    ],
+)
+def test_support_laws_are_idle_at_nominal_frequency(runner, controller, reference):
+    # plant connected (its power drives the grid) in steady wind with no event: the plant stays in
+    # balance, the frequency at nominal, so no law may act; de-loading keeps its margin and
+    # releases nothing (as with its droop gain set to zero)
+    case = {**CASE, "ti": 0.0, "duration": 20.0, "event_size": 0.0}
+    reference_controller, reference_overrides = reference
+    support = runner(controller=controller, **case).channels
+    idle = runner(overrides=reference_overrides, controller=reference_controller, **case).channels
+    assert np.max(np.abs(support["grid_frequency"] - 50.0)) < 1e-9
+    np.testing.assert_allclose(support["lss_torque"], idle["lss_torque"], rtol=1e-9)
+    np.testing.assert_allclose(support["support_torque"], idle["support_torque"], rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(support["plant_power"], idle["plant_power"], rtol=1e-9)
+
+
+def test_support_laws_act_when_the_frequency_moves(runner):
+    # the counterpart: the same steady case with an event makes the droop law act
+    case = {**CASE, "ti": 0.0, "duration": 20.0, "event_time": 5.0}
+    droop = runner(controller="droop", **case).channels
+    assert np.max(np.abs(droop["support_torque"])) > 0.1  # kNm (the idle case: < 1e-9)
