@@ -24,7 +24,7 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 from dlcrunner.config import SimulationCase  # noqa: E402
 from dlcrunner.io.templates import load_turbine  # noqa: E402
-from dlcrunner.simulation.run import run_kernel, simulate, wind_series  # noqa: E402
+from dlcrunner.simulation.run import run_kernel, simulate  # noqa: E402
 from dlcrunner.simulation.setup import kernel_inputs  # noqa: E402
 
 DURATION = 600.0
@@ -64,8 +64,7 @@ def main():
             )
             simulate(turbine, case)  # warm-up: compile or load the numba cache, build the tables
             inputs = kernel_inputs(turbine, case)
-            wind = wind_series(turbine, case, inputs.n_steps)
-            kernel_wall = best_of(lambda inputs=inputs, wind=wind: run_kernel(inputs, wind))
+            kernel_wall = best_of(lambda inputs=inputs: run_kernel(inputs))
             total_wall = best_of(lambda case=case, turbine=turbine: simulate(turbine, case))
             print(
                 f"{turbine_name:<16}{gearbox:<8}{DURATION / kernel_wall:>12.0f}"

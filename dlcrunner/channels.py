@@ -2,11 +2,15 @@
 
 The kernel works in SI; written time series use the units below (the usual units of turbine load
 reports). ``scale`` converts the SI value to the written unit: written = SI × scale.
+
+The kernel addresses its output columns through :data:`CHANNEL_LAYOUT` by name, so adding a
+channel is one line here plus the write in the owning room's ``write_*_channels`` function.
 """
 
 from __future__ import annotations
 
 import math
+from collections import namedtuple
 from dataclasses import dataclass
 
 
@@ -44,3 +48,8 @@ CHANNEL_BY_NAME = {channel.name: channel for channel in CHANNELS}
 CHANNEL_NAMES = tuple(channel.name for channel in CHANNELS)
 CHANNEL_INDEX = {name: index for index, name in enumerate(CHANNEL_NAMES)}
 CHANNEL_UNITS = {channel.name: channel.unit for channel in CHANNELS}
+
+ChannelLayout = namedtuple("ChannelLayout", CHANNEL_NAMES)
+"""Column of each channel in the kernel's output array, addressed by name (``channels.lss_torque``)."""
+CHANNEL_LAYOUT = ChannelLayout(*range(len(CHANNELS)))
+"""The layout the kernel writes: each room writes its own channels at these columns."""

@@ -196,7 +196,7 @@ def steady(turbine, overrides, wind_step, controller, output_format):
     import numpy as np
     import pandas as pd
 
-    from dlcrunner.simulation.setup import steady_point
+    from dlcrunner.control.operating_curve import steady_point
 
     model = _load(turbine, overrides)
     if not wind_step > 0:
@@ -251,7 +251,7 @@ def modes(turbine, overrides, gearbox, output_format):
 
     from dlcrunner.drivetrain import build_drivetrain
     from dlcrunner.drivetrain import modes as drivetrain_modes
-    from dlcrunner.simulation.setup import drivetrain_parameters
+    from dlcrunner.drivetrain.room import drivetrain_parameters
 
     model = _load(turbine, overrides)
     linear = build_drivetrain(gearbox, drivetrain_parameters(model))

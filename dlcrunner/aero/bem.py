@@ -47,6 +47,7 @@ from dlcrunner.aero.airfoil import (
     interpolate_polar,
     resample_polar,
 )
+from dlcrunner.numerics.roots import BRENT_F_CURRENT, BRENT_STATE_SIZE, BRENT_X_CURRENT, brent_advance, brent_start
 
 __all__ = [
     "BemSolution",
@@ -514,51 +515,14 @@ def _solve_element(radius, chord, twist, pitch, tip_speed_ratio, rotor, polar, o
                 bracketed = True
 
     if bracketed:
-        # Brent's method (as scipy.optimize.brentq)
-        x_previous, f_previous = lower, f_lower
-        x_current, f_current = upper, f_upper
-        x_block, f_block = 0.0, 0.0
-        step_previous, step_current = 0.0, 0.0
-        if f_previous == 0.0:
-            x_current = x_previous
-        elif f_current != 0.0:
-            for _ in range(_MAX_ITERATIONS):
-                opposite = (f_previous < 0.0) != (f_current < 0.0)
-                if f_previous != 0.0 and f_current != 0.0 and opposite:
-                    x_block, f_block = x_previous, f_previous
-                    step_previous = x_current - x_previous
-                    step_current = step_previous
-                if abs(f_block) < abs(f_current):
-                    x_previous, x_current, x_block = x_current, x_block, x_current
-                    f_previous, f_current, f_block = f_current, f_block, f_current
-                delta = 0.5 * _INFLOW_ANGLE_TOLERANCE
-                bisection = 0.5 * (x_block - x_current)
-                if f_current == 0.0 or abs(bisection) < delta:
-                    break
-                if abs(step_previous) > delta and abs(f_current) < abs(f_previous):
-                    if x_previous == x_block:
-                        trial = -f_current * (x_current - x_previous) / (f_current - f_previous)
-                    else:
-                        slope_previous = (f_previous - f_current) / (x_previous - x_current)
-                        slope_block = (f_block - f_current) / (x_block - x_current)
-                        numerator = f_block * slope_block - f_previous * slope_previous
-                        trial = -f_current * numerator / (slope_block * slope_previous * (f_block - f_previous))
-                    if 2.0 * abs(trial) < min(abs(step_previous), 3.0 * abs(bisection) - delta):
-                        step_previous = step_current
-                        step_current = trial
-                    else:
-                        step_previous = bisection
-                        step_current = bisection
-                else:
-                    step_previous = bisection
-                    step_current = bisection
-                x_previous, f_previous = x_current, f_current
-                if abs(step_current) > delta:
-                    x_current += step_current
-                else:
-                    x_current += delta if bisection > 0.0 else -delta
-                f_current = _residual(x_current, section, polar, options)[0]
-        inflow = x_current
+        solver = np.empty(BRENT_STATE_SIZE)
+        brent_start(lower, upper, f_lower, f_upper, solver)
+        for _ in range(_MAX_ITERATIONS):
+            done, trial = brent_advance(solver, _INFLOW_ANGLE_TOLERANCE)
+            if done:
+                break
+            solver[BRENT_F_CURRENT] = _residual(trial, section, polar, options)[0]
+        inflow = solver[BRENT_X_CURRENT]
         _, a, a_tangential, loss, cl, cd = _residual(inflow, section, polar, options)
     else:
         # no bracket found (not expected): fall back to the undisturbed inflow
@@ -867,7 +831,7 @@ def rotor_coefficients(
     return RotorCoefficients(tip_speed_ratio=tsr, pitch=pitch, power=power, thrust=thrust, converged=converged)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def bilinear_lookup(x0: float, dx: float, y0: float, dy: float, table: np.ndarray, x: float, y: float) -> float:
     """Bilinear interpolation in a table on uniform grids, clamped at the edges.
 

@@ -1,47 +1,54 @@
-"""Frequency-support controllers selected by name, as small linear filters on Δω_s.
+"""Frequency-support laws in the time loop: the support filter and the torque demand it adds.
 
-Every controller reads the grid frequency deviation Δω_s [pu] and produces a signal ``z`` through
-one linear filter ``x' = A x + B Δω_s``, ``z = C x + D Δω_s`` (stepped exactly, zero-order hold).
-What ``z`` means depends on the action:
-
-- ``baseline``: nothing.
-- ``inertial``: torque added to the torque set-point, ``−T_ir*`` with
-  ``T_ir* = 2 H_wt dω_s/dt`` (study Eq. 10) through a first-order filter
-  ``1/(T_f s + 1)``. A falling frequency gives a negative ``T_ir*``, subtracted from the
-  torque set-point, i.e. more generator torque (Morren et al. 2006; Ullah et al. 2008).
-- ``inertial_comp``: the same law with the compensation element ``k/(s² + 2ξω_n s + ω_n²)``
-  instead of the filter (study ref. [10]).
-- ``droop``: torque added, ``T_dr* = k_dr (ω0 − ω_s)`` (study Eq. 12).
-- ``power_setpoint``: power added to the optimal power set-point,
-  ``P_ir* = K_pf (ω0 − ω_s) − K_df dω_s/dt`` (filtered), then limited to
-  ``[P_ir_min, P_ir_max]`` and in rate to ``[rate_min, rate_max]`` (study Fig. 8).
-- ``deloaded``: the whole torque law is scaled by ``1 − margin`` (the rotor over-speeds in
-  region 2, power is held at ``(1 − margin) P_rated`` in region 3) and the reserve is released by
-  droop ``k_dr (ω0 − ω_s)``, limited to restoring the full law.
-
-Torque and power are in per unit of the generator base: ``S_base`` [VA] and
-``T_base = S_base/ω_sm`` [N m] with ``ω_sm`` the mechanical synchronous speed.
+The controllers, their actions and their filter designs are listed in
+:mod:`dlcrunner.control.controllers`; this module discretises the chosen filter (first-order hold
+of the grid frequency, exact for a frequency varying linearly over the step, so a filtered
+derivative has no half-step lag) and applies the action to the torque law's demand.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
+from numba import njit
 
-ACTION_NONE = 0
-ACTION_TORQUE = 1
-ACTION_POWER = 2
-ACTION_DELOAD = 3
+from dlcrunner.control.controllers import (
+    ACTION_DELOAD,
+    ACTION_POWER,
+    ACTION_TORQUE,
+    controller,
+    support_filter,
+)
+from dlcrunner.numerics import first_order_hold, step_linear_ramp
 
-CONTROLLER_ACTIONS = {
-    "baseline": ACTION_NONE,
-    "inertial": ACTION_TORQUE,
-    "inertial_comp": ACTION_TORQUE,
-    "droop": ACTION_TORQUE,
-    "power_setpoint": ACTION_POWER,
-    "deloaded": ACTION_DELOAD,
-}
+__all__ = [
+    "SupportModel",
+    "inertia_constant",
+    "step_support_filter",
+    "support_demand",
+    "support_model",
+    "support_signal",
+    "turbine_inertia_constant",
+]
+
+
+class SupportModel(NamedTuple):
+    """One frequency-support controller, discretised for one step."""
+
+    action: int  # ACTION_* code of dlcrunner.control.controllers
+    transition: np.ndarray  # [-] Φ of the filter, (m, m)
+    input_gain: np.ndarray  # [state unit / pu] Γ0, (m,)
+    ramp_gain: np.ndarray  # [state unit / pu] Γ1: x ← Φ x + Γ0 u_prev + Γ1 (u − u_prev), (m,)
+    output_row: np.ndarray  # [pu / state unit] C, (m,)
+    feedthrough: float  # [pu/pu] D: z = C x + D u
+    torque_base: float  # [N m] generator torque base S_base/ω_sm
+    power_base: float  # [W] generator power base S_base
+    power_min: float  # [pu] power set-point limits
+    power_max: float  # [pu]
+    rate_min: float  # [pu/s] power set-point rate limits
+    rate_max: float  # [pu/s]
+    margin: float  # [-] de-loading margin
 
 
 def turbine_inertia_constant(rotor_inertia, generator_inertia, gear_ratio, synchronous_speed, apparent_power):
@@ -69,59 +76,101 @@ def turbine_inertia_constant(rotor_inertia, generator_inertia, gear_ratio, synch
     return total * synchronous_speed**2 / (2.0 * apparent_power)
 
 
-@dataclass(frozen=True)
-class SupportFilter:
-    """Linear filter of one frequency-support controller (continuous time)."""
+def inertia_constant(turbine) -> float:
+    """H_wt of the inertial laws [s]: the template's, or the turbine's own (study Eq. 11)."""
+    if turbine.control.inertial.H_wt is not None:
+        return turbine.control.inertial.H_wt
+    return turbine_inertia_constant(
+        turbine.rotor.inertia,
+        turbine.drivetrain.generator_inertia,
+        turbine.drivetrain.gear_ratio,
+        turbine.synchronous_generator_speed,
+        turbine.generator.apparent_power,
+    )
 
-    action: int
-    state_matrix: np.ndarray  # (m, m)
-    input_matrix: np.ndarray  # (m,)
-    output_matrix: np.ndarray  # (m,)
-    feedthrough: float
+
+def support_model(turbine, case, time_step: float) -> SupportModel:
+    """Discretise the support controller ``case.controller`` of ``turbine`` for ``time_step`` [s]."""
+    entry = controller(case.controller)
+    filt = support_filter(case.controller, turbine.control, inertia_constant(turbine))
+    transition, input_gain, ramp_gain = first_order_hold(filt.state_matrix, filt.input_matrix[:, None], time_step)
+    ps = turbine.control.power_setpoint
+    return SupportModel(
+        action=entry.action,
+        transition=np.ascontiguousarray(transition),
+        input_gain=np.ascontiguousarray(input_gain[:, 0]),
+        ramp_gain=np.ascontiguousarray(ramp_gain[:, 0]),
+        output_row=np.ascontiguousarray(filt.output_matrix, dtype=np.float64),
+        feedthrough=float(filt.feedthrough),
+        torque_base=turbine.generator.apparent_power / turbine.synchronous_generator_speed,
+        power_base=turbine.generator.apparent_power,
+        power_min=ps.P_min,
+        power_max=ps.P_max,
+        rate_min=ps.rate_min,
+        rate_max=ps.rate_max,
+        margin=turbine.control.deloaded.margin,  # read by the de-load action only
+    )
 
 
-def support_filter(controller: str, control, inertia_constant: float) -> SupportFilter:
-    """The linear filter of ``controller`` with the gains of ``control``.
+@njit(cache=True, inline="always")
+def step_support_filter(state, previous_deviation, deviation, support, scratch):
+    """Advance the filter ``state`` in place from the previous frequency deviation to this one [pu]."""
+    step_linear_ramp(
+        support.transition, state, support.input_gain, support.ramp_gain, previous_deviation, deviation, scratch
+    )
+
+
+@njit(cache=True, inline="always")
+def support_signal(state, deviation, support):
+    """Filter output ``z = C x + D Δω_s`` [pu] for the frequency deviation ``deviation`` [pu]."""
+    signal = support.feedthrough * deviation
+    for i in range(state.shape[0]):
+        signal += support.output_row[i] * state[i]
+    return signal
+
+
+@njit(cache=True, inline="always")
+def support_demand(law_torque, signal, speed, power_support, support, time_step):
+    """The torque demand with the support action applied.
 
     Parameters
     ----------
-    controller : str
-        One of ``CONTROLLER_ACTIONS`` [-].
-    control : Control
-        Control section holding the gains [-].
-    inertia_constant : float
-        H_wt used by the inertial laws [s].
+    law_torque : float
+        Demand of the torque law [N m] (HSS).
+    signal : float
+        Support filter output [pu].
+    speed : float
+        Filtered generator speed [rad/s].
+    power_support : float
+        Power set-point addition of the previous step [pu] (power action only).
+    support : SupportModel
+        Action and limits [-].
+    time_step : float
+        Controller step [s].
+
+    Returns
+    -------
+    demand : float
+        Torque demand [N m] before the torque law's rate and magnitude limits.
+    power_support : float
+        Updated power set-point addition [pu].
+
+    Notes
+    -----
+    Torque action: ``T = T_law + z T_base``. Power action: ``P_ir`` limited in rate to
+    ``[rate_min, rate_max]`` and in value to ``[P_min, P_max]``, ``T = T_law + P_ir S_base/ω``.
+    De-load: ``T = (1 − m) T_law + clip(z T_base, 0, m T_law)``.
     """
-    if controller not in CONTROLLER_ACTIONS:
-        raise ValueError(f"unknown controller {controller!r}; allowed: {', '.join(CONTROLLER_ACTIONS)}")
-    action = CONTROLLER_ACTIONS[controller]
-    zero = np.zeros((1, 1)), np.zeros(1), np.zeros(1)
-    if controller == "inertial":
-        tf = control.inertial.T_filter
-        h = inertia_constant
-        # derivative estimate d = (u − y)/T_f with y' = (u − y)/T_f; z = −2 H d
-        return SupportFilter(
-            action, np.array([[-1.0 / tf]]), np.array([1.0 / tf]), np.array([2.0 * h / tf]), -2.0 * h / tf
-        )
-    if controller == "inertial_comp":
-        c = control.inertial_comp
-        wn, xi, k = c.natural_frequency, c.damping, c.gain
-        # q'' + 2 ξ ω_n q' + ω_n² q = u ; z = −2 H k q'  (= −2H k s/(s²+2ξω_n s+ω_n²) u)
-        return SupportFilter(
-            action,
-            np.array([[0.0, 1.0], [-(wn**2), -2.0 * xi * wn]]),
-            np.array([0.0, 1.0]),
-            np.array([0.0, -2.0 * inertia_constant * k]),
-            0.0,
-        )
-    if controller == "droop":
-        return SupportFilter(action, *zero, -control.droop.k_dr)
-    if controller == "power_setpoint":
-        p = control.power_setpoint
-        tf = p.T_filter
-        return SupportFilter(
-            action, np.array([[-1.0 / tf]]), np.array([1.0 / tf]), np.array([p.K_df / tf]), -p.K_df / tf - p.K_pf
-        )
-    if controller == "deloaded":
-        return SupportFilter(action, *zero, -control.deloaded.k_dr)
-    return SupportFilter(action, *zero, 0.0)
+    if support.action == ACTION_TORQUE:
+        return law_torque + signal * support.torque_base, power_support
+    if support.action == ACTION_POWER:
+        lower = power_support + support.rate_min * time_step
+        upper = power_support + support.rate_max * time_step
+        p = min(max(signal, lower), upper)
+        power_support = min(max(p, support.power_min), support.power_max)
+        return law_torque + power_support * support.power_base / max(speed, 1e-3), power_support
+    if support.action == ACTION_DELOAD:
+        scaled = (1.0 - support.margin) * law_torque
+        release = min(max(signal * support.torque_base, 0.0), support.margin * law_torque)
+        return scaled + release, power_support
+    return law_torque, power_support

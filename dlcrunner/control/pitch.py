@@ -25,6 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from dlcrunner.numerics.interpolation import interpolate_scalar
+
 PitchController = namedtuple(
     "PitchController",
     [
@@ -126,13 +128,13 @@ def design_pitch_gains(
     )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def inverse_sensitivity(pitch, controller):
     """1/(−∂P/∂θ) [rad/W] at pitch ``pitch`` [rad], interpolated in the sensitivity table."""
-    return 1.0 / -np.interp(pitch, controller.schedule_pitch, controller.schedule_sensitivity)
+    return 1.0 / -interpolate_scalar(pitch, controller.schedule_pitch, controller.schedule_sensitivity)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def pitch_command(speed_error, integral, pitch, time_step, controller):
     """One step of the gain-scheduled PI.
 
@@ -166,7 +168,7 @@ def pitch_command(speed_error, integral, pitch, time_step, controller):
     return command, integral
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def pitch_servo(pitch, command, time_step, controller):
     """First-order pitch servo with rate and angle limits.
 

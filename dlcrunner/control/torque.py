@@ -81,7 +81,7 @@ def torque_law_from_control(control, pitch_reference_speed: float | None = None)
     )
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def torque_demand(generator_speed, pitch, law):
     """Generator torque demand of the torque–speed law.
 
@@ -122,7 +122,7 @@ def torque_demand(generator_speed, pitch, law):
     return law.region25_slope * (w - law.synchronous_speed)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def limit_torque(demand, previous, time_step, law):
     """Apply the torque rate limit and the magnitude limits ``[0, T_max]``.
 

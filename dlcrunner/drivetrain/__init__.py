@@ -1,7 +1,7 @@
 """Linear torsional drivetrain models for the dlcrunner time loop.
 
 The time loop integrates the drivetrain as ``x' = A x + B u`` with ``u`` held over each step,
-stepping it exactly with :func:`zero_order_hold`. The rotor aerodynamics and the generator are
+stepping it exactly with :func:`dlcrunner.numerics.zero_order_hold`. The rotor aerodynamics and the generator are
 outside: they provide ``u = [aerodynamic torque on the rotor [N m] (LSS), generator
 electromagnetic torque [N m] (HSS, positive = braking)]``.
 
@@ -11,7 +11,6 @@ the generator on four shafts, the seed study's 4-DOF gearbox plus the rotor).
 """
 
 from dlcrunner.drivetrain.analysis import Mode, modes, steady_generator_torque, steady_state
-from dlcrunner.drivetrain.discretisation import first_order_hold, zero_order_hold
 from dlcrunner.drivetrain.models import (
     INPUT_NAMES,
     MODELS,
@@ -34,10 +33,8 @@ __all__ = [
     "Mode",
     "TorsionalSpring",
     "build_drivetrain",
-    "first_order_hold",
     "modes",
     "steady_generator_torque",
     "steady_state",
     "two_inertia_equivalents",
-    "zero_order_hold",
 ]

@@ -1,316 +1,189 @@
-"""The coupled time loop: turbulent wind, rotor, drivetrain, generator, control and power system.
+"""The coupled time loop: glue that calls the rooms in a fixed order, nothing else.
 
-One fixed mechanical step ``Δt`` with non-iterative coupling (each subsystem sees the others'
-outputs at the start of the step, as in the study's co-simulation, Sec. II):
+One fixed mechanical step ``Δt`` with non-iterative coupling (each room sees the others' outputs
+at the start of the step, as in the study's co-simulation, Sec. II). For every turbine instance
+(0: turbulent wind, 1: the plant's mean-wind companion, :mod:`dlcrunner.grid.power_system`):
 
-1. rotor aerodynamics from the quasi-steady Cp/Ct tables at the current wind, speed and pitch;
-2. control: generator-speed filter, torque law plus frequency support (its filters stepped with
-   a first-order hold of the grid frequency, exact for a frequency varying linearly over the
-   step), gain-scheduled PI pitch and first-order limited servo;
-3. generator: ``electrical_substeps`` sub-steps of the torque lag (the later DFIG model runs
-   here at its own rate); the drivetrain receives the sub-steps' mean torque (multirate);
-4. drivetrain: exact zero-order-hold step ``x ← Φ x + Γ u`` of the linear torsional model, so
-   stiff gearbox modes (> 100 Hz) stay stable and exact at the mechanical step;
-5. power system: exact zero-order-hold step of the frequency model driven by the event and the
-   plant's power deviation.
+1. **wind** (:mod:`dlcrunner.wind.inflow`): the rotor-effective wind speed of the instance;
+2. **rotor** (:mod:`dlcrunner.aero.rotor`): aerodynamic torque and thrust at the current wind,
+   rotor speed and pitch;
+3. **control** (:mod:`dlcrunner.control.room`): generator-speed filter, the support filter
+   stepped with a first-order hold of the grid frequency, torque law plus frequency support,
+   gain-scheduled PI pitch and servo;
+4. **generator** (:mod:`dlcrunner.generator`): its electrical sub-steps towards the demand; the
+   drivetrain receives the sub-steps' mean torque (multirate);
+5. outputs of the turbulent instance at the start of the step, each room writing its channels;
+6. **drivetrain** (:mod:`dlcrunner.drivetrain.room`): exact zero-order-hold step with
+   ``u = [aerodynamic torque, generator torque]``; the new pitch and azimuth take effect; the
+   rooms' divergence checks.
 
-The plant is the upscaled response of one turbine (study Sec. II): the turbine is simulated twice
-on the same grid, once in the turbulent wind and once in the steady mean wind, and
-``P_plant = N P_mean + √N (P_turb − P_mean)``: the common (mean) response of N turbines adds up
-coherently, their turbulent fluctuations are uncorrelated and add up as √N.
+Then, once per step, the **grid** (:mod:`dlcrunner.grid.power_system`): the plant's power from
+the instances and an exact zero-order-hold step of the frequency model with the event.
 
-Everything here is numba-compiled, takes arrays, floats and namedtuples, and has no I/O.
+Everything here is numba-compiled, takes arrays, floats and named tuples, and has no I/O.
+Channels are addressed by glossary name (``channels.lss_torque``, :data:`dlcrunner.channels.CHANNEL_LAYOUT`).
 """
 
 from __future__ import annotations
 
-import math
-from collections import namedtuple
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
-from dlcrunner.aero import bilinear_lookup
-from dlcrunner.control.frequency_support import ACTION_DELOAD, ACTION_NONE, ACTION_POWER, ACTION_TORQUE
-from dlcrunner.control.pitch import pitch_command, pitch_servo
-from dlcrunner.control.torque import limit_torque, torque_demand
+from dlcrunner import status
+from dlcrunner.aero.rotor import rotor_loads, step_rotor, write_rotor_channels
+from dlcrunner.control.room import advance_control, control_status, pitch_of, step_control, write_control_channels
+from dlcrunner.drivetrain.room import (
+    drivetrain_status,
+    generator_speed_of,
+    rotor_speed_of,
+    step_drivetrain,
+    write_drivetrain_channels,
+)
+from dlcrunner.generator import (
+    electrical_power,
+    generator_status,
+    generator_torque_of,
+    step_generator,
+    write_generator_channels,
+)
+from dlcrunner.grid.power_system import frequency_deviation, grid_status, plant_power, step_grid, write_grid_channels
+from dlcrunner.wind.inflow import wind_speed_at, write_wind_channels
 
-N_CHANNELS = 15  # must match dlcrunner.channels.CHANNELS (checked in simulate())
+__all__ = ["Workspace", "simulate_loop"]
 
-RotorModel = namedtuple(
-    "RotorModel",
-    [
-        "tsr_start",
-        "tsr_step",
-        "pitch_start",
-        "pitch_step",  # uniform table grids [-], [rad]
-        "power_coefficient",
-        "thrust_coefficient",  # (n_tsr, n_pitch) tables [-]
-        "radius",
-        "air_density",  # [m], [kg/m^3]
-    ],
-)
-DrivetrainModel = namedtuple(
-    "DrivetrainModel",
-    [
-        "transition",
-        "input_gain",  # Φ (n, n), Γ (n, 2) for one mechanical step
-        "rotor_speed_index",
-        "generator_speed_index",
-        "lss_torque_row",
-        "lss_torque_input_row",  # (n,), (2,)
-        "rated_rotor_speed",  # [rad/s], for the divergence bound
-    ],
-)
-GeneratorModel = namedtuple("GeneratorModel", ["time_constant", "efficiency", "substeps"])
-SupportModel = namedtuple(
-    "SupportModel",
-    [
-        "action",
-        "transition",  # support filter over one step, first-order hold: Φ,
-        "input_gain",  # Γ0,
-        "ramp_gain",  # Γ1 (x ← Φ x + Γ0 u_prev + Γ1 (u − u_prev))
-        "output_row",
-        "feedthrough",  # z = C x + D u
-        "torque_base",
-        "power_base",  # [N m], [W] generator per-unit bases
-        "power_min",
-        "power_max",
-        "rate_min",
-        "rate_max",  # power set-point limits [pu], [pu/s]
-        "margin",  # de-loading margin [-]
-    ],
-)
-GridModel = namedtuple(
-    "GridModel",
-    ["transition", "input_gain", "n_turbines", "system_base", "nominal_frequency", "event_step", "event_size"],
-)
-LoopSettings = namedtuple(
-    "LoopSettings", ["time_step", "n_steps", "output_every", "speed_filter_factor", "mean_wind_speed"]
-)
-InitialState = namedtuple(
-    "InitialState", ["drivetrain", "generator_torque", "pitch", "pitch_integral", "electrical_power"]
-)
 
-STATUS_OK = 0
-STATUS_NOT_FINITE = 1
-STATUS_OVERSPEED = 2
-STATUS_REVERSE = 3
+class Workspace(NamedTuple):
+    """Work arrays of the time loop, allocated once per run."""
+
+    inputs: np.ndarray  # [N m] drivetrain inputs of each instance, (n_instances, 2)
+    turbine_power: np.ndarray  # [W] electrical power of each instance at the step start
+    drivetrain: np.ndarray  # scratch of the drivetrain state's size
+    support: np.ndarray  # scratch of the support filter's size
+    grid: np.ndarray  # scratch of the grid state's size
 
 
 @njit(cache=True)
-def step_linear(transition, state, input_gain, value, out):
-    """``out = Φ state + Γ value`` for one scalar input (explicit loops: no BLAS call per step)."""
-    n = state.shape[0]
-    for i in range(n):
-        acc = input_gain[i] * value
-        for j in range(n):
-            acc += transition[i, j] * state[j]
-        out[i] = acc
-
-
-@njit(cache=True)
-def step_linear_inputs(transition, state, input_gain, inputs, out):
-    """``out = Φ state + Γ inputs`` for an input vector."""
-    n = state.shape[0]
-    m = inputs.shape[0]
-    for i in range(n):
-        acc = 0.0
-        for j in range(m):
-            acc += input_gain[i, j] * inputs[j]
-        for j in range(n):
-            acc += transition[i, j] * state[j]
-        out[i] = acc
-
-
-@njit(cache=True)
-def rotor_loads(wind_speed, rotor_speed, pitch, rotor):
-    """Quasi-steady aerodynamic torque [N m] and thrust [N] of the rotor.
-
-    Notes
-    -----
-    ``T = ½ ρ π R³ V² C_p(λ, θ)/λ`` and ``F = ½ ρ π R² V² C_t(λ, θ)``, ``λ = ω R / V``; λ is
-    floored at the table's first value so the torque stays finite at standstill.
-    """
-    v = max(wind_speed, 0.1)
-    tsr = rotor_speed * rotor.radius / v
-    cp = bilinear_lookup(
-        rotor.tsr_start, rotor.tsr_step, rotor.pitch_start, rotor.pitch_step, rotor.power_coefficient, tsr, pitch
-    )
-    ct = bilinear_lookup(
-        rotor.tsr_start, rotor.tsr_step, rotor.pitch_start, rotor.pitch_step, rotor.thrust_coefficient, tsr, pitch
-    )
-    dynamic = 0.5 * rotor.air_density * math.pi * rotor.radius**2 * v * v
-    torque = dynamic * rotor.radius * cp / max(tsr, rotor.tsr_start)
-    return torque, dynamic * ct, tsr
-
-
-@njit(cache=True)
-def simulate_loop(wind, rotor, drive, generator, law, pitch_controller, support, grid, settings, initial):
+def simulate_loop(models, state, settings, channels):
     """Run the coupled time loop.
 
     Parameters
     ----------
-    wind : ndarray, shape (n_steps + 1,)
-        Rotor-effective wind speed at each step [m/s].
-    rotor, drive, generator, law, pitch_controller, support, grid, settings, initial : namedtuple
-        Grouped parameters and initial state (see the namedtuples of this module) [SI].
+    models : Subsystems
+        Every room's parameter record [SI].
+    state : KernelState
+        Initial state, advanced in place to the final one [SI].
+    settings : LoopSettings
+        Time grid [-].
+    channels : ChannelLayout
+        Output column of each glossary channel [-].
 
     Returns
     -------
-    output : ndarray, shape (n_out, N_CHANNELS)
-        Channels in SI, in the order of ``dlcrunner.channels.CHANNELS``, every ``output_every``
-        steps; rows after a failure are left as NaN.
+    output : ndarray, shape (n_out, n_channels)
+        Channels in SI at the ``channels`` columns, every ``output_every`` steps; rows after a
+        failure are left as NaN.
     drivetrain_states : ndarray, shape (n_out, n_states)
-        The turbulent turbine's drivetrain state vector at the same samples (speeds [rad/s],
-        twists [rad], in the model's ``state_names`` order), e.g. for its energy.
-    status : int
-        ``STATUS_OK`` or the reason of the failure.
+        The turbulent turbine's drivetrain state at the same samples (speeds [rad/s], twists
+        [rad], in the model's ``state_names`` order), e.g. for its energy.
+    code : int
+        ``status.OK`` or the reason of the failure (:mod:`dlcrunner.status`).
     failed_step : int
         Step at which the simulation failed (-1 when it did not).
     """
+    n_out = settings.n_steps // settings.output_every + 1
+    n_instances = state.drivetrain.shape[0]
+    output = np.full((n_out, len(channels)), np.nan)
+    drivetrain_states = np.full((n_out, state.drivetrain.shape[1]), np.nan)
+    work = Workspace(
+        inputs=np.zeros((n_instances, 2)),
+        turbine_power=np.zeros(n_instances),
+        drivetrain=np.empty(state.drivetrain.shape[1]),
+        support=np.empty(state.support.shape[1]),
+        grid=np.empty(state.grid.shape[0]),
+    )
+    code, failed_step = _advance(models, state, settings, channels, work, output, drivetrain_states)
+    return output, drivetrain_states, code, failed_step
+
+
+@njit(cache=True, _nrt=False)
+def _advance(models, state, settings, channels, work, output, drivetrain_states):
+    """The time loop proper, compiled without reference counting.
+
+    Every room function is inlined here (``inline="always"``) and none allocates; compiling this
+    loop without numba's reference-counted memory management (``_nrt=False``) removes the atomic
+    reference-count updates that each use of an array held in a parameter record would otherwise
+    cost per step (they made the loop 2–3 times slower). Returns ``(code, failed_step)``.
+    """
     dt = settings.time_step
     n_steps = settings.n_steps
-    n_out = n_steps // settings.output_every + 1
-    output = np.full((n_out, N_CHANNELS), np.nan)
-    drivetrain_states = np.full((n_out, initial.drivetrain.shape[0]), np.nan)
-
-    n_instances = 2 if grid.n_turbines > 0 else 1
-    n_dt = initial.drivetrain.shape[0]
-    n_filter = support.transition.shape[0]
-    x = np.empty((n_instances, n_dt))
-    x_filter = np.zeros((n_instances, n_filter))
-    gen_torque = np.empty(n_instances)
-    demand_previous = np.empty(n_instances)
-    pitch = np.empty(n_instances)
-    integral = np.empty(n_instances)
-    speed_filtered = np.empty(n_instances)
-    power_support = np.zeros(n_instances)
-    power_electric = np.empty(n_instances)
-    for k in range(n_instances):
-        x[k, :] = initial.drivetrain
-        gen_torque[k] = initial.generator_torque
-        demand_previous[k] = initial.generator_torque
-        pitch[k] = initial.pitch
-        integral[k] = initial.pitch_integral
-        speed_filtered[k] = initial.drivetrain[drive.generator_speed_index]
-    x_grid = np.zeros(grid.transition.shape[0])
+    n_instances = state.drivetrain.shape[0]
+    inputs = work.inputs  # drivetrain inputs: aerodynamic and generator torque [N m]
+    turbine_power = work.turbine_power  # electrical power at the start of the step [W]
+    scratch_drive, scratch_filter, scratch_grid = work.drivetrain, work.support, work.grid
     previous_deviation = 0.0
-    u = np.zeros(2)
-    scratch_drive = np.empty(n_dt)
-    scratch_filter = np.empty(n_filter)
-    scratch_grid = np.empty(x_grid.shape[0])
-    sqrt_n = math.sqrt(grid.n_turbines)
-    plant_initial = grid.n_turbines * initial.electrical_power
-    alpha = settings.speed_filter_factor
-    substeps = generator.substeps
-    h = dt / substeps
-    beta = math.exp(-h / generator.time_constant)
-    mean_factor = generator.time_constant / h * (1.0 - beta)
-    ri = drive.rotor_speed_index
-    gi = drive.generator_speed_index
+    # the blocks and records as locals, once: the loop below then works on plain arrays
+    wind, rotor, control, generator = models.wind, models.rotor, models.control, models.generator
+    drivetrain, grid, plant = models.drivetrain, models.grid, models.plant
+    rotor_state, control_state, support_state = state.rotor, state.control, state.support
+    generator_state, drivetrain_state, grid_state = state.generator, state.drivetrain, state.grid
 
     for n in range(n_steps + 1):
-        frequency_deviation = x_grid[0]
+        write = n % settings.output_every == 0
+        sample = n // settings.output_every
+        deviation = frequency_deviation(grid_state)
         for k in range(n_instances):
-            v = wind[n] if k == 0 else settings.mean_wind_speed
-            rotor_speed = x[k, ri]
-            generator_speed = x[k, gi]
-            aero_torque, thrust, tsr = rotor_loads(v, rotor_speed, pitch[k], rotor)
-
-            # ---- control ------------------------------------------------------------
-            speed_filtered[k] = generator_speed + (speed_filtered[k] - generator_speed) * alpha
-            # support filter: first-order hold from the previous frequency sample to this one
-            if n > 0:
-                step_linear(support.transition, x_filter[k], support.input_gain, previous_deviation, scratch_filter)
-                for i in range(n_filter):
-                    x_filter[k, i] = scratch_filter[i] + support.ramp_gain[i] * (
-                        frequency_deviation - previous_deviation
-                    )
-            signal = support.feedthrough * frequency_deviation
-            for i in range(n_filter):
-                signal += support.output_row[i] * x_filter[k, i]
-            law_torque = torque_demand(speed_filtered[k], pitch[k], law)
-            if support.action == ACTION_TORQUE:
-                demand = law_torque + signal * support.torque_base
-            elif support.action == ACTION_POWER:
-                lower = power_support[k] + support.rate_min * dt
-                upper = power_support[k] + support.rate_max * dt
-                p = min(max(signal, lower), upper)
-                power_support[k] = min(max(p, support.power_min), support.power_max)
-                demand = law_torque + power_support[k] * support.power_base / max(speed_filtered[k], 1e-3)
-            elif support.action == ACTION_DELOAD:
-                scaled = (1.0 - support.margin) * law_torque
-                release = min(max(signal * support.torque_base, 0.0), support.margin * law_torque)
-                demand = scaled + release
-            else:
-                demand = law_torque
-            demand = limit_torque(demand, demand_previous[k], dt, law)
-            demand_previous[k] = demand
-            error = speed_filtered[k] - pitch_controller.reference_speed
-            command, integral[k] = pitch_command(error, integral[k], pitch[k], dt, pitch_controller)
-            pitch_next = pitch_servo(pitch[k], command, dt, pitch_controller)
-
-            # ---- generator (electrical sub-steps) -------------------------------------
-            torque_start = gen_torque[k]
-            mean_torque = 0.0
-            torque = torque_start
-            for _ in range(substeps):
-                mean_torque += demand + (torque - demand) * mean_factor
-                torque = demand + (torque - demand) * beta
-            mean_torque /= substeps
-            power_electric[k] = generator.efficiency * torque_start * generator_speed
-
-            # ---- outputs of the turbulent turbine at the start of the step -------------
+            x = drivetrain_state[k]
+            wind_speed = wind_speed_at(wind, n, k)
+            rotor_speed = rotor_speed_of(x, drivetrain)
+            generator_speed = generator_speed_of(x, drivetrain)
+            aero_torque, thrust, tsr = rotor_loads(wind_speed, rotor_speed, pitch_of(control_state[k]), rotor)
+            demand, support_torque = step_control(
+                control_state[k],
+                support_state[k],
+                generator_speed,
+                deviation,
+                previous_deviation,
+                n == 0,
+                control,
+                scratch_filter,
+            )
+            torque = generator_torque_of(generator_state[k])
+            turbine_power[k] = electrical_power(torque, generator_speed, generator)
+            u = inputs[k]
             u[0] = aero_torque
-            u[1] = mean_torque
-            if k == 0 and n % settings.output_every == 0:
-                row = n // settings.output_every
-                lss = 0.0
-                for i in range(n_dt):
-                    lss += drive.lss_torque_row[i] * x[k, i]
-                lss += drive.lss_torque_input_row[0] * u[0] + drive.lss_torque_input_row[1] * u[1]
-                drivetrain_states[row, :] = x[k, :]
-                output[row, 0] = n * dt
-                output[row, 1] = v
-                output[row, 2] = rotor_speed
-                output[row, 3] = generator_speed
-                output[row, 4] = pitch[k]
-                output[row, 5] = tsr
-                output[row, 6] = aero_torque
-                output[row, 7] = aero_torque * rotor_speed
-                output[row, 8] = lss
-                output[row, 9] = torque_start
-                output[row, 10] = demand - law_torque if support.action != ACTION_NONE else 0.0
-                output[row, 11] = power_electric[k]
-                output[row, 12] = thrust
-                output[row, 13] = grid.nominal_frequency * (1.0 + frequency_deviation)
+            u[1] = step_generator(generator_state[k], demand, generator)
 
-            # ---- advance the turbine -------------------------------------------------
-            step_linear_inputs(drive.transition, x[k], drive.input_gain, u, scratch_drive)
-            x[k, :] = scratch_drive
-            gen_torque[k] = torque
-            pitch[k] = pitch_next
+            if k == 0 and write:
+                row = output[sample]
+                row[channels.time] = n * dt
+                write_wind_channels(row, channels, wind_speed)
+                write_rotor_channels(row, channels, rotor_speed, aero_torque, thrust, tsr)
+                write_control_channels(row, channels, control_state[k], support_torque)
+                write_generator_channels(row, channels, torque, turbine_power[k])
+                write_drivetrain_channels(row, channels, x, u, drivetrain)
+                for i in range(x.shape[0]):
+                    drivetrain_states[sample, i] = x[i]
 
-            if not (math.isfinite(x[k, ri]) and math.isfinite(gen_torque[k]) and math.isfinite(pitch[k])):
-                return output, drivetrain_states, STATUS_NOT_FINITE, n
-            if x[k, ri] > 3.0 * drive.rated_rotor_speed:
-                return output, drivetrain_states, STATUS_OVERSPEED, n
-            if x[k, ri] < -0.05 * drive.rated_rotor_speed:
-                return output, drivetrain_states, STATUS_REVERSE, n
+            step_drivetrain(x, u, drivetrain, scratch_drive)
+            advance_control(control_state[k])
+            step_rotor(rotor_state[k], rotor_speed, dt)
+            # the first failure among the rooms of this instance after its step
+            code = generator_status(generator_state[k])
+            if code == status.OK:
+                code = control_status(control_state[k])
+            if code == status.OK:
+                code = drivetrain_status(x, drivetrain)
+            if code != status.OK:
+                return code, n
 
-        previous_deviation = frequency_deviation
-        # ---- plant and power system -------------------------------------------------
-        if grid.n_turbines > 0:
-            plant = grid.n_turbines * power_electric[1] + sqrt_n * (power_electric[0] - power_electric[1])
-        else:
-            plant = 0.0
-        if n % settings.output_every == 0:
-            output[n // settings.output_every, 14] = plant
-        plant_deviation = (plant - plant_initial) / grid.system_base
-        load_step = grid.event_size if n >= grid.event_step else 0.0
-        step_linear(grid.transition, x_grid, grid.input_gain, plant_deviation - load_step, scratch_grid)
-        x_grid[:] = scratch_grid
-        if not math.isfinite(x_grid[0]):
-            return output, drivetrain_states, STATUS_NOT_FINITE, n
-    return output, drivetrain_states, STATUS_OK, -1
+        previous_deviation = deviation
+        power = plant_power(turbine_power, plant)
+        if write:
+            write_grid_channels(output[sample], channels, grid_state, power, grid)
+        step_grid(grid_state, power, n, grid, plant, scratch_grid)
+        code = grid_status(grid_state)
+        if code != status.OK:
+            return code, n
+    return status.OK, -1

@@ -8,19 +8,13 @@ from typing import Any
 
 import numpy as np
 
-from dlcrunner import __version__
-from dlcrunner.channels import CHANNELS
+from dlcrunner import __version__, status
+from dlcrunner.channels import CHANNEL_LAYOUT, CHANNELS
 from dlcrunner.config import SimulationCase, Turbine
 from dlcrunner.errors import SimulationError
-from dlcrunner.simulation import kernel
+from dlcrunner.simulation.kernel import simulate_loop
 from dlcrunner.simulation.setup import KernelInputs, kernel_inputs
-from dlcrunner.wind import normal_turbulence_sigma, rotor_effective_wind_speed
-
-_STATUS_TEXT = {
-    kernel.STATUS_NOT_FINITE: "a state became NaN or infinite",
-    kernel.STATUS_OVERSPEED: "rotor speed exceeded 3 times its rated value",
-    kernel.STATUS_REVERSE: "rotor turned backwards",
-}
+from dlcrunner.wind.inflow import turbulence_sigma
 
 
 @dataclass(frozen=True)
@@ -38,42 +32,13 @@ class SimulationResult:
         return {"units": self.units, "case": self.case, "derived": self.derived, "dlcrunner_version": __version__}
 
 
-def turbulence_sigma(turbine: Turbine, case: SimulationCase) -> float:
-    """Standard deviation of the longitudinal wind [m/s]: ``ti × V`` or the IEC NTM."""
-    if case.ti is not None:
-        return case.ti * case.wind_speed
-    return normal_turbulence_sigma(case.wind_speed, turbine.wind.turbulence_class)
+def run_kernel(inputs: KernelInputs):
+    """Run the compiled loop from a fresh copy of the initial state.
 
-
-def wind_series(turbine: Turbine, case: SimulationCase, n_steps: int) -> np.ndarray:
-    """Rotor-effective wind speed at every mechanical step [m/s]."""
-    sigma = turbulence_sigma(turbine, case)
-    dt = turbine.solver.time_step
-    if sigma == 0.0:
-        return np.full(n_steps + 1, case.wind_speed)
-    series = rotor_effective_wind_speed(
-        case.wind_speed, sigma, turbine.rotor.hub_height, turbine.rotor.tip_radius, n_steps * dt, dt, case.seed
-    )
-    return np.ascontiguousarray(series[: n_steps + 1], dtype=np.float64)
-
-
-def run_kernel(inputs: KernelInputs, wind: np.ndarray):
-    """Call the compiled loop with the assembled inputs.
-
-    Returns ``(output, drivetrain_states, status, failed_step)``, see ``kernel.simulate_loop``.
+    Returns ``(output, drivetrain_states, status, failed_step)``, see
+    :func:`dlcrunner.simulation.kernel.simulate_loop`.
     """
-    return kernel.simulate_loop(
-        wind,
-        inputs.rotor,
-        inputs.drive,
-        inputs.generator,
-        inputs.law,
-        inputs.pitch_controller,
-        inputs.support,
-        inputs.grid,
-        inputs.settings,
-        inputs.initial,
-    )
+    return simulate_loop(inputs.models, inputs.initial_state.copy(), inputs.settings, CHANNEL_LAYOUT)
 
 
 def simulate(turbine: Turbine, case: SimulationCase) -> SimulationResult:
@@ -85,31 +50,25 @@ def simulate(turbine: Turbine, case: SimulationCase) -> SimulationResult:
         When no steady starting point exists or the simulation diverges; the message names the
         time and the reason.
     """
-    if len(CHANNELS) != kernel.N_CHANNELS:
-        raise RuntimeError("channel glossary and kernel disagree")  # a programming error
     try:
         inputs = kernel_inputs(turbine, case)
     except ValueError as error:
         raise SimulationError(str(error)) from error
-    wind = wind_series(turbine, case, inputs.n_steps)
-    output, drivetrain_states, status, failed_step = run_kernel(inputs, wind)
-    if status != kernel.STATUS_OK:
+    output, drivetrain_states, code, failed_step = run_kernel(inputs)
+    if code != status.OK:
         time = failed_step * turbine.solver.time_step
-        raise SimulationError(f"simulation diverged at t = {time:.3f} s: {_STATUS_TEXT.get(status, status)}")
-    channels = {c.name: output[:, i] * c.scale for i, c in enumerate(CHANNELS)}
+        raise SimulationError(f"simulation diverged at t = {time:.3f} s: {status.TEXT.get(code, code)}")
+    channels = {c.name: output[:, getattr(CHANNEL_LAYOUT, c.name)] * c.scale for c in CHANNELS}
     point = inputs.operating_point
+    pitch = inputs.models.control.pitch
     derived = {
         "inertia_constant_H_wt": inputs.inertia_constant,
         "event_time_used": inputs.event_time,
         "turbulence_sigma": turbulence_sigma(turbine, case),
         "pitch_schedule": {
-            "pitch_deg": np.degrees(inputs.pitch_controller.schedule_pitch).tolist(),
-            "proportional_gain": (
-                inputs.pitch_controller.proportional_numerator / -inputs.pitch_controller.schedule_sensitivity
-            ).tolist(),
-            "integral_gain": (
-                inputs.pitch_controller.integral_numerator / -inputs.pitch_controller.schedule_sensitivity
-            ).tolist(),
+            "pitch_deg": np.degrees(pitch.schedule_pitch).tolist(),
+            "proportional_gain": (pitch.proportional_numerator / -pitch.schedule_sensitivity).tolist(),
+            "integral_gain": (pitch.integral_numerator / -pitch.schedule_sensitivity).tolist(),
         },
         "initial_operating_point": {
             "rotor_speed_rpm": point.rotor_speed * 30.0 / math.pi,
@@ -127,4 +86,4 @@ def simulate(turbine: Turbine, case: SimulationCase) -> SimulationResult:
     )
 
 
-__all__ = ["SimulationResult", "simulate", "turbulence_sigma", "wind_series"]
+__all__ = ["SimulationResult", "run_kernel", "simulate"]

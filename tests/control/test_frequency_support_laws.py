@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 from scipy import signal
 
+from dlcrunner.control.frequency_support import inertia_constant
 from dlcrunner.grid import step_response
 from dlcrunner.io.templates import load_turbine
-from dlcrunner.simulation.setup import inertia_constant
 
 EVENT_TIME = 5.0
 EVENT_SIZE = 0.08

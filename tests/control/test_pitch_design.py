@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from dlcrunner.control.pitch import design_pitch_gains
+from dlcrunner.control.schedule import pitch_design
 from dlcrunner.io.templates import load_turbine
-from dlcrunner.simulation.setup import pitch_design
 
 
 def test_gain_numerators_follow_the_second_order_design():

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from dlcrunner.drivetrain import build_drivetrain, zero_order_hold
+from dlcrunner.drivetrain import build_drivetrain
+from dlcrunner.numerics import zero_order_hold
 
 
 def _trapezoid(values: np.ndarray, step: float) -> float:

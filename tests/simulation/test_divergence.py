@@ -7,18 +7,20 @@ from dlcrunner.config import SimulationCase
 from dlcrunner.errors import SimulationError
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.simulation import run as run_module
+from dlcrunner.simulation import setup as kernel_setup
+from dlcrunner.wind.inflow import WindModel
 
 
 def test_runaway_rotor_is_reported_as_overspeed(monkeypatch):
     turbine = load_turbine("windpact_1.5mw", [("control.max_pitch_rate", 0.01)])  # pitch cannot follow
     case = SimulationCase.from_dict({"wind_speed": 12.0, "ti": 0.0, "duration": 60.0, "event_size": 0.0})
 
-    def storm(turbine, case, n_steps):
-        wind = np.full(n_steps + 1, case.wind_speed)
-        wind[int(5.0 / turbine.solver.time_step) :] = 60.0  # a 60 m/s step at t = 5 s
-        return wind
+    def storm(turbine, case, time_step):
+        wind = np.full(int(round(case.duration / time_step)) + 1, case.wind_speed)
+        wind[int(5.0 / time_step) :] = 60.0  # a 60 m/s step at t = 5 s
+        return WindModel(speed=wind, mean_speed=case.wind_speed)
 
-    monkeypatch.setattr(run_module, "wind_series", storm)
+    monkeypatch.setattr(kernel_setup, "wind_model", storm)
     with pytest.raises(SimulationError, match=r"diverged at t = \d+\.\d+ s: rotor speed exceeded 3 times"):
         run_module.simulate(turbine, case)
 

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from dlcrunner.drivetrain import build_drivetrain
+from dlcrunner.drivetrain.room import drivetrain_parameters
 from dlcrunner.io.templates import load_turbine
-from dlcrunner.simulation.setup import drivetrain_parameters
 
 
 @pytest.mark.parametrize("gearbox", ["rigid", "2dof", "4dof"])

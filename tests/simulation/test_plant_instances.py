@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from dlcrunner.drivetrain import build_drivetrain
+from dlcrunner.drivetrain.room import drivetrain_parameters
 from dlcrunner.io.templates import load_turbine
-from dlcrunner.simulation.setup import drivetrain_parameters
 
 TURBULENT_EVENT = {
     "wind_speed": 9.0,

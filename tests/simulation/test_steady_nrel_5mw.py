@@ -10,8 +10,8 @@ import math
 import numpy as np
 import pytest
 
+from dlcrunner.control.operating_curve import steady_point
 from dlcrunner.io.templates import load_turbine
-from dlcrunner.simulation.setup import steady_point
 
 
 @pytest.fixture(scope="module")

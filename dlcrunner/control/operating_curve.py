@@ -1,7 +1,7 @@
-"""Steady operating points: the turbine's operating curve from cut-in to cut-out.
+"""Steady operating points: the turbine's operating curve from cut-in to cut-out under its controller.
 
-The same quasi-steady rotor tables and the same torque law as the time loop are used, so a
-simulation started at a steady point has no start-up transient.
+The same quasi-steady rotor tables (:mod:`dlcrunner.aero.rotor`) and the same torque law as the
+time loop are used, so a simulation started at a steady point has no start-up transient.
 """
 
 from __future__ import annotations
@@ -12,9 +12,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize
 
-from dlcrunner.aero import bilinear_lookup
-from dlcrunner.control.torque import torque_demand
-from dlcrunner.simulation.kernel import rotor_loads
+from dlcrunner.aero.rotor import rotor_coefficients_at, rotor_loads, rotor_model
+from dlcrunner.control.controllers import controller
+from dlcrunner.control.torque import torque_demand, torque_law_from_control
 
 
 @dataclass(frozen=True)
@@ -36,16 +36,6 @@ class OperatingPoint:
     def aero_power(self) -> float:
         """Aerodynamic power [W]."""
         return self.aero_torque * self.rotor_speed
-
-
-def _coefficients(rotor, tsr, pitch):
-    cp = bilinear_lookup(
-        rotor.tsr_start, rotor.tsr_step, rotor.pitch_start, rotor.pitch_step, rotor.power_coefficient, tsr, pitch
-    )
-    ct = bilinear_lookup(
-        rotor.tsr_start, rotor.tsr_step, rotor.pitch_start, rotor.pitch_step, rotor.thrust_coefficient, tsr, pitch
-    )
-    return cp, ct
 
 
 def operating_point(
@@ -119,7 +109,7 @@ def operating_point(
         )
         region = "3"
     aero, thrust, tsr = rotor_loads(wind_speed, rotor_speed, pitch, rotor)
-    cp, ct = _coefficients(rotor, tsr, pitch)
+    cp, ct = rotor_coefficients_at(tsr, pitch, rotor)
     return OperatingPoint(
         wind_speed=float(wind_speed),
         rotor_speed=float(rotor_speed),
@@ -139,3 +129,18 @@ def power_pitch_sensitivity(point: OperatingPoint, rotor, step: float = math.rad
     high, _, _ = rotor_loads(point.wind_speed, point.rotor_speed, point.pitch + step, rotor)
     low, _, _ = rotor_loads(point.wind_speed, point.rotor_speed, point.pitch - step, rotor)
     return (high - low) * point.rotor_speed / (2.0 * step)
+
+
+def steady_point(turbine, wind_speed: float, controller_name: str = "baseline") -> OperatingPoint:
+    """Steady operating point of ``turbine`` at ``wind_speed`` [m/s] under the controller ``controller_name``."""
+    c = turbine.control
+    return operating_point(
+        wind_speed,
+        rotor_model(turbine),
+        torque_law_from_control(c, turbine.pitch_reference_speed),
+        turbine.drivetrain.gear_ratio,
+        turbine.pitch_reference_speed,
+        math.radians(c.min_pitch),
+        math.radians(c.max_pitch),
+        controller(controller_name).torque_scale(c),
+    )

@@ -1,24 +1,11 @@
-"""zero_order_hold against analytic solutions."""
+"""The drivetrain models stepped exactly (zero-order hold) at the mechanical step: no numerical damping or gain."""
 
 import math
 
 import numpy as np
-import pytest
 
-from dlcrunner.drivetrain import DrivetrainParameters, build_drivetrain, zero_order_hold
-
-
-def test_one_state_system_matches_the_analytic_step():
-    rate, gain, step = -3.7, 2.5, 0.01  # [1/s], [-], [s]
-    transition, input_transition = zero_order_hold(np.array([[rate]]), np.array([[gain]]), step)
-    assert transition[0, 0] == pytest.approx(math.exp(rate * step), rel=1e-14)
-    assert input_transition[0, 0] == pytest.approx((math.exp(rate * step) - 1.0) / rate * gain, rel=1e-12)
-
-
-def test_pure_integrator_gives_dt_times_b():
-    transition, input_transition = zero_order_hold(np.zeros((1, 1)), np.array([[4.0]]), 0.25)
-    assert transition[0, 0] == 1.0
-    assert input_transition[0, 0] == pytest.approx(1.0, rel=1e-15)
+from dlcrunner.drivetrain import DrivetrainParameters, build_drivetrain
+from dlcrunner.numerics import zero_order_hold
 
 
 def test_300_hz_free_oscillation_is_exact_at_the_samples_with_a_10_ms_step():
@@ -67,14 +54,3 @@ def test_5mw_4dof_stepped_at_10_ms_never_gains_energy(damped_five_megawatt_gearb
         energies.append(model.total_energy(state))
     assert np.all(np.diff(energies) <= 1e-12 * energies[0])
     assert energies[-1] < 1e-3 * energies[0]
-
-
-@pytest.mark.parametrize("step", [0.0, -0.01, float("nan")])
-def test_nonpositive_or_nan_step_is_rejected(step):
-    with pytest.raises(ValueError, match="time_step"):
-        zero_order_hold(np.zeros((1, 1)), np.zeros((1, 1)), step)
-
-
-def test_mismatched_input_matrix_is_rejected():
-    with pytest.raises(ValueError, match="input_matrix"):
-        zero_order_hold(np.zeros((2, 2)), np.zeros((3, 1)), 0.01)

@@ -1,11 +1,19 @@
-"""Exact zero-order-hold discretisation of a linear system ``x' = A x + B u``."""
+"""Linear time-invariant systems ``x' = A x + B u``: exact discretisation and the compiled step.
+
+The discretisers run once per simulation in the set-up (:func:`zero_order_hold` for inputs held
+over the step, :func:`first_order_hold` for inputs varying linearly over it); the time loop then
+steps every linear subsystem (drivetrain, support filters, power system) with the small numba
+functions :func:`step_linear`, :func:`step_linear_inputs` and :func:`step_linear_ramp`, written
+as explicit loops so that no BLAS call is made per step and numba inlines them.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 import scipy.linalg
+from numba import njit
 
-__all__ = ["first_order_hold", "zero_order_hold"]
+__all__ = ["first_order_hold", "step_linear", "step_linear_inputs", "step_linear_ramp", "zero_order_hold"]
 
 
 def zero_order_hold(
@@ -123,3 +131,81 @@ def first_order_hold(
     exponential = scipy.linalg.expm(augmented * float(time_step))
     ramp = exponential[:state_count, state_count + input_count :] / float(time_step)
     return transition, input_transition, ramp.copy()
+
+
+@njit(cache=True, inline="always")
+def step_linear(transition, state, input_gain, value, out):
+    """One zero-order-hold step with a scalar input: ``out = Φ state + Γ value``.
+
+    Parameters
+    ----------
+    transition : numpy.ndarray, shape (n, n)
+        Φ [-].
+    state : numpy.ndarray, shape (n,)
+        State at the start of the step [state unit].
+    input_gain : numpy.ndarray, shape (n,)
+        Γ [state unit / input unit].
+    value : float
+        Input held over the step [input unit].
+    out : numpy.ndarray, shape (n,)
+        State at the end of the step [state unit] (written; must not be ``state``).
+    """
+    n = state.shape[0]
+    for i in range(n):
+        acc = input_gain[i] * value
+        for j in range(n):
+            acc += transition[i, j] * state[j]
+        out[i] = acc
+
+
+@njit(cache=True, inline="always")
+def step_linear_inputs(transition, state, input_gain, inputs, out):
+    """One zero-order-hold step with an input vector: ``out = Φ state + Γ inputs``.
+
+    Parameters
+    ----------
+    transition : numpy.ndarray, shape (n, n)
+        Φ [-].
+    state : numpy.ndarray, shape (n,)
+        State at the start of the step [state unit].
+    input_gain : numpy.ndarray, shape (n, m)
+        Γ [state unit / input unit].
+    inputs : numpy.ndarray, shape (m,)
+        Inputs held over the step [input unit].
+    out : numpy.ndarray, shape (n,)
+        State at the end of the step [state unit] (written; must not be ``state``).
+    """
+    n = state.shape[0]
+    m = inputs.shape[0]
+    for i in range(n):
+        acc = 0.0
+        for j in range(m):
+            acc += input_gain[i, j] * inputs[j]
+        for j in range(n):
+            acc += transition[i, j] * state[j]
+        out[i] = acc
+
+
+@njit(cache=True, inline="always")
+def step_linear_ramp(transition, state, input_gain, ramp_gain, start, end, scratch):
+    """One first-order-hold step with a scalar input, in place.
+
+    Parameters
+    ----------
+    transition, input_gain, ramp_gain : numpy.ndarray
+        Φ (n, n), Γ0 (n,), Γ1 (n,) of :func:`first_order_hold` [-].
+    state : numpy.ndarray, shape (n,)
+        State, advanced in place [state unit].
+    start, end : float
+        Input at the start and at the end of the step [input unit].
+    scratch : numpy.ndarray, shape (n,)
+        Work array [state unit].
+
+    Notes
+    -----
+    ``x ← Φ x + Γ0 u_start + Γ1 (u_end − u_start)``, exact for an input varying linearly over
+    the step.
+    """
+    step_linear(transition, state, input_gain, start, scratch)
+    for i in range(state.shape[0]):
+        state[i] = scratch[i] + ramp_gain[i] * (end - start)

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from dlcrunner.drivetrain import first_order_hold, zero_order_hold
+from dlcrunner.numerics import first_order_hold, zero_order_hold
 
 
 def test_first_order_hold_is_exact_for_a_ramp_input():

@@ -1,0 +1,176 @@
+"""The control room of the time loop: speed filter, torque law with frequency support, pitch.
+
+Contract (as every kernel room): a parameter record :class:`ControlModel`, its builder
+:func:`control_model` from the validated turbine and case, the initial state
+:func:`control_initial_state` (and a support-filter block of :func:`support_state_size`), and the
+numba functions :func:`step_control`, :func:`advance_control`, :func:`control_status` and
+:func:`write_control_channels`.
+
+One controller step at the start of a mechanical step (non-iterative coupling, study Sec. II):
+
+1. first-order low-pass of the measured generator speed (Jonkman 2009, §7.1);
+2. the support filter stepped from the previous grid-frequency sample to this one (first-order
+   hold) and its signal;
+3. the torque law (:mod:`.torque`), the support action (:mod:`.frequency_support`), then the law's
+   rate and magnitude limits;
+4. the gain-scheduled PI pitch command and the limited first-order servo (:mod:`.pitch`); the
+   new pitch takes effect in :func:`advance_control`, after the step's outputs are written.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from dlcrunner import status
+from dlcrunner.control.controllers import ACTION_NONE
+from dlcrunner.control.frequency_support import (
+    SupportModel,
+    step_support_filter,
+    support_demand,
+    support_model,
+    support_signal,
+)
+from dlcrunner.control.pitch import PitchController, inverse_sensitivity, pitch_command, pitch_servo
+from dlcrunner.control.schedule import pitch_controller
+from dlcrunner.control.torque import TorqueLaw, limit_torque, torque_demand, torque_law_from_control
+
+__all__ = [
+    "CONTROL_STATE_SIZE",
+    "ControlModel",
+    "advance_control",
+    "control_initial_state",
+    "control_model",
+    "control_status",
+    "pitch_of",
+    "step_control",
+    "support_state_size",
+    "write_control_channels",
+]
+
+# the control state block of one turbine
+SPEED_FILTERED = 0  # [rad/s] filtered generator speed
+DEMAND_PREVIOUS = 1  # [N m] torque demand of the previous step (rate limit)
+PITCH = 2  # [rad] blade pitch
+PITCH_INTEGRAL = 3  # [rad] integrated generator-speed error of the PI ([rad/s] × [s])
+POWER_SUPPORT = 4  # [pu] power set-point addition of the power action
+PITCH_NEXT = 5  # [rad] pitch at the end of the step (set by step_control)
+CONTROL_STATE_SIZE = 6
+
+
+class ControlModel(NamedTuple):
+    """The turbine controller of one case."""
+
+    law: TorqueLaw  # generator torque law (HSS)
+    pitch: PitchController  # gain-scheduled PI and servo
+    support: SupportModel  # frequency-support controller
+    speed_filter_factor: float  # [-] exp(−2π f_c Δt) of the generator-speed low-pass
+    time_step: float  # [s] controller step (the mechanical step)
+
+
+def control_model(turbine, case, time_step: float) -> ControlModel:
+    """Build the controller of ``case`` on ``turbine`` for ``time_step`` [s]."""
+    return ControlModel(
+        law=torque_law_from_control(turbine.control, turbine.pitch_reference_speed),
+        pitch=pitch_controller(turbine),
+        support=support_model(turbine, case, time_step),
+        speed_filter_factor=math.exp(-2.0 * math.pi * turbine.control.speed_filter_frequency * time_step),
+        time_step=time_step,
+    )
+
+
+def control_initial_state(control: ControlModel, point, generator_speed: float) -> np.ndarray:
+    """Control state in steady operation at ``point`` (an OperatingPoint) and ``generator_speed`` [rad/s]."""
+    state = np.zeros(CONTROL_STATE_SIZE)
+    integral_gain = control.pitch.integral_numerator * inverse_sensitivity(point.pitch, control.pitch)
+    state[SPEED_FILTERED] = generator_speed
+    state[DEMAND_PREVIOUS] = point.generator_torque
+    state[PITCH] = point.pitch
+    state[PITCH_INTEGRAL] = point.pitch / integral_gain
+    state[PITCH_NEXT] = point.pitch
+    return state
+
+
+def support_state_size(control: ControlModel) -> int:
+    """Size of the support-filter state block [-] (its initial state is zero: no support)."""
+    return int(control.support.transition.shape[0])
+
+
+@njit(cache=True, inline="always")
+def pitch_of(state):
+    """Blade pitch [rad] of the control ``state`` (the value in effect over this step)."""
+    return state[PITCH]
+
+
+@njit(cache=True, inline="always")
+def step_control(state, filter_state, generator_speed, deviation, previous_deviation, first, control, scratch):
+    """One controller step; returns the generator torque demand and the support's part of it.
+
+    Parameters
+    ----------
+    state : numpy.ndarray, shape (CONTROL_STATE_SIZE,)
+        Control state of the turbine, updated (the pitch only by :func:`advance_control`) [SI].
+    filter_state : numpy.ndarray
+        Support-filter state, updated [filter unit].
+    generator_speed : float
+        Measured generator speed [rad/s].
+    deviation, previous_deviation : float
+        Grid frequency deviation now and at the previous step [pu].
+    first : bool
+        First step: the filter is not stepped (no previous sample).
+    control : ControlModel
+        Controller [-].
+    scratch : numpy.ndarray
+        Work array of the filter's size [-].
+
+    Returns
+    -------
+    demand : float
+        Generator torque demand [N m] (HSS), after the law's rate and magnitude limits.
+    support_torque : float
+        Torque the support controller added to the law's demand [N m] (0 for ``baseline``).
+    """
+    law = control.law
+    pitch = control.pitch
+    support = control.support
+    dt = control.time_step
+    speed = generator_speed + (state[SPEED_FILTERED] - generator_speed) * control.speed_filter_factor
+    state[SPEED_FILTERED] = speed
+    if not first:
+        step_support_filter(filter_state, previous_deviation, deviation, support, scratch)
+    signal = support_signal(filter_state, deviation, support)
+    law_torque = torque_demand(speed, state[PITCH], law)
+    demand, power_support = support_demand(law_torque, signal, speed, state[POWER_SUPPORT], support, dt)
+    state[POWER_SUPPORT] = power_support
+    demand = limit_torque(demand, state[DEMAND_PREVIOUS], dt, law)
+    state[DEMAND_PREVIOUS] = demand
+    error = speed - pitch.reference_speed
+    command, integral = pitch_command(error, state[PITCH_INTEGRAL], state[PITCH], dt, pitch)
+    state[PITCH_INTEGRAL] = integral
+    state[PITCH_NEXT] = pitch_servo(state[PITCH], command, dt, pitch)
+    support_torque = demand - law_torque if support.action != ACTION_NONE else 0.0
+    return demand, support_torque
+
+
+@njit(cache=True, inline="always")
+def advance_control(state):
+    """End of the step: the servo's new pitch takes effect."""
+    state[PITCH] = state[PITCH_NEXT]
+
+
+@njit(cache=True, inline="always")
+def control_status(state):
+    """``status.OK`` or ``status.NOT_FINITE`` when the pitch is not finite."""
+    if not math.isfinite(state[PITCH]):
+        return status.NOT_FINITE
+    return status.OK
+
+
+@njit(cache=True, inline="always")
+def write_control_channels(row, channels, state, support_torque):
+    """Write the controller's channels (SI) into one output ``row`` (before :func:`advance_control`)."""
+    row[channels.pitch] = state[PITCH]
+    row[channels.support_torque] = support_torque

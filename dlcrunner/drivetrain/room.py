@@ -1,0 +1,161 @@
+"""The drivetrain room of the time loop: a linear torsional model stepped exactly.
+
+Contract (as every kernel room): a parameter record :class:`DrivetrainModel` (the discretised
+model of :data:`dlcrunner.drivetrain.MODELS`), its builder :func:`drivetrain_model` from the
+validated turbine and case, the initial state :func:`drivetrain_initial_state` (steady operation),
+and the numba functions :func:`step_drivetrain`, :func:`lss_torque`, :func:`drivetrain_status`
+and :func:`write_drivetrain_channels`.
+
+The inputs are ``u = [aerodynamic torque on the rotor [N m] (LSS), generator electromagnetic
+torque [N m] (HSS, positive = braking)]`` (:data:`dlcrunner.drivetrain.INPUT_NAMES`), held over
+the step: ``x ← Φ x + Γ u`` (zero-order hold), exact for every mode, however stiff.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from dlcrunner import status
+from dlcrunner.drivetrain.analysis import steady_state
+from dlcrunner.drivetrain.models import LinearDrivetrain, build_drivetrain
+from dlcrunner.drivetrain.parameters import DrivetrainParameters
+from dlcrunner.numerics import step_linear_inputs, zero_order_hold
+
+__all__ = [
+    "DrivetrainModel",
+    "drivetrain_initial_state",
+    "drivetrain_model",
+    "drivetrain_parameters",
+    "drivetrain_status",
+    "generator_speed_of",
+    "lss_torque",
+    "rotor_speed_of",
+    "step_drivetrain",
+    "write_drivetrain_channels",
+]
+
+OVERSPEED_FACTOR = 3.0
+"""A rotor faster than this times its rated speed has diverged [-]."""
+REVERSE_FACTOR = 0.05
+"""A rotor turning backwards faster than this times its rated speed has diverged [-]."""
+
+
+class DrivetrainModel(NamedTuple):
+    """A linear torsional drivetrain discretised for one mechanical step."""
+
+    transition: np.ndarray  # [-] Φ, (n, n)
+    input_gain: np.ndarray  # [state unit / N m] Γ, (n, 2)
+    rotor_speed_index: int  # index of the rotor speed [rad/s] in the state
+    generator_speed_index: int  # index of the generator speed [rad/s] in the state
+    lss_torque_row: np.ndarray  # [N m / state unit] LSS torque = row · x + input_row · u, (n,)
+    lss_torque_input_row: np.ndarray  # [-] (2,)
+    rated_rotor_speed: float  # [rad/s] for the divergence bounds
+
+
+def drivetrain_parameters(turbine) -> DrivetrainParameters:
+    """Drivetrain parameters of ``turbine`` for the model registry."""
+    d = turbine.drivetrain
+    return DrivetrainParameters(
+        rotor_inertia=turbine.rotor.inertia,
+        generator_inertia=d.generator_inertia,
+        gear_ratio=d.gear_ratio,
+        lss_stiffness=d.lss_stiffness,
+        lss_damping=d.lss_damping,
+        stage_ratios=tuple(d.stage_ratios),
+        stage_inertias=tuple(d.stage_inertias),
+        stage_shaft_stiffness=tuple(d.stage_shaft_stiffness),
+        stage_shaft_damping=tuple(d.stage_shaft_damping),
+    )
+
+
+def drivetrain_model(turbine, case, time_step: float) -> tuple[DrivetrainModel, LinearDrivetrain]:
+    """Discretise the drivetrain model ``case.gearbox`` of ``turbine``.
+
+    Parameters
+    ----------
+    turbine : Turbine
+        Validated turbine (rotor, drivetrain, control rated speed) [-].
+    case : SimulationCase
+        Selects the model by ``case.gearbox`` [-].
+    time_step : float
+        Mechanical step [s].
+
+    Returns
+    -------
+    DrivetrainModel
+        The kernel's record.
+    LinearDrivetrain
+        The continuous model it came from (names, matrices, energy), for set-up and checks.
+    """
+    model = build_drivetrain(case.gearbox, drivetrain_parameters(turbine))
+    transition, input_gain = zero_order_hold(model.state_matrix, model.input_matrix, time_step)
+    rated_generator_speed = turbine.control.rated_generator_speed * (math.pi / 30.0)  # rpm to rad/s
+    record = DrivetrainModel(
+        transition=np.ascontiguousarray(transition),
+        input_gain=np.ascontiguousarray(input_gain),
+        rotor_speed_index=int(model.rotor_speed_index),
+        generator_speed_index=int(model.generator_speed_index),
+        lss_torque_row=np.ascontiguousarray(model.lss_torque_row, dtype=np.float64),
+        lss_torque_input_row=np.ascontiguousarray(model.lss_torque_input_row, dtype=np.float64),
+        rated_rotor_speed=rated_generator_speed / turbine.drivetrain.gear_ratio,
+    )
+    return record, model
+
+
+def drivetrain_initial_state(model: LinearDrivetrain, rotor_speed: float, aero_torque: float) -> np.ndarray:
+    """Steady state at ``rotor_speed`` [rad/s] under ``aero_torque`` [N m]: speeds and preloaded twists."""
+    return np.ascontiguousarray(steady_state(model, rotor_speed, aero_torque), dtype=np.float64)
+
+
+@njit(cache=True, inline="always")
+def rotor_speed_of(state, drive):
+    """Rotor (LSS) speed [rad/s] of the drivetrain ``state``."""
+    return state[drive.rotor_speed_index]
+
+
+@njit(cache=True, inline="always")
+def generator_speed_of(state, drive):
+    """Generator (HSS) speed [rad/s] of the drivetrain ``state``."""
+    return state[drive.generator_speed_index]
+
+
+@njit(cache=True, inline="always")
+def lss_torque(state, inputs, drive):
+    """Low-speed-shaft torsional moment [N m] for ``state`` and the step's ``inputs`` [N m]."""
+    torque = 0.0
+    for i in range(state.shape[0]):
+        torque += drive.lss_torque_row[i] * state[i]
+    return torque + drive.lss_torque_input_row[0] * inputs[0] + drive.lss_torque_input_row[1] * inputs[1]
+
+
+@njit(cache=True, inline="always")
+def step_drivetrain(state, inputs, drive, scratch):
+    """Advance ``state`` in place over one step with ``inputs`` held [N m]; ``scratch`` has its shape."""
+    step_linear_inputs(drive.transition, state, drive.input_gain, inputs, scratch)
+    for i in range(state.shape[0]):
+        state[i] = scratch[i]
+
+
+@njit(cache=True, inline="always")
+def drivetrain_status(state, drive):
+    """``status.OK`` or why the drivetrain state has diverged (not finite, overspeed, reverse)."""
+    speed = state[drive.rotor_speed_index]
+    if not math.isfinite(speed):
+        return status.NOT_FINITE
+    if speed > OVERSPEED_FACTOR * drive.rated_rotor_speed:
+        return status.OVERSPEED
+    if speed < -REVERSE_FACTOR * drive.rated_rotor_speed:
+        return status.REVERSE
+    return status.OK
+
+
+@njit(cache=True, inline="always")
+def write_drivetrain_channels(row, channels, state, inputs, drive):
+    """Write the drivetrain's channels (SI) into one output ``row``."""
+    row[channels.rotor_speed] = state[drive.rotor_speed_index]
+    row[channels.generator_speed] = state[drive.generator_speed_index]
+    row[channels.lss_torque] = lss_torque(state, inputs, drive)

@@ -1,0 +1,20 @@
+"""Status codes of the time loop: why a simulation stopped, shared by every kernel room.
+
+A room's ``*_status`` function returns :data:`OK` or one of the failure codes; the time loop stops
+at the first failure and :mod:`dlcrunner.simulation.run` turns it into a
+:class:`dlcrunner.errors.SimulationError` naming the time and :data:`TEXT` of the code.
+"""
+
+from __future__ import annotations
+
+OK = 0
+NOT_FINITE = 1
+OVERSPEED = 2
+REVERSE = 3
+
+TEXT = {
+    NOT_FINITE: "a state became NaN or infinite",
+    OVERSPEED: "rotor speed exceeded 3 times its rated value",
+    REVERSE: "rotor turned backwards",
+}
+"""What each failure code means, as the error message says it."""
