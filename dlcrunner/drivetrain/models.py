@@ -35,13 +35,22 @@ References
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
 from types import MappingProxyType
 
 import numpy as np
 
+from dlcrunner.drivetrain.chain import SpringSpec, assemble_chain, finish_chain_model
+from dlcrunner.drivetrain.elements import (
+    INPUT_NAMES,
+    SHAFT_NAMES,
+    LinearDrivetrain,
+    LumpedInertia,
+    TorsionalSpring,
+    freeze,
+)
 from dlcrunner.drivetrain.parameters import DrivetrainParameters
 
+# The records live in elements.py; they stay importable from here, where they were defined first.
 __all__ = [
     "INPUT_NAMES",
     "SHAFT_NAMES",
@@ -56,183 +65,7 @@ __all__ = [
     "two_inertia_equivalents",
 ]
 
-INPUT_NAMES: tuple[str, str] = ("aerodynamic_torque", "generator_torque")
-"""Names of the two inputs, in input-matrix column order."""
-
-SHAFT_NAMES: tuple[str, str, str, str] = (
-    "low_speed_shaft",
-    "stage_shaft_1",
-    "stage_shaft_2",
-    "stage_shaft_3",
-)
-"""Keys of :attr:`LinearDrivetrain.shaft_torque_rows`: the LSS and gearbox shafts s1, s2, s3."""
-
 _STAGE_LABELS = ("stage A", "stage B", "stage C")
-
-
-def _read_only(array: np.ndarray) -> np.ndarray:
-    """Return a float copy of ``array`` that cannot be written to."""
-    frozen = np.array(array, dtype=float)
-    frozen.setflags(write=False)
-    return frozen
-
-
-@dataclass(frozen=True, eq=False)
-class LumpedInertia:
-    """One rigid inertia of a drivetrain model.
-
-    Parameters
-    ----------
-    name : str
-        Identifier, e.g. ``"rotor"``, ``"stage_a"``, ``"generator"`` [-].
-    label : str
-        Name for people, used in mode names, e.g. ``"stage A"`` [-].
-    inertia : float
-        Inertia about its own shaft, at its own speed [kg m^2].
-    speed_ratio : float
-        Its speed per unit rotor speed in rigid-body rotation [-] (1 for the rotor and stage A,
-        N for the generator).
-    speed_index : int
-        Index of its speed in the state vector [-].
-    """
-
-    name: str
-    label: str
-    inertia: float
-    speed_ratio: float
-    speed_index: int
-
-
-@dataclass(frozen=True, eq=False)
-class TorsionalSpring:
-    """One shaft (spring and damper in parallel) between two inertias of a chain.
-
-    Parameters
-    ----------
-    name : str
-        Identifier, e.g. ``"low_speed_shaft"``, ``"stage_shaft_1"``, or
-        ``"drivetrain_equivalent_shaft"`` for ``2dof`` [-].
-    label : str
-        Name for people, used in mode names, e.g. ``"stage A-B"`` [-].
-    role : str
-        ``"drivetrain"`` for the shaft from the rotor (the LSS or its ``2dof`` equivalent),
-        ``"gearbox"`` for a stage shaft [-].
-    stiffness : float
-        Stiffness on the basis of its twist [N m/rad].
-    damping : float
-        Damping on the basis of its twist [N m s/rad].
-    twist_index : int
-        Index of its twist angle in the state vector [-].
-    upstream_inertia : int
-        Index, into :attr:`LinearDrivetrain.inertias`, of the rotor-side inertia [-].
-    downstream_inertia : int
-        Index of the generator-side inertia [-].
-    upstream_factor : float
-        a in ``twist = a phi_up - b phi_down`` (the mesh ratio for a stage shaft) [-].
-    downstream_factor : float
-        b in the same relation (1/N for the ``2dof`` equivalent shaft) [-].
-    """
-
-    name: str
-    label: str
-    role: str
-    stiffness: float
-    damping: float
-    twist_index: int
-    upstream_inertia: int
-    downstream_inertia: int
-    upstream_factor: float
-    downstream_factor: float
-
-
-@dataclass(frozen=True, eq=False)
-class LinearDrivetrain:
-    """A linear torsional drivetrain model ``x' = A x + B u``.
-
-    Parameters
-    ----------
-    name : str
-        Model name, one of the keys of :data:`MODELS` [-].
-    state_matrix : numpy.ndarray, shape (n, n)
-        A [1/s between speeds, 1/s^2 from twists to speeds, - from speeds to twists].
-    input_matrix : numpy.ndarray, shape (n, 2)
-        B [1/(kg m^2)] (speed rows; zero in the twist rows); columns follow
-        :data:`INPUT_NAMES`: aerodynamic torque on the rotor [N m] (LSS) and generator
-        electromagnetic torque [N m] (HSS, positive = braking).
-    state_names : tuple of str
-        Name of every state, e.g. ``("rotor_speed", "generator_speed", "drivetrain_twist")``.
-    rotor_speed_index : int
-        ``x[rotor_speed_index]`` is the rotor speed [rad/s] (LSS).
-    generator_speed_index : int
-        ``x[generator_speed_index]`` is the generator speed at the HSS [rad/s] (physical, not
-        LSS-referred).
-    lss_torque_row : numpy.ndarray, shape (n,)
-        LSS torque [N m] = ``lss_torque_row @ x + lss_torque_input_row @ u``.
-    lss_torque_input_row : numpy.ndarray, shape (2,)
-        Feed-through of the LSS torque [-]; nonzero only for ``rigid``, where the shaft torque is
-        algebraic: ``T_lss = T_aero - J_rot * rotor acceleration``.
-    shaft_torque_rows : Mapping[str, tuple[numpy.ndarray, numpy.ndarray]]
-        For each of :data:`SHAFT_NAMES`, ``(row, input_row)`` with shaft torque [N m] on its own
-        shaft ``= row @ x + input_row @ u``. Where a model has no spring for a shaft (``rigid``,
-        and s1..s3 in ``2dof``) the torque is the one that accelerates the rigid inertias on the
-        generator side of that shaft and balances the generator torque.
-    dissipation_matrix : numpy.ndarray, shape (n, n)
-        Symmetric D: damper power loss [W] = ``x @ D @ x``.
-    kinetic_energy_matrix : numpy.ndarray, shape (n, n)
-        Kinetic energy [J] = ``0.5 x @ K @ x``.
-    potential_energy_matrix : numpy.ndarray, shape (n, n)
-        Spring energy [J] = ``0.5 x @ P @ x``.
-    gear_ratio : float
-        Total gear ratio N [-]; the steady generator torque is ``aero_torque / gear_ratio``.
-    rigid_body_mode : numpy.ndarray, shape (n,)
-        State of unit rotor speed in rigid rotation: each speed equals its speed ratio, every
-        twist is zero [rad/s per rad/s]. ``A @ rigid_body_mode = 0``.
-    inertias : tuple of LumpedInertia
-        The model's inertias, rotor to generator.
-    springs : tuple of TorsionalSpring
-        The model's shafts, rotor to generator (empty for ``rigid``).
-
-    Notes
-    -----
-    Power balance, for any state x and input u of a chain model:
-
-    .. math:: \\frac{d}{dt}\\Big(\\tfrac12 x^T K x + \\tfrac12 x^T P x\\Big)
-              = T_{aero}\\,\\omega_{rot} - T_{gen}\\,\\omega_{gen} - x^T D x .
-
-    For ``rigid`` it holds on states with ``generator_speed = N rotor_speed``.
-    """
-
-    name: str
-    state_matrix: np.ndarray
-    input_matrix: np.ndarray
-    state_names: tuple[str, ...]
-    rotor_speed_index: int
-    generator_speed_index: int
-    lss_torque_row: np.ndarray
-    lss_torque_input_row: np.ndarray
-    shaft_torque_rows: Mapping[str, tuple[np.ndarray, np.ndarray]]
-    dissipation_matrix: np.ndarray
-    kinetic_energy_matrix: np.ndarray
-    potential_energy_matrix: np.ndarray
-    gear_ratio: float
-    rigid_body_mode: np.ndarray
-    inertias: tuple[LumpedInertia, ...]
-    springs: tuple[TorsionalSpring, ...]
-
-    @property
-    def state_count(self) -> int:
-        """Number of states n [-]."""
-        return len(self.state_names)
-
-    @property
-    def twist_indices(self) -> tuple[int, ...]:
-        """State indices of the twist angles, rotor to generator [-]."""
-        return tuple(spring.twist_index for spring in self.springs)
-
-    def total_energy(self, state: np.ndarray) -> float:
-        """Kinetic plus spring energy [J] of ``state`` (the state vector [rad/s, rad])."""
-        state = np.asarray(state, dtype=float)
-        return 0.5 * float(state @ (self.kinetic_energy_matrix + self.potential_energy_matrix) @ state)
 
 
 def _downstream_rigid_shaft_torques(
@@ -282,7 +115,7 @@ def _downstream_rigid_shaft_torques(
         row = referred_inertia * shaft_ratio * lss_acceleration_row
         input_row = referred_inertia * shaft_ratio * lss_acceleration_input_row
         input_row = input_row + np.array([0.0, gear_ratio / shaft_ratio])
-        rows[SHAFT_NAMES[shaft]] = (_read_only(row), _read_only(input_row))
+        rows[SHAFT_NAMES[shaft]] = (freeze(row), freeze(input_row))
     return rows
 
 
@@ -331,169 +164,21 @@ def build_rigid_drivetrain(parameters: DrivetrainParameters) -> LinearDrivetrain
     )
     return LinearDrivetrain(
         name="rigid",
-        state_matrix=_read_only(state_matrix),
-        input_matrix=_read_only(input_matrix),
+        state_matrix=freeze(state_matrix),
+        input_matrix=freeze(input_matrix),
         state_names=("rotor_speed", "generator_speed"),
         rotor_speed_index=0,
         generator_speed_index=1,
         lss_torque_row=lss_row,
         lss_torque_input_row=lss_input_row,
         shaft_torque_rows=MappingProxyType(shaft_torque_rows),
-        dissipation_matrix=_read_only(np.zeros((2, 2))),
-        kinetic_energy_matrix=_read_only(np.diag([upstream_inertia, parameters.generator_inertia])),
-        potential_energy_matrix=_read_only(np.zeros((2, 2))),
+        dissipation_matrix=freeze(np.zeros((2, 2))),
+        kinetic_energy_matrix=freeze(np.diag([upstream_inertia, parameters.generator_inertia])),
+        potential_energy_matrix=freeze(np.zeros((2, 2))),
         gear_ratio=gear_ratio,
-        rigid_body_mode=_read_only(np.array([1.0, gear_ratio])),
+        rigid_body_mode=freeze(np.array([1.0, gear_ratio])),
         inertias=inertias,
         springs=(),
-    )
-
-
-@dataclass(frozen=True)
-class _SpringSpec:
-    name: str
-    label: str
-    role: str
-    stiffness: float
-    damping: float
-    upstream_factor: float
-    downstream_factor: float
-
-
-def _assemble_chain(
-    name: str,
-    gear_ratio: float,
-    inertia_specs: list[tuple[str, str, float, float]],
-    spring_specs: list[_SpringSpec],
-) -> tuple[np.ndarray, np.ndarray, dict[str, object]]:
-    """Assemble A, B and the energy matrices of a chain rotor - ... - generator.
-
-    Parameters
-    ----------
-    name : str
-        Model name, for messages [-].
-    gear_ratio : float
-        Total gear ratio [-].
-    inertia_specs : list of (name, label, inertia [kg m^2], speed ratio [-])
-        Inertias in chain order, the rotor first and the generator last.
-    spring_specs : list of _SpringSpec
-        ``len(inertia_specs) - 1`` shafts, spring i joining inertia i to inertia i + 1.
-
-    Returns
-    -------
-    state_matrix, input_matrix, pieces
-        A, B and a dict of the other model fields.
-
-    Notes
-    -----
-    Shaft i with twist :math:`\\theta_i = a_i\\varphi_i - b_i\\varphi_{i+1}` carries the torque
-    :math:`T_i = k_i\\theta_i + c_i(a_i\\omega_i - b_i\\omega_{i+1})` on its own basis; by
-    virtual work it acts with :math:`-a_i T_i` on inertia i and :math:`+b_i T_i` on inertia
-    i + 1:
-
-    .. math:: J_i\\dot\\omega_i = b_{i-1}T_{i-1} - a_i T_i \\;(+T_{aero}\\text{ on the rotor},
-              -T_{gen}\\text{ on the generator}),\\qquad
-              \\dot\\theta_i = a_i\\omega_i - b_i\\omega_{i+1}.
-    """
-    if len(spring_specs) != len(inertia_specs) - 1:
-        raise ValueError(f"{name}: a chain needs one spring fewer than inertias")
-    inertia_count = len(inertia_specs)
-    state_count = inertia_count + len(spring_specs)
-    # State order: rotor speed, generator speed, the other speeds in chain order, the twists.
-    speed_indices = [0] + list(range(2, inertia_count)) + [1]
-    chain_speed_names = [f"{spec[0]}_speed" for spec in inertia_specs]
-    state_names = [""] * state_count
-    for chain_index, state_index in enumerate(speed_indices):
-        state_names[state_index] = chain_speed_names[chain_index]
-    inertias = tuple(
-        LumpedInertia(spec[0], spec[1], spec[2], spec[3], speed_indices[chain_index])
-        for chain_index, spec in enumerate(inertia_specs)
-    )
-
-    state_matrix = np.zeros((state_count, state_count))
-    input_matrix = np.zeros((state_count, 2))
-    kinetic = np.zeros((state_count, state_count))
-    potential = np.zeros((state_count, state_count))
-    dissipation = np.zeros((state_count, state_count))
-    rigid_body_mode = np.zeros(state_count)
-    for inertia in inertias:
-        kinetic[inertia.speed_index, inertia.speed_index] = inertia.inertia
-        rigid_body_mode[inertia.speed_index] = inertia.speed_ratio
-
-    springs = []
-    spring_torque_rows: dict[str, np.ndarray] = {}
-    for spring_index, spec in enumerate(spring_specs):
-        twist_index = inertia_count + spring_index
-        state_names[twist_index] = f"{spec.name}_twist"
-        upstream, downstream = inertias[spring_index], inertias[spring_index + 1]
-        relative_speed_row = np.zeros(state_count)
-        relative_speed_row[upstream.speed_index] += spec.upstream_factor
-        relative_speed_row[downstream.speed_index] -= spec.downstream_factor
-        torque_row = spec.damping * relative_speed_row
-        torque_row[twist_index] += spec.stiffness
-        state_matrix[twist_index] += relative_speed_row
-        state_matrix[upstream.speed_index] -= spec.upstream_factor * torque_row / upstream.inertia
-        state_matrix[downstream.speed_index] += spec.downstream_factor * torque_row / downstream.inertia
-        potential[twist_index, twist_index] = spec.stiffness
-        dissipation += spec.damping * np.outer(relative_speed_row, relative_speed_row)
-        spring_torque_rows[spec.name] = torque_row
-        springs.append(
-            TorsionalSpring(
-                name=spec.name,
-                label=spec.label,
-                role=spec.role,
-                stiffness=spec.stiffness,
-                damping=spec.damping,
-                twist_index=twist_index,
-                upstream_inertia=spring_index,
-                downstream_inertia=spring_index + 1,
-                upstream_factor=spec.upstream_factor,
-                downstream_factor=spec.downstream_factor,
-            )
-        )
-    rotor, generator = inertias[0], inertias[-1]
-    input_matrix[rotor.speed_index, 0] = 1.0 / rotor.inertia
-    input_matrix[generator.speed_index, 1] = -1.0 / generator.inertia
-    pieces: dict[str, object] = {
-        "state_names": tuple(state_names),
-        "inertias": inertias,
-        "springs": tuple(springs),
-        "kinetic": kinetic,
-        "potential": potential,
-        "dissipation": dissipation,
-        "rigid_body_mode": rigid_body_mode,
-        "spring_torque_rows": spring_torque_rows,
-        "gear_ratio": gear_ratio,
-    }
-    return state_matrix, input_matrix, pieces
-
-
-def _finish_chain_model(
-    name: str,
-    state_matrix: np.ndarray,
-    input_matrix: np.ndarray,
-    pieces: dict[str, object],
-    shaft_torque_rows: dict[str, tuple[np.ndarray, np.ndarray]],
-) -> LinearDrivetrain:
-    """Wrap assembled chain matrices into a read-only :class:`LinearDrivetrain`."""
-    lss_row, lss_input_row = shaft_torque_rows["low_speed_shaft"]
-    return LinearDrivetrain(
-        name=name,
-        state_matrix=_read_only(state_matrix),
-        input_matrix=_read_only(input_matrix),
-        state_names=pieces["state_names"],  # type: ignore[arg-type]
-        rotor_speed_index=0,
-        generator_speed_index=1,
-        lss_torque_row=lss_row,
-        lss_torque_input_row=lss_input_row,
-        shaft_torque_rows=MappingProxyType(dict(shaft_torque_rows)),
-        dissipation_matrix=_read_only(pieces["dissipation"]),  # type: ignore[arg-type]
-        kinetic_energy_matrix=_read_only(pieces["kinetic"]),  # type: ignore[arg-type]
-        potential_energy_matrix=_read_only(pieces["potential"]),  # type: ignore[arg-type]
-        gear_ratio=float(pieces["gear_ratio"]),  # type: ignore[arg-type]
-        rigid_body_mode=_read_only(pieces["rigid_body_mode"]),  # type: ignore[arg-type]
-        inertias=pieces["inertias"],  # type: ignore[arg-type]
-        springs=pieces["springs"],  # type: ignore[arg-type]
     )
 
 
@@ -586,7 +271,7 @@ def build_two_inertia_drivetrain(parameters: DrivetrainParameters) -> LinearDriv
         ("generator", "generator", generator_side_inertia, gear_ratio),
     ]
     spring_specs = [
-        _SpringSpec(
+        SpringSpec(
             name="drivetrain_equivalent_shaft",
             label="low-speed shaft in series with gearbox shafts",
             role="drivetrain",
@@ -596,20 +281,20 @@ def build_two_inertia_drivetrain(parameters: DrivetrainParameters) -> LinearDriv
             downstream_factor=1.0 / gear_ratio,
         )
     ]
-    state_matrix, input_matrix, pieces = _assemble_chain("2dof", gear_ratio, inertia_specs, spring_specs)
+    state_matrix, input_matrix, pieces = assemble_chain("2dof", gear_ratio, inertia_specs, spring_specs)
     generator_speed_index = 1
     lss_acceleration_row = state_matrix[generator_speed_index] / gear_ratio
     lss_acceleration_input_row = input_matrix[generator_speed_index] / gear_ratio
     shaft_torque_rows = {
         "low_speed_shaft": (
-            _read_only(pieces["spring_torque_rows"]["drivetrain_equivalent_shaft"]),  # type: ignore[index]
-            _read_only(np.zeros(2)),
+            freeze(pieces["spring_torque_rows"]["drivetrain_equivalent_shaft"]),  # type: ignore[index]
+            freeze(np.zeros(2)),
         )
     }
     shaft_torque_rows.update(
         _downstream_rigid_shaft_torques(parameters, lss_acceleration_row, lss_acceleration_input_row, shafts=(1, 2, 3))
     )
-    return _finish_chain_model("2dof", state_matrix, input_matrix, pieces, shaft_torque_rows)
+    return finish_chain_model("2dof", state_matrix, input_matrix, pieces, shaft_torque_rows)
 
 
 def build_geared_chain_drivetrain(parameters: DrivetrainParameters) -> LinearDrivetrain:
@@ -669,22 +354,22 @@ def build_geared_chain_drivetrain(parameters: DrivetrainParameters) -> LinearDri
         ("generator", "generator", parameters.generator_inertia, speed_ratios[3]),
     ]
     spring_specs = [
-        _SpringSpec(
+        SpringSpec(
             "low_speed_shaft", "low-speed shaft", "drivetrain",
             parameters.lss_stiffness, parameters.lss_damping, 1.0, 1.0,
         ),
-        _SpringSpec("stage_shaft_1", "stage A-B", "gearbox", stiffness_1, damping_1, eta1, 1.0),
-        _SpringSpec("stage_shaft_2", "stage B-C", "gearbox", stiffness_2, damping_2, eta2, 1.0),
-        _SpringSpec(
+        SpringSpec("stage_shaft_1", "stage A-B", "gearbox", stiffness_1, damping_1, eta1, 1.0),
+        SpringSpec("stage_shaft_2", "stage B-C", "gearbox", stiffness_2, damping_2, eta2, 1.0),
+        SpringSpec(
             "stage_shaft_3", "stage C-generator", "gearbox", stiffness_3, damping_3, eta3, 1.0
         ),
     ]  # fmt: skip
-    state_matrix, input_matrix, pieces = _assemble_chain("4dof", parameters.gear_ratio, inertia_specs, spring_specs)
+    state_matrix, input_matrix, pieces = assemble_chain("4dof", parameters.gear_ratio, inertia_specs, spring_specs)
     spring_torque_rows: dict[str, np.ndarray] = pieces["spring_torque_rows"]  # type: ignore[assignment]
     shaft_torque_rows = {
-        shaft_name: (_read_only(spring_torque_rows[shaft_name]), _read_only(np.zeros(2))) for shaft_name in SHAFT_NAMES
+        shaft_name: (freeze(spring_torque_rows[shaft_name]), freeze(np.zeros(2))) for shaft_name in SHAFT_NAMES
     }
-    return _finish_chain_model("4dof", state_matrix, input_matrix, pieces, shaft_torque_rows)
+    return finish_chain_model("4dof", state_matrix, input_matrix, pieces, shaft_torque_rows)
 
 
 MODELS: Mapping[str, Callable[[DrivetrainParameters], LinearDrivetrain]] = MappingProxyType(
