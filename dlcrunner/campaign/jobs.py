@@ -1,0 +1,406 @@
+"""Simulation jobs of a load-case campaign: the job record, its seed and id, and the expansion.
+
+:func:`expand_row` turns the validated values of one table row (:class:`LoadCaseRow`, read by
+:mod:`dlcrunner.campaign.tables`) into jobs: the Cartesian product wind speed × seed index × ti ×
+event size × controller × gearbox × each template-key column in header order.
+
+Seeds
+-----
+The turbulence seed of a job is :func:`turbulence_seed` of (dlc, wind speed, seed index) only, so
+it does not depend on the row order, on other rows, on the file or on the worker. All variants of
+a case *within a row* (ti, event size, controller, gearbox, template keys) share the seed, which
+makes them paired comparisons in the same wind; rows with the same ``dlc`` share seeds too.
+Different families (``1.2`` and ``1.2-FS``) get independent seeds.
+
+Job identity
+------------
+:attr:`Job.job_id` hashes what defines the simulation (the case dictionary, the template
+overrides and the transient), never the row number, the file name or the description, so it is
+stable across runs and a re-ordered table keeps its ids. It does not include the turbine template
+itself: keep the results of different templates apart.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from dlcrunner.config.case import SimulationCase
+from dlcrunner.errors import InputError
+from dlcrunner.wind import normal_turbulence_sigma
+
+__all__ = [
+    "JOB_ID_LENGTH",
+    "SEED_LIMIT",
+    "Job",
+    "LoadCaseRow",
+    "check_unique_ids",
+    "expand_row",
+    "jobs_frame",
+    "turbulence_seed",
+]
+
+SEED_LIMIT = 2**31  # [-] seeds are below this, valid for every common random generator
+JOB_ID_LENGTH = 12  # [-] hexadecimal characters of the sha256 digest
+
+_UNSAFE_NAME_CHARACTERS = re.compile(r"[^A-Za-z0-9._+=-]")
+
+
+@dataclass(frozen=True)
+class Job:
+    """One simulation of a load-case campaign.
+
+    Attributes
+    ----------
+    job_id : str
+        Stable, content-derived identifier: the first 12 hexadecimal characters of the sha256 of
+        the canonical JSON (sorted keys) of ``case``, ``overrides`` and ``transient`` [-].
+    name : str
+        Readable, file-name-safe name, e.g. ``dlc1.2-FS_ws07.5_s03_ev0.08_inertial_4dof`` plus
+        ``_<key>=<value>`` per template override; not guaranteed unique (``job_id`` is) [-].
+    dlc : str
+        Load-case family, as written in the table [-].
+    description : str
+        Free text of the row [-].
+    source : str
+        ``"file.csv:line"`` of the row, for messages [-].
+    case : Mapping
+        Plain dictionary accepted by :meth:`SimulationCase.from_dict`: ``wind_speed`` [m/s],
+        ``ti`` [-] (``None``: the template's NTM class), ``seed`` [-], ``duration`` [s],
+        ``event_time`` [s], ``event_size`` [pu], ``controller``, ``gearbox``. Do not modify.
+    overrides : tuple of (str, object)
+        ``(dotted template key, value)`` pairs, sorted by key, for ``apply_overrides`` [-].
+    seed_index : int
+        Index of the turbulence realisation, 1..seeds [-].
+    transient : float
+        Initial time simulated and discarded in post-processing [s].
+    analysis : str
+        ``"fatigue"`` or ``"ultimate"`` [-].
+    psf : float
+        Partial safety factor for loads [-].
+    probability : float
+        Share of the lifetime [-], or events per year [1/year] when ``events_per_year``.
+    events_per_year : bool
+        Whether ``probability`` is a number of events per year [-].
+    turbulence_class : str or None
+        IEC class the ``ti`` was computed from, ``None`` when the row gave no class [-].
+    """
+
+    job_id: str
+    name: str
+    dlc: str
+    description: str
+    source: str
+    case: Mapping[str, Any]
+    overrides: tuple[tuple[str, Any], ...]
+    seed_index: int
+    transient: float
+    analysis: str
+    psf: float
+    probability: float
+    events_per_year: bool
+    turbulence_class: str | None
+
+    def __hash__(self) -> int:
+        return hash(self.job_id)
+
+    def simulation_case(self) -> SimulationCase:
+        """The validated :class:`SimulationCase` of this job."""
+        return SimulationCase.from_dict(self.case, source=self.source)
+
+
+def turbulence_seed(dlc: str, wind_speed: float, seed_index: int) -> int:
+    """Turbulence seed of one realisation of a load-case family at one wind speed.
+
+    Parameters
+    ----------
+    dlc : str
+        Load-case family, e.g. ``"1.2"`` [-].
+    wind_speed : float
+        Hub-height mean wind speed, used rounded to 1e-6 [m/s].
+    seed_index : int
+        Index of the realisation, 1, 2, ... [-].
+
+    Returns
+    -------
+    int
+        The first 4 bytes of sha256 of ``f"{dlc}|{wind_speed:.6f}|{seed_index}"`` as an unsigned
+        big-endian integer, reduced below 2**31 [-]. It depends on nothing else (row order,
+        other rows, worker), so a case keeps its wind when the table changes.
+    """
+    text = f"{dlc}|{float(wind_speed):.6f}|{int(seed_index)}"
+    digest = hashlib.sha256(text.encode("utf-8")).digest()
+    return int.from_bytes(digest[:4], "big") % SEED_LIMIT
+
+
+def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:
+    """The job matrix as a table, one row per job.
+
+    Parameters
+    ----------
+    jobs : sequence of Job
+        Jobs, e.g. from :func:`expand_tables` [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``job_id, name, dlc, description, source, wind_speed`` [m/s], ``seed,
+        seed_index, ti`` [-] (NaN: the template's class), ``event_size`` [pu], ``event_time`` [s],
+        ``controller, gearbox, duration`` [s], ``transient`` [s], ``analysis, psf, probability,
+        events_per_year, turbulence_class``, then one column per template key used by any job,
+        sorted (NaN where a job does not set it).
+    """
+    base_columns = [
+        "job_id",
+        "name",
+        "dlc",
+        "description",
+        "source",
+        "wind_speed",
+        "seed",
+        "seed_index",
+        "ti",
+        "event_size",
+        "event_time",
+        "controller",
+        "gearbox",
+        "duration",
+        "transient",
+        "analysis",
+        "psf",
+        "probability",
+        "events_per_year",
+        "turbulence_class",
+    ]
+    template_keys = sorted({key for job in jobs for key, _ in job.overrides})
+    records = []
+    for job in jobs:
+        case = job.case
+        record: dict[str, Any] = {
+            "job_id": job.job_id,
+            "name": job.name,
+            "dlc": job.dlc,
+            "description": job.description,
+            "source": job.source,
+            "wind_speed": case["wind_speed"],
+            "seed": case["seed"],
+            "seed_index": job.seed_index,
+            "ti": np.nan if case["ti"] is None else case["ti"],
+            "event_size": case["event_size"],
+            "event_time": case["event_time"],
+            "controller": case["controller"],
+            "gearbox": case["gearbox"],
+            "duration": case["duration"],
+            "transient": job.transient,
+            "analysis": job.analysis,
+            "psf": job.psf,
+            "probability": job.probability,
+            "events_per_year": job.events_per_year,
+            "turbulence_class": job.turbulence_class,
+        }
+        overrides = dict(job.overrides)
+        for key in template_keys:
+            record[key] = overrides.get(key, np.nan)
+        records.append(record)
+    return pd.DataFrame.from_records(records, columns=base_columns + template_keys)
+
+
+@dataclass(frozen=True)
+class LoadCaseRow:
+    """The validated values of one load-case table row, before the Cartesian expansion.
+
+    The fields every job of the row shares (``dlc``, ``description``, ``source``, ``transient``,
+    ``analysis``, ``psf``, ``probability``, ``events_per_year``, ``turbulence_class``) mean what
+    the :class:`Job` attributes of the same names mean; the others are the row's list cells.
+
+    Attributes
+    ----------
+    wind_speeds : list of float
+        Distinct hub-height mean wind speeds [m/s].
+    seeds : int
+        Number of turbulence seeds per case, >= 1 [-].
+    explicit_ti : list of float or None
+        Distinct turbulence intensities of the ``ti`` column [-]; ``None`` when the row gives none.
+    event_sizes : list of float
+        Distinct generation losses [pu].
+    event_time : float
+        Time of the generation loss [s].
+    duration : float
+        Simulated time, transient included [s].
+    controllers : list of str
+        Distinct frequency-support controllers [-].
+    gearboxes : list of str
+        Distinct drivetrain models [-].
+    template_columns : list of (str, list)
+        ``(dotted template key, its distinct values)`` of the row's non-empty template-key
+        columns, in header order [-].
+    """
+
+    dlc: str
+    description: str
+    source: str
+    wind_speeds: list[float]
+    seeds: int
+    explicit_ti: list[float] | None
+    turbulence_class: str | None
+    event_sizes: list[float]
+    event_time: float
+    duration: float
+    controllers: list[str]
+    gearboxes: list[str]
+    transient: float
+    analysis: str
+    psf: float
+    probability: float
+    events_per_year: bool
+    template_columns: list[tuple[str, list[Any]]]
+
+
+def expand_row(row: LoadCaseRow) -> list[Job]:
+    """All jobs of one table row.
+
+    Parameters
+    ----------
+    row : LoadCaseRow
+        The validated values of the row [-].
+
+    Returns
+    -------
+    list of Job
+        In the product order wind speed × seed index × ti × event size × controller × gearbox ×
+        each template-key column.
+
+    Raises
+    ------
+    InputError
+        When a job is not a valid :class:`SimulationCase`; the message names ``row.source``.
+    """
+    if row.explicit_ti is not None:
+        ti_options: list[float | None] = list(row.explicit_ti)
+    else:
+        ti_options = [None]
+
+    jobs = []
+    for wind_speed, seed_index, ti_option, event_size, controller, gearbox, *key_values in itertools.product(
+        row.wind_speeds,
+        range(1, row.seeds + 1),
+        ti_options,
+        row.event_sizes,
+        row.controllers,
+        row.gearboxes,
+        *(choices for _, choices in row.template_columns),
+    ):
+        ti = ti_option
+        if row.turbulence_class is not None:
+            ti = normal_turbulence_sigma(wind_speed, row.turbulence_class) / wind_speed
+        case = {
+            "wind_speed": wind_speed,
+            "ti": ti,
+            "seed": turbulence_seed(row.dlc, wind_speed, seed_index),
+            "duration": row.duration,
+            "event_time": row.event_time,
+            "event_size": event_size,
+            "controller": controller,
+            "gearbox": gearbox,
+        }
+        SimulationCase.from_dict(case, source=row.source)  # every job must be a valid case
+        overrides = tuple(sorted(zip((column for column, _ in row.template_columns), key_values, strict=True)))
+        jobs.append(
+            Job(
+                job_id=_job_id(case, overrides, row.transient),
+                name=_job_name(
+                    row.dlc,
+                    case,
+                    seed_index,
+                    explicit_ti=row.explicit_ti is not None,
+                    turbulence_class=row.turbulence_class,
+                    overrides=overrides,
+                ),
+                dlc=row.dlc,
+                description=row.description,
+                source=row.source,
+                case=case,
+                overrides=overrides,
+                seed_index=seed_index,
+                transient=row.transient,
+                analysis=row.analysis,
+                psf=row.psf,
+                probability=row.probability,
+                events_per_year=row.events_per_year,
+                turbulence_class=row.turbulence_class,
+            )
+        )
+    return jobs
+
+
+def _job_id(case: Mapping[str, Any], overrides: tuple[tuple[str, Any], ...], transient: float) -> str:
+    """First 12 hex characters of sha256 of the canonical JSON of the simulation's definition."""
+    payload = {"case": dict(case), "overrides": [[key, value] for key, value in overrides], "transient": transient}
+    text = json.dumps(payload, sort_keys=True, separators=(",", ":"), allow_nan=False)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:JOB_ID_LENGTH]
+
+
+def _short_number(value: float) -> str:
+    """``0.08`` → ``"0.08"``, ``0.0`` → ``"0"``, ``6.0`` → ``"6"`` (up to 6 decimals)."""
+    text = f"{value:.6f}".rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
+
+
+def _wind_speed_text(wind_speed: float) -> str:
+    """``7.5`` → ``"07.5"``, ``4.0`` → ``"04.0"``, ``12.25`` → ``"12.25"``."""
+    text = _short_number(wind_speed)
+    if "." not in text:
+        text += ".0"
+    integer, _, fraction = text.partition(".")
+    return f"{integer.zfill(2)}.{fraction}"
+
+
+def _value_text(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, float):
+        return _short_number(value)
+    if isinstance(value, list | tuple):
+        return ",".join(_value_text(item) for item in value)
+    return str(value)
+
+
+def _job_name(
+    dlc: str,
+    case: Mapping[str, Any],
+    seed_index: int,
+    *,
+    explicit_ti: bool,
+    turbulence_class: str | None,
+    overrides: tuple[tuple[str, Any], ...],
+) -> str:
+    parts = [f"dlc{dlc}", f"ws{_wind_speed_text(case['wind_speed'])}", f"s{seed_index:02d}"]
+    if explicit_ti:
+        parts.append(f"ti{_short_number(case['ti'])}")
+    elif turbulence_class is not None:
+        parts.append(f"ntm{turbulence_class}")
+    parts += [f"ev{_short_number(case['event_size'])}", case["controller"], case["gearbox"]]
+    parts += [f"{key}={_value_text(value)}" for key, value in overrides]
+    return _UNSAFE_NAME_CHARACTERS.sub("-", "_".join(parts))
+
+
+def check_unique_ids(jobs: Sequence[Job]) -> None:
+    """Raise when two jobs share a ``job_id``, naming both rows."""
+    first: dict[str, Job] = {}
+    for job in jobs:
+        other = first.setdefault(job.job_id, job)
+        if other is not job:
+            raise InputError(
+                job.source,
+                "",
+                f"job {job.name!r} (job_id {job.job_id}) is the same simulation as job {other.name!r} of "
+                f"{other.source}; remove one of the rows or make them differ",
+            )
