@@ -3,14 +3,14 @@
 
 Reads the OpenFAST/FAST input files collected in ``turbine-data/`` (see its ``PROVENANCE.md``)
 for the NREL WindPACT 1.5 MW baseline and the NREL 5 MW land-based baseline and writes
-``templates/windpact_1.5mw.toml`` and ``templates/nrel_5mw.toml`` following
+``dlcrunner/templates/windpact_1.5mw.toml`` and ``dlcrunner/templates/nrel_5mw.toml`` following
 ``docs/template-schema.md``. Every number in the templates comes from the source files, from the
 constants below (each with its reference) or from a rule stated in the template's
 ``[meta] provenance``; this script is therefore the provenance of the templates.
 
 Usage::
 
-    python tools/convert_turbine_data.py [--data /work/shared/turbine-data] [--out templates]
+    python tools/convert_turbine_data.py [--data /work/shared/turbine-data] [--out dlcrunner/templates]
 
 The TOML is formatted by hand (no dependency); the result is checked by reading it back with
 ``tomllib``.
@@ -35,7 +35,7 @@ if str(REPOSITORY) not in sys.path:
 from dlcrunner.aero import blade_aerodynamics, steady_bem  # noqa: E402
 
 DEFAULT_DATA = Path("/work/shared/turbine-data")
-DEFAULT_OUTPUT = REPOSITORY / "templates"
+DEFAULT_OUTPUT = REPOSITORY / "dlcrunner" / "templates"
 
 RPM_TO_RAD_PER_S = math.pi / 30.0
 GRID_FREQUENCY = 50.0  # [Hz]

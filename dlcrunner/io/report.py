@@ -8,14 +8,16 @@ from __future__ import annotations
 
 import os
 import tempfile
+from importlib.resources import files
+from importlib.resources.abc import Traversable
 from pathlib import Path
 
 from dlcrunner.errors import InputError
 from dlcrunner.io.campaign import read_result_tables
 from dlcrunner.report.data import RESULT_KINDS, CampaignResults, RepresentativeSeries
 
-REPORT_TEMPLATE = Path(__file__).resolve().parents[2] / "templates" / "report.html"
-"""The page template of the HTML report (``string.Template`` syntax)."""
+REPORT_TEMPLATE: Traversable = files("dlcrunner") / "templates" / "report.html"
+"""The page template of the HTML report (``string.Template`` syntax), package data."""
 
 READABLE_FILE_MODE = 0o644
 
@@ -60,10 +62,15 @@ def read_campaign_results(outdir: Path) -> CampaignResults:
     return CampaignResults(str(outdir), frames, metadata, representative)
 
 
-def read_report_template(path: Path = REPORT_TEMPLATE) -> str:
-    """The HTML page template (``string.Template`` placeholders such as ``$sections``)."""
+def read_report_template(path: Path | Traversable = REPORT_TEMPLATE) -> str:
+    """The HTML page template (``string.Template`` placeholders such as ``$sections``).
+
+    The default is the package's own template, read through :mod:`importlib.resources` so that an
+    installed wheel finds it; ``path`` may also be a file path.
+    """
+    source = Path(path) if isinstance(path, str | os.PathLike) else path
     try:
-        return Path(path).read_text(encoding="utf-8")
+        return source.read_text(encoding="utf-8")
     except OSError as error:
         raise InputError(str(path), "", f"cannot read the report template: {error.strerror}") from error
 

@@ -1,26 +1,40 @@
-"""Find, read and validate turbine templates (``templates/*.toml``)."""
+"""Find, read and validate turbine templates (bundled: ``dlcrunner/templates/*.toml``).
+
+The bundled templates are package data, read through :mod:`importlib.resources`, so they are
+found wherever the package is installed (wheel, ``pip install .``, editable), not only in a
+source checkout.
+"""
 
 from __future__ import annotations
 
 import tomllib
 from collections.abc import Iterable
+from importlib.resources import files
+from importlib.resources.abc import Traversable
 from pathlib import Path
 from typing import Any
 
 from dlcrunner.config import Turbine, apply_overrides
 from dlcrunner.errors import InputError
 
-TEMPLATE_DIR = Path(__file__).resolve().parents[2] / "templates"
+TEMPLATE_DIR: Traversable = files("dlcrunner") / "templates"
+"""Folder of the bundled templates inside the installed package (package data)."""
 DEFAULT_TURBINE = "windpact_1.5mw"
 
 
 def available_templates() -> list[str]:
-    """Names of the bundled templates."""
-    return sorted(path.stem for path in TEMPLATE_DIR.glob("*.toml"))
+    """Names of the bundled templates (none when the package data is missing)."""
+    if not TEMPLATE_DIR.is_dir():
+        return []
+    return sorted(
+        entry.name.removesuffix(".toml")
+        for entry in TEMPLATE_DIR.iterdir()
+        if entry.name.endswith(".toml") and entry.is_file()
+    )
 
 
-def resolve_template(name_or_path: str) -> Path:
-    """Path of a bundled template name (``nrel_5mw``) or of a template file.
+def resolve_template(name_or_path: str) -> Path | Traversable:
+    """Path of a template file, or the package resource of a bundled template name (``nrel_5mw``).
 
     Raises
     ------
@@ -32,10 +46,10 @@ def resolve_template(name_or_path: str) -> Path:
         if not candidate.is_file():
             raise InputError(str(candidate), "", "template file not found")
         return candidate
-    bundled = TEMPLATE_DIR / f"{name_or_path}.toml"
-    if bundled.is_file():
-        return bundled
-    names = ", ".join(available_templates()) or "none"
+    bundled = available_templates()
+    if name_or_path in bundled:
+        return TEMPLATE_DIR / f"{name_or_path}.toml"
+    names = ", ".join(bundled) or "none"
     raise InputError("--turbine", name_or_path, f"no such template; bundled: {names}, or give a path to a .toml file")
 
 
@@ -46,7 +60,7 @@ def template_digest(name_or_path: str) -> str:
     return hashlib.sha256(resolve_template(name_or_path).read_bytes()).hexdigest()
 
 
-def read_template(path: Path) -> dict[str, Any]:
+def read_template(path: Path | Traversable) -> dict[str, Any]:
     """Parse a template file; a TOML syntax error names the file, line and column."""
     try:
         with path.open("rb") as stream:

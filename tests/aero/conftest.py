@@ -12,7 +12,7 @@ import pytest
 
 from dlcrunner.aero import BladeAerodynamics, blade_aerodynamics
 
-TEMPLATES = Path(__file__).resolve().parents[2] / "templates"
+TEMPLATES = Path(__file__).resolve().parents[2] / "dlcrunner" / "templates"
 
 
 def load_template(name: str) -> dict:

@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 REPOSITORY = Path(__file__).resolve().parents[2]
-TEMPLATES = REPOSITORY / "templates"
+TEMPLATES = REPOSITORY / "dlcrunner" / "templates"
 SCHEMA = REPOSITORY / "docs" / "template-schema.md"
 SOURCE_DATA = Path("/work/shared/turbine-data")
 NAMES = ["windpact_1.5mw", "nrel_5mw"]
