@@ -18,7 +18,8 @@ import pytest
 REPOSITORY = Path(__file__).resolve().parents[2]
 TEMPLATES = REPOSITORY / "dlcrunner" / "templates"
 SCHEMA = REPOSITORY / "docs" / "template-schema.md"
-SOURCE_DATA = Path("/work/shared/turbine-data")
+CONVERTER = REPOSITORY / "tools" / "convert_turbine_data.py"
+SOURCE_DATA = REPOSITORY.parent / "shared" / "turbine-data"  # the converter's default --data
 NAMES = ["windpact_1.5mw", "nrel_5mw"]
 
 
@@ -89,19 +90,26 @@ def test_template_is_internally_consistent(name):
     assert "H_wt" not in template["control"]["inertial"]
 
 
-@pytest.mark.skipif(not SOURCE_DATA.is_dir(), reason="source turbine data not available")
+@pytest.mark.skipif(
+    not SOURCE_DATA.is_dir(),
+    reason=f"source turbine data not available: the converter's default data folder {SOURCE_DATA} is absent",
+)
 def test_converter_reproduces_the_committed_templates(tmp_path):
-    subprocess.run(
-        [
-            sys.executable,
-            str(REPOSITORY / "tools" / "convert_turbine_data.py"),
-            "--data",
-            str(SOURCE_DATA),
-            "--out",
-            str(tmp_path),
-        ],
-        check=True,
-        capture_output=True,
+    """Run with its default data folder into a tmp folder: both templates come out byte for byte."""
+    result = subprocess.run(
+        [sys.executable, str(CONVERTER), "--out", str(tmp_path)], capture_output=True, text=True, cwd=tmp_path
     )
+    assert result.returncode == 0, result.stdout + result.stderr
     for name in NAMES:
-        assert (tmp_path / f"{name}.toml").read_text() == (TEMPLATES / f"{name}.toml").read_text()
+        assert (tmp_path / f"{name}.toml").read_bytes() == (TEMPLATES / f"{name}.toml").read_bytes(), name
+
+
+def test_converter_names_a_folder_that_is_not_the_turbine_data(tmp_path):
+    result = subprocess.run(
+        [sys.executable, str(CONVERTER), "--data", str(tmp_path), "--out", str(tmp_path / "out")],
+        capture_output=True,
+        text=True,
+    )
+    assert result.returncode == 2
+    assert str(tmp_path) in result.stderr and "PROVENANCE.md" in result.stderr
+    assert not (tmp_path / "out").exists()
