@@ -12,6 +12,7 @@ import click
 
 from dlcrunner import __version__
 from dlcrunner.config import CONTROLLER_NAMES, GEARBOX_NAMES, SimulationCase, parse_override
+from dlcrunner.config.case import case_default
 from dlcrunner.errors import DlcError, InputError, SimulationError
 
 EXIT_FAILED = 1
@@ -113,8 +114,14 @@ def main():
     help="Turbulence intensity σ/V [-]; default: IEC NTM of the template's class; 0 = steady wind.",
 )
 @click.option("--seed", type=int, default=1, show_default=True, help="Turbulence seed [-].")
-@click.option("--duration", type=float, default=600.0, show_default=True, help="Simulated time [s].")
-@click.option("--event-time", type=float, default=60.0, show_default=True, help="Time of the generation loss [s].")
+@click.option("--duration", type=float, default=case_default("duration"), show_default=True, help="Simulated time [s].")
+@click.option(
+    "--event-time",
+    type=float,
+    default=case_default("event_time"),
+    show_default=True,
+    help="Time of the generation loss [s].",
+)
 @click.option(
     "--event-size",
     type=float,
@@ -125,12 +132,16 @@ def main():
 @click.option(
     "--controller",
     type=click.Choice(CONTROLLER_NAMES),
-    default="baseline",
+    default=case_default("controller"),
     show_default=True,
     help="Frequency-support controller.",
 )
 @click.option(
-    "--gearbox", type=click.Choice(GEARBOX_NAMES), default="2dof", show_default=True, help="Drivetrain torsional model."
+    "--gearbox",
+    type=click.Choice(GEARBOX_NAMES),
+    default=case_default("gearbox"),
+    show_default=True,
+    help="Drivetrain torsional model.",
 )
 @click.option(
     "-o",
@@ -185,7 +196,7 @@ def sim(turbine, overrides, wind_speed, ti, seed, duration, event_time, event_si
 @click.option(
     "--controller",
     type=click.Choice(CONTROLLER_NAMES),
-    default="baseline",
+    default=case_default("controller"),
     show_default=True,
     help="Controller (deloaded shifts the curve).",
 )
@@ -241,7 +252,11 @@ def steady(turbine, overrides, wind_step, controller, output_format):
 @main.command()
 @_turbine_options
 @click.option(
-    "--gearbox", type=click.Choice(GEARBOX_NAMES), default="2dof", show_default=True, help="Drivetrain torsional model."
+    "--gearbox",
+    type=click.Choice(GEARBOX_NAMES),
+    default=case_default("gearbox"),
+    show_default=True,
+    help="Drivetrain torsional model.",
 )
 @_table_format_option
 @_reports_errors

@@ -15,16 +15,14 @@ Public API
 """
 
 from dlcrunner.aero.airfoil import AirfoilPolar, airfoil_polar, common_angle_of_attack_grid
-from dlcrunner.aero.bem import (
-    BemSolution,
-    BladeAerodynamics,
+from dlcrunner.aero.bem import BemSolution, steady_bem
+from dlcrunner.aero.blade import BladeAerodynamics, blade_aerodynamics
+from dlcrunner.aero.coefficients import (
     RotorCoefficients,
     bilinear_lookup,
-    blade_aerodynamics,
     interpolate_coefficients,
     pitch_sensitivity,
     rotor_coefficients,
-    steady_bem,
 )
 
 __all__ = [

@@ -1,10 +1,9 @@
 """Steady blade-element-momentum (BEM) model of a wind-turbine rotor.
 
-The rotor is described by :class:`BladeAerodynamics` (arrays only, so that the numba kernels can
-use it directly). :func:`steady_bem` solves one operating point, :func:`rotor_coefficients`
-tabulates the power and thrust coefficients on uniform tip-speed-ratio and pitch grids, and
-:func:`bilinear_lookup` is the numba function with which the time-domain kernel reads these
-tables.
+The rotor is described by :class:`dlcrunner.aero.blade.BladeAerodynamics` (arrays only, so
+that the numba solvers here use it directly). :func:`steady_bem` solves one operating point;
+:mod:`dlcrunner.aero.coefficients` tabulates the power and thrust coefficients with the same
+solvers, and :mod:`dlcrunner.aero.rotor` reads those tables in the time loop.
 
 Model
 -----
@@ -35,31 +34,16 @@ References
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
 
-from dlcrunner.aero.airfoil import (
-    airfoil_polar,
-    common_angle_of_attack_grid,
-    interpolate_polar,
-    resample_polar,
-)
+from dlcrunner.aero.airfoil import interpolate_polar
+from dlcrunner.aero.blade import BladeAerodynamics
 from dlcrunner.numerics.roots import BRENT_F_CURRENT, BRENT_STATE_SIZE, BRENT_X_CURRENT, brent_advance, brent_start
 
-__all__ = [
-    "BemSolution",
-    "BladeAerodynamics",
-    "RotorCoefficients",
-    "bilinear_lookup",
-    "blade_aerodynamics",
-    "interpolate_coefficients",
-    "pitch_sensitivity",
-    "rotor_coefficients",
-    "steady_bem",
-]
+__all__ = ["BemSolution", "steady_bem"]
 
 #: Smallest inflow angle magnitude of the bracketing intervals of Ning's residual [rad].
 _INFLOW_ANGLE_EPSILON = 1e-6
@@ -70,59 +54,6 @@ _MAX_ITERATIONS = 100
 #: Axial induction factor above which Buhl's empirical thrust relation replaces momentum
 #: theory, expressed as the corresponding value of Ning's k = a / (1 - a) at a = 0.4 [-].
 _HIGH_INDUCTION_K = 2.0 / 3.0
-
-
-@dataclass(frozen=True, eq=False)
-class BladeAerodynamics:
-    """Aerodynamic description of one blade (all blades identical), arrays only.
-
-    Attributes
-    ----------
-    radius : numpy.ndarray
-        Element radius from the rotor centre, hub_radius + span, node-centred elements [m].
-    element_width : numpy.ndarray
-        Radial width of each element [m]; the widths are the trapezoidal-rule weights of the
-        nodes, so that a sum over elements is the trapezoidal integral along the span.
-    chord : numpy.ndarray
-        Chord length [m].
-    twist : numpy.ndarray
-        Aerodynamic twist, positive towards feather [rad].
-    alpha : numpy.ndarray
-        Common angle-of-attack grid, strictly increasing from -pi to pi, non-uniform [rad].
-    lift : numpy.ndarray
-        Lift coefficient of each element's airfoil on ``alpha``, shape (n_element, n_alpha) [-].
-    drag : numpy.ndarray
-        Drag coefficient of each element's airfoil on ``alpha``, shape (n_element, n_alpha) [-].
-    n_blades : int
-        Number of blades [-].
-    tip_radius : float
-        Rotor radius [m].
-    hub_radius : float
-        Hub radius (blade root) [m].
-    """
-
-    radius: np.ndarray
-    element_width: np.ndarray
-    chord: np.ndarray
-    twist: np.ndarray
-    alpha: np.ndarray
-    lift: np.ndarray
-    drag: np.ndarray
-    n_blades: int
-    tip_radius: float
-    hub_radius: float
-
-    def __post_init__(self) -> None:
-        n_element = self.radius.shape[0]
-        for name in ("element_width", "chord", "twist"):
-            if getattr(self, name).shape != (n_element,):
-                raise ValueError(f"{name} must have shape ({n_element},)")
-        if self.lift.shape != (n_element, self.alpha.size) or self.drag.shape != self.lift.shape:
-            raise ValueError("lift and drag must have shape (n_element, n_alpha)")
-        if self.n_blades < 1:
-            raise ValueError("n_blades must be at least 1")
-        if not 0.0 < self.hub_radius < self.tip_radius:
-            raise ValueError("need 0 < hub_radius < tip_radius")
 
 
 @dataclass(frozen=True, eq=False)
@@ -213,179 +144,6 @@ class BemSolution:
             dynamic_pressure * self.normal_force_per_span,
             dynamic_pressure * self.tangential_force_per_span,
         )
-
-
-@dataclass(frozen=True, eq=False)
-class RotorCoefficients:
-    """Power and thrust coefficients tabulated on uniform grids.
-
-    Attributes
-    ----------
-    tip_speed_ratio : numpy.ndarray
-        Uniform, increasing tip-speed-ratio grid [-].
-    pitch : numpy.ndarray
-        Uniform, increasing collective-pitch grid [rad].
-    power : numpy.ndarray
-        Power coefficient Cp, shape (n_tsr, n_pitch) [-].
-    thrust : numpy.ndarray
-        Thrust coefficient Ct, shape (n_tsr, n_pitch) [-].
-    converged : numpy.ndarray or None
-        True where every element's BEM residual converged, shape (n_tsr, n_pitch) (bool) [-].
-    """
-
-    tip_speed_ratio: np.ndarray
-    pitch: np.ndarray
-    power: np.ndarray
-    thrust: np.ndarray
-    converged: np.ndarray | None = None
-
-    def __post_init__(self) -> None:
-        shape = (self.tip_speed_ratio.size, self.pitch.size)
-        if self.power.shape != shape or self.thrust.shape != shape:
-            raise ValueError(f"power and thrust must have shape {shape}")
-        _uniform_step(self.tip_speed_ratio, "tip_speed_ratio")
-        _uniform_step(self.pitch, "pitch")
-
-    @property
-    def torque(self) -> np.ndarray:
-        """Torque coefficient Cq = Cp / tip-speed ratio, shape (n_tsr, n_pitch) [-]."""
-        return self.power / self.tip_speed_ratio[:, np.newaxis]
-
-    @property
-    def tip_speed_ratio_start(self) -> float:
-        """First tip-speed ratio of the grid [-]."""
-        return float(self.tip_speed_ratio[0])
-
-    @property
-    def tip_speed_ratio_step(self) -> float:
-        """Tip-speed-ratio grid spacing [-]."""
-        return _uniform_step(self.tip_speed_ratio, "tip_speed_ratio")
-
-    @property
-    def pitch_start(self) -> float:
-        """First pitch angle of the grid [rad]."""
-        return float(self.pitch[0])
-
-    @property
-    def pitch_step(self) -> float:
-        """Pitch grid spacing [rad]."""
-        return _uniform_step(self.pitch, "pitch")
-
-
-def _uniform_step(grid: np.ndarray, name: str) -> float:
-    """Spacing of a uniform increasing grid; raise ValueError if it is not uniform."""
-    grid = np.asarray(grid, dtype=np.float64)
-    if grid.ndim != 1 or grid.size < 2:
-        raise ValueError(f"{name} grid needs at least two points")
-    step = (grid[-1] - grid[0]) / (grid.size - 1)
-    if step <= 0.0 or not np.allclose(np.diff(grid), step, rtol=1e-6, atol=1e-12):
-        raise ValueError(f"{name} grid must be uniform and increasing")
-    return float(step)
-
-
-def blade_aerodynamics(
-    span: Sequence[float],
-    chord: Sequence[float],
-    twist_deg: Sequence[float],
-    airfoil_names: Sequence[str],
-    airfoils: Mapping[str, Mapping[str, object]],
-    n_blades: int,
-    tip_radius: float,
-    hub_radius: float,
-) -> BladeAerodynamics:
-    """Build the blade description from template data.
-
-    Parameters
-    ----------
-    span : Sequence[float]
-        Blade stations measured along the blade from the root, strictly increasing
-        (AeroDyn ``BlSpn``) [m].
-    chord : Sequence[float]
-        Chord at each station [m].
-    twist_deg : Sequence[float]
-        Aerodynamic twist at each station, positive towards feather [deg].
-    airfoil_names : Sequence[str]
-        Airfoil of each station, keys of ``airfoils`` [-].
-    airfoils : Mapping[str, Mapping[str, object]]
-        ``{name: {"alpha": [deg], "cl": [-], "cd": [-], ...}}`` exactly as the template's
-        ``[airfoils.NAME]`` tables [-].
-    n_blades : int
-        Number of blades [-].
-    tip_radius : float
-        Rotor radius [m].
-    hub_radius : float
-        Hub radius [m].
-
-    Returns
-    -------
-    BladeAerodynamics
-        One element per station (node-centred), with the polars of the airfoils in use
-        resampled on their common angle-of-attack grid.
-
-    Raises
-    ------
-    ValueError
-        On inconsistent lengths, non-increasing stations, stations beyond the tip or unknown
-        airfoil names.
-
-    Notes
-    -----
-    Element i is centred on station i and extends half-way to its neighbours, so the widths are
-
-    .. math:: \\Delta r_0 = (s_1 - s_0)/2,\\quad
-              \\Delta r_i = (s_{i+1} - s_{i-1})/2,\\quad
-              \\Delta r_{N} = (s_N - s_{N-1})/2,
-
-    which are the trapezoidal-rule weights: sums over elements integrate nodal loads with the
-    trapezoidal rule, as AeroDyn v15 does with its nodal loads.
-    """
-    span_array = np.asarray(span, dtype=np.float64)
-    chord_array = np.asarray(chord, dtype=np.float64)
-    twist_array = np.deg2rad(np.asarray(twist_deg, dtype=np.float64))
-    names = list(airfoil_names)
-    n_station = span_array.size
-    if n_station < 2:
-        raise ValueError("need at least two blade stations")
-    if chord_array.shape != (n_station,) or twist_array.shape != (n_station,) or len(names) != n_station:
-        raise ValueError("span, chord, twist_deg and airfoil_names must have equal lengths")
-    if np.any(np.diff(span_array) <= 0.0):
-        raise ValueError("span must be strictly increasing")
-    if span_array[0] < 0.0 or hub_radius + span_array[-1] > tip_radius * (1.0 + 1e-9):
-        raise ValueError("blade stations must lie between the hub and the tip radius")
-    if np.any(chord_array <= 0.0):
-        raise ValueError("chord must be positive")
-    unknown = sorted(set(names) - set(airfoils))
-    if unknown:
-        raise ValueError(f"unknown airfoils: {unknown}")
-
-    polars = {name: airfoil_polar(name, airfoils[name]) for name in dict.fromkeys(names)}
-    grid = common_angle_of_attack_grid(polars.values())
-    resampled = {name: resample_polar(polar, grid) for name, polar in polars.items()}
-    lift = np.array([resampled[name][0] for name in names])
-    drag = np.array([resampled[name][1] for name in names])
-
-    width = np.empty(n_station)
-    width[0] = 0.5 * (span_array[1] - span_array[0])
-    width[-1] = 0.5 * (span_array[-1] - span_array[-2])
-    width[1:-1] = 0.5 * (span_array[2:] - span_array[:-2])
-
-    return BladeAerodynamics(
-        radius=hub_radius + span_array,
-        element_width=width,
-        chord=chord_array,
-        twist=twist_array,
-        alpha=grid,
-        lift=np.ascontiguousarray(lift),
-        drag=np.ascontiguousarray(drag),
-        n_blades=int(n_blades),
-        tip_radius=float(tip_radius),
-        hub_radius=float(hub_radius),
-    )
-
-
-# --------------------------------------------------------------------------------------------
-# numba kernels
-# --------------------------------------------------------------------------------------------
 
 
 @njit(cache=True)
@@ -555,17 +313,17 @@ def _solve_element(radius, chord, twist, pitch, tip_speed_ratio, rotor, polar, o
     )
 
 
-def _blade_arrays(blade):
+def blade_arrays(blade):
     """The blade's arrays as the tuple the compiled solvers take."""
     return (blade.radius, blade.element_width, blade.chord, blade.twist, blade.alpha, blade.lift, blade.drag)
 
 
-def _rotor_tuple(blade):
+def rotor_tuple(blade):
     """(number of blades, hub radius [m], tip radius [m])."""
     return (int(blade.n_blades), float(blade.hub_radius), float(blade.tip_radius))
 
 
-def _options_tuple(tip_loss, hub_loss, tangential_induction, drag_in_induction):
+def options_tuple(tip_loss, hub_loss, tangential_induction, drag_in_induction):
     """The BEM model switches as the tuple the compiled solvers take."""
     return (bool(tip_loss), bool(hub_loss), bool(tangential_induction), bool(drag_in_induction))
 
@@ -613,7 +371,7 @@ def _solve_blade(blade, rotor, tip_speed_ratio, pitch, options, element_results,
 
 
 @njit(cache=True)
-def _coefficient_table(blade, rotor, tip_speed_ratio_grid, pitch_grid, options):
+def coefficient_table(blade, rotor, tip_speed_ratio_grid, pitch_grid, options):
     """Cp, Ct and convergence flags on the tensor grid of tip-speed ratio and pitch."""
     n_tsr = tip_speed_ratio_grid.size
     n_pitch = pitch_grid.size
@@ -748,11 +506,11 @@ def steady_bem(
     element_results = np.empty((n_element, 9))
     converged = np.empty(n_element, dtype=np.bool_)
     power_coefficient, thrust_coefficient = _solve_blade(
-        _blade_arrays(blade),
-        _rotor_tuple(blade),
+        blade_arrays(blade),
+        rotor_tuple(blade),
         float(tip_speed_ratio),
         float(pitch),
-        _options_tuple(tip_loss, hub_loss, tangential_induction, include_drag_in_induction),
+        options_tuple(tip_loss, hub_loss, tangential_induction, include_drag_in_induction),
         element_results,
         converged,
     )
@@ -775,253 +533,3 @@ def steady_bem(
         power_coefficient=float(power_coefficient),
         thrust_coefficient=float(thrust_coefficient),
     )
-
-
-def rotor_coefficients(
-    blade: BladeAerodynamics,
-    tip_speed_ratio_grid: np.ndarray,
-    pitch_grid: np.ndarray,
-    *,
-    tip_loss: bool = True,
-    hub_loss: bool = True,
-    tangential_induction: bool = True,
-    include_drag_in_induction: bool = False,
-) -> RotorCoefficients:
-    """Tabulate the power and thrust coefficients on uniform grids.
-
-    Parameters
-    ----------
-    blade : BladeAerodynamics
-        Blade description [-].
-    tip_speed_ratio_grid : numpy.ndarray
-        Uniform, increasing, positive tip-speed ratios, e.g. 0.5 to 18 [-].
-    pitch_grid : numpy.ndarray
-        Uniform, increasing collective pitch angles, e.g. -5 to 90 deg in radians [rad].
-    tip_loss, hub_loss, tangential_induction, include_drag_in_induction : bool, optional
-        Model switches as in :func:`steady_bem` [-].
-
-    Returns
-    -------
-    RotorCoefficients
-        Cp and Ct of shape (n_tsr, n_pitch) and the convergence flags.
-
-    Raises
-    ------
-    ValueError
-        If a grid is not uniform and increasing, or a tip-speed ratio is not positive.
-
-    Notes
-    -----
-    Every grid point is an independent :func:`steady_bem` solution (see its Notes). The grids
-    must be uniform so that :func:`bilinear_lookup` can index them in constant time.
-    """
-    tsr = np.ascontiguousarray(tip_speed_ratio_grid, dtype=np.float64)
-    pitch = np.ascontiguousarray(pitch_grid, dtype=np.float64)
-    _uniform_step(tsr, "tip_speed_ratio")
-    _uniform_step(pitch, "pitch")
-    if tsr[0] <= 0.0:
-        raise ValueError("tip-speed ratios must be positive")
-    power, thrust, converged = _coefficient_table(
-        _blade_arrays(blade),
-        _rotor_tuple(blade),
-        tsr,
-        pitch,
-        _options_tuple(tip_loss, hub_loss, tangential_induction, include_drag_in_induction),
-    )
-    return RotorCoefficients(tip_speed_ratio=tsr, pitch=pitch, power=power, thrust=thrust, converged=converged)
-
-
-@njit(cache=True, inline="always")
-def bilinear_lookup(x0: float, dx: float, y0: float, dy: float, table: np.ndarray, x: float, y: float) -> float:
-    """Bilinear interpolation in a table on uniform grids, clamped at the edges.
-
-    Parameters
-    ----------
-    x0 : float
-        First value of the grid along axis 0 (e.g. tip-speed ratio) [-].
-    dx : float
-        Positive spacing of the grid along axis 0 [-].
-    y0 : float
-        First value of the grid along axis 1 (e.g. pitch) [rad].
-    dy : float
-        Positive spacing of the grid along axis 1 [rad].
-    table : numpy.ndarray
-        Tabulated values, shape (n_x, n_y) with n_x, n_y >= 2 [-].
-    x : float
-        Query along axis 0, clamped to the grid [-].
-    y : float
-        Query along axis 1, clamped to the grid [rad].
-
-    Returns
-    -------
-    float
-        Interpolated value [-].
-
-    Notes
-    -----
-    With :math:`u = (x - x_0)/\\Delta x` clamped to :math:`[0, n_x - 1]`, :math:`i =
-    \\min(\\lfloor u\\rfloor, n_x - 2)`, :math:`s = u - i` (and likewise :math:`v, j, t` along
-    axis 1),
-
-    .. math::
-        f = (1-s)(1-t)f_{i,j} + s(1-t)f_{i+1,j} + (1-s)t f_{i,j+1} + s t f_{i+1,j+1}.
-    """
-    n_x = table.shape[0]
-    n_y = table.shape[1]
-    u = (x - x0) / dx
-    if u < 0.0:
-        u = 0.0
-    elif u > n_x - 1:
-        u = n_x - 1.0
-    v = (y - y0) / dy
-    if v < 0.0:
-        v = 0.0
-    elif v > n_y - 1:
-        v = n_y - 1.0
-    i = min(int(u), n_x - 2)
-    j = min(int(v), n_y - 2)
-    s = u - i
-    t = v - j
-    return (
-        (1.0 - s) * (1.0 - t) * table[i, j]
-        + s * (1.0 - t) * table[i + 1, j]
-        + (1.0 - s) * t * table[i, j + 1]
-        + s * t * table[i + 1, j + 1]
-    )
-
-
-def interpolate_coefficients(
-    coefficients: RotorCoefficients, tip_speed_ratio: float, pitch: float
-) -> tuple[float, float]:
-    """Power and thrust coefficients at one operating point from the tables.
-
-    Parameters
-    ----------
-    coefficients : RotorCoefficients
-        Tabulated coefficients [-].
-    tip_speed_ratio : float
-        Tip-speed ratio, clamped to the grid [-].
-    pitch : float
-        Collective pitch, clamped to the grid [rad].
-
-    Returns
-    -------
-    power_coefficient : float
-        Cp by bilinear interpolation [-].
-    thrust_coefficient : float
-        Ct by bilinear interpolation [-].
-
-    Notes
-    -----
-    A thin wrapper around the numba function :func:`bilinear_lookup`, which time-domain
-    kernels call directly with ``coefficients.tip_speed_ratio_start``,
-    ``coefficients.tip_speed_ratio_step``, ``coefficients.pitch_start``,
-    ``coefficients.pitch_step`` and the ``power`` and ``thrust`` arrays.
-    """
-    x0 = coefficients.tip_speed_ratio_start
-    dx = coefficients.tip_speed_ratio_step
-    y0 = coefficients.pitch_start
-    dy = coefficients.pitch_step
-    cp = bilinear_lookup(x0, dx, y0, dy, coefficients.power, float(tip_speed_ratio), float(pitch))
-    ct = bilinear_lookup(x0, dx, y0, dy, coefficients.thrust, float(tip_speed_ratio), float(pitch))
-    return float(cp), float(ct)
-
-
-def pitch_sensitivity(
-    blade: BladeAerodynamics,
-    tip_speed_ratio: float,
-    pitch: float,
-    *,
-    frozen_wake: bool = True,
-    pitch_step: float = 1e-4,
-    tip_loss: bool = True,
-    hub_loss: bool = True,
-    tangential_induction: bool = True,
-    include_drag_in_induction: bool = False,
-) -> tuple[float, float]:
-    """Derivatives of the power and thrust coefficients with respect to the pitch angle.
-
-    Parameters
-    ----------
-    blade : BladeAerodynamics
-        Blade description [-].
-    tip_speed_ratio : float
-        Tip-speed ratio, positive [-].
-    pitch : float
-        Collective blade pitch at which to differentiate [rad].
-    frozen_wake : bool, optional
-        Hold the induction factors (hence inflow angles and relative speeds) of the operating
-        point fixed, as FAST/AeroDyn linearisation does (default True); if False, the steady
-        BEM equilibrium is re-solved at each perturbed pitch [-].
-    pitch_step : float, optional
-        Half-width of the central difference (default 1e-4) [rad].
-    tip_loss, hub_loss, tangential_induction, include_drag_in_induction : bool, optional
-        Model switches as in :func:`steady_bem` [-].
-
-    Returns
-    -------
-    power_derivative : float
-        dCp/dpitch [1/rad].
-    thrust_derivative : float
-        dCt/dpitch [1/rad].
-
-    Notes
-    -----
-    With a frozen wake only the angle of attack changes with the pitch,
-    :math:`\\alpha = \\phi - \\theta_{twist} - \\theta`, so by central differences
-
-    .. math::
-        \\frac{\\partial C_P}{\\partial\\theta} = \\frac{B\\lambda}{\\pi R^3}\\sum_i r_i
-        \\frac{W_i^2}{V^2} c_i \\frac{\\partial}{\\partial\\theta}
-        (c_l\\sin\\phi_i - c_d\\cos\\phi_i)\\,\\Delta r_i,\\qquad
-        \\frac{\\partial C_T}{\\partial\\theta} = \\frac{B}{\\pi R^2}\\sum_i
-        \\frac{W_i^2}{V^2} c_i \\frac{\\partial}{\\partial\\theta}
-        (c_l\\cos\\phi_i + c_d\\sin\\phi_i)\\,\\Delta r_i.
-
-    The frozen-wake derivative is the short-time (faster than the wake) response that
-    Jonkman et al. (2009, NREL/TP-500-38060, sec. 7.4) used for the gain-scheduled pitch
-    controller of the NREL 5 MW; the equilibrium derivative of the steady tables is smaller in
-    magnitude, much smaller near rated wind speed.
-    """
-    switches = {
-        "tip_loss": tip_loss,
-        "hub_loss": hub_loss,
-        "tangential_induction": tangential_induction,
-        "include_drag_in_induction": include_drag_in_induction,
-    }
-    if not frozen_wake:
-        upper = steady_bem(blade, tip_speed_ratio, pitch + pitch_step, **switches)
-        lower = steady_bem(blade, tip_speed_ratio, pitch - pitch_step, **switches)
-        return (
-            (upper.power_coefficient - lower.power_coefficient) / (2.0 * pitch_step),
-            (upper.thrust_coefficient - lower.thrust_coefficient) / (2.0 * pitch_step),
-        )
-    solution = steady_bem(blade, tip_speed_ratio, pitch, **switches)
-    loaded = solution.loss_factor > 0.0
-    sin_inflow = np.sin(solution.inflow_angle)
-    cos_inflow = np.cos(solution.inflow_angle)
-    scale = solution.relative_speed_ratio**2 * blade.chord * blade.element_width * loaded
-    derivatives = []
-    for sign in (1.0, -1.0):
-        tangential = 0.0
-        normal = 0.0
-        for element in range(blade.radius.size):
-            cl, cd = interpolate_polar(
-                blade.alpha,
-                blade.lift[element],
-                blade.drag[element],
-                solution.angle_of_attack[element] - sign * pitch_step,
-            )
-            tangential += scale[element] * blade.radius[element] * (cl * sin_inflow[element] - cd * cos_inflow[element])
-            normal += scale[element] * (cl * cos_inflow[element] + cd * sin_inflow[element])
-        derivatives.append((tangential, normal))
-    area = math.pi * blade.tip_radius**2
-    power_derivative = (
-        blade.n_blades
-        * tip_speed_ratio
-        / (area * blade.tip_radius)
-        * (derivatives[0][0] - derivatives[1][0])
-        / (2.0 * pitch_step)
-    )
-    thrust_derivative = blade.n_blades / area * (derivatives[0][1] - derivatives[1][1]) / (2.0 * pitch_step)
-    return float(power_derivative), float(thrust_derivative)

@@ -16,7 +16,8 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from dlcrunner.aero.bem import bilinear_lookup, blade_aerodynamics, rotor_coefficients
+from dlcrunner.aero.blade import blade_aerodynamics
+from dlcrunner.aero.coefficients import bilinear_lookup, rotor_coefficients
 
 __all__ = [
     "PITCH_GRID",

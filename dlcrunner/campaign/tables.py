@@ -71,7 +71,7 @@ from dlcrunner.campaign.table_cells import (
     single_value,
     split_items,
 )
-from dlcrunner.config.case import CONTROLLER_NAMES, GEARBOX_NAMES
+from dlcrunner.config.case import CONTROLLER_NAMES, GEARBOX_NAMES, case_default
 from dlcrunner.config.fields import describe
 from dlcrunner.config.turbine import Turbine
 from dlcrunner.errors import InputError
@@ -108,9 +108,9 @@ OPTIONAL_COLUMNS = (
 ANALYSIS_TYPES = ("fatigue", "ultimate")
 """Allowed values of the ``analysis`` column."""
 
-DEFAULT_EVENT_TIME = 60.0  # [s]
-DEFAULT_CONTROLLER = "baseline"
-DEFAULT_GEARBOX = "2dof"
+DEFAULT_EVENT_TIME = case_default("event_time")  # [s]
+DEFAULT_CONTROLLER = case_default("controller")
+DEFAULT_GEARBOX = case_default("gearbox")
 
 
 def read_table(path: str | PathLike[str]) -> list[Job]:

@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from dlcrunner.config.fields import from_dict, parameter, to_dict
+from dlcrunner.control.controllers import BASELINE, CONTROLLER_NAMES
+from dlcrunner.drivetrain.models import DEFAULT_MODEL, MODELS
 
-CONTROLLER_NAMES = ("baseline", "inertial", "inertial_comp", "droop", "power_setpoint", "deloaded")
-GEARBOX_NAMES = ("rigid", "2dof", "4dof")
+GEARBOX_NAMES: tuple[str, ...] = tuple(MODELS)
+"""Drivetrain models, from the registry :data:`dlcrunner.drivetrain.MODELS`."""
 
 
 @dataclass(frozen=True)
@@ -28,8 +31,8 @@ class SimulationCase:
     duration: float = parameter("s", "simulated time", default=600.0, minimum=0, exclusive_minimum=True, maximum=36000)
     event_time: float = parameter("s", "time of the generation loss", default=60.0, minimum=0)
     event_size: float = parameter("pu", "generation lost, on the system base", default=0.0, minimum=-1, maximum=1)
-    controller: str = parameter("-", "frequency-support controller", default="baseline", choices=CONTROLLER_NAMES)
-    gearbox: str = parameter("-", "drivetrain torsional model", default="2dof", choices=GEARBOX_NAMES)
+    controller: str = parameter("-", "frequency-support controller", default=BASELINE, choices=CONTROLLER_NAMES)
+    gearbox: str = parameter("-", "drivetrain torsional model", default=DEFAULT_MODEL, choices=GEARBOX_NAMES)
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], *, source: str = "case") -> SimulationCase:
@@ -39,3 +42,8 @@ class SimulationCase:
     def to_dict(self) -> dict[str, Any]:
         """Plain data of this case."""
         return to_dict(self)
+
+
+def case_default(name: str):
+    """Default of the case field ``name`` (the one place defaults such as ``event_time`` are written)."""
+    return {f.name: f.default for f in dataclasses.fields(SimulationCase)}[name]

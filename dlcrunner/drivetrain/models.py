@@ -381,6 +381,9 @@ MODELS: Mapping[str, Callable[[DrivetrainParameters], LinearDrivetrain]] = Mappi
 )
 """The one registry of drivetrain models: name -> builder."""
 
+DEFAULT_MODEL = "2dof"
+"""The drivetrain model of a case that names none (the study's two-mass model)."""
+
 
 def build_drivetrain(name: str, parameters: DrivetrainParameters) -> LinearDrivetrain:
     """Build the drivetrain model registered under ``name``.
