@@ -13,11 +13,14 @@ import click
 from dlcrunner import __version__
 from dlcrunner.config import CONTROLLER_NAMES, GEARBOX_NAMES, SimulationCase, parse_override
 from dlcrunner.config.case import case_default
+from dlcrunner.control.controllers import CONTROLLERS
 from dlcrunner.errors import DlcError, InputError, SimulationError
 
 EXIT_FAILED = 1
 EXIT_BAD_INPUT = 2
 EXIT_INTERRUPTED = 130
+
+CONTROLLER_HELP = "Frequency-support controller: " + "; ".join(f"{c.name}: {c.summary}" for c in CONTROLLERS.values())
 
 
 def _reports_errors(command):
@@ -134,7 +137,7 @@ def main():
     type=click.Choice(CONTROLLER_NAMES),
     default=case_default("controller"),
     show_default=True,
-    help="Frequency-support controller.",
+    help=CONTROLLER_HELP,
 )
 @click.option(
     "--gearbox",

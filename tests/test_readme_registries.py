@@ -1,0 +1,31 @@
+"""The README lists exactly what the registries and the glossary hold (docs list from them)."""
+
+import re
+from pathlib import Path
+
+from dlcrunner.channels import CHANNELS
+from dlcrunner.control.controllers import CONTROLLER_NAMES
+from dlcrunner.drivetrain import MODELS
+
+README = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+
+
+def backticked_after(label: str) -> list[str]:
+    start = README.index(label) + len(label)
+    sentence = README[start : README.index(".", start)]
+    return re.findall(r"`([^`]+)`", sentence)
+
+
+def test_readme_lists_every_controller_of_the_registry_in_order():
+    assert backticked_after("Controllers (`--controller`):") == list(CONTROLLER_NAMES)
+
+
+def test_readme_lists_every_drivetrain_model_of_the_registry_in_order():
+    assert backticked_after("Drivetrain models (`--gearbox`):") == list(MODELS)
+
+
+def test_readme_glossary_is_the_channel_glossary():
+    section = README[README.index("## Channel glossary") :]
+    section = section[: section.index("\n## ")]
+    rows = re.findall(r"^\| `([a-z_]+)` \| ([^|]+) \|", section, flags=re.M)
+    assert [(name, unit.strip()) for name, unit in rows] == [(c.name, c.unit) for c in CHANNELS]
