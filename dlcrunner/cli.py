@@ -442,14 +442,15 @@ def stats(file, channels, exponents, time_column, outdir):
         click.echo(tables["del"].to_string(index=False, float_format=lambda v: f"{v:.5g}"))
         return
     from dlcrunner.io.campaign import write_frame
+    from dlcrunner.results import result_file_name, result_path
 
     for kind, table in tables.items():
         write_frame(
             table,
-            outdir / f"{kind}.parquet",
+            result_path(outdir, kind),
             {"channel_units": {c: units.get(c, "") for c in chosen}, "source": str(file)},
         )
-    click.echo(f"wrote {outdir}/stats.parquet, ldd.parquet, del.parquet ({len(chosen)} channels)")
+    click.echo(f"wrote {outdir}/{', '.join(map(result_file_name, tables))} ({len(chosen)} channels)")
 
 
 @main.command()

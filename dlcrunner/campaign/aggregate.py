@@ -18,17 +18,7 @@ from dlcrunner.campaign.tables import Job, jobs_frame
 from dlcrunner.channels import CHANNEL_UNITS
 from dlcrunner.post.aggregate import characteristic_extremes, comparison_table, lifetime_table
 from dlcrunner.post.lifetime import wind_class_mean_speed
-
-KPI_UNITS = {
-    "frequency_nadir": "Hz",
-    "nadir_time": "s",
-    "max_rocof": "Hz/s",
-    "steady_state_deviation": "Hz",
-    "energy_delivered": "MWh",
-    "min_rotor_speed": "rpm",
-    "recovery_power_dip": "kW",
-}
-RESULT_KINDS = ("jobs", "stats", "ldd", "del", "kpi", "lifetime", "extremes", "comparison")
+from dlcrunner.results import KPI_UNITS, REDUCTION_COLUMNS, RESULT_KINDS, result_path
 
 
 def record_frames(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
@@ -54,12 +44,8 @@ def record_frames(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
         dels += [{"job_id": job_id, **row} for row in record["del"]]
         if record.get("kpi"):
             kpi.append({"job_id": job_id, **record["kpi"]})
-    return {
-        "stats": pd.DataFrame(stats, columns=["job_id", "channel", "unit", "min", "max", "mean", "std"]),
-        "ldd": pd.DataFrame(ldd, columns=["job_id", "channel", "level", "duration"]),
-        "del": pd.DataFrame(dels, columns=["job_id", "channel", "m", "n_eq", "del"]),
-        "kpi": pd.DataFrame(kpi, columns=["job_id", *KPI_UNITS]),
-    }
+    rows = {"stats": stats, "ldd": ldd, "del": dels, "kpi": kpi}
+    return {kind: pd.DataFrame(rows[kind], columns=list(columns)) for kind, columns in REDUCTION_COLUMNS.items()}
 
 
 def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turbine) -> dict[str, pd.DataFrame]:
@@ -96,8 +82,9 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
 
 
 def write_campaign(outdir: Path, frames: dict[str, pd.DataFrame], context: dict[str, Any]) -> list[Path]:
-    """Write every table to ``outdir/<kind>.parquet`` with channel and KPI units in the metadata."""
+    """Write every table of :data:`dlcrunner.results.RESULT_KINDS` to ``outdir/<kind>.parquet`` with channel
+    and KPI units in the metadata."""
     from dlcrunner.io.campaign import write_frame
 
     metadata = {"channel_units": CHANNEL_UNITS, "kpi_units": KPI_UNITS, "dlcrunner_version": __version__, **context}
-    return [write_frame(frames[kind], Path(outdir) / f"{kind}.parquet", metadata) for kind in RESULT_KINDS]
+    return [write_frame(frames[kind], result_path(outdir, kind), metadata) for kind in RESULT_KINDS]

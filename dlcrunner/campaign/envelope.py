@@ -11,6 +11,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from dlcrunner.results import EXTREME_FIGURE_COLUMNS, LIFETIME_FIGURE_COLUMNS
+
 ENVELOPE_COLUMNS = ["kind", "channel", "key", "unit", "value"]
 
 
@@ -55,8 +57,6 @@ def campaign_envelope(extremes: pd.DataFrame, lifetime: pd.DataFrame) -> pd.Data
         ``LIFETIME_FIGURE_COLUMNS``); figures that are NaN (e.g. a lifetime without enough wind bins)
         are left out.
     """
-    from dlcrunner.post.aggregate import EXTREME_FIGURE_COLUMNS, LIFETIME_FIGURE_COLUMNS
-
     parts = [
         _figures(extremes, "extreme_max", "design_max", EXTREME_FIGURE_COLUMNS),
         _figures(extremes, "extreme_min", "design_min", EXTREME_FIGURE_COLUMNS),

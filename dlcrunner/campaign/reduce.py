@@ -14,8 +14,7 @@ from dlcrunner.post.fatigue import damage_equivalent_load
 from dlcrunner.post.kpi import support_figures
 from dlcrunner.post.ldd import load_duration
 from dlcrunner.post.stats import channel_statistics
-
-LDD_LEVELS = 50
+from dlcrunner.results import LDD_LEVELS
 
 
 def analysed_channels(channels: dict[str, np.ndarray]) -> list[str]:

@@ -13,13 +13,10 @@ import pyarrow as pa
 
 from dlcrunner.errors import InputError
 from dlcrunner.io.timeseries import METADATA_KEY, read_parquet_table, write_table_atomic
+from dlcrunner.results import job_record_path as job_record_path  # where the runner looks for it
+from dlcrunner.results import result_path
 
 ENVELOPE_REQUIRED_COLUMNS = ("kind", "channel", "key", "value")
-
-
-def job_record_path(outdir: Path, job_id: str) -> Path:
-    """Where the record of ``job_id`` lives."""
-    return Path(outdir) / "jobs" / f"{job_id}.json"
 
 
 def write_job_record(path: Path, record: dict[str, Any]) -> None:
@@ -69,9 +66,9 @@ def read_result_tables(outdir: Path, kinds) -> dict[str, tuple[pd.DataFrame, dic
     """
     tables = {}
     for kind in kinds:
-        path = Path(outdir) / f"{kind}.parquet"
+        path = result_path(outdir, kind)
         if not path.is_file():
-            raise InputError(str(outdir), f"{kind}.parquet", "not found: is this the folder of a finished `dlc run`?")
+            raise InputError(str(outdir), path.name, "not found: is this the folder of a finished `dlc run`?")
         tables[kind] = read_frame(path)
     return tables
 

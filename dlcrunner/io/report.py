@@ -12,7 +12,8 @@ from pathlib import Path
 
 from dlcrunner.errors import InputError
 from dlcrunner.io.campaign import read_result_tables
-from dlcrunner.report.data import RESULT_KINDS, CampaignResults, RepresentativeSeries
+from dlcrunner.report.data import CampaignResults, RepresentativeSeries
+from dlcrunner.results import REPRESENTATIVE_FOLDER, RESULT_KINDS, RESULT_SUFFIX
 
 REPORT_TEMPLATE = Path(__file__).resolve().parents[2] / "templates" / "report.html"
 """The page template of the HTML report (``string.Template`` syntax)."""
@@ -31,7 +32,7 @@ def read_campaign_results(outdir: Path) -> CampaignResults:
     Returns
     -------
     CampaignResults
-        The tables of :data:`dlcrunner.report.data.RESULT_KINDS`, the metadata of ``jobs.parquet``
+        The tables of :data:`dlcrunner.results.RESULT_KINDS`, the metadata of ``jobs.parquet``
         and the series under ``outdir/representative/`` of the jobs in the job matrix [-].
 
     Raises
@@ -47,9 +48,9 @@ def read_campaign_results(outdir: Path) -> CampaignResults:
     metadata = tables["jobs"][1]
     job_ids = set(frames["jobs"]["job_id"].astype(str))
     representative = {}
-    folder = outdir / "representative"
+    folder = outdir / REPRESENTATIVE_FOLDER
     if folder.is_dir():
-        for path in sorted(folder.glob("*.parquet")):
+        for path in sorted(folder.glob(f"*{RESULT_SUFFIX}")):
             if path.stem not in job_ids:
                 continue
             try:

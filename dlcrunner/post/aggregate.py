@@ -31,6 +31,7 @@ from dlcrunner.post.lifetime import (
     weibull_bin_probabilities,
     wind_class_mean_speed,
 )
+from dlcrunner.results import COMPARISON_FIGURE_COLUMNS, EXTREME_FIGURE_COLUMNS, LIFETIME_FIGURE_COLUMNS, del_metric
 
 CASE_COLUMNS = ("dlc", "wind_speed", "controller", "gearbox", "event_size")
 """Variant columns every ``jobs`` frame has."""
@@ -49,35 +50,6 @@ LIFETIME_COLUMNS = ("controller", "gearbox", "event_size")
 """Configuration of one lifetime (before the template keys)."""
 
 BASELINE_CONTROLLER = "baseline"
-
-
-# Columns of extremes.parquet and lifetime.parquet that hold figures (not the group they belong to);
-# every other column (besides channel and unit) identifies the group, e.g. for the load envelope.
-EXTREME_FIGURE_COLUMNS = (
-    "analysis",
-    "psf",
-    "n_seeds",
-    "rule",
-    "characteristic_max",
-    "design_max",
-    "largest_max",
-    "max_job_id",
-    "max_name",
-    "characteristic_min",
-    "design_min",
-    "smallest_min",
-    "min_job_id",
-    "min_name",
-)
-LIFETIME_FIGURE_COLUMNS = (
-    "lifetime_del",
-    "lifetime_equivalent_cycles",
-    "lifetime_years",
-    "mean_speed",
-    "binned_wind_probability",
-    "n_jobs",
-    "n_failed_jobs",
-)
 
 
 def template_key_columns(jobs: pd.DataFrame) -> list[str]:
@@ -465,10 +437,6 @@ def _pooled_damage_equivalent_load(dels: np.ndarray, equivalent_cycles: np.ndarr
     return lifetime_damage_equivalent_load(dels, equivalent_cycles, 1.0, m, float(np.sum(equivalent_cycles)))
 
 
-def _del_metric(m: float) -> str:
-    return f"del_m{m:g}"
-
-
 def pair_with_baseline(jobs: pd.DataFrame, baseline_controller: str = BASELINE_CONTROLLER) -> pd.DataFrame:
     """Each done variant job with the done baseline job that sees the identical wind and event.
 
@@ -575,7 +543,7 @@ def comparison_table(
     done = _done(jobs)
     templates = template_key_columns(jobs)
     summary_keys = ["channel", *SUMMARY_COLUMNS, *templates]
-    columns = [*summary_keys, "metric", "baseline", "value", "relative_change", "unit", "n_pairs"]
+    columns = [*summary_keys, *COMPARISON_FIGURE_COLUMNS]
     units = {**CHANNEL_UNITS, **dict(zip(stats["channel"], stats["unit"], strict=True))}
     pairs = pair_with_baseline(jobs, baseline_controller)
     load_columns = ["job_id", "channel", "min", "max"]
@@ -613,7 +581,7 @@ def comparison_table(
         rows.append(
             {
                 **where,
-                "metric": _del_metric(m),
+                "metric": del_metric(m),
                 "baseline": _pooled_damage_equivalent_load(
                     group["baseline_del"].to_numpy(float), group["baseline_n_eq"].to_numpy(float), m
                 ),

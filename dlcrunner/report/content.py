@@ -38,6 +38,7 @@ from dlcrunner.report.document import (
     Summary,
     Table,
 )
+from dlcrunner.results import DEL_METRIC_PREFIX, EXTREME_METRICS, LDD_LEVELS, del_metric, result_file_name
 
 TOWER_TOP_SIDE_MOMENT = "tower_top_side_moment"
 """Channel of the tower-top side-to-side moment; plotted and analysed as soon as a campaign has it."""
@@ -47,7 +48,7 @@ LOAD_CHANNELS = ("aero_torque", "lss_torque", "gen_torque", "thrust", TOWER_TOP_
 """Load channels of the extremes table besides every channel with a Wöhler exponent."""
 CASE_COLUMNS = ("wind_speed", "ti", "event_time")
 """Job columns that define the wind and event a panel shows."""
-DESIGN_METRIC_PREFIXES = ("extreme", "del_m")
+DESIGN_METRIC_PREFIXES = (*EXTREME_METRICS, DEL_METRIC_PREFIX)
 """Comparison metrics that are design figures (PSF extremes, DELs), not raw seed maxima."""
 LDD_COMMON_LEVELS = 200
 """Levels of the summed load-duration distribution of a variant [-]."""
@@ -175,8 +176,8 @@ def short_reason(error: str, limit: int = REASON_IN_FIGURE) -> str:
 
 def metric_label(metric: str) -> str:
     """Reader's name of a comparison metric: ``del_m4`` → ``DEL m=4``, ``extreme`` → ``design max``."""
-    if metric.startswith("del_m"):
-        return f"DEL m={metric[len('del_m') :]}"
+    if metric.startswith(DEL_METRIC_PREFIX):
+        return f"DEL m={metric[len(DEL_METRIC_PREFIX) :]}"
     return {"extreme": "design max", "extreme_min": "design min", "max": "max", "min": "min"}.get(metric, metric)
 
 
@@ -1130,7 +1131,7 @@ def load_duration_section(context: ReportContext) -> Section:
     blocks: list[Block] = [
         Note(
             "Each curve sums the time at or above each level over the done seeds of a variant, at "
-            f"{LDD_COMMON_LEVELS} common levels (each job's 50-level distribution interpolated linearly), "
+            f"{LDD_COMMON_LEVELS} common levels (each job's {LDD_LEVELS}-level distribution interpolated linearly), "
             "transient excluded; the first seed alone would hide the seed-to-seed spread."
         )
     ]
@@ -1291,7 +1292,7 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
     note = (
         f"{exceeding} of {len(design)} design figures exceed {format_change(context.threshold)} (▲): design max/min "
         f"with PSF and pooled DELs of the load channels ({', '.join(load_channels(context))}) over the jobs paired "
-        "with the baseline on identical wind; every channel's changes are in comparison.parquet"
+        f"with the baseline on identical wind; every channel's changes are in {result_file_name('comparison')}"
     )
     increase = design.loc[design["relative_change"].idxmax()]
     if increase["relative_change"] > 0:
@@ -1369,7 +1370,7 @@ def design_extremes_table(context: ReportContext, comparison: dict) -> Table | N
         at_max, at_min = entry["max"], entry["min"]
         is_baseline = controller == BASELINE_CONTROLLER
         changes = []
-        for metric in ("extreme", "extreme_min"):
+        for metric in EXTREME_METRICS:
             found = comparison.get((channel, metric, dlc, gearbox, event_size, controller, settings))
             if is_baseline:
                 changes.append(Cell("ref.", NUMBER))
@@ -1407,11 +1408,11 @@ def design_extremes_table(context: ReportContext, comparison: dict) -> Table | N
     )
     caption = (
         "Design extremes of the load channels (PSF × characteristic extreme; the largest over the cases of each "
-        "configuration) with the job that drives them; every channel is in extremes.parquet."
+        f"configuration) with the job that drives them; every channel is in {result_file_name('extremes')}."
     )
     note = (
         "Characteristic extreme: the largest maximum over the seeds for events, the mean of the seed maxima "
-        f"without; Δ from comparison.parquet, highlighted beyond ±{100 * context.threshold:g} %."
+        f"without; Δ from {result_file_name('comparison')}, highlighted beyond ±{100 * context.threshold:g} %."
     )
     return Table(caption, header, tuple(rows), note)
 
@@ -1465,7 +1466,7 @@ def del_table(context: ReportContext, comparison: dict) -> Table | None:
         dlc, gearbox, event_size, controller, settings = configuration
         values = np.array(collected[(channel, m, configuration)], dtype=float)
         value = pooled_damage_equivalent_load(values[:, 0], values[:, 1], m)
-        found = comparison.get((channel, f"del_m{m:g}", dlc, gearbox, event_size, controller, settings))
+        found = comparison.get((channel, del_metric(m), dlc, gearbox, event_size, controller, settings))
         change = (
             Cell("ref.", NUMBER)
             if controller == BASELINE_CONTROLLER
@@ -1489,7 +1490,10 @@ def del_table(context: ReportContext, comparison: dict) -> Table | None:
         "Short-term damage-equivalent loads (1 Hz equivalent over the analysed record), pooled over the done jobs "
         "of each configuration at their summed equivalent cycles."
     )
-    note = "Δ from comparison.parquet: the pooled DELs of the jobs paired with the baseline on identical wind."
+    note = (
+        f"Δ from {result_file_name('comparison')}: the pooled DELs of the jobs paired with the baseline on "
+        "identical wind."
+    )
     return Table(caption, header, tuple(rows), note)
 
 

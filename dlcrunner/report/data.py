@@ -11,8 +11,8 @@ from typing import Any
 
 import pandas as pd
 
-RESULT_KINDS = ("jobs", "stats", "ldd", "del", "kpi", "extremes", "lifetime", "comparison")
-"""The Parquet tables of a campaign folder a report needs (``OUTDIR/<kind>.parquet``)."""
+from dlcrunner.channels import CHANNEL_UNITS
+from dlcrunner.results import KPI_UNITS
 
 
 @dataclass(frozen=True)
@@ -44,7 +44,7 @@ class CampaignResults:
     outdir : str
         The campaign folder, as given on the command line [-].
     frames : dict of pandas.DataFrame
-        One table per kind of :data:`RESULT_KINDS` [column units].
+        One table per kind of :data:`dlcrunner.results.RESULT_KINDS` [column units].
     metadata : dict
         dlcrunner metadata of ``jobs.parquet``: ``channel_units``, ``kpi_units``,
         ``dlcrunner_version``, ``tables``, ``turbine``, ``overrides`` [-].
@@ -64,14 +64,10 @@ class CampaignResults:
 
     def channel_unit(self, channel: str) -> str:
         """Unit of ``channel`` from the campaign metadata, else the channel glossary [-]."""
-        from dlcrunner.channels import CHANNEL_UNITS
-
         units = self.metadata.get("channel_units") or {}
         return units.get(channel) or CHANNEL_UNITS.get(channel, "-")
 
     def kpi_unit(self, kpi: str) -> str:
-        """Unit of a frequency-support figure from the campaign metadata [-]."""
-        from dlcrunner.campaign.aggregate import KPI_UNITS
-
+        """Unit of a frequency-support figure from the campaign metadata, else the KPI schema [-]."""
         units = self.metadata.get("kpi_units") or {}
         return units.get(kpi) or KPI_UNITS.get(kpi, "-")

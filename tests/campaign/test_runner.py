@@ -151,3 +151,33 @@ def test_resume_reruns_jobs_of_other_overrides(serial_run, shared_table, tmp_pat
         return rows.sort_values("job_id")["max"].to_numpy()
 
     assert not np.allclose(lss_max(before), lss_max(after))
+
+
+def test_the_campaign_folder_follows_the_results_schema(serial_run):
+    from dlcrunner.campaign.runner import representative_path
+    from dlcrunner.results import (
+        COMPARISON_FIGURE_COLUMNS,
+        EXTREME_FIGURE_COLUMNS,
+        JOBS_FOLDER,
+        LIFETIME_FIGURE_COLUMNS,
+        REDUCTION_COLUMNS,
+        REPRESENTATIVE_FOLDER,
+        RESULT_KINDS,
+        job_record_path,
+        result_file_name,
+    )
+    from dlcrunner.results import representative_path as schema_representative_path
+
+    names = {path.name for path in serial_run.iterdir()}
+    assert names == {*map(result_file_name, RESULT_KINDS), JOBS_FOLDER, REPRESENTATIVE_FOLDER}
+    jobs = pd.read_parquet(serial_run / result_file_name("jobs"))
+    assert all(job_record_path(serial_run, job_id).is_file() for job_id in jobs["job_id"])
+    for job_id in jobs.loc[jobs["representative"], "job_id"]:
+        assert representative_path(serial_run, job_id) == schema_representative_path(serial_run, job_id)
+        assert schema_representative_path(serial_run, job_id).is_file()
+    for kind, columns in REDUCTION_COLUMNS.items():
+        assert tuple(pd.read_parquet(serial_run / result_file_name(kind)).columns) == columns, kind
+    figures = {"extremes": EXTREME_FIGURE_COLUMNS, "lifetime": LIFETIME_FIGURE_COLUMNS}
+    figures["comparison"] = COMPARISON_FIGURE_COLUMNS
+    for kind, columns in figures.items():
+        assert tuple(pd.read_parquet(serial_run / result_file_name(kind)).columns[-len(columns) :]) == columns, kind

@@ -1,0 +1,162 @@
+"""The campaign folder's schema: the files ``dlc run`` writes to OUTDIR, their kinds, columns and units.
+
+Every module that writes or reads a campaign folder (:mod:`dlcrunner.campaign`, :mod:`dlcrunner.post`,
+:mod:`dlcrunner.io`, :mod:`dlcrunner.report`, the command line) takes the names from here. This module
+only names things: it imports nothing of dlcrunner and touches no file.
+
+A campaign folder holds
+
+* ``<kind>.parquet`` for every kind of :data:`RESULT_KINDS` (:func:`result_path`), long format; the
+  Parquet metadata of each carries ``channel_units`` (channel → unit), ``kpi_units``
+  (:data:`KPI_UNITS`), ``dlcrunner_version`` and the command's ``tables``, ``turbine`` and
+  ``overrides``;
+* ``jobs/<job_id>.json`` (:data:`JOBS_FOLDER`, :func:`job_record_path`): the record of every job as it
+  finishes, so an interrupted campaign resumes;
+* ``representative/<job_id>.parquet`` (:data:`REPRESENTATIVE_FOLDER`, :func:`representative_path`):
+  a window around the event of the first seed of each event variant, for the report;
+* ``timeseries/<name>_<job_id>.parquet`` (:data:`TIMESERIES_FOLDER`) with ``dlc run --timeseries``.
+
+Columns of each kind ("channel unit": the unit of the row's channel):
+
+* ``jobs``: one row per job, the job matrix of :func:`dlcrunner.campaign.tables.jobs_frame` (job_id,
+  name, dlc, description, source, wind_speed [m/s], seed, seed_index (1 for the first seed), ti [-],
+  event_size [pu], event_time [s], controller, gearbox, duration [s], transient [s], analysis, psf
+  [-], probability, events_per_year, turbulence_class and a column per template key, dotted like
+  ``control.inertial.H_wt``), then representative (whether the job keeps a series around its event),
+  status (``"done"`` or ``"failed"``), error (the reason of a failure, empty when done) and
+  wall_time [s];
+* ``stats``, ``ldd``, ``del``, ``kpi``: the reductions of each done job, :data:`REDUCTION_COLUMNS`;
+* ``extremes``: channel, unit, the variant columns (dlc, wind_speed, controller, gearbox, event_size,
+  [ti, event_time, template keys]), then :data:`EXTREME_FIGURE_COLUMNS`;
+* ``lifetime``: channel, unit, m, controller, gearbox, event_size, [template keys], then
+  :data:`LIFETIME_FIGURE_COLUMNS`;
+* ``comparison``: channel, dlc, gearbox, event_size, controller, [template keys], then
+  :data:`COMPARISON_FIGURE_COLUMNS`; its ``metric`` is ``max``, ``min``, one of
+  :data:`EXTREME_METRICS` or a DEL metric (:func:`del_metric`).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+RESULT_KINDS = ("jobs", "stats", "ldd", "del", "kpi", "lifetime", "extremes", "comparison")
+"""The Parquet tables of a campaign folder, in the order ``dlc run`` writes them (``OUTDIR/<kind>.parquet``)."""
+
+RESULT_SUFFIX = ".parquet"
+"""Suffix of every result table and kept series."""
+
+JOBS_FOLDER = "jobs"
+"""Folder of the job records, ``OUTDIR/jobs/<job_id>.json``."""
+
+JOB_RECORD_SUFFIX = ".json"
+"""Suffix of a job record."""
+
+REPRESENTATIVE_FOLDER = "representative"
+"""Folder of the series kept around the event, ``OUTDIR/representative/<job_id>.parquet``."""
+
+TIMESERIES_FOLDER = "timeseries"
+"""Folder of the full series of ``dlc run --timeseries``, ``OUTDIR/timeseries/<name>_<job_id>.parquet``."""
+
+LDD_LEVELS = 50
+"""Levels of each job's load-duration distribution in ``ldd.parquet``, evenly spaced from min to max [-]."""
+
+KPI_UNITS = {
+    "frequency_nadir": "Hz",
+    "nadir_time": "s",
+    "max_rocof": "Hz/s",
+    "steady_state_deviation": "Hz",
+    "energy_delivered": "MWh",
+    "min_rotor_speed": "rpm",
+    "recovery_power_dip": "kW",
+}
+"""The frequency-support figures of :func:`dlcrunner.post.kpi.support_figures` and their units, in the
+column order of ``kpi.parquet``."""
+
+REDUCTION_COLUMNS = {
+    "stats": ("job_id", "channel", "unit", "min", "max", "mean", "std"),
+    "ldd": ("job_id", "channel", "level", "duration"),
+    "del": ("job_id", "channel", "m", "n_eq", "del"),
+    "kpi": ("job_id", *KPI_UNITS),
+}
+"""Columns of the kinds reduced from each done job: ``stats`` (min, max, mean, std [channel unit], after
+the transient), ``ldd`` (level [channel unit], time at or above it [s], :data:`LDD_LEVELS` rows per job
+and channel), ``del`` (Wöhler exponent m [-], equivalent cycles n_eq = analysed duration [-], DEL
+[channel unit]) and ``kpi`` (:data:`KPI_UNITS`, event jobs only)."""
+
+EXTREME_FIGURE_COLUMNS = (
+    "analysis",
+    "psf",
+    "n_seeds",
+    "rule",
+    "characteristic_max",
+    "design_max",
+    "largest_max",
+    "max_job_id",
+    "max_name",
+    "characteristic_min",
+    "design_min",
+    "smallest_min",
+    "min_job_id",
+    "min_name",
+)
+"""Columns of ``extremes.parquet`` that hold figures, not the group they belong to (every other column
+but channel and unit names the group, e.g. in a load envelope) [-, -, -, -, channel unit …]."""
+
+LIFETIME_FIGURE_COLUMNS = (
+    "lifetime_del",
+    "lifetime_equivalent_cycles",
+    "lifetime_years",
+    "mean_speed",
+    "binned_wind_probability",
+    "n_jobs",
+    "n_failed_jobs",
+)
+"""Columns of ``lifetime.parquet`` that hold figures: lifetime DEL [channel unit], N_eq [-], years
+[year], annual mean wind speed [m/s], summed wind-bin probability [-], done and failed jobs [-]."""
+
+COMPARISON_FIGURE_COLUMNS = ("metric", "baseline", "value", "relative_change", "unit", "n_pairs")
+"""Columns of ``comparison.parquet`` after the group: the metric, the baseline's and the variant's
+figure [channel unit], value / baseline − 1 [-], the unit and the pairs of jobs behind the row [-]."""
+
+EXTREME_METRICS = ("extreme", "extreme_min")
+"""Comparison metrics of the governing design maximum and minimum (with PSF)."""
+
+DEL_METRIC_PREFIX = "del_m"
+"""Start of the comparison metric of a pooled DEL, followed by the Wöhler exponent (``del_m4``)."""
+
+
+def del_metric(wohler_exponent: float) -> str:
+    """Comparison metric of the pooled DEL at one Wöhler exponent, e.g. ``del_m4``.
+
+    Parameters
+    ----------
+    wohler_exponent : float
+        S-N slope m [-].
+    """
+    return f"{DEL_METRIC_PREFIX}{wohler_exponent:g}"
+
+
+def result_file_name(kind: str) -> str:
+    """File name of a result table, e.g. ``stats.parquet``.
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`RESULT_KINDS` (or ``stats``, ``ldd``, ``del`` of ``dlc stats``) [-].
+    """
+    return f"{kind}{RESULT_SUFFIX}"
+
+
+def result_path(outdir: Path, kind: str) -> Path:
+    """Where the result table of ``kind`` lives in the campaign folder ``outdir``."""
+    return Path(outdir) / result_file_name(kind)
+
+
+def job_record_path(outdir: Path, job_id: str) -> Path:
+    """Where the record of ``job_id`` lives in the campaign folder ``outdir``."""
+    return Path(outdir) / JOBS_FOLDER / f"{job_id}{JOB_RECORD_SUFFIX}"
+
+
+def representative_path(outdir: Path, job_id: str) -> Path:
+    """Where the representative series of ``job_id`` lives in the campaign folder ``outdir``."""
+    return Path(outdir) / REPRESENTATIVE_FOLDER / f"{job_id}{RESULT_SUFFIX}"
