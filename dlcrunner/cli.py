@@ -491,8 +491,8 @@ def envelope(outdir, output):
 @_reports_errors
 def check(outdir, baseline, rtol, junit, show):
     """Check a campaign against a frozen envelope: exit 0 within tolerance, 1 otherwise."""
-    from dlcrunner.campaign.envelope import check_failed, compare_envelopes
     from dlcrunner.io.campaign import read_campaign_envelope, read_envelope
+    from dlcrunner.post.envelope import check_failed, compare_envelopes
 
     if not (math.isfinite(rtol) and rtol >= 0):
         raise InputError("command line", "--rtol", f"{rtol!r} must be a number >= 0")
@@ -546,9 +546,9 @@ def check(outdir, baseline, rtol, junit, show):
 @_reports_errors
 def report(outdir, output, markdown, baseline, threshold, rtol):
     """Write a self-contained HTML report of a campaign (plots embedded, no network) and a Markdown summary."""
-    from dlcrunner.campaign.envelope import check_failed, compare_envelopes
     from dlcrunner.io.campaign import read_campaign_envelope, read_envelope
     from dlcrunner.io.report import read_campaign_results, read_report_template, write_text_atomic
+    from dlcrunner.post.envelope import check_failed, compare_envelopes
     from dlcrunner.report import build_report, render_html, render_markdown
     from dlcrunner.report.document import Figure
 

@@ -13,6 +13,7 @@ import pyarrow as pa
 
 from dlcrunner.errors import InputError
 from dlcrunner.io.timeseries import METADATA_KEY, read_parquet_table, write_table_atomic
+from dlcrunner.post.envelope import campaign_envelope
 from dlcrunner.results import job_record_path as job_record_path  # where the runner looks for it
 from dlcrunner.results import result_path
 
@@ -90,7 +91,5 @@ def read_envelope(path: Path) -> pd.DataFrame:
 
 def read_campaign_envelope(outdir: Path) -> pd.DataFrame:
     """The envelope of the campaign in ``outdir`` (from its extremes and lifetime tables)."""
-    from dlcrunner.campaign.envelope import campaign_envelope
-
     tables = read_result_tables(outdir, ("extremes", "lifetime"))
     return campaign_envelope(tables["extremes"][0], tables["lifetime"][0])

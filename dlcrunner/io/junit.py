@@ -7,14 +7,16 @@ from pathlib import Path
 
 import pandas as pd
 
+from dlcrunner.post.envelope import FAILING_STATUSES
+
 
 def write_junit(comparison: pd.DataFrame, path: Path, rtol: float, suite_name: str = "dlc load envelope") -> Path:
     """Write the envelope comparison as a JUnit report (failures for ``fail`` and ``missing``)."""
-    failures = int(comparison["status"].isin(["fail", "missing"]).sum())
+    failures = int(comparison["status"].isin(FAILING_STATUSES).sum())
     suite = ET.Element("testsuite", name=suite_name, tests=str(len(comparison)), failures=str(failures), errors="0")
     for row in comparison.itertuples(index=False):
         case = ET.SubElement(suite, "testcase", classname=f"{row.kind}.{row.channel}", name=row.key or row.channel)
-        if row.status in ("fail", "missing"):
+        if row.status in FAILING_STATUSES:
             text = (
                 f"{row.kind} {row.channel} [{row.unit}] {row.key}: baseline {row.baseline:.6g}, now {row.value:.6g}, "
                 f"change {row.relative_change:+.2%} (tolerance ±{rtol:.2%})"

@@ -21,6 +21,7 @@ from dlcrunner import __version__
 from dlcrunner.channels import CHANNEL_INDEX
 from dlcrunner.config import CONTROLLER_NAMES, GEARBOX_NAMES
 from dlcrunner.post.aggregate import BASELINE_CONTROLLER, pair_with_baseline, template_key_columns
+from dlcrunner.post.envelope import ENVELOPE_STATUSES, FAILING_STATUSES, check_failed
 from dlcrunner.report import figures
 from dlcrunner.report.data import CampaignResults
 from dlcrunner.report.document import (
@@ -1617,13 +1618,11 @@ def readable_envelope_key(key: str) -> str:
 def envelope_counts(envelope_check: pd.DataFrame) -> dict[str, int]:
     """Figures per status: pass, fail, missing, new."""
     counts = envelope_check["status"].value_counts().to_dict()
-    return {status: int(counts.get(status, 0)) for status in ("pass", "fail", "missing", "new")}
+    return {status: int(counts.get(status, 0)) for status in ENVELOPE_STATUSES}
 
 
 def envelope_verdict(envelope_check: pd.DataFrame, rtol: float, baseline_name: str) -> str:
     """``Envelope check against env.parquet (rtol 2.00 %): 201 pass, 0 fail, 0 missing, 0 new → passed.``"""
-    from dlcrunner.campaign.envelope import check_failed
-
     counts = envelope_counts(envelope_check)
     summary = ", ".join(f"{count} {status}" for status, count in counts.items())
     verdict = "FAILED" if check_failed(envelope_check) else "passed"
@@ -1634,12 +1633,12 @@ def envelope_table(envelope_check: pd.DataFrame, limit: int, only_offenders: boo
     """The worst figures of an envelope check (all statuses, or only fail and missing)."""
     rows_frame = envelope_check
     if only_offenders:
-        rows_frame = envelope_check[envelope_check["status"].isin(["fail", "missing"])]
+        rows_frame = envelope_check[envelope_check["status"].isin(FAILING_STATUSES)]
     if rows_frame.empty:
         return None
     rows = []
     for row in rows_frame.head(limit).to_dict("records"):
-        offending = row["status"] in ("fail", "missing")
+        offending = row["status"] in FAILING_STATUSES
         rows.append(
             (
                 Cell(str(row["status"]), EXCEEDS if offending else ""),
@@ -1678,7 +1677,7 @@ def envelope_section(envelope_check: pd.DataFrame | None, rtol: float, baseline_
             "Figures per status (fail and missing fail the check; new is informative).",
             ("status", "figures"),
             tuple(
-                (Cell(status, EXCEEDS if status in ("fail", "missing") and count else ""), Cell(str(count), NUMBER))
+                (Cell(status, EXCEEDS if status in FAILING_STATUSES and count else ""), Cell(str(count), NUMBER))
                 for status, count in counts.items()
             ),
             compact=True,
@@ -1718,7 +1717,7 @@ def build_report(
     threshold : float
         Relative change versus the baseline controller above which a figure is highlighted [-].
     envelope_check : pandas.DataFrame or None
-        Output of :func:`dlcrunner.campaign.envelope.compare_envelopes`, None without ``--baseline`` [-].
+        Output of :func:`dlcrunner.post.envelope.compare_envelopes`, None without ``--baseline`` [-].
     rtol : float
         Tolerance the envelope check used [-].
     baseline_name : str or None

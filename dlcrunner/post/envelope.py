@@ -14,6 +14,13 @@ import pandas as pd
 from dlcrunner.results import EXTREME_FIGURE_COLUMNS, LIFETIME_FIGURE_COLUMNS
 
 ENVELOPE_COLUMNS = ["kind", "channel", "key", "unit", "value"]
+"""Columns of an envelope table."""
+
+ENVELOPE_STATUSES = ("pass", "fail", "missing", "new")
+"""Status of a figure in :func:`compare_envelopes`, in the order a summary lists them."""
+
+FAILING_STATUSES = ("fail", "missing")
+"""Statuses that fail an envelope check."""
 
 
 def _group_key(frame: pd.DataFrame, columns: list[str]) -> pd.Series:
@@ -108,4 +115,4 @@ def compare_envelopes(current: pd.DataFrame, baseline: pd.DataFrame, rtol: float
 
 def check_failed(comparison: pd.DataFrame) -> bool:
     """Whether any figure is outside tolerance or missing."""
-    return bool(comparison["status"].isin(["fail", "missing"]).any())
+    return bool(comparison["status"].isin(FAILING_STATUSES).any())
