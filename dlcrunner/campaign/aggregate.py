@@ -16,8 +16,10 @@ from dlcrunner import __version__
 from dlcrunner.campaign.runner import is_representative
 from dlcrunner.campaign.tables import Job, jobs_frame
 from dlcrunner.channels import CHANNEL_UNITS
-from dlcrunner.post.aggregate import characteristic_extremes, comparison_table, lifetime_table
+from dlcrunner.post.comparison import comparison_table
+from dlcrunner.post.extremes import characteristic_extremes
 from dlcrunner.post.lifetime import wind_class_mean_speed
+from dlcrunner.post.lifetime_table import lifetime_table
 from dlcrunner.results import KPI_UNITS, REDUCTION_COLUMNS, RESULT_KINDS, result_path
 
 

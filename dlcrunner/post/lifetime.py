@@ -270,3 +270,33 @@ def lifetime_damage_equivalent_load(
     m = float(wohler_exponent)
     damage_sum = np.sum(occurrences * equivalent_cycles * (dels / largest) ** m)
     return float(largest * (damage_sum / lifetime_equivalent_cycles) ** (1.0 / m))
+
+
+def pooled_damage_equivalent_load(dels, equivalent_cycles, wohler_exponent: float) -> float:
+    """DEL of several records taken together at their summed equivalent cycles (Miner, equal weights).
+
+    Parameters
+    ----------
+    dels : array_like
+        DEL of each record at its own ``equivalent_cycles`` [channel unit].
+    equivalent_cycles : array_like
+        Equivalent cycles n_eq,j of each record, its analysed duration in s for 1 Hz DELs [-].
+    wohler_exponent : float
+        S-N slope m [-].
+
+    Returns
+    -------
+    float
+        ``(Σ_j n_eq,j DEL_j^m / Σ_j n_eq,j)^{1/m}`` [channel unit]; NaN without any cycle
+        (``Σ_j n_eq,j = 0``, e.g. no record).
+
+    Notes
+    -----
+    :func:`lifetime_damage_equivalent_load` with every occurrence 1 and ``N_eq = Σ_j n_eq,j``: the
+    pooled DEL of the seeds of a case (``comparison.parquet``, the report's DEL table), not a
+    lifetime weighting.
+    """
+    total = float(np.sum(equivalent_cycles))
+    if not total > 0.0:
+        return float("nan")
+    return lifetime_damage_equivalent_load(dels, equivalent_cycles, 1.0, wohler_exponent, total)

@@ -20,8 +20,9 @@ import pandas as pd
 from dlcrunner import __version__
 from dlcrunner.channels import CHANNEL_INDEX
 from dlcrunner.config import CONTROLLER_NAMES, GEARBOX_NAMES
-from dlcrunner.post.aggregate import BASELINE_CONTROLLER, pair_with_baseline, template_key_columns
+from dlcrunner.post.comparison import pair_with_baseline
 from dlcrunner.post.envelope import ENVELOPE_STATUSES, FAILING_STATUSES, check_failed
+from dlcrunner.post.variants import BASELINE_CONTROLLER, template_key_columns
 from dlcrunner.report import figures
 from dlcrunner.report.data import CampaignResults
 from dlcrunner.report.document import (

@@ -13,6 +13,7 @@ from dlcrunner.post.lifetime import (
     SECONDS_PER_YEAR,
     lifetime_damage_equivalent_load,
     occurrences,
+    pooled_damage_equivalent_load,
     weibull_bin_probabilities,
     weibull_cumulative_probability,
     wind_bin_edges,
@@ -142,3 +143,10 @@ def test_no_damage_and_bad_input():
         lifetime_damage_equivalent_load([1.0], 600.0, -1.0, 4.0)
     with pytest.raises(ValueError):
         occurrences([0.1], [600.0], [0], [False])
+
+
+def test_pooled_del_is_the_del_of_the_records_at_their_summed_cycles():
+    # (600 · 10^4 + 200 · 20^4) / 800 = 47 500 → DEL 14.763; one record alone gives its own DEL
+    assert pooled_damage_equivalent_load([10.0, 20.0], [600.0, 200.0], 4.0) == pytest.approx(47500.0**0.25, rel=1e-12)
+    assert pooled_damage_equivalent_load([7.0], [30.0], 10.0) == pytest.approx(7.0, rel=1e-12)
+    assert math.isnan(pooled_damage_equivalent_load([], [], 4.0))

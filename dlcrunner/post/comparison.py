@@ -1,0 +1,212 @@
+"""Each frequency-support controller against the baseline on identical wind (``comparison.parquet``)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from dlcrunner.channels import CHANNEL_UNITS
+from dlcrunner.post.extremes import characteristic_extremes_by
+from dlcrunner.post.lifetime import pooled_damage_equivalent_load
+from dlcrunner.post.variants import (
+    BASELINE_CONTROLLER,
+    SUMMARY_COLUMNS,
+    done_jobs,
+    job_attributes,
+    key_dict,
+    template_key_columns,
+    variant_columns,
+)
+from dlcrunner.results import COMPARISON_FIGURE_COLUMNS, del_metric
+
+WIND_AND_EVENT_COLUMNS = ("dlc", "gearbox", "event_size", "wind_speed", "seed", "ti", "event_time")
+"""Columns a baseline and a variant job share when they see the identical wind and event (ti and
+event_time where present)."""
+
+
+def pair_with_baseline(jobs: pd.DataFrame, baseline_controller: str = BASELINE_CONTROLLER) -> pd.DataFrame:
+    """Each done variant job with the done baseline job that sees the identical wind and event.
+
+    Parameters
+    ----------
+    jobs : pandas.DataFrame
+        One row per job, the ``jobs`` schema of :mod:`dlcrunner.post.variants` [column units].
+    baseline_controller : str
+        Name of the reference controller [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per pair: job_id (variant), baseline_job_id, controller, the wind-and-event columns
+        (dlc, gearbox, event_size, wind_speed, seed, [ti, event_time]) and the variant's template keys.
+
+    Notes
+    -----
+    A variant job (controller ≠ baseline) pairs with the baseline job of equal dlc, gearbox,
+    event_size, wind_speed, seed (and ti and event_time where present; missing equals missing)
+    and, for every template key, either the same value or none set on the baseline job (a key the
+    baseline does not set, such as an inertial-controller gain, does not split the pairing). With
+    several candidates the one sharing the most set template keys is taken; a tie raises
+    ``ValueError``. Jobs not done never pair.
+    """
+    done = done_jobs(jobs)
+    templates = template_key_columns(jobs)
+    wind = [column for column in WIND_AND_EVENT_COLUMNS if column in jobs.columns]
+    baseline = done[done["controller"] == baseline_controller]
+    variants = done[done["controller"] != baseline_controller]
+    candidates = variants[["job_id", "controller", *wind, *templates]].merge(
+        baseline[["job_id", *wind, *templates]].rename(columns={"job_id": "baseline_job_id"}),
+        on=wind,
+        suffixes=("", "_baseline"),
+    )
+    compatible = np.ones(len(candidates), dtype=bool)
+    shared = np.zeros(len(candidates), dtype=int)
+    for column in templates:
+        variant_value, baseline_value = candidates[column], candidates[f"{column}_baseline"]
+        same = (variant_value == baseline_value).to_numpy(bool)
+        compatible &= same | baseline_value.isna().to_numpy(bool)
+        shared += same
+    candidates = candidates[compatible].assign(shared_keys=shared[compatible])
+    best = candidates.groupby("job_id")["shared_keys"].transform("max")
+    candidates = candidates[candidates["shared_keys"] == best]
+    ambiguous = candidates["job_id"].duplicated(keep=False)
+    if ambiguous.any():
+        raise ValueError(
+            f"several baseline jobs match the variant jobs {sorted(set(candidates.loc[ambiguous, 'job_id']))}"
+        )
+    return candidates[["job_id", "baseline_job_id", "controller", *wind, *templates]].reset_index(drop=True)
+
+
+def comparison_table(
+    jobs: pd.DataFrame,
+    stats: pd.DataFrame,
+    dels: pd.DataFrame,
+    extremes: pd.DataFrame | None = None,
+    baseline_controller: str = BASELINE_CONTROLLER,
+) -> pd.DataFrame:
+    """Each frequency-support controller against the baseline, on identical wind: relative changes.
+
+    Parameters
+    ----------
+    jobs : pandas.DataFrame
+        One row per job, the ``jobs`` schema of :mod:`dlcrunner.post.variants` [column units].
+    stats : pandas.DataFrame
+        Per-job channel statistics, the ``stats`` schema of :mod:`dlcrunner.post.variants` [channel unit].
+    dels : pandas.DataFrame
+        Per-job DELs, the ``dels`` schema of :mod:`dlcrunner.post.variants` [channel unit].
+    extremes : pandas.DataFrame or None
+        Output of :func:`dlcrunner.post.extremes.characteristic_extremes` for these jobs. Given:
+        the "extreme" metrics take its rows of the paired variants, each pooled over all done seeds
+        of its side. None: the characteristic extremes are recomputed from the paired jobs only, so
+        both sides pool exactly the same seeds. The two agree when no job failed [channel unit].
+    baseline_controller : str
+        Name of the reference controller [-].
+
+    Returns
+    -------
+    pandas.DataFrame
+        Long format with columns channel, dlc, gearbox, event_size, controller, [the variant's
+        template keys], metric, baseline, value, relative_change, unit, n_pairs. ``metric`` is one of
+
+        * ``"max"`` / ``"min"``: largest maximum / smallest minimum over the paired jobs;
+        * ``"extreme"`` / ``"extreme_min"``: governing design maximum / minimum, the largest
+          ``design_max`` / smallest ``design_min`` of ``characteristic_extremes`` over the
+          paired variants (wind speeds, ti, event times);
+        * ``"del_m<m>"`` (e.g. ``"del_m4"``): pooled DEL of the paired jobs,
+          ``(Σ_j n_eq,j DEL_j^m / Σ_j n_eq,j)^{1/m}``
+          (:func:`dlcrunner.post.lifetime.pooled_damage_equivalent_load`), the DEL of the records
+          taken together at their summed equivalent cycles (equal weights, not the lifetime weighting of
+          :func:`dlcrunner.post.lifetime_table.lifetime_table`);
+
+        ``baseline`` and ``value`` are the baseline's and the variant's figure [channel unit],
+        ``relative_change = value / baseline − 1`` [-] (inf or NaN for a zero baseline; for
+        negative figures a positive change means further from zero in the same sign, e.g. a deeper
+        torque reversal), ``n_pairs`` the number of paired jobs behind the row.
+
+    Notes
+    -----
+    Pairs from :func:`pair_with_baseline`: same dlc, gearbox, event size, wind speed, seed (ti,
+    event time), both jobs done; only channels (and slopes) present for both jobs of a pair count.
+    """
+    done = done_jobs(jobs)
+    templates = template_key_columns(jobs)
+    summary_keys = ["channel", *SUMMARY_COLUMNS, *templates]
+    columns = [*summary_keys, *COMPARISON_FIGURE_COLUMNS]
+    units = {**CHANNEL_UNITS, **dict(zip(stats["channel"], stats["unit"], strict=True))}
+    pairs = pair_with_baseline(jobs, baseline_controller)
+    load_columns = ["job_id", "channel", "min", "max"]
+    paired_stats = pairs.merge(stats[load_columns], on="job_id").merge(
+        stats[load_columns].rename(columns={"job_id": "baseline_job_id", "min": "baseline_min", "max": "baseline_max"}),
+        on=["baseline_job_id", "channel"],
+    )
+    frames = []
+    if not paired_stats.empty:
+        paired_stats["group"] = paired_stats.groupby(summary_keys, sort=True, dropna=False).ngroup()
+        by_group = paired_stats.groupby("group")
+        summary = by_group[summary_keys].first()
+        summary["n_pairs"] = by_group.size()
+        baseline_extremes = _paired_extremes(paired_stats, "baseline_job_id", stats, done, jobs, extremes)
+        variant_extremes = _paired_extremes(paired_stats, "job_id", stats, done, jobs, extremes)
+        figures = {
+            "max": (by_group["baseline_max"].max(), by_group["max"].max()),
+            "min": (by_group["baseline_min"].min(), by_group["min"].min()),
+            "extreme": (baseline_extremes["design_max"], variant_extremes["design_max"]),
+            "extreme_min": (baseline_extremes["design_min"], variant_extremes["design_min"]),
+        }
+        for metric, (baseline_figure, value) in figures.items():
+            frames.append(summary.assign(metric=metric, baseline=baseline_figure, value=value))
+
+    baseline_dels = dels[["job_id", "channel", "m", "n_eq", "del"]].rename(
+        columns={"job_id": "baseline_job_id", "n_eq": "baseline_n_eq", "del": "baseline_del"}
+    )
+    paired_dels = pairs.merge(dels[["job_id", "channel", "m", "n_eq", "del"]], on="job_id").merge(
+        baseline_dels, on=["baseline_job_id", "channel", "m"]
+    )
+    rows = []
+    for key, group in paired_dels.groupby(["m", *summary_keys], sort=True, dropna=False):
+        where = key_dict(["m", *summary_keys], key)
+        m = float(where.pop("m"))
+        rows.append(
+            {
+                **where,
+                "metric": del_metric(m),
+                "baseline": pooled_damage_equivalent_load(
+                    group["baseline_del"].to_numpy(float), group["baseline_n_eq"].to_numpy(float), m
+                ),
+                "value": pooled_damage_equivalent_load(group["del"].to_numpy(float), group["n_eq"].to_numpy(float), m),
+                "n_pairs": len(group),
+            }
+        )
+    frames.append(pd.DataFrame(rows, columns=[*summary_keys, "metric", "baseline", "value", "n_pairs"]))
+    table = pd.concat([frame for frame in frames if not frame.empty] or [pd.DataFrame(columns=columns)])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        table["relative_change"] = table["value"].to_numpy(float) / table["baseline"].to_numpy(float) - 1.0
+    table["unit"] = table["channel"].map(lambda channel: units.get(channel, ""))
+    table["n_pairs"] = table["n_pairs"].astype(int)
+    for column in ("baseline", "value", "relative_change"):
+        table[column] = table[column].astype(float)
+    return table[columns].sort_values([*summary_keys, "metric"], ignore_index=True, na_position="first")
+
+
+def _paired_extremes(
+    paired_stats: pd.DataFrame,
+    side_job: str,
+    stats: pd.DataFrame,
+    done: pd.DataFrame,
+    jobs: pd.DataFrame,
+    extremes: pd.DataFrame | None,
+) -> pd.DataFrame:
+    """Governing design extremes of one side (``side_job``: "job_id" or "baseline_job_id") per group."""
+    variants = variant_columns(jobs)
+    side = paired_stats[["group", "channel", side_job]].rename(columns={side_job: "job_id"})
+    side = side.merge(done[job_attributes(jobs)], on="job_id")
+    if extremes is None:
+        side = side.merge(stats[["job_id", "channel", "unit", "min", "max"]], on=["job_id", "channel"])
+        characteristic = characteristic_extremes_by(side, ["group", "channel", *variants])
+    else:
+        cases = side[["group", "channel", *variants]].drop_duplicates()
+        characteristic = cases.merge(
+            extremes[["channel", *variants, "design_max", "design_min"]], on=["channel", *variants]
+        )
+    grouped = characteristic.groupby("group")
+    return pd.DataFrame({"design_max": grouped["design_max"].max(), "design_min": grouped["design_min"].min()})
