@@ -1,8 +1,17 @@
-"""Load-duration distribution (LDD) of one channel: how long a load is reached or exceeded."""
+"""Load-duration distribution (LDD) of one channel: how long a load is reached or exceeded.
+
+:func:`load_duration` is one record's distribution; :func:`summed_load_duration` adds those of
+several records (the seeds of a variant) and :func:`level_at_share` reads a level off a distribution.
+"""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
+
+SUMMED_LDD_LEVELS = 200
+"""Levels of a summed load-duration distribution (several jobs, e.g. the seeds of a variant) [-]."""
 
 
 def load_duration(values, time_step: float, n_levels: int = 50) -> tuple[np.ndarray, np.ndarray]:
@@ -54,3 +63,60 @@ def load_duration(values, time_step: float, n_levels: int = 50) -> tuple[np.ndar
     ordered = np.sort(values)
     samples_at_or_above = values.size - np.searchsorted(ordered, levels, side="left")
     return levels, samples_at_or_above * float(time_step)
+
+
+def summed_load_duration(
+    distributions: Sequence[tuple[np.ndarray, np.ndarray]], n_levels: int = SUMMED_LDD_LEVELS
+) -> tuple[np.ndarray, np.ndarray]:
+    """Sum the load-duration distributions of several jobs at common levels.
+
+    Parameters
+    ----------
+    distributions : sequence of (levels, duration)
+        Each job's increasing levels [channel unit] and time at or above them [s].
+    n_levels : int
+        Common levels, evenly spaced from the smallest to the largest level of all jobs [-].
+
+    Returns
+    -------
+    levels : numpy.ndarray
+        The common levels [channel unit].
+    duration : numpy.ndarray
+        Summed time at or above each level [s].
+
+    Notes
+    -----
+    Each job's distribution is interpolated linearly between its levels; below its smallest level
+    it counts its whole record, above its largest level nothing.
+    """
+    low = min(float(levels[0]) for levels, _ in distributions)
+    high = max(float(levels[-1]) for levels, _ in distributions)
+    common = np.linspace(low, high, n_levels) if high > low else np.array([low])
+    total = np.zeros_like(common)
+    for levels, duration in distributions:
+        total += np.interp(common, levels, duration, left=float(duration[0]), right=0.0)
+    return common, total
+
+
+def level_at_share(levels: np.ndarray, duration: np.ndarray, share: float) -> float | None:
+    """Level exceeded ``share`` of the time of a load-duration distribution.
+
+    Parameters
+    ----------
+    levels : numpy.ndarray
+        Increasing levels [channel unit].
+    duration : numpy.ndarray
+        Time at or above each level, ``duration[0]`` the whole record [s].
+    share : float
+        Share of the record, e.g. 0.01 for the level exceeded 1 % of the time [-].
+
+    Returns
+    -------
+    float or None
+        The level, interpolated linearly [channel unit]; None for an empty or zero-length record.
+    """
+    if duration.size == 0 or duration[0] <= 0:
+        return None
+    target = share * float(duration[0])
+    # duration decreases with level: interpolate the level on the reversed, increasing duration
+    return float(np.interp(target, duration[::-1], levels[::-1]))

@@ -1,6 +1,6 @@
 """The report as plain data: sections of readings, figures, tables and notes.
 
-:mod:`dlcrunner.report.content` builds a :class:`Report` from the campaign results;
+:mod:`dlcrunner.report.build` builds a :class:`Report` from the campaign results;
 :mod:`dlcrunner.report.html` and :mod:`dlcrunner.report.markdown` render it. Nothing here knows
 about HTML, Markdown or files.
 """

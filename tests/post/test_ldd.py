@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from dlcrunner.post.ldd import load_duration
+from dlcrunner.post.ldd import level_at_share, load_duration, summed_load_duration
 
 
 def test_sine_exceedance_time_is_t_arccos_over_pi_per_period():
@@ -48,3 +48,24 @@ def test_a_constant_signal_spends_the_whole_record_at_every_level():
 def test_bad_input_is_rejected(values, time_step, n_levels):
     with pytest.raises(ValueError):
         load_duration(values, time_step, n_levels)
+
+
+def test_summed_load_duration_adds_the_seeds_at_common_levels():
+    levels = np.linspace(0.0, 10.0, 11)
+    duration = np.linspace(50.0, 1.0, 11)
+    common, total = summed_load_duration([(levels, duration), (levels, duration)], n_levels=21)
+    assert common[0] == 0.0 and common[-1] == 10.0
+    np.testing.assert_allclose(total, 2.0 * np.interp(common, levels, duration))
+
+
+def test_summed_load_duration_counts_nothing_above_a_seeds_maximum():
+    low = (np.array([0.0, 1.0]), np.array([10.0, 1.0]))
+    high = (np.array([0.0, 2.0]), np.array([10.0, 1.0]))
+    common, total = summed_load_duration([low, high], n_levels=3)
+    assert total[-1] == pytest.approx(1.0)  # only the seed reaching 2.0 is at the top level
+
+
+def test_level_at_share_reads_the_distribution_backwards():
+    levels = np.array([0.0, 1.0, 2.0])
+    duration = np.array([100.0, 50.0, 0.0])
+    assert level_at_share(levels, duration, 0.25) == pytest.approx(1.5)

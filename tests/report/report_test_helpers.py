@@ -5,6 +5,7 @@ from html.parser import HTMLParser
 from click.testing import CliRunner
 
 from dlcrunner.cli import main
+from dlcrunner.io.report import read_campaign_results
 
 TABLE_HEADER = "dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,probability"
 """Columns of the small load-case tables the report tests run."""
@@ -16,6 +17,20 @@ def dlc(*args):
     """Run the ``dlc`` command line; returns (exit code, stdout and stderr)."""
     result = CliRunner().invoke(main, [str(a) for a in args])
     return result.exit_code, result.output + (result.stderr if result.stderr_bytes is not None else "")
+
+
+def run_table(folder, text):
+    """Run a load-case table given as text in ``folder`` and read its campaign results."""
+    table = folder / "table.csv"
+    table.write_text(text)
+    code, output = dlc("run", table, "-o", folder / "campaign", "-j", 1)
+    assert code == 0, output
+    return read_campaign_results(folder / "campaign")
+
+
+def sections_by_title(report):
+    """The sections of a built report by title."""
+    return {section.title: section for section in report.sections}
 
 
 class ReportStructure(HTMLParser):

@@ -1,0 +1,130 @@
+"""Values, sort keys and formatting of the report's cells (no campaign, no files)."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from dlcrunner.channels import CHANNEL_INDEX
+from dlcrunner.report.document import EXCEEDS, NUMBER, RELIEF, Cell
+from dlcrunner.results import DEL_METRIC_PREFIX
+
+REASON_IN_FIGURE = 70  # [characters] of a failure reason written into a plot
+
+
+def clean_value(value: Any) -> Any:
+    """A scalar with every missing value (None, NaN, pd.NA) as None and numpy scalars as Python ones."""
+    if value is None:
+        return None
+    try:
+        if pd.isna(value):
+            return None
+    except (TypeError, ValueError):
+        return value
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def sort_key(value: Any) -> tuple:
+    """Sort key of a cell value: numbers in increasing order, then text, missing values last."""
+    value = clean_value(value)
+    if value is None:
+        return (2, 0.0, "")
+    if isinstance(value, bool | int | float):
+        return (0, float(value), "")
+    return (1, 0.0, str(value))
+
+
+def rank(name: str, order: Sequence[str]) -> tuple:
+    """Sort key of a name in its usual ``order`` (controllers, gearboxes); unknown names after it, by name."""
+    return (order.index(name), "") if name in order else (len(order), str(name))
+
+
+def format_number(value: Any, digits: int = 4) -> str:
+    """``value`` with ``digits`` significant digits, "–" when missing, no exponent below 10^digits."""
+    value = clean_value(value)
+    if value is None:
+        return "–"
+    if isinstance(value, bool):
+        return str(value)
+    if isinstance(value, int | float):
+        if math.isinf(value):
+            return "∞" if value > 0 else "−∞"
+        if value != 0 and abs(value) >= 10**digits:
+            return f"{value:.0f}"
+        return f"{value:.{digits}g}"
+    return str(value)
+
+
+def format_signed(value: Any, digits: int = 3) -> str:
+    """``value`` with a sign and ``digits`` significant digits, "–" when missing."""
+    value = clean_value(value)
+    if value is None:
+        return "–"
+    return f"{value:+.{digits}g}"
+
+
+def format_change(value: Any) -> str:
+    """A relative change as a signed percentage, e.g. ``+7.1 %``; "n/a (zero baseline)" when infinite."""
+    value = clean_value(value)
+    if value is None:
+        return "–"
+    if math.isinf(value):
+        return "n/a (zero baseline)"
+    if abs(value) < 0.0005:
+        return "±0.0 %"
+    return f"{100.0 * value:+.1f} %"
+
+
+def format_duration(seconds: float) -> str:
+    """A compute time as ``12.3 s``, ``4 min 05 s`` or ``2 h 03 min``."""
+    seconds = clean_value(seconds)
+    if seconds is None:
+        return "–"
+    if seconds < 60.0:
+        return f"{seconds:.1f} s"
+    minutes, remainder = divmod(int(round(seconds)), 60)
+    if minutes < 60:
+        return f"{minutes} min {remainder:02d} s"
+    hours, minutes = divmod(minutes, 60)
+    return f"{hours} h {minutes:02d} min"
+
+
+def change_cell(value: Any, threshold: float) -> Cell:
+    """Cell of a relative change, classed :data:`EXCEEDS` above ``threshold`` and :data:`RELIEF` below minus it."""
+    value = clean_value(value)
+    css = NUMBER
+    if value is not None and not math.isinf(value):
+        if value > threshold:
+            css += f" {EXCEEDS}"
+        elif value < -threshold:
+            css += f" {RELIEF}"
+    return Cell(format_change(value), css)
+
+
+def number_cell(value: Any, digits: int = 4) -> Cell:
+    """Right-aligned cell of a number."""
+    return Cell(format_number(value, digits), NUMBER)
+
+
+def short_reason(error: str, limit: int = REASON_IN_FIGURE) -> str:
+    """First line of a failure reason, cut to ``limit`` characters."""
+    line = (str(error or "no reason recorded").strip().splitlines() or ["no reason recorded"])[0]
+    return line if len(line) <= limit else line[: limit - 1] + "…"
+
+
+def metric_label(metric: str) -> str:
+    """Reader's name of a comparison metric: ``del_m4`` → ``DEL m=4``, ``extreme`` → ``design max``."""
+    if metric.startswith(DEL_METRIC_PREFIX):
+        return f"DEL m={metric[len(DEL_METRIC_PREFIX) :]}"
+    return {"extreme": "design max", "extreme_min": "design min", "max": "max", "min": "min"}.get(metric, metric)
+
+
+def channel_sort_key(channel: str) -> tuple:
+    """Glossary order, then unknown channels by name."""
+    return (CHANNEL_INDEX.get(channel, len(CHANNEL_INDEX)), channel)
