@@ -11,7 +11,16 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from dlcrunner.results import EXTREME_FIGURE_COLUMNS, LIFETIME_FIGURE_COLUMNS
+
 ENVELOPE_COLUMNS = ["kind", "channel", "key", "unit", "value"]
+"""Columns of an envelope table."""
+
+ENVELOPE_STATUSES = ("pass", "fail", "missing", "new")
+"""Status of a figure in :func:`compare_envelopes`, in the order a summary lists them."""
+
+FAILING_STATUSES = ("fail", "missing")
+"""Statuses that fail an envelope check."""
 
 
 def _group_key(frame: pd.DataFrame, columns: list[str]) -> pd.Series:
@@ -55,8 +64,6 @@ def campaign_envelope(extremes: pd.DataFrame, lifetime: pd.DataFrame) -> pd.Data
         ``LIFETIME_FIGURE_COLUMNS``); figures that are NaN (e.g. a lifetime without enough wind bins)
         are left out.
     """
-    from dlcrunner.post.aggregate import EXTREME_FIGURE_COLUMNS, LIFETIME_FIGURE_COLUMNS
-
     parts = [
         _figures(extremes, "extreme_max", "design_max", EXTREME_FIGURE_COLUMNS),
         _figures(extremes, "extreme_min", "design_min", EXTREME_FIGURE_COLUMNS),
@@ -108,4 +115,4 @@ def compare_envelopes(current: pd.DataFrame, baseline: pd.DataFrame, rtol: float
 
 def check_failed(comparison: pd.DataFrame) -> bool:
     """Whether any figure is outside tolerance or missing."""
-    return bool(comparison["status"].isin(["fail", "missing"]).any())
+    return bool(comparison["status"].isin(FAILING_STATUSES).any())
