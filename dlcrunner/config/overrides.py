@@ -12,6 +12,9 @@ from collections.abc import Iterable, Mapping
 from typing import Any
 
 from dlcrunner.errors import InputError
+from dlcrunner.grid.presets import CUSTOM, GRID_PRESET_KEYS, GRID_PRESETS
+
+PRESET_KEY = "grid.preset"
 
 
 def parse_value(text: str) -> Any:
@@ -50,9 +53,30 @@ def apply_overrides(
     Missing tables on the way are created (an optional section such as ``[fatigue]`` or
     ``[control.inertial]`` may be absent from a template); a misspelt section or key is then
     reported by the validation that follows, which knows the schema.
+
+    ``grid.preset = NAME`` is applied first, whatever its position: it writes the preset's values
+    (:data:`dlcrunner.grid.presets.GRID_PRESETS`); any other override of one of those keys then
+    marks the grid ``custom``.
     """
     result = copy.deepcopy(dict(data))
-    for key, value in overrides:
+    overrides = list(overrides)
+    # a named grid set first, so that the other overrides change it (the grid is then custom)
+    presets = [(key, value) for key, value in overrides if key == PRESET_KEY]
+    others = [(key, value) for key, value in overrides if key != PRESET_KEY]
+    for _, name in presets:
+        grid = result.setdefault("grid", {})
+        if not isinstance(grid, dict):
+            raise InputError(source, PRESET_KEY, "'grid' is a value, not a section")
+        if name not in GRID_PRESETS and name != CUSTOM:
+            allowed = ", ".join(map(repr, (CUSTOM, *GRID_PRESETS)))
+            raise InputError(source, PRESET_KEY, f"{name!r} is not a grid preset; allowed: {allowed}")
+        grid.update(GRID_PRESETS[name].values if name in GRID_PRESETS else {})
+        grid["preset"] = name
+    for key, value in others:
+        if key.startswith("grid.") and key.removeprefix("grid.") in GRID_PRESET_KEYS:
+            grid = result.get("grid")
+            if isinstance(grid, dict) and grid.get("preset", CUSTOM) != CUSTOM:
+                grid["preset"] = CUSTOM
         parts = key.split(".")
         node: Any = result
         for depth, part in enumerate(parts[:-1]):

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from dlcrunner.config.fields import from_dict, parameter, to_dict
+from dlcrunner.grid.presets import CUSTOM, GRID_PRESETS, PRIME_MOVERS
 
 TURBULENCE_CLASS_NAMES = ("A+", "A", "B", "C")
 
@@ -226,6 +227,24 @@ class PowerSetpointControl:
 
 
 @dataclass(frozen=True)
+class SupportActuation:
+    """What limits the frequency-support torque on its way to the generator.
+
+    The study's Fig. 7 adds the support torque ``T_ir*`` after the torque law, so by default the
+    law's rate limit (``control.max_torque_rate``) acts on the law alone and the sum is limited
+    only by the generator's torque limit (``control.max_generator_torque``) and by the
+    converter's power limit ``max_power`` (DFIG converters carry a short-term overload of about
+    10 %). ``rate_limited = true`` sends the sum through the law's rate limit (dlcrunner ≤ 0.1).
+    """
+
+    rate_limited: bool = parameter("-", "the torque law's rate limit also limits the support torque", default=False)
+    max_power: float = parameter(
+        "pu", "converter power limit on law plus support (generator base)", default=1.1, minimum=0,
+        exclusive_minimum=True, maximum=10,
+    )  # fmt: skip
+
+
+@dataclass(frozen=True)
 class DeloadedControl:
     """De-loaded operation holding a reserve, released by droop."""
 
@@ -283,6 +302,7 @@ class Control:
     droop: DroopControl = parameter("-", "droop", default=DroopControl())
     power_setpoint: PowerSetpointControl = parameter("-", "power set-point law", default=PowerSetpointControl())
     deloaded: DeloadedControl = parameter("-", "de-loaded operation", default=DeloadedControl())
+    support: SupportActuation = parameter("-", "limits of the support torque", default=SupportActuation())
 
     def validate(self):
         if self.cut_out_wind_speed <= self.cut_in_wind_speed:
@@ -325,15 +345,44 @@ class Wind:
 
 @dataclass(frozen=True)
 class Grid:
-    """Power-system frequency model in per unit on the system base (the study's Fig. 2)."""
+    """Power-system frequency model in per unit on the system base (the study's Fig. 2).
+
+    ``preset`` names the set the values come from (:data:`dlcrunner.grid.presets.GRID_PRESETS`);
+    a named preset's keys must hold its values, ``custom`` allows any.
+    """
 
     M: float = parameter("s", "lumped inertia of generation and load (= 2H)", minimum=0, exclusive_minimum=True)
     D: float = parameter("pu", "load damping", minimum=0)
-    Kp: float = parameter("pu/pu", "speed governor proportional gain", minimum=0)
-    Ki: float = parameter("pu/(pu s)", "speed governor integral gain", minimum=0)
-    tau_t: float = parameter("s", "prime-mover time constant", minimum=0, exclusive_minimum=True)
+    Kp: float = parameter("pu/pu", "speed governor proportional gain (1/R)", minimum=0)
+    Ki: float = parameter("pu/(pu s)", "speed governor integral gain (automatic generation control)", minimum=0)
+    tau_t: float = parameter(
+        "s", "prime-mover (governor and steam chest) time constant", minimum=0, exclusive_minimum=True
+    )
     f0: float = parameter("Hz", "nominal frequency", minimum=1, maximum=1000)
     S_base: float = parameter("MW", "system power base", minimum=0, exclusive_minimum=True)
+    prime_mover: str = parameter(
+        "-", "prime-mover model: first_order or reheat (Anderson & Mirheydar 1990)", default="first_order",
+        choices=PRIME_MOVERS,
+    )  # fmt: skip
+    F_H: float = parameter("-", "high-pressure fraction of the reheat turbine", default=0.3, minimum=0, maximum=1)
+    T_R: float = parameter("s", "reheat time constant", default=8.0, minimum=0, exclusive_minimum=True)
+    K_m: float = parameter("-", "mechanical power gain of the governed generation", default=1.0, minimum=0)
+    preset: str = parameter(
+        "-", "named grid set the values come from (custom: none)", default=CUSTOM, choices=(CUSTOM, *GRID_PRESETS)
+    )
+
+    def validate(self):
+        if self.preset == CUSTOM:
+            return
+        for key, value in GRID_PRESETS[self.preset].values.items():
+            if getattr(self, key) != value:
+                yield (
+                    key,
+                    (
+                        f"{getattr(self, key)!r} differs from grid.preset {self.preset!r} ({value!r}); "
+                        f"set grid.preset = {CUSTOM!r} to change it"
+                    ),
+                )
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ from dlcrunner.numerics import first_order_hold, step_linear_ramp
 __all__ = [
     "SupportModel",
     "inertia_constant",
+    "limit_support",
     "step_support_filter",
     "support_demand",
     "support_model",
@@ -49,6 +50,8 @@ class SupportModel(NamedTuple):
     rate_min: float  # [pu/s] power set-point rate limits
     rate_max: float  # [pu/s]
     margin: float  # [-] de-loading margin
+    rate_limited: bool  # the torque law's rate limit also limits the support (else it acts on the law alone)
+    max_power: float  # [W] converter power limit on law plus support
 
 
 def turbine_inertia_constant(rotor_inertia, generator_inertia, gear_ratio, synchronous_speed, apparent_power):
@@ -109,6 +112,8 @@ def support_model(turbine, case, time_step: float) -> SupportModel:
         rate_min=ps.rate_min,
         rate_max=ps.rate_max,
         margin=turbine.control.deloaded.margin,  # read by the de-load action only
+        rate_limited=bool(turbine.control.support.rate_limited),
+        max_power=turbine.control.support.max_power * turbine.generator.apparent_power,
     )
 
 
@@ -127,6 +132,13 @@ def support_signal(state, deviation, support):
     for i in range(state.shape[0]):
         signal += support.output_row[i] * state[i]
     return signal
+
+
+@njit(cache=True, inline="always")
+def limit_support(demand, speed, max_torque, support):
+    """Clamp law plus support to ``[0, min(T_max, P_max/ω)]`` [N m] at the filtered ``speed`` [rad/s]."""
+    upper = min(max_torque, support.max_power / max(speed, 1e-3))
+    return min(max(demand, 0.0), upper)
 
 
 @njit(cache=True, inline="always")

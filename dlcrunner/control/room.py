@@ -11,8 +11,10 @@ One controller step at the start of a mechanical step (non-iterative coupling, s
 1. first-order low-pass of the measured generator speed (Jonkman 2009, §7.1);
 2. the support filter stepped from the previous grid-frequency sample to this one (first-order
    hold) and its signal;
-3. the torque law (:mod:`.torque`), the support action (:mod:`.frequency_support`), then the law's
-   rate and magnitude limits;
+3. the torque law (:mod:`.torque`) with its rate and magnitude limits, then the support action
+   (:mod:`.frequency_support`) added after it as in the study's Fig. 7, limited by the generator
+   torque and the converter power (``[control.support]``; ``rate_limited = true`` sends the sum
+   through the law's rate limit instead);
 4. the gain-scheduled PI pitch command and the limited first-order servo (:mod:`.pitch`); the
    new pitch takes effect in :func:`advance_control`, after the step's outputs are written.
 """
@@ -26,9 +28,10 @@ import numpy as np
 from numba import njit
 
 from dlcrunner import status
-from dlcrunner.control.controllers import ACTION_NONE
+from dlcrunner.control.controllers import ACTION_DELOAD, ACTION_NONE
 from dlcrunner.control.frequency_support import (
     SupportModel,
+    limit_support,
     step_support_filter,
     support_demand,
     support_model,
@@ -53,7 +56,7 @@ __all__ = [
 
 # the control state block of one turbine
 SPEED_FILTERED = 0  # [rad/s] filtered generator speed
-DEMAND_PREVIOUS = 1  # [N m] torque demand of the previous step (rate limit)
+DEMAND_PREVIOUS = 1  # [N m] rate-limited torque of the previous step (the law's, or law plus support)
 PITCH = 2  # [rad] blade pitch
 PITCH_INTEGRAL = 3  # [rad] integrated generator-speed error of the PI ([rad/s] × [s])
 POWER_SUPPORT = 4  # [pu] power set-point addition of the power action
@@ -87,7 +90,9 @@ def control_initial_state(control: ControlModel, point, generator_speed: float) 
     state = np.zeros(CONTROL_STATE_SIZE)
     integral_gain = control.pitch.integral_numerator * inverse_sensitivity(point.pitch, control.pitch)
     state[SPEED_FILTERED] = generator_speed
-    state[DEMAND_PREVIOUS] = point.generator_torque
+    scale = 1.0 - control.support.margin if control.support.action == ACTION_DELOAD else 1.0
+    # the rate limit's memory: the law's own torque, unless the support goes through it too
+    state[DEMAND_PREVIOUS] = point.generator_torque if control.support.rate_limited else point.generator_torque / scale
     state[PITCH] = point.pitch
     state[PITCH_INTEGRAL] = point.pitch / integral_gain
     state[PITCH_NEXT] = point.pitch
@@ -143,10 +148,18 @@ def step_control(state, filter_state, generator_speed, deviation, previous_devia
         step_support_filter(filter_state, previous_deviation, deviation, support, scratch)
     signal = support_signal(filter_state, deviation, support)
     law_torque = torque_demand(speed, state[PITCH], law)
-    demand, power_support = support_demand(law_torque, signal, speed, state[POWER_SUPPORT], support, dt)
+    if support.rate_limited:
+        # the sum through the law's rate limit (dlcrunner <= 0.1)
+        demand, power_support = support_demand(law_torque, signal, speed, state[POWER_SUPPORT], support, dt)
+        demand = limit_torque(demand, state[DEMAND_PREVIOUS], dt, law)
+        state[DEMAND_PREVIOUS] = demand
+    else:
+        # the study's Fig. 7: the support is added after the law and its rate limit
+        law_torque = limit_torque(law_torque, state[DEMAND_PREVIOUS], dt, law)
+        state[DEMAND_PREVIOUS] = law_torque
+        demand, power_support = support_demand(law_torque, signal, speed, state[POWER_SUPPORT], support, dt)
+        demand = limit_support(demand, speed, law.max_torque, support)
     state[POWER_SUPPORT] = power_support
-    demand = limit_torque(demand, state[DEMAND_PREVIOUS], dt, law)
-    state[DEMAND_PREVIOUS] = demand
     error = speed - pitch.reference_speed
     command, integral = pitch_command(error, state[PITCH_INTEGRAL], state[PITCH], dt, pitch)
     state[PITCH_INTEGRAL] = integral

@@ -26,7 +26,7 @@ import numpy as np
 from numba import njit
 
 from dlcrunner import status
-from dlcrunner.grid.frequency import frequency_model_matrices
+from dlcrunner.grid.frequency import grid_matrices
 from dlcrunner.numerics import step_linear, zero_order_hold
 
 __all__ = [
@@ -46,8 +46,8 @@ __all__ = [
 class GridModel(NamedTuple):
     """Power-system frequency model discretised for one step, with its event."""
 
-    transition: np.ndarray  # [-] Φ, (3, 3), state [Δω, governor integral, ΔP_m] [pu]
-    input_gain: np.ndarray  # [pu/pu] Γ, (3,)
+    transition: np.ndarray  # [-] Φ, (n, n), state [Δω, governor integral, prime mover (, reheat)] [pu]
+    input_gain: np.ndarray  # [pu/pu] Γ, (n,)
     system_base: float  # [W] S_base
     nominal_frequency: float  # [Hz] f0
     event_step: int  # [-] first step of the generation loss (past the end when there is none)
@@ -67,7 +67,7 @@ def grid_model(turbine, case, time_step: float) -> GridModel:
     """Discretise the frequency model of ``turbine.grid`` and place the event of ``case`` on the step grid."""
     g = turbine.grid
     n_steps = int(round(case.duration / time_step))
-    a_grid, b_grid = frequency_model_matrices(g.M, g.D, g.Kp, g.Ki, g.tau_t)
+    a_grid, b_grid = grid_matrices(g)
     transition, input_gain = zero_order_hold(a_grid, b_grid[:, None], time_step)
     event_step = int(round(case.event_time / time_step))
     return GridModel(

@@ -12,7 +12,7 @@ import pytest
 from scipy import signal
 
 from dlcrunner.control.frequency_support import inertia_constant
-from dlcrunner.grid import step_response
+from dlcrunner.grid.frequency import grid_step_response
 from dlcrunner.io.templates import load_turbine
 
 EVENT_TIME = 5.0
@@ -49,8 +49,7 @@ def test_droop_torque_is_k_dr_times_frequency_deviation(runner):
 
 def expected_inertial_torque(turbine, time, transfer_function):
     """−2 H_wt × (filter applied to the closed-form dω_s/dt) × T_base [kNm], by scipy.signal.lsim."""
-    g = turbine.grid
-    response = step_response(g.M, g.D, g.Kp, g.Ki, g.tau_t, EVENT_SIZE)
+    response = grid_step_response(turbine.grid, EVENT_SIZE)
     fine = np.arange(0.0, time[-1] - EVENT_TIME + 1e-9, 1e-3)
     _, filtered, _ = signal.lsim(transfer_function, response.rate(fine), fine)
     at_samples = np.interp(time - EVENT_TIME, fine, filtered, left=0.0)
@@ -69,8 +68,7 @@ def test_inertial_torque_is_2H_times_the_filtered_rate_of_change_of_frequency(ru
 def test_inertial_torque_with_a_fast_filter_is_2H_times_the_rate(runner):
     turbine = load_turbine("windpact_1.5mw", [("control.inertial.T_filter", 0.01)])
     c = run_law(runner, "inertial", [("control.inertial.T_filter", 0.01)])
-    g = turbine.grid
-    response = step_response(g.M, g.D, g.Kp, g.Ki, g.tau_t, EVENT_SIZE)
+    response = grid_step_response(turbine.grid, EVENT_SIZE)
     window = (c["time"] > EVENT_TIME + 0.2) & (c["time"] < EVENT_TIME + 5.0)
     rate = response.rate(c["time"][window] - EVENT_TIME)  # closed-form dω/dt [pu/s]
     expected = -2.0 * inertia_constant(turbine) * rate * torque_base(turbine) * 1e-3

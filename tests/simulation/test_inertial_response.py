@@ -87,7 +87,24 @@ def test_inertial_response_slows_the_rotor(results):
 
 
 def test_inertial_response_raises_the_shaft_torque(results):
-    assert after_event(results["inertial"], "lss_torque").max() > after_event(results["baseline"], "lss_torque").max()
+    # the study's metric: the maximum of the series around the event (here its first 5 s, where
+    # the support acts; over 30 s of turbulence a turbulent peak elsewhere sets the maximum)
+    window = (0.0, 5.0)
+    inertial = after_event(results["inertial"], "lss_torque", window).max()
+    assert inertial > after_event(results["baseline"], "lss_torque", window).max()
+
+
+def test_extra_shaft_torque_is_the_support_torque_through_the_gearbox(results):
+    # paired on identical wind, the LSS torque rises by N x the support torque: the support pulse
+    # (rising over the 0.5 s filter) is slow against the 2.45 Hz drivetrain mode, so nearly
+    # quasi-static
+    window = (0.0, 5.0)
+    extra = after_event(results["inertial"], "lss_torque", window) - after_event(
+        results["baseline"], "lss_torque", window
+    )
+    support = after_event(results["inertial"], "support_torque", window)
+    gear_ratio = 87.965
+    assert extra.max() == pytest.approx(gear_ratio * support.max(), rel=0.1)
 
 
 def test_larger_inertia_constant_gives_a_shallower_nadir(results):

@@ -57,6 +57,6 @@ def test_rotor_speed_converges_at_least_at_first_order(figures):
 
 def test_default_step_is_converged(figures):
     default, finest = figures[0.01], figures[0.0025]
-    assert abs(default["nadir"] - finest["nadir"]) < 2e-4  # Hz
+    assert abs(default["nadir"] - finest["nadir"]) < 1e-3 * abs(50.0 - finest["nadir"])  # 0.1 % of the dip
     assert default["max_lss_torque"] == pytest.approx(finest["max_lss_torque"], rel=1e-3)
     assert default["min_rotor_speed"] == pytest.approx(finest["min_rotor_speed"], rel=1e-4)

@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
+from dlcrunner.grid.presets import GRID_PRESETS
+
 from .aerodynamics import power_coefficient, power_coefficient_peak, rated_wind_speed, tracking_tip_speed_ratio
 from .constants import (
     AIR_DENSITY,
@@ -331,12 +333,16 @@ def frequency_support_part() -> TemplatePart:
     return TemplatePart(tables=tables, derived=[derived])
 
 
+GRID_PRESET = "anderson_mirheydar"
+"""The bundled templates' grid (dlcrunner.grid.presets)."""
+
+
 def site_part(sources: TurbineSources) -> TemplatePart:
     """Wind, grid, plant and solver tables (chosen)."""
     turbulence_class, n_turbines = ("A", 170) if sources.is_windpact else ("B", 50)
     tables = [
         ("wind", {"turbulence_class": turbulence_class, "air_density": AIR_DENSITY, "shear_exponent": 0.2}),
-        ("grid", {"M": 8.0, "D": 1.0, "Kp": 20.0, "Ki": 2.0, "tau_t": 0.5, "f0": 50.0, "S_base": 1000.0}),
+        ("grid", {**GRID_PRESETS[GRID_PRESET].values, "f0": 50.0, "S_base": 1000.0, "preset": GRID_PRESET}),
         ("plant", {"n_turbines": n_turbines}),
         ("solver", {"time_step": 0.01, "electrical_substeps": 1, "output_step": 0.05}),
     ]
@@ -349,8 +355,10 @@ def site_part(sources: TurbineSources) -> TemplatePart:
         f'- wind: turbulence_class "{turbulence_class}" (chosen: A for the WindPACT, B for '
         f"the 5 MW), air_density 1.225 kg/m^3, shear_exponent 0.2 (IEC 61400-1 normal wind "
         f"profile).",
-        f"- grid M 8 s, D 1, Kp 20, Ki 2, tau_t 0.5 s, f0 50 Hz, S_base 1000 MW; plant "
-        f"n_turbines = {n_turbines} ({plant_text}); solver time_step 0.01 s, "
+        f"- grid: preset {GRID_PRESET!r}: {GRID_PRESETS[GRID_PRESET].source} f0 50 Hz, S_base 1000 MW "
+        f"(chosen). The grid before dlcrunner 0.2 is the preset 'fast_first_order' "
+        f"(--set grid.preset=fast_first_order).",
+        f"- plant n_turbines = {n_turbines} ({plant_text}); solver time_step 0.01 s, "
         f"electrical_substeps 1, output_step 0.05 s (chosen).",
     ]
     return TemplatePart(tables=tables, derived=derived)
