@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= results/demo
 
-.PHONY: run test bench lint clean clean-cache
+.PHONY: run study test bench lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -18,6 +18,11 @@ run: $(STAMP)
 	$(BIN)/dlc report $(OUT) -o $(OUT)/report.html --markdown $(OUT)/summary.md
 	@echo "demo campaign results: $(OUT)/ (jobs, stats, ldd, del, kpi, lifetime, extremes, comparison .parquet)"
 	@echo "report: $(OUT)/report.html (summary for CI: $(OUT)/summary.md)"
+
+study: $(STAMP)  # the study's Figs. 9-11 case: 144 jobs
+	$(BIN)/dlc run dlc_tables/study.csv -o results/study
+	$(BIN)/dlc report results/study -o results/study/report.html --markdown results/study/summary.md
+	@echo "study results: results/study/ (report: results/study/report.html)"
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

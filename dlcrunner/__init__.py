@@ -1,3 +1,3 @@
 """dlcrunner: design-load-case campaigns for wind turbines that support grid frequency."""
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"

@@ -174,7 +174,7 @@ def sim(turbine, overrides, wind_speed, ti, seed, duration, event_time, event_si
         },
         source="command line",
     )
-    if case.event_time > case.duration:
+    if case.event_size != 0.0 and case.event_time > case.duration:
         raise InputError("command line", "event_time", f"{event_time!r} s is after the end of the run ({duration!r} s)")
     start = time.perf_counter()
     result = simulate(model, case)

@@ -29,3 +29,14 @@ def test_readme_glossary_is_the_channel_glossary():
     section = section[: section.index("\n## ")]
     rows = re.findall(r"^\| `([a-z_]+)` \| ([^|]+) \|", section, flags=re.M)
     assert [(name, unit.strip()) for name, unit in rows] == [(c.name, c.unit) for c in CHANNELS]
+
+
+def test_readme_lists_every_grid_preset_with_its_values():
+    from dlcrunner.grid.presets import GRID_PRESETS
+
+    rows = re.findall(r"^\| `([a-z_]+)`[^|]* \| ([^|]+) \| ([^|]+) \| ([^|]+) \| ([^|]+) \|", README, flags=re.M)
+    table = {name: [float(x) for x in values] for name, *values in rows if name in GRID_PRESETS}
+    assert list(table) == list(GRID_PRESETS)
+    for name, (m, d, kp, ki) in table.items():
+        values = GRID_PRESETS[name].values
+        assert (m, d, kp, ki) == (values["M"], values["D"], values["Kp"], values["Ki"]), name

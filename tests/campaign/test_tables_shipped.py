@@ -54,3 +54,12 @@ def test_smoke_is_short():
     jobs = read_table(TABLES / "smoke.csv")
     assert len(jobs) == 7 and all(10 <= job.case["duration"] <= 60 for job in jobs)
     assert {job.analysis for job in jobs} == {"fatigue", "ultimate"}
+
+
+def test_study_table_is_the_studys_case():
+    # 2 wind speeds x 6 seeds x 3 gearboxes x (baseline + inertial at Eq. 11, 2 x and 3 x H_wt)
+    jobs = read_table(TABLES / "study.csv")
+    assert len(jobs) == 2 * 6 * 3 * 4
+    assert {job.case["wind_speed"] for job in jobs} == {7.5, 15.0}
+    assert {job.case["event_size"] for job in jobs} == {0.08}
+    assert {job.case["ti"] for job in jobs} == {0.1}

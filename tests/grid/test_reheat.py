@@ -74,7 +74,12 @@ def test_reheat_delays_and_deepens_the_nadir():
 
 @pytest.mark.parametrize(
     ("preset", "nadir_time", "nadir_hz"),
-    [("anderson_mirheydar", 2.08, -0.521), ("weak_interconnection", 3.42, -0.780), ("fast_first_order", 0.95, -0.260)],
+    [
+        ("anderson_mirheydar", 2.08, -0.521),
+        ("weak_interconnection", 3.42, -0.780),
+        ("island", 1.52, -0.583),
+        ("fast_first_order", 0.95, -0.260),
+    ],
 )
 def test_preset_nadirs_are_those_documented(preset, nadir_time, nadir_hz):
     v = dict(GRID_PRESETS[preset].values)
