@@ -33,7 +33,8 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check dlcrunner tests tools benchmarks
 
-clean-cache:  # numba caches by file: rebuild the compiled loop after editing a room
+clean-cache:  # compiled kernels (keyed by the kernel source) and __pycache__
+	rm -rf "$${DLCRUNNER_CACHE_DIR:-$${XDG_CACHE_HOME:-$$HOME/.cache}/dlcrunner}"
 	find dlcrunner -name __pycache__ -type d -prune -exec rm -rf {} +
 
 clean: clean-cache

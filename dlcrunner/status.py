@@ -11,10 +11,12 @@ OK = 0
 NOT_FINITE = 1
 OVERSPEED = 2
 REVERSE = 3
+GRID_UNSTABLE = 4
 
 TEXT = {
     NOT_FINITE: "a state became NaN or infinite",
     OVERSPEED: "rotor speed exceeded 3 times its rated value",
     REVERSE: "rotor turned backwards",
+    GRID_UNSTABLE: "grid frequency left ±10 % of nominal (the power system is unstable or overloaded)",
 }
 """What each failure code means, as the error message says it."""

@@ -447,6 +447,10 @@ class Fatigue:
                 yield f"wohler_exponents.{channel}", f"unknown channel; channels: {', '.join(CHANNEL_NAMES[1:])}"
 
 
+MAX_PLANT_SHARE = 1.0
+"""Largest plant rating as a share of the system base: the plant is one part of the power system [-]."""
+
+
 @dataclass(frozen=True)
 class Turbine:
     """A complete turbine template."""
@@ -472,6 +476,14 @@ class Turbine:
                     f"blade.airfoil[{index}]",
                     (f"{name!r} is not an [airfoils] table; available: {', '.join(sorted(self.airfoils))}"),
                 )
+        plant_rating = self.plant.n_turbines * self.generator.apparent_power / 1e6  # MW
+        if plant_rating > MAX_PLANT_SHARE * self.grid.S_base:
+            yield (
+                "plant.n_turbines",
+                f"{self.plant.n_turbines!r} turbines of {self.generator.apparent_power / 1e6:g} MVA are "
+                f"{plant_rating:g} MW, more than {MAX_PLANT_SHARE:.0%} of the system base grid.S_base "
+                f"{self.grid.S_base:g} MW: the lumped grid model cannot carry it",
+            )
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], *, source: str) -> Turbine:

@@ -43,6 +43,10 @@ __all__ = [
 ]
 
 
+FREQUENCY_LIMIT = 0.1
+"""Largest plausible frequency deviation [pu]: beyond ±10 % of nominal no system stays connected."""
+
+
 class GridModel(NamedTuple):
     """Power-system frequency model discretised for one step, with its event."""
 
@@ -122,9 +126,11 @@ def step_grid(state, power, step, grid, plant, scratch):
 
 @njit(cache=True, inline="always")
 def grid_status(state):
-    """``status.OK`` or ``status.NOT_FINITE`` when the frequency is not finite."""
+    """``status.OK``, or ``NOT_FINITE`` / ``GRID_UNSTABLE`` when the frequency deviation leaves ±``FREQUENCY_LIMIT``."""
     if not math.isfinite(state[0]):
         return status.NOT_FINITE
+    if abs(state[0]) > FREQUENCY_LIMIT:
+        return status.GRID_UNSTABLE
     return status.OK
 
 

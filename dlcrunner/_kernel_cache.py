@@ -1,0 +1,65 @@
+"""Where numba caches the compiled kernel: a folder keyed by the kernel's own source.
+
+numba caches each compiled function by its own file only: a cached time loop that inlined a
+room's step would survive an edit of that room and run the old code. So the cache folder is keyed
+by a digest of every kernel module's source (the rooms, the numerics, the glue, the glossary),
+and any edit gives a fresh cache. The folder is ``$DLCRUNNER_CACHE_DIR`` (or
+``$NUMBA_CACHE_DIR``, or the user's cache folder ``~/.cache/dlcrunner``) ``/numba-<digest>``;
+when it cannot be written, numba's own default (``__pycache__`` beside the sources) is kept.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import sys
+from pathlib import Path
+
+KERNEL_PACKAGES = ("aero", "control", "drivetrain", "generator", "grid", "numerics", "simulation", "wind")
+KERNEL_MODULES = ("channels.py", "status.py")
+
+
+def kernel_source_digest(root: Path | None = None) -> str:
+    """SHA-256 (16 hex digits) of the kernel modules' file names and bytes."""
+    root = root or Path(__file__).resolve().parent
+    digest = hashlib.sha256()
+    files = [root / name for name in KERNEL_MODULES]
+    for package in KERNEL_PACKAGES:
+        files.extend(sorted((root / package).glob("*.py")))
+    for path in files:
+        digest.update(path.relative_to(root).as_posix().encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def cache_folder() -> Path:
+    """The numba cache folder of this kernel source."""
+    base = os.environ.get("DLCRUNNER_CACHE_DIR") or os.environ.get("NUMBA_CACHE_DIR")
+    if base:
+        root = Path(base)
+    else:
+        root = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "dlcrunner"
+    return root / f"numba-{kernel_source_digest()}"
+
+
+def configure_numba_cache() -> Path | None:
+    """Point numba's cache at :func:`cache_folder` before any kernel function is compiled.
+
+    Returns the folder, or ``None`` when it cannot be created (numba's default is then kept).
+    """
+    folder = cache_folder()
+    os.environ.setdefault("DLCRUNNER_CACHE_DIR", str(folder.parent))  # worker processes use the same
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / f".probe-{os.getpid()}"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError:
+        return None
+    if "numba" in sys.modules:
+        from numba.core import config
+
+        config.CACHE_DIR = str(folder)
+    else:
+        os.environ["NUMBA_CACHE_DIR"] = str(folder)
+    return folder
