@@ -3,6 +3,13 @@
 The kernel works in SI; written time series use the units below (the usual units of turbine load
 reports). ``scale`` converts the SI value to the written unit: written = SI × scale.
 
+Each channel with an OpenFAST counterpart also names it (``openfast``: the ElastoDyn, ServoDyn or
+AeroDyn OutList name), its OpenFAST unit as OpenFAST spells it (``openfast_unit``) and the factor
+from the written unit to it, sign included (``openfast_scale``: OpenFAST value = written value ×
+openfast_scale). The sign conventions agree for every mapped channel (torques and power positive
+when the rotor drives the generator, thrust positive downwind, pitch positive towards feather), so
+every factor is a positive unit conversion. Channels without a counterpart keep their name.
+
 The kernel addresses its output columns through :data:`CHANNEL_LAYOUT` by name, so adding a
 channel is one line here plus the write in the owning room's ``write_*_channels`` function.
 """
@@ -22,24 +29,33 @@ class Channel:
     unit: str
     description: str
     scale: float = 1.0
+    openfast: str | None = None
+    openfast_unit: str | None = None
+    openfast_scale: float = 1.0
 
 
 RPM_PER_RAD_S = 30.0 / math.pi
 
 CHANNELS: tuple[Channel, ...] = (
-    Channel("time", "s", "simulation time"),
-    Channel("wind_speed", "m/s", "rotor-effective longitudinal wind speed"),
-    Channel("rotor_speed", "rpm", "rotor (low-speed shaft) speed", RPM_PER_RAD_S),
-    Channel("generator_speed", "rpm", "generator (high-speed shaft) speed", RPM_PER_RAD_S),
-    Channel("pitch", "deg", "collective blade pitch angle", 180.0 / math.pi),
-    Channel("tip_speed_ratio", "-", "tip-speed ratio ω_r R / V"),
-    Channel("aero_torque", "kNm", "aerodynamic torque on the rotor", 1e-3),
-    Channel("aero_power", "kW", "aerodynamic power", 1e-3),
-    Channel("lss_torque", "kNm", "low-speed shaft torsional moment", 1e-3),
-    Channel("gen_torque", "kNm", "generator electromagnetic torque (HSS)", 1e-3),
+    Channel("time", "s", "simulation time", openfast="Time", openfast_unit="s"),
+    Channel(
+        "wind_speed",
+        "m/s",
+        "rotor-effective longitudinal wind speed",
+        openfast="RtVAvgxh",  # AeroDyn's rotor-disk average; Wind1VelX is one point at the hub
+        openfast_unit="m/s",
+    ),
+    Channel("rotor_speed", "rpm", "rotor (low-speed shaft) speed", RPM_PER_RAD_S, "RotSpeed", "rpm"),
+    Channel("generator_speed", "rpm", "generator (high-speed shaft) speed", RPM_PER_RAD_S, "GenSpeed", "rpm"),
+    Channel("pitch", "deg", "collective blade pitch angle", 180.0 / math.pi, "BldPitch1", "deg"),
+    Channel("tip_speed_ratio", "-", "tip-speed ratio ω_r R / V", 1.0, "RtTSR", "-"),
+    Channel("aero_torque", "kNm", "aerodynamic torque on the rotor", 1e-3, "RtAeroMxh", "N-m", 1e3),
+    Channel("aero_power", "kW", "aerodynamic power", 1e-3, "RtAeroPwr", "W", 1e3),
+    Channel("lss_torque", "kNm", "low-speed shaft torsional moment", 1e-3, "LSShftTq", "kN-m"),
+    Channel("gen_torque", "kNm", "generator electromagnetic torque (HSS)", 1e-3, "GenTq", "kN-m"),
     Channel("support_torque", "kNm", "torque added by the frequency-support controller (HSS)", 1e-3),
-    Channel("power_electric", "kW", "electrical power of the turbine", 1e-3),
-    Channel("thrust", "kN", "rotor thrust", 1e-3),
+    Channel("power_electric", "kW", "electrical power of the turbine", 1e-3, "GenPwr", "kW"),
+    Channel("thrust", "kN", "rotor thrust", 1e-3, "RtAeroFxh", "N", 1e3),
     Channel("grid_frequency", "Hz", "power-system frequency"),
     Channel("plant_power", "MW", "electrical power of the wind power plant", 1e-6),
 )
