@@ -152,34 +152,48 @@ def main():
     type=click.Path(dir_okay=False, path_type=Path),
     default=Path("ts.parquet"),
     show_default=True,
-    help="Parquet file to write.",
+    help="File to write, format by extension: .parquet, .csv (units in the header), OpenFAST .outb or .out, "
+    "HAWC2 .sel (with its binary .dat).",
+)
+@click.option(
+    "--names",
+    type=click.Choice(["dlcrunner", "openfast"]),
+    default="dlcrunner",
+    show_default=True,
+    help="Channel names: the glossary's, or OpenFAST's (GenTq, RotSpeed, …) in OpenFAST's units [N-m, N, W].",
+)
+@click.option(
+    "--outb-format",
+    type=click.Choice(["float64", "int16"]),
+    default="float64",
+    show_default=True,
+    help=".outb channels: float64 (FileFmtID 3, exact) or int16 (FileFmtID 4, 1/65535 of each channel's range).",
 )
 @_reports_errors
-def sim(turbine, overrides, wind_speed, ti, seed, duration, event_time, event_size, controller, gearbox, output):
-    """Simulate one case and write its time series (one column per channel) to Parquet."""
-    from dlcrunner.io.timeseries import write_timeseries
+def sim(turbine, overrides, output, names, outb_format, **options):
+    """Simulate one case and write its time series (one column per channel), format by extension."""
+    from dlcrunner.io.formats import WRITE_SUFFIXES, write_series
+    from dlcrunner.io.formats.names import renamed
     from dlcrunner.simulation.run import simulate
 
+    if output.suffix.lower() not in WRITE_SUFFIXES:
+        allowed = ", ".join(WRITE_SUFFIXES)
+        raise InputError(str(output), "extension", f"{output.suffix or '(none)'!r}: allowed {allowed}")
     model = _load(turbine, overrides)
-    case = SimulationCase.from_dict(
-        {
-            "wind_speed": wind_speed,
-            "ti": ti,
-            "seed": seed,
-            "duration": duration,
-            "event_time": event_time,
-            "event_size": event_size,
-            "controller": controller,
-            "gearbox": gearbox,
-        },
-        source="command line",
-    )
+    case = SimulationCase.from_dict(options, source="command line")  # the options are the case's keys
     if case.event_size != 0.0 and case.event_time > case.duration:
-        raise InputError("command line", "event_time", f"{event_time!r} s is after the end of the run ({duration!r} s)")
+        at, end = options["event_time"], options["duration"]
+        raise InputError("command line", "event_time", f"{at!r} s is after the end of the run ({end!r} s)")
     start = time.perf_counter()
     result = simulate(model, case)
     wall = time.perf_counter() - start
-    write_timeseries(output, result.channels, result.units, result.metadata())
+    written, units = renamed(result.channels, result.units, names, "simulation")
+    text = (
+        f"dlcrunner sim: turbine {turbine}, wind {case.wind_speed} m/s, ti {case.ti}, seed {case.seed}, "
+        f"controller {case.controller}, gearbox {case.gearbox}, event {case.event_size} pu at {case.event_time} s"
+    )
+    program, metadata = f"dlcrunner {__version__}", {**result.metadata(), "units": units}
+    write_series(output, written, units, metadata, text, program, compressed=outb_format == "int16")
     channels = result.channels
     frequency = channels["grid_frequency"]
     click.echo(f"wrote {output} ({len(channels['time'])} samples, {len(channels)} channels) in {wall:.2f} s")
@@ -409,12 +423,23 @@ def run(tables, outdir, n_workers, turbine, overrides, timeseries, resume):
 
 
 @main.command()
-@click.argument("file", type=click.Path(exists=True, dir_okay=False, path_type=Path))
+@click.argument("files", nargs=-1, required=True)
 @click.option("--channels", default=None, help="Comma-separated channels (default: every numeric column but the time).")
 @click.option(
     "--m", "exponents", default="3,4,10", show_default=True, help="Comma-separated Wöhler exponents for the DEL [-]."
 )
-@click.option("--time-column", default="time", show_default=True, help="Name of the time column [s].")
+@click.option("--time-column", default=None, help="Name of the time column [s] (default: the column named time or t).")
+@click.option("--transient", type=float, default=0.0, show_default=True, help="Discard samples before this time [s].")
+@click.option(
+    "--n-eq", type=float, default=None, help="Equivalent cycles of the DEL [-] (default: record length in s)."
+)
+@click.option(
+    "--names",
+    type=click.Choice(["file", "dlcrunner", "openfast"]),
+    default="file",
+    show_default=True,
+    help="Channel names of the results: the file's, the glossary's or OpenFAST's (values in that name's unit).",
+)
 @click.option(
     "-o",
     "--outdir",
@@ -423,52 +448,59 @@ def run(tables, outdir, n_workers, turbine, overrides, timeseries, resume):
     help="Write stats/ldd/del.parquet here instead of printing.",
 )
 @_reports_errors
-def stats(file, channels, exponents, time_column, outdir):
-    """Stats, LDD and DEL (n_eq = record length in s, 1 Hz equivalent) of any time-series Parquet file."""
-    import numpy as np
+def stats(files, channels, exponents, time_column, transient, n_eq, names, outdir):
+    """Stats, LDD and DEL of time-series files (globs allowed), one row group per file.
+
+    Reads Parquet, CSV (units in the header or a units row), OpenFAST .out/.outb and HAWC2 .sel/.dat.
+    """
     import pandas as pd
 
     from dlcrunner.campaign.aggregate import record_frames
     from dlcrunner.campaign.reduce import analysis_duration, reduce_channels
-    from dlcrunner.io.timeseries import read_timeseries
+    from dlcrunner.io.formats import expand_paths, read_series
+    from dlcrunner.io.formats.names import renamed
+    from dlcrunner.io.formats.series import analysed_series
 
-    frame, units, _ = read_timeseries(file)
-    if time_column not in frame.columns:
-        raise InputError(str(file), time_column, f"no such time column; columns: {', '.join(map(str, frame.columns))}")
     try:
         m_values = tuple(float(v) for v in exponents.split(",") if v.strip())
     except ValueError as error:
         raise InputError("command line", "--m", f"{exponents!r}: expected numbers like 3,4,10") from error
     if not m_values or any(m <= 0 for m in m_values):
         raise InputError("command line", "--m", f"{exponents!r}: exponents must be > 0")
-    numeric = [c for c in frame.columns if c != time_column and pd.api.types.is_numeric_dtype(frame[c])]
-    chosen = [c.strip() for c in channels.split(",")] if channels else numeric
-    for name in chosen:
-        if name not in numeric:
-            raise InputError(str(file), name, f"no such numeric channel; channels: {', '.join(numeric)}")
-    time_values = frame[time_column].to_numpy(dtype=float)
-    steps = np.diff(time_values)
-    if len(time_values) < 3 or not np.allclose(steps, steps[0], rtol=1e-6, atol=1e-9) or steps[0] <= 0:
-        raise InputError(str(file), time_column, "time must increase in equal steps")
-    series = {"time": time_values, **{c: frame[c].to_numpy(dtype=float) for c in chosen}}
-    reduced = reduce_channels(series, units, {c: m_values for c in chosen}, analysis_duration(time_values))
-    frames = record_frames([{"job_id": file.stem, "status": "done", **reduced}])
-    tables = {kind: frames[kind] for kind in ("stats", "ldd", "del")}
+    if n_eq is not None and not (math.isfinite(n_eq) and n_eq > 0):
+        raise InputError("command line", "--n-eq", f"{n_eq!r} must be a number > 0")
+    kinds = ("stats", "ldd", "del")
+    tables, file_units = {kind: [] for kind in kinds}, {}
+    for file in expand_paths(list(files)):
+        series = analysed_series(read_series(file), str(file), time_column, channels, transient)
+        kept = {c: v for c, v in series.channels.items() if c != "time"}
+        values, units = renamed(kept, series.units, names, str(file))
+        values = {"time": series.channels["time"], **values}
+        chosen = [c for c in values if c != "time"]
+        n_cycles = analysis_duration(values["time"]) if n_eq is None else n_eq
+        reduced = reduce_channels(values, units, {c: m_values for c in chosen}, n_cycles)
+        frames = record_frames([{"job_id": file.stem, "status": "done", **reduced}])
+        for kind in kinds:
+            tables[kind].append(frames[kind].assign(file=str(file))[["file", *frames[kind].columns]])
+        file_units[str(file)] = {c: units.get(c, "") for c in chosen}
+    tables = {kind: pd.concat(parts, ignore_index=True) for kind, parts in tables.items()}
     if outdir is None:
-        click.echo(tables["stats"].to_string(index=False, float_format=lambda v: f"{v:.5g}"))
-        click.echo("")
-        click.echo(tables["del"].to_string(index=False, float_format=lambda v: f"{v:.5g}"))
+        shown = {k: t if len(file_units) > 1 else t.drop(columns="file") for k, t in tables.items()}
+        click.echo(shown["stats"].to_string(index=False, float_format=lambda v: f"{v:.5g}") + "\n")
+        click.echo(shown["del"].to_string(index=False, float_format=lambda v: f"{v:.5g}"))
         return
     from dlcrunner.io.campaign import write_frame
     from dlcrunner.results import result_file_name, result_path
 
+    merged = pd.DataFrame([(c, u) for units in file_units.values() for c, u in units.items()]).drop_duplicates()
+    single = merged.drop_duplicates(0, keep=False)  # channels with one unit in every file
+    sources = list(file_units)
+    metadata = {"channel_units": dict(single.itertuples(index=False)), "file_channel_units": file_units}
+    metadata["source"] = sources[0] if len(sources) == 1 else sources
     for kind, table in tables.items():
-        write_frame(
-            table,
-            result_path(outdir, kind),
-            {"channel_units": {c: units.get(c, "") for c in chosen}, "source": str(file)},
-        )
-    click.echo(f"wrote {outdir}/{', '.join(map(result_file_name, tables))} ({len(chosen)} channels)")
+        write_frame(table, result_path(outdir, kind), metadata)
+    written = ", ".join(map(result_file_name, tables))
+    click.echo(f"wrote {outdir}/{written} ({len(sources)} files, {len(merged)} channels)")
 
 
 @main.command()
