@@ -208,7 +208,9 @@ def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:
         }
         overrides = dict(job.overrides)
         for key in template_keys:
-            record[key] = overrides.get(key, np.nan)
+            value = overrides.get(key, np.nan)
+            # a list or table value as its JSON text: one hashable, readable cell per variant
+            record[key] = json.dumps(value, sort_keys=True) if isinstance(value, list | dict) else value
         records.append(record)
     return pd.DataFrame.from_records(records, columns=base_columns + template_keys)
 

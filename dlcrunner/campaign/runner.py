@@ -187,20 +187,33 @@ def validate_jobs(jobs: Sequence[Job], options: CampaignOptions) -> None:
     InputError
         A template-key column or ``--set`` value the turbine rejects, naming the table row.
     """
+    import json
+
     from dlcrunner.config import SimulationCase
     from dlcrunner.io.templates import load_turbine
 
-    load_turbine(options.turbine, list(options.overrides))
+    check_turbine(load_turbine(options.turbine, list(options.overrides)), "--set")
     seen = set()
     for job in jobs:
         SimulationCase.from_dict(dict(job.case), source=job.source)
-        if job.overrides in seen:
+        key = json.dumps(job.overrides, sort_keys=True)  # list values are not hashable
+        if key in seen:
             continue
-        seen.add(job.overrides)
+        seen.add(key)
         try:
-            load_turbine(options.turbine, [*options.overrides, *job.overrides])
+            check_turbine(load_turbine(options.turbine, [*options.overrides, *job.overrides]), job.source)
         except InputError as error:
             raise InputError(job.source, error.key, error.message) from error
+
+
+def check_turbine(turbine, source: str) -> None:
+    """Refuse, as bad input naming ``source``, a turbine no controller can be designed for."""
+    from dlcrunner.simulation.setup import check_controllable
+
+    try:
+        check_controllable(turbine)
+    except ValueError as error:
+        raise InputError(source, "control", f"the turbine cannot be controlled: {error}") from error
 
 
 def run_campaign(

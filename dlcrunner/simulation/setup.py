@@ -21,7 +21,7 @@ from dlcrunner.grid.power_system import grid_initial_state, grid_model, plant_mo
 from dlcrunner.simulation.state import KernelState, LoopSettings, Subsystems, stack_instances
 from dlcrunner.wind.inflow import wind_model
 
-__all__ = ["KernelInputs", "kernel_inputs"]
+__all__ = ["KernelInputs", "check_controllable", "kernel_inputs"]
 
 
 @dataclass(frozen=True)
@@ -36,6 +36,16 @@ class KernelInputs:
     inertia_constant: float  # [s]
     event_time: float  # [s] event time actually used (on the step grid)
     n_steps: int
+
+
+def check_controllable(turbine: Turbine) -> None:
+    """Raise ``ValueError`` with the reason when no controller can be designed for ``turbine``.
+
+    A property of the turbine, not of a case (e.g. a torque law that never lets the rotor reach
+    rated speed leaves too few region-3 points for the pitch schedule), so a campaign can refuse
+    it as bad input before any job runs.
+    """
+    control_model(turbine, SimulationCase(wind_speed=turbine.control.cut_out_wind_speed), turbine.solver.time_step)
 
 
 def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:

@@ -99,19 +99,21 @@ def test_resume_after_kill_gives_the_uninterrupted_result(serial_run, shared_tab
 
 
 def test_a_failing_job_is_isolated_and_named(tmp_path):
+    # the second row's grid is unstable (a governor integral far too fast for the reheat lag):
+    # its run diverges, the other finishes
     table = write_table(
         tmp_path,
-        "dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,control.max_pitch\n"
-        "1.2,8,1,20,5,10,0,baseline,2dof,fatigue,\n"
-        "1.2,20,1,20,5,10,0,baseline,2dof,fatigue,3.0\n",
+        "dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,grid.Ki\n"
+        "1.2,8,1,40,5,10,0.05,baseline,2dof,ultimate,\n"
+        "1.2,8,1,120,5,10,0.05,baseline,2dof,ultimate,100\n",
     )
     result = CliRunner().invoke(main, ["run", str(table), "-o", str(tmp_path / "out"), "-j", "1"])
     assert result.exit_code == 1
     assert "1 done, 1 failed" in result.output
-    assert "control.max_pitch=3" in result.output and "table.csv:3" in result.output
+    assert "grid.Ki=100" in result.output and "table.csv:3" in result.output
     jobs = pd.read_parquet(tmp_path / "out" / "jobs.parquet")
     failed = jobs[jobs["status"] == "failed"]
-    assert len(failed) == 1 and "pitch" in failed["error"].iloc[0]
+    assert len(failed) == 1 and "grid frequency" in failed["error"].iloc[0]
     assert (pd.read_parquet(tmp_path / "out" / "stats.parquet")["job_id"] == jobs["job_id"].iloc[0]).all()
 
 
