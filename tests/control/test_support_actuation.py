@@ -1,4 +1,4 @@
-"""What limits the support torque: the law's rate limit only when asked, the generator torque and the converter power."""
+"""What limits the support torque: the law's rate limit only when asked, the generator torque, the converter power."""
 
 import numpy as np
 

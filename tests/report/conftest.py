@@ -8,12 +8,12 @@ from report_test_helpers import TABLE_HEADER, dlc
 REPOSITORY = Path(__file__).resolve().parents[2]
 SMOKE_TABLE = REPOSITORY / "dlc_tables" / "smoke.csv"
 
-FAILING_TABLE = f"""{TABLE_HEADER},control.max_pitch
+FAILING_TABLE = f"""{TABLE_HEADER},grid.Ki
 1.2-FS,7.5,1,30,5,10,0.08,baseline;inertial,2dof,ultimate,1/year,
-1.2-FS,20,1,30,5,10,0.08,baseline;inertial,2dof,ultimate,1/year,3.0
+1.2-FS,20,1,30,5,10,0.08,baseline;inertial,2dof,ultimate,1/year,100
 1.2,8;12,1,30,5,10,0,baseline,2dof,fatigue,1.0,
 """
-"""Two event jobs at 20 m/s whose pitch limit of 3 deg leaves too few region-3 points: they fail at set-up."""
+"""Two event jobs at 20 m/s on an unstable grid (governor integral far too fast): their runs diverge."""
 
 
 @pytest.fixture(scope="session")

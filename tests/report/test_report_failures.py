@@ -11,9 +11,9 @@ def test_failed_jobs_appear_with_their_reason(failed_campaign, tmp_path):
     code, output = dlc("report", failed_campaign, "-o", html, "--markdown", summary)
     assert code == 0, output
     text = html.read_text(encoding="utf-8")
-    reason = "fewer than 3 region-3 operating points"
+    reason = "grid frequency left ±10 % of nominal"
     assert "Failed jobs and their reasons" in text and reason in text
-    assert "dlc1.2-FS_ws20.0_s01_ev0.08_inertial_2dof_control.max_pitch=3" in text
+    assert "dlc1.2-FS_ws20.0_s01_ev0.08_inertial_2dof_grid.Ki=100" in text
     assert "No data for" in text  # where the 20 m/s plots would be
     assert reason in summary.read_text(encoding="utf-8")
 
