@@ -15,7 +15,7 @@ import os
 import sys
 from pathlib import Path
 
-KERNEL_PACKAGES = ("aero", "control", "drivetrain", "generator", "grid", "numerics", "simulation", "wind")
+KERNEL_PACKAGES = ("aero", "control", "drivetrain", "generator", "grid", "numerics", "simulation", "structure", "wind")
 KERNEL_MODULES = ("channels.py", "status.py")
 
 

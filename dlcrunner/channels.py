@@ -40,6 +40,11 @@ CHANNELS: tuple[Channel, ...] = (
     Channel("support_torque", "kNm", "torque added by the frequency-support controller (HSS)", 1e-3),
     Channel("power_electric", "kW", "electrical power of the turbine", 1e-3),
     Channel("thrust", "kN", "rotor thrust", 1e-3),
+    Channel("tower_top_fa_displacement", "m", "tower-top fore-aft displacement (downwind positive)"),
+    Channel("tower_top_ss_displacement", "m", "tower-top side-to-side displacement (positive with the roll moment)"),
+    Channel("tower_top_roll_moment", "kNm", "tower-top side-to-side (roll) moment from the drivetrain", 1e-3),
+    Channel("tower_base_fa_moment", "kNm", "tower-base fore-aft bending moment", 1e-3),
+    Channel("tower_base_ss_moment", "kNm", "tower-base side-to-side bending moment", 1e-3),
     Channel("grid_frequency", "Hz", "power-system frequency"),
     Channel("plant_power", "MW", "electrical power of the wind power plant", 1e-6),
 )

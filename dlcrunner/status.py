@@ -12,11 +12,13 @@ NOT_FINITE = 1
 OVERSPEED = 2
 REVERSE = 3
 GRID_UNSTABLE = 4
+TOWER_DEFLECTION = 5
 
 TEXT = {
     NOT_FINITE: "a state became NaN or infinite",
     OVERSPEED: "rotor speed exceeded 3 times its rated value",
     REVERSE: "rotor turned backwards",
     GRID_UNSTABLE: "grid frequency left ±10 % of nominal (the power system is unstable or overloaded)",
+    TOWER_DEFLECTION: "tower-top deflection exceeded 20 % of the tower height",
 }
 """What each failure code means, as the error message says it."""

@@ -33,6 +33,7 @@ __all__ = [
     "drivetrain_status",
     "generator_speed_of",
     "lss_torque",
+    "nacelle_roll_moment",
     "rotor_speed_of",
     "step_drivetrain",
     "write_drivetrain_channels",
@@ -54,6 +55,7 @@ class DrivetrainModel(NamedTuple):
     lss_torque_row: np.ndarray  # [N m / state unit] LSS torque = row · x + input_row · u, (n,)
     lss_torque_input_row: np.ndarray  # [-] (2,)
     rated_rotor_speed: float  # [rad/s] for the divergence bounds
+    gear_ratio: float  # [-] N, for the reaction on the nacelle
 
 
 def drivetrain_parameters(turbine) -> DrivetrainParameters:
@@ -102,6 +104,7 @@ def drivetrain_model(turbine, case, time_step: float) -> tuple[DrivetrainModel, 
         lss_torque_row=np.ascontiguousarray(model.lss_torque_row, dtype=np.float64),
         lss_torque_input_row=np.ascontiguousarray(model.lss_torque_input_row, dtype=np.float64),
         rated_rotor_speed=rated_generator_speed / turbine.drivetrain.gear_ratio,
+        gear_ratio=float(turbine.drivetrain.gear_ratio),
     )
     return record, model
 
@@ -130,6 +133,19 @@ def lss_torque(state, inputs, drive):
     for i in range(state.shape[0]):
         torque += drive.lss_torque_row[i] * state[i]
     return torque + drive.lss_torque_input_row[0] * inputs[0] + drive.lss_torque_input_row[1] * inputs[1]
+
+
+@njit(cache=True, inline="always")
+def nacelle_roll_moment(generator_torque, drive):
+    """Roll moment of the drivetrain on the nacelle [N m]: ``N T_em`` for the generator torque [N m] (HSS).
+
+    Notes
+    -----
+    The gearbox housing and the generator stator take the reaction of the torque passed to the
+    generator; with co-rotating stages and the rotating inertias inside the drivetrain model it
+    is the gear ratio times the electromagnetic torque.
+    """
+    return drive.gear_ratio * generator_torque
 
 
 @njit(cache=True, inline="always")

@@ -14,8 +14,11 @@ at the start of the step, as in the study's co-simulation, Sec. II). For every t
    drivetrain receives the sub-steps' mean torque (multirate);
 5. outputs of the turbulent instance at the start of the step, each room writing its channels;
 6. **drivetrain** (:mod:`dlcrunner.drivetrain.room`): exact zero-order-hold step with
-   ``u = [aerodynamic torque, generator torque]``; the new pitch and azimuth take effect; the
-   rooms' divergence checks.
+   ``u = [aerodynamic torque, generator torque]``;
+7. **tower** (:mod:`dlcrunner.structure.tower`): exact step of its fore-aft and side-to-side
+   modes under the thrust and the drivetrain's roll moment; its top velocity enters the rotor's
+   relative wind at the next step (aerodynamic damping);
+8. the new pitch and azimuth take effect; the rooms' divergence checks.
 
 Then, once per step, the **grid** (:mod:`dlcrunner.grid.power_system`): the plant's power from
 the instances and an exact zero-order-hold step of the frequency model with the event.
@@ -37,6 +40,7 @@ from dlcrunner.control.room import advance_control, control_status, pitch_of, st
 from dlcrunner.drivetrain.room import (
     drivetrain_status,
     generator_speed_of,
+    nacelle_roll_moment,
     rotor_speed_of,
     step_drivetrain,
     write_drivetrain_channels,
@@ -49,6 +53,7 @@ from dlcrunner.generator import (
     write_generator_channels,
 )
 from dlcrunner.grid.power_system import frequency_deviation, grid_status, plant_power, step_grid, write_grid_channels
+from dlcrunner.structure.tower import step_tower, tower_status, tower_top_velocity, write_tower_channels
 from dlcrunner.wind.inflow import wind_speed_at, write_wind_channels
 
 __all__ = ["Workspace", "simulate_loop"]
@@ -60,6 +65,8 @@ class Workspace(NamedTuple):
     inputs: np.ndarray  # [N m] drivetrain inputs of each instance, (n_instances, 2)
     turbine_power: np.ndarray  # [W] electrical power of each instance at the step start
     drivetrain: np.ndarray  # scratch of the drivetrain state's size
+    tower: np.ndarray  # scratch of the tower state's size
+    tower_inputs: np.ndarray  # generalised forces of the tower modes [N]
     support: np.ndarray  # scratch of the support filter's size
     grid: np.ndarray  # scratch of the grid state's size
 
@@ -100,6 +107,8 @@ def simulate_loop(models, state, settings, channels):
         inputs=np.zeros((n_instances, 2)),
         turbine_power=np.zeros(n_instances),
         drivetrain=np.empty(state.drivetrain.shape[1]),
+        tower=np.empty(state.tower.shape[1]),
+        tower_inputs=np.empty(2),
         support=np.empty(state.support.shape[1]),
         grid=np.empty(state.grid.shape[0]),
     )
@@ -122,12 +131,14 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
     inputs = work.inputs  # drivetrain inputs: aerodynamic and generator torque [N m]
     turbine_power = work.turbine_power  # electrical power at the start of the step [W]
     scratch_drive, scratch_filter, scratch_grid = work.drivetrain, work.support, work.grid
+    scratch_tower, tower_inputs = work.tower, work.tower_inputs
     previous_deviation = 0.0
     # the blocks and records as locals, once: the loop below then works on plain arrays
     wind, rotor, control, generator = models.wind, models.rotor, models.control, models.generator
-    drivetrain, grid, plant = models.drivetrain, models.grid, models.plant
+    drivetrain, tower, grid, plant = models.drivetrain, models.tower, models.grid, models.plant
     rotor_state, control_state, support_state = state.rotor, state.control, state.support
     generator_state, drivetrain_state, grid_state = state.generator, state.drivetrain, state.grid
+    tower_state = state.tower
 
     for n in range(n_steps + 1):
         write = n % settings.output_every == 0
@@ -138,7 +149,8 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             wind_speed = wind_speed_at(wind, n, k)
             rotor_speed = rotor_speed_of(x, drivetrain)
             generator_speed = generator_speed_of(x, drivetrain)
-            aero_torque, thrust, tsr = rotor_loads(wind_speed, rotor_speed, pitch_of(control_state[k]), rotor)
+            relative_wind = wind_speed - tower_top_velocity(tower_state[k])  # the hub moves with the tower top
+            aero_torque, thrust, tsr = rotor_loads(relative_wind, rotor_speed, pitch_of(control_state[k]), rotor)
             demand, support_torque = step_control(
                 control_state[k],
                 support_state[k],
@@ -163,10 +175,15 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                 write_control_channels(row, channels, control_state[k], support_torque)
                 write_generator_channels(row, channels, torque, turbine_power[k])
                 write_drivetrain_channels(row, channels, x, u, drivetrain)
+                roll = nacelle_roll_moment(torque, drivetrain)
+                write_tower_channels(row, channels, tower_state[k], thrust, roll, tower)
                 for i in range(x.shape[0]):
                     drivetrain_states[sample, i] = x[i]
 
             step_drivetrain(x, u, drivetrain, scratch_drive)
+            step_tower(
+                tower_state[k], thrust, nacelle_roll_moment(u[1], drivetrain), tower, tower_inputs, scratch_tower
+            )
             advance_control(control_state[k])
             step_rotor(rotor_state[k], rotor_speed, dt)
             # the first failure among the rooms of this instance after its step
@@ -175,6 +192,8 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                 code = control_status(control_state[k])
             if code == status.OK:
                 code = drivetrain_status(x, drivetrain)
+            if code == status.OK:
+                code = tower_status(tower_state[k], tower)
             if code != status.OK:
                 return code, n
 

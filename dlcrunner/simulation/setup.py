@@ -19,6 +19,7 @@ from dlcrunner.drivetrain.room import drivetrain_initial_state, drivetrain_model
 from dlcrunner.generator import generator_initial_state, generator_model
 from dlcrunner.grid.power_system import grid_initial_state, grid_model, plant_model
 from dlcrunner.simulation.state import KernelState, LoopSettings, Subsystems, stack_instances
+from dlcrunner.structure.tower import tower_initial_state, tower_model
 from dlcrunner.wind.inflow import wind_model
 
 __all__ = ["KernelInputs", "check_controllable", "kernel_inputs"]
@@ -63,6 +64,7 @@ def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
     drivetrain, linear_drivetrain = drivetrain_model(turbine, case, dt)
     generator = generator_model(turbine, case, dt)
     grid = grid_model(turbine, case, dt)
+    tower = tower_model(turbine, case, dt)
     initial_turbine_power = (
         turbine.generator.efficiency * point.generator_torque * point.rotor_speed * turbine.drivetrain.gear_ratio
     )
@@ -73,6 +75,7 @@ def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
         control=control,
         generator=generator,
         drivetrain=drivetrain,
+        tower=tower,
         grid=grid,
         plant=plant,
     )
@@ -85,6 +88,9 @@ def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
         support=stack_instances([0.0] * support_state_size(control), instances),
         generator=stack_instances(generator_initial_state(generator, point.generator_torque), instances),
         drivetrain=stack_instances(x0, instances),
+        tower=stack_instances(
+            tower_initial_state(tower, point.thrust, turbine.drivetrain.gear_ratio * point.generator_torque), instances
+        ),
         grid=grid_initial_state(grid),
     )
     settings = LoopSettings(time_step=dt, n_steps=n_steps, output_every=int(round(turbine.solver.output_step / dt)))

@@ -17,6 +17,7 @@ from dlcrunner.control.room import ControlModel
 from dlcrunner.drivetrain.room import DrivetrainModel
 from dlcrunner.generator import GeneratorModel
 from dlcrunner.grid.power_system import GridModel, PlantModel
+from dlcrunner.structure.tower import TowerModel
 from dlcrunner.wind.inflow import WindModel
 
 __all__ = ["KernelState", "LoopSettings", "Subsystems", "stack_instances"]
@@ -30,6 +31,7 @@ class Subsystems(NamedTuple):
     control: ControlModel
     generator: GeneratorModel
     drivetrain: DrivetrainModel
+    tower: TowerModel
     grid: GridModel
     plant: PlantModel
 
@@ -42,6 +44,7 @@ class KernelState(NamedTuple):
     support: np.ndarray  # (n_instances, n_filter): frequency-support filter states [filter unit]
     generator: np.ndarray  # (n_instances, GENERATOR_STATE_SIZE): electromagnetic torque [N m]
     drivetrain: np.ndarray  # (n_instances, n_states): speeds [rad/s], twists [rad]
+    tower: np.ndarray  # (n_instances, TOWER_STATE_SIZE): fore-aft and side-to-side [m], [m/s]
     grid: np.ndarray  # (3,): Δω, governor integral, ΔP_m [pu]
 
     def copy(self) -> KernelState:

@@ -1,0 +1,56 @@
+"""Tower bending modes against analytic beams and the NREL 5 MW reference."""
+
+import math
+
+import numpy as np
+import pytest
+
+from dlcrunner.io.templates import load_turbine
+from dlcrunner.structure.tower_modes import tower_mode, tower_modes
+
+L, EI, MU = 80.0, 2.0e11, 4000.0  # a uniform steel-tower-like beam [m], [N m^2], [kg/m]
+UNIFORM = {"station_fraction": [0.0, 1.0], "mass_density": [MU, MU], "stiffness": [EI, EI]}
+
+
+def test_uniform_cantilever_matches_the_euler_bernoulli_roots():
+    modes = tower_modes(L, top_mass=0.0, gravity=False, n_modes=2, **UNIFORM)
+    for mode, beta_l in zip(modes, (1.875104069, 4.694091133), strict=True):
+        exact = beta_l**2 / (2.0 * math.pi) * math.sqrt(EI / (MU * L**4))
+        assert mode.frequency == pytest.approx(exact, rel=1e-4)
+
+
+def test_heavy_top_mass_matches_the_spring_mass_with_a_third_of_the_beam():
+    # Rayleigh: k = 3 EI/L^3 on the top mass plus 33/140 of the beam's mass
+    top = 50.0 * MU * L
+    mode = tower_modes(L, top_mass=top, gravity=False, n_modes=1, **UNIFORM)[0]
+    expected = math.sqrt(3.0 * EI / L**3 / (top + 33.0 / 140.0 * MU * L)) / (2.0 * math.pi)
+    assert mode.frequency == pytest.approx(expected, rel=1e-3)
+    assert mode.modal_stiffness == pytest.approx(3.0 * EI / L**3, rel=1e-3)
+
+
+def test_gravity_softening_follows_the_buckling_load():
+    # a top load at half Euler's cantilever buckling load pi^2 EI/(4 L^2): frequency x sqrt(1 - 1/2)
+    # (Galef's approximation, exact to about 1 % for a dominant top mass)
+    critical = math.pi**2 * EI / (4.0 * L**2)
+    top = 0.5 * critical / 9.80665
+    light = {**UNIFORM, "mass_density": [1e-6 * MU, 1e-6 * MU]}
+    without = tower_modes(L, top_mass=top, gravity=False, n_modes=1, **light)[0]
+    with_weight = tower_modes(L, top_mass=top, gravity=True, n_modes=1, **light)[0]
+    assert with_weight.frequency / without.frequency == pytest.approx(math.sqrt(0.5), rel=0.015)
+
+
+def test_unit_top_displacement_and_load_sums():
+    mode = tower_modes(L, top_mass=1e5, n_modes=1, **UNIFORM)[0]
+    assert mode.shape[-1] == 1.0 and mode.shape[0] == 0.0
+    assert np.all(np.diff(mode.shape) > 0)  # first mode: monotonic
+    assert mode.top_slope == pytest.approx(1.5 / L, rel=0.1)  # a tip-loaded cantilever's 3/(2L)
+
+
+@pytest.mark.parametrize(("direction", "published"), [("fore_aft", 0.3240), ("side_side", 0.3120)])
+def test_nrel_5mw_first_tower_modes_near_jonkman_table_9_1(direction, published):
+    # Jonkman 2009 Table 9-1 (FAST, full system): 0.3240 Hz fore-aft, 0.3120 Hz side-to-side. The
+    # tower with the rotor-nacelle mass on top, without its rotary inertia and offsets: 0.331 Hz
+    turbine = load_turbine("nrel_5mw")
+    mode = tower_mode(turbine.tower, turbine.tower.top_mass, direction)
+    assert mode.frequency == pytest.approx(published, rel=0.07)
+    assert mode.frequency == pytest.approx(0.331, abs=0.001)
