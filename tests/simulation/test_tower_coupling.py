@@ -1,4 +1,4 @@
-"""The tower in the time loop: steady start, free vibration at its mode, aerodynamic damping, equilibrium of the base moment."""
+"""The tower in the time loop: steady start, free vibration at its mode, aero damping, base-moment equilibrium."""
 
 import numpy as np
 import pytest
