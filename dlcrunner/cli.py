@@ -264,12 +264,13 @@ def steady(turbine, overrides, wind_step, controller, output_format):
 @_table_format_option
 @_reports_errors
 def modes(turbine, overrides, gearbox, output_format):
-    """Eigenfrequencies [Hz] and damping ratios of the linearised drivetrain."""
+    """Eigenfrequencies [Hz] and damping ratios of the linearised drivetrain and the tower's first modes."""
     import pandas as pd
 
     from dlcrunner.drivetrain import build_drivetrain
     from dlcrunner.drivetrain import modes as drivetrain_modes
     from dlcrunner.drivetrain.room import drivetrain_parameters
+    from dlcrunner.structure.tower_modes import tower_mode
 
     model = _load(turbine, overrides)
     linear = build_drivetrain(gearbox, drivetrain_parameters(model))
@@ -282,6 +283,17 @@ def modes(turbine, overrides, gearbox, output_format):
         }
         for m in drivetrain_modes(linear)
     ]
+    zeta = model.tower.damping_ratio
+    for direction, label in (("fore_aft", "fore-aft"), ("side_side", "side-to-side")):
+        f = tower_mode(model.tower, model.tower.top_mass, direction).frequency
+        rows.append(
+            {
+                "mode": f"tower 1st {label} (structural damping only)",
+                "frequency": f,
+                "damped_frequency": f * math.sqrt(1.0 - zeta**2),
+                "damping_ratio": zeta,
+            }
+        )
     frame = pd.DataFrame(rows)
     units = {"mode": "-", "frequency": "Hz", "damped_frequency": "Hz", "damping_ratio": "-"}
     click.echo(_format_frame(frame, output_format, units), nl=False)
