@@ -21,4 +21,4 @@ def test_modes_lists_the_tower_fore_aft_and_side_to_side_modes(turbine):
         row = frame[frame["mode"].str.startswith(f"tower 1st {label}")]
         assert len(row) == 1
         expected = tower_mode(model.tower, model.tower.top_mass, direction).frequency
-        assert row["frequency"].iloc[0] == pytest.approx(expected, rel=1e-6)
+        assert row["frequency"].iloc[0] == pytest.approx(expected, rel=1e-5)  # printed to 6 digits
