@@ -6,9 +6,11 @@ reports). ``scale`` converts the SI value to the written unit: written = SI × s
 Each channel with an OpenFAST counterpart also names it (``openfast``: the ElastoDyn, ServoDyn or
 AeroDyn OutList name), its OpenFAST unit as OpenFAST spells it (``openfast_unit``) and the factor
 from the written unit to it, sign included (``openfast_scale``: OpenFAST value = written value ×
-openfast_scale). The sign conventions agree for every mapped channel (torques and power positive
-when the rotor drives the generator, thrust positive downwind, pitch positive towards feather), so
-every factor is a positive unit conversion. Channels without a counterpart keep their name.
+openfast_scale). The sign conventions agree (torques and power positive when the rotor drives the
+generator, thrust and fore-aft displacement positive downwind, pitch positive towards feather,
+tower moments right-handed about ElastoDyn's x downwind and z up) except the tower-top
+side-to-side displacement, positive with the roll moment, i.e. towards −y_t: its factor is −1.
+Channels without a counterpart keep their name.
 
 The kernel addresses its output columns through :data:`CHANNEL_LAYOUT` by name, so adding a
 channel is one line here plus the write in the owning room's ``write_*_channels`` function.
@@ -56,6 +58,28 @@ CHANNELS: tuple[Channel, ...] = (
     Channel("support_torque", "kNm", "torque added by the frequency-support controller (HSS)", 1e-3),
     Channel("power_electric", "kW", "electrical power of the turbine", 1e-3, "GenPwr", "kW"),
     Channel("thrust", "kN", "rotor thrust", 1e-3, "RtAeroFxh", "N", 1e3),
+    Channel(
+        "tower_top_fa_displacement", "m", "tower-top fore-aft displacement (downwind positive)", 1.0, "TTDspFA", "m"
+    ),
+    Channel(
+        "tower_top_ss_displacement",
+        "m",
+        "tower-top side-to-side displacement (positive with the roll moment)",
+        1.0,
+        "TTDspSS",  # along ElastoDyn's y_t; a positive roll moment M_x bends the top towards −y_t
+        "m",
+        -1.0,
+    ),
+    Channel(
+        "tower_top_roll_moment",
+        "kNm",
+        "tower-top side-to-side (roll) moment from the drivetrain",
+        1e-3,
+        "YawBrMxp",
+        "kN-m",
+    ),
+    Channel("tower_base_fa_moment", "kNm", "tower-base fore-aft bending moment", 1e-3, "TwrBsMyt", "kN-m"),
+    Channel("tower_base_ss_moment", "kNm", "tower-base side-to-side bending moment", 1e-3, "TwrBsMxt", "kN-m"),
     Channel("grid_frequency", "Hz", "power-system frequency"),
     Channel("plant_power", "MW", "electrical power of the wind power plant", 1e-6),
 )
