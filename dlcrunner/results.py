@@ -30,9 +30,9 @@ Columns of each kind ("channel unit": the unit of the row's channel):
   [ti, event_time, template keys]), then :data:`EXTREME_FIGURE_COLUMNS`;
 * ``lifetime``: channel, unit, m, controller, gearbox, event_size, [template keys], then
   :data:`LIFETIME_FIGURE_COLUMNS`;
-* ``comparison``: channel, dlc, gearbox, event_size, controller, [template keys], then
-  :data:`COMPARISON_FIGURE_COLUMNS`; its ``metric`` is ``max``, ``min``, one of
-  :data:`EXTREME_METRICS` or a DEL metric (:func:`del_metric`).
+* ``comparison``: channel, dlc, wind_speed [m/s], gearbox, event_size, controller, [template keys], then
+  :data:`COMPARISON_FIGURE_COLUMNS`, one row per wind speed (never pooled over wind speeds); its
+  ``metric`` is ``max``, ``min``, one of :data:`EXTREME_METRICS` or a DEL metric (:func:`del_metric`).
 """
 
 from __future__ import annotations

@@ -10,7 +10,7 @@ from dlcrunner.post.extremes import characteristic_extremes_by
 from dlcrunner.post.lifetime import pooled_damage_equivalent_load
 from dlcrunner.post.variants import (
     BASELINE_CONTROLLER,
-    SUMMARY_COLUMNS,
+    COMPARISON_COLUMNS,
     done_jobs,
     job_attributes,
     key_dict,
@@ -105,13 +105,14 @@ def comparison_table(
     Returns
     -------
     pandas.DataFrame
-        Long format with columns channel, dlc, gearbox, event_size, controller, [the variant's
-        template keys], metric, baseline, value, relative_change, unit, n_pairs. ``metric`` is one of
+        Long format with columns channel, dlc, wind_speed, gearbox, event_size, controller, [the
+        variant's template keys], metric, baseline, value, relative_change, unit, n_pairs: one row
+        per wind speed, never pooled over wind speeds. ``metric`` is one of
 
         * ``"max"`` / ``"min"``: largest maximum / smallest minimum over the paired jobs;
-        * ``"extreme"`` / ``"extreme_min"``: governing design maximum / minimum, the largest
-          ``design_max`` / smallest ``design_min`` of ``characteristic_extremes`` over the
-          paired variants (wind speeds, ti, event times);
+        * ``"extreme"`` / ``"extreme_min"``: governing design maximum / minimum at the wind speed,
+          the largest ``design_max`` / smallest ``design_min`` of ``characteristic_extremes`` over
+          the paired variants of that wind speed (ti, event times);
         * ``"del_m<m>"`` (e.g. ``"del_m4"``): pooled DEL of the paired jobs,
           ``(Σ_j n_eq,j DEL_j^m / Σ_j n_eq,j)^{1/m}``
           (:func:`dlcrunner.post.lifetime.pooled_damage_equivalent_load`), the DEL of the records
@@ -127,10 +128,12 @@ def comparison_table(
     -----
     Pairs from :func:`pair_with_baseline`: same dlc, gearbox, event size, wind speed, seed (ti,
     event time), both jobs done; only channels (and slopes) present for both jobs of a pair count.
+    The rows are per wind speed because a support law can raise a load below rated and lower it
+    above: a figure pooled over wind speeds would report the wind speed with the largest value.
     """
     done = done_jobs(jobs)
     templates = template_key_columns(jobs)
-    summary_keys = ["channel", *SUMMARY_COLUMNS, *templates]
+    summary_keys = ["channel", *COMPARISON_COLUMNS, *templates]
     columns = [*summary_keys, *COMPARISON_FIGURE_COLUMNS]
     units = {**CHANNEL_UNITS, **dict(zip(stats["channel"], stats["unit"], strict=True))}
     pairs = pair_with_baseline(jobs, baseline_controller)

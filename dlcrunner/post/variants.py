@@ -32,7 +32,11 @@ OPTIONAL_CASE_COLUMNS = ("ti", "event_time")
 """Variant columns used when present."""
 
 SUMMARY_COLUMNS = ("dlc", "gearbox", "event_size", "controller")
-"""Columns of a DLC-level row, over wind speeds (governing extremes, comparisons), before the template keys."""
+"""Columns of a DLC-level row, over wind speeds (governing extremes), before the template keys."""
+
+COMPARISON_COLUMNS = ("dlc", "wind_speed", "gearbox", "event_size", "controller")
+"""Columns of a row of ``comparison.parquet`` before the template keys: one wind speed each, so a
+comparison never pools wind speeds whose changes may have opposite signs."""
 
 BASELINE_CONTROLLER = "baseline"
 """The reference controller every other controller is compared with."""

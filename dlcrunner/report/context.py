@@ -202,13 +202,15 @@ class ReportContext:
 
     @functools.cached_property
     def comparison_rows(self) -> dict[tuple, dict]:
-        """Rows of ``comparison.parquet`` by (channel, metric, dlc, gearbox, event_size, controller, settings)."""
+        """Rows of ``comparison.parquet`` by (channel, metric, dlc, wind_speed, gearbox, event_size, controller,
+        settings): one wind speed each, as the table has them."""
         index = {}
         for row in self.results.frames["comparison"].to_dict("records"):
             key = (
                 row["channel"],
                 row["metric"],
                 str(row["dlc"]),
+                float(row["wind_speed"]),
                 row["gearbox"],
                 float(row["event_size"]),
                 row["controller"],

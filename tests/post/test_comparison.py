@@ -16,41 +16,84 @@ def pooled(values, m=4.0):
 def test_comparison_table_pairs_identical_wind():
     table = comparison_table(make_jobs(), make_stats(), make_dels())
     assert set(table["controller"]) == {"inertial"}
-    assert list(table.columns[:9]) == [
-        "channel", "dlc", "gearbox", "event_size", "controller", "metric", "baseline", "value", "relative_change",
+    assert list(table.columns[:10]) == [
+        "channel", "dlc", "wind_speed", "gearbox", "event_size", "controller", "metric", "baseline", "value",
+        "relative_change",
     ]  # fmt: skip
 
-    def figure(dlc, metric):
-        return row(table, dlc=dlc, metric=metric)
+    def figure(dlc, metric, wind_speed):
+        return row(table, dlc=dlc, metric=metric, wind_speed=wind_speed)
 
-    largest = figure("1.2", "max")  # 210 (job 7) against 200 (job 3)
-    assert (largest["baseline"], largest["value"], largest["n_pairs"]) == (200.0, 210.0, 4)
+    # one row per wind speed: 6 m/s pairs jobs 5, 6 with 1, 2; 10 m/s pairs 7, 8 with 3, 4
+    assert set(table.loc[table["dlc"] == "1.2", "wind_speed"]) == {6.0, 10.0}
+    largest = figure("1.2", "max", 10.0)  # 210 (job 7) against 200 (job 3)
+    assert (largest["baseline"], largest["value"], largest["n_pairs"]) == (200.0, 210.0, 2)
     assert largest["relative_change"] == pytest.approx(0.05)
-    # governing design maximum at 10 m/s: baseline (200 + 190)/2 · 1.25 = 243.75, inertial (210 + 198)/2 · 1.25 = 255
-    extreme = figure("1.2", "extreme")
+    low = figure("1.2", "max", 6.0)  # 116 (job 6) against 110 (job 2)
+    assert (low["baseline"], low["value"], low["n_pairs"]) == (110.0, 116.0, 2)
+    # design maximum at 10 m/s: baseline (200 + 190)/2 · 1.25 = 243.75, inertial (210 + 198)/2 · 1.25 = 255
+    extreme = figure("1.2", "extreme", 10.0)
     assert (extreme["baseline"], extreme["value"]) == (243.75, 255.0)
-    # pooled DEL, equal n_eq: (mean DEL^4)^(1/4)
-    fatigue = figure("1.2", "del_m4")
-    assert fatigue["baseline"] == pytest.approx(pooled([10, 12, 20, 22]))
-    assert fatigue["value"] == pytest.approx(pooled([11, 13, 21, 24]))
-    assert fatigue["relative_change"] == pytest.approx(pooled([11, 13, 21, 24]) / pooled([10, 12, 20, 22]) - 1.0)
+    # at 6 m/s: (100 + 110)/2 · 1.25 = 131.25 against (104 + 116)/2 · 1.25 = 137.5
+    assert (figure("1.2", "extreme", 6.0)["baseline"], figure("1.2", "extreme", 6.0)["value"]) == (131.25, 137.5)
+    # pooled DEL of each wind speed, equal n_eq: (mean DEL^4)^(1/4)
+    fatigue = figure("1.2", "del_m4", 10.0)
+    assert fatigue["baseline"] == pytest.approx(pooled([20, 22]))
+    assert fatigue["value"] == pytest.approx(pooled([21, 24]))
+    assert figure("1.2", "del_m4", 6.0)["relative_change"] == pytest.approx(pooled([11, 13]) / pooled([10, 12]) - 1)
     # event: job 12 failed, so only seed 201 is paired (job 11 with job 9)
-    event_max = figure("E1", "max")
+    event_max = figure("E1", "max", 6.0)
     assert (event_max["baseline"], event_max["value"], event_max["n_pairs"]) == (150.0, 180.0, 1)
-    event_extreme = figure("E1", "extreme")
+    event_extreme = figure("E1", "extreme", 6.0)
     assert event_extreme["baseline"] == pytest.approx(150.0 * 1.35) and event_extreme["value"] == pytest.approx(243.0)
-    event_min = figure("E1", "extreme_min")
+    event_min = figure("E1", "extreme_min", 6.0)
     assert event_min["baseline"] == pytest.approx(-5.0 * 1.35) and event_min["relative_change"] == pytest.approx(3.0)
-    assert figure("E1", "del_m4")["baseline"] == pytest.approx(30.0)
+    assert figure("E1", "del_m4", 6.0)["baseline"] == pytest.approx(30.0)
+
+
+def opposite_sign_campaign():
+    """Baseline and inertial at 7.5 and 15 m/s, one seed: inertial raises the LSS-torque maximum and DEL by 10 %
+    at 7.5 m/s and lowers them by 5 % at 15 m/s, where the baseline's figures are the larger."""
+    jobs = make_jobs()
+    jobs = jobs[jobs["dlc"] == "E1"].iloc[[0, 0, 2, 2]].reset_index(drop=True)
+    jobs["job_id"] = [1, 2, 3, 4]
+    jobs["name"] = ["b7", "b15", "i7", "i15"]
+    jobs["wind_speed"] = [7.5, 15.0, 7.5, 15.0]
+    jobs["seed"] = [7, 15, 7, 15]
+    jobs["status"] = "done"
+    maxima = {1: 100.0, 2: 200.0, 3: 110.0, 4: 190.0}
+    stats = pd.DataFrame(
+        [(job, "lss_torque", "kNm", 0.5 * high, high, 0.7 * high, 1.0) for job, high in maxima.items()],
+        columns=["job_id", "channel", "unit", "min", "max", "mean", "std"],
+    )
+    dels = pd.DataFrame(
+        [(job, "lss_torque", 4.0, 100.0, 0.2 * high) for job, high in maxima.items()],
+        columns=["job_id", "channel", "m", "n_eq", "del"],
+    )
+    return jobs, stats, dels
+
+
+def test_wind_speeds_with_opposite_changes_are_never_pooled():
+    # pooled over wind speeds, the maximum would be the 15 m/s value (200 → 190, −5 %) and hide the +10 % below rated
+    jobs, stats, dels = opposite_sign_campaign()
+    table = comparison_table(jobs, stats, dels)
+    for metric in ("max", "extreme", "min", "del_m4"):
+        rows = table[table["metric"] == metric].set_index("wind_speed")
+        assert sorted(rows.index) == [7.5, 15.0], metric
+        assert (rows["n_pairs"] == 1).all()
+        assert rows.loc[7.5, "relative_change"] == pytest.approx(0.10), metric
+        assert rows.loc[15.0, "relative_change"] == pytest.approx(-0.05), metric
+    assert row(table, metric="max", wind_speed=7.5)["baseline"] == 100.0
+    assert row(table, metric="extreme", wind_speed=15.0)["value"] == pytest.approx(190.0 * 1.35)
 
 
 def test_comparison_with_given_extremes_pools_all_done_seeds():
     jobs, stats = make_jobs(), make_stats()
     table = comparison_table(jobs, stats, make_dels(), extremes=characteristic_extremes(jobs, stats))
-    event_extreme = row(table, dlc="E1", metric="extreme")
+    event_extreme = row(table, dlc="E1", metric="extreme", wind_speed=6.0)
     # the baseline's characteristic is over both its seeds: 170 · 1.35
     assert event_extreme["baseline"] == pytest.approx(170.0 * 1.35) and event_extreme["value"] == pytest.approx(243.0)
-    normal = row(table, dlc="1.2", metric="extreme")
+    normal = row(table, dlc="1.2", metric="extreme", wind_speed=10.0)
     assert (normal["baseline"], normal["value"]) == (243.75, 255.0)
 
 

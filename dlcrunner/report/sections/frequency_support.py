@@ -167,10 +167,12 @@ def _kpi_table(context: ReportContext, groups: list[KpiGroup]) -> Table:
 
 @dataclass(frozen=True)
 class KpiHeadline:
-    """KPIs of one controller (with its template keys) and event size, over cases and gearboxes."""
+    """KPIs of one controller (with its template keys), event size and wind speed, over gearboxes (and ti, event
+    times): a headline never averages over wind speeds, whose changes can have opposite signs."""
 
     support: tuple
     event_size: float
+    wind_speed: float | None
     n_done: int
     n_jobs: int
     mean_nadir: float | None
@@ -184,12 +186,12 @@ class KpiHeadline:
 
 
 def kpi_headlines(context: ReportContext, groups: list[KpiGroup]) -> list[KpiHeadline]:
-    """One headline per controller (with template keys) and event size, the baseline first."""
+    """One headline per controller (with template keys), event size and wind speed, the baseline first."""
     collected: dict[tuple, list[KpiGroup]] = defaultdict(list)
     for group in groups:
-        collected[(group.variant.support, group.figure_group[1])].append(group)
+        collected[(group.variant.support, group.figure_group[1], context.wind_speed(group.case))].append(group)
     headlines = []
-    for (support, event_size), members in collected.items():
+    for (support, event_size, wind_speed), members in collected.items():
         done = [g for g in members if g.n_done]
 
         def mean_of(column, groups=done):
@@ -209,6 +211,7 @@ def kpi_headlines(context: ReportContext, groups: list[KpiGroup]) -> list[KpiHea
             KpiHeadline(
                 support=support,
                 event_size=event_size,
+                wind_speed=wind_speed,
                 n_done=sum(g.n_done for g in members),
                 n_jobs=sum(len(g.jobs) for g in members),
                 mean_nadir=mean_of("frequency_nadir"),
@@ -224,6 +227,7 @@ def kpi_headlines(context: ReportContext, groups: list[KpiGroup]) -> list[KpiHea
     headlines.sort(
         key=lambda h: (
             sort_key(h.event_size),
+            sort_key(h.wind_speed),
             context.variant_sort_key(
                 Variant(h.support[0], context.gearboxes[0] if context.gearboxes else "", h.support[1])
             ),
@@ -241,6 +245,7 @@ def kpi_headline_table(context: ReportContext, headlines: list[KpiHeadline]) -> 
     header = (
         "controller",
         "event [pu]",
+        "wind speed [m/s]",
         "jobs done",
         f"mean nadir [{hz}]",
         f"mean Δ nadir vs baseline [{hz}]",
@@ -259,6 +264,7 @@ def kpi_headline_table(context: ReportContext, headlines: list[KpiHeadline]) -> 
             (
                 Cell(context.support_label(h.support)),
                 number_cell(h.event_size),
+                number_cell(h.wind_speed),
                 Cell(f"{h.n_done}/{h.n_jobs}", NUMBER if h.n_done == h.n_jobs else f"{NUMBER} {FAILED}"),
                 number_cell(h.mean_nadir, 6),
                 Cell("ref." if is_baseline else format_signed(h.mean_lift, 3), NUMBER),
@@ -269,7 +275,8 @@ def kpi_headline_table(context: ReportContext, headlines: list[KpiHeadline]) -> 
             )
         )
     caption = (
-        "Frequency support per controller and event size, over every case and gearbox model: "
+        "Frequency support per controller, event size and wind speed (never averaged over wind speeds), over the "
+        "gearbox models: "
         "Δ are differences with the baseline on the identical wind (a positive Δ nadir lifts the nadir; "
         "a negative Δ|max RoCoF| slows the fall)."
     )

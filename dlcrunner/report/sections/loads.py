@@ -89,6 +89,7 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
                 Cell(f"{row['channel']} [{row['unit']}]"),
                 Cell(metric_label(str(row["metric"]))),
                 Cell(str(row["dlc"]), NOWRAP),
+                number_cell(row["wind_speed"]),
                 Cell(str(row["gearbox"])),
                 number_cell(row["event_size"]),
                 Cell(context.support_label((row["controller"], context.settings_of(row)))),
@@ -107,7 +108,7 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
         label = context.support_label((increase["controller"], context.settings_of(increase.to_dict())))
         note += (
             f"; the largest increase: {increase['channel']} {metric_label(str(increase['metric']))} "
-            f"{format_change(increase['relative_change'])} ({label}, "
+            f"{format_change(increase['relative_change'])} ({label}, {format_number(increase['wind_speed'])} m/s, "
             f"{increase['gearbox']}, {format_number(increase['event_size'])} pu)"
         )
     if not_finite:
@@ -116,8 +117,23 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
             "largest extreme or DEL of their channel) are not ranked"
         )
     note += "."
-    header = ("", "channel", "figure", "DLC", "gearbox", "event [pu]", "controller", "baseline", "value", "change")
-    caption = f"The {min(limit, len(design))} largest relative changes versus the baseline controller."
+    header = (
+        "",
+        "channel",
+        "figure",
+        "DLC",
+        "wind speed [m/s]",
+        "gearbox",
+        "event [pu]",
+        "controller",
+        "baseline",
+        "value",
+        "change",
+    )
+    caption = (
+        f"The {min(limit, len(design))} largest relative changes versus the baseline controller, each at one wind "
+        "speed (never pooled over wind speeds)."
+    )
     return Table(caption, header, tuple(rows), note), note
 
 
@@ -178,8 +194,11 @@ def design_extremes_table(context: ReportContext) -> Table | None:
         at_max, at_min = entry["max"], entry["min"]
         is_baseline = controller == BASELINE_CONTROLLER
         changes = []
-        for metric in EXTREME_METRICS:
-            found = context.comparison_rows.get((channel, metric, dlc, gearbox, event_size, controller, settings))
+        for metric, at in zip(EXTREME_METRICS, (at_max, at_min), strict=True):
+            wind_speed = float(at["wind_speed"])
+            found = context.comparison_rows.get(
+                (channel, metric, dlc, wind_speed, gearbox, event_size, controller, settings)
+            )
             if is_baseline:
                 changes.append(Cell("ref.", NUMBER))
             else:
@@ -220,7 +239,8 @@ def design_extremes_table(context: ReportContext) -> Table | None:
     )
     note = (
         "Characteristic extreme: the largest maximum over the seeds for events, the mean of the seed maxima "
-        f"without; Δ from {result_file_name('comparison')}, highlighted beyond ±{100 * context.threshold:g} %."
+        f"without; Δ from {result_file_name('comparison')}: against the baseline at the wind speed of the driving "
+        f"job, highlighted beyond ±{100 * context.threshold:g} %."
     )
     return Table(caption, header, tuple(rows), note)
 
@@ -241,19 +261,23 @@ def del_table(context: ReportContext) -> Table | None:
             continue
         variant = job.variant
         configuration = (job.dlc, variant.gearbox, job.event_size, variant.controller, variant.settings)
-        collected[(str(row["channel"]), float(row["m"]), configuration)].append((row["del"], row["n_eq"]))
+        wind_speed = float(context.wind_speed(job.case))
+        collected[(str(row["channel"]), float(row["m"]), wind_speed, configuration)].append((row["del"], row["n_eq"]))
         units[str(row["channel"])] = stats_units.get(row["channel"]) or context.results.channel_unit(row["channel"])
     rows = []
 
     def order(key):
-        channel, m, configuration = key
-        return (channel_sort_key(channel), m, _configuration_sort_key(context, channel, configuration)[1:])
+        channel, m, wind_speed, configuration = key
+        configuration_order = _configuration_sort_key(context, channel, configuration)[1:]
+        return (channel_sort_key(channel), m, configuration_order[0], wind_speed, configuration_order[1:])
 
-    for channel, m, configuration in sorted(collected, key=order):
+    for channel, m, wind_speed, configuration in sorted(collected, key=order):
         dlc, gearbox, event_size, controller, settings = configuration
-        values = np.array(collected[(channel, m, configuration)], dtype=float)
+        values = np.array(collected[(channel, m, wind_speed, configuration)], dtype=float)
         value = pooled_damage_equivalent_load(values[:, 0], values[:, 1], m)
-        found = context.comparison_rows.get((channel, del_metric(m), dlc, gearbox, event_size, controller, settings))
+        found = context.comparison_rows.get(
+            (channel, del_metric(m), dlc, wind_speed, gearbox, event_size, controller, settings)
+        )
         change = (
             Cell("ref.", NUMBER)
             if controller == BASELINE_CONTROLLER
@@ -264,6 +288,7 @@ def del_table(context: ReportContext) -> Table | None:
                 Cell(f"{channel} [{units[channel]}]"),
                 number_cell(m, 3),
                 Cell(dlc, NOWRAP),
+                number_cell(wind_speed),
                 Cell(gearbox),
                 number_cell(event_size),
                 Cell(context.support_label((controller, settings))),
@@ -272,10 +297,21 @@ def del_table(context: ReportContext) -> Table | None:
                 change,
             )
         )
-    header = ("channel", "m [-]", "DLC", "gearbox", "event [pu]", "controller", "jobs", "DEL", "Δ vs baseline")
+    header = (
+        "channel",
+        "m [-]",
+        "DLC",
+        "wind speed [m/s]",
+        "gearbox",
+        "event [pu]",
+        "controller",
+        "jobs",
+        "DEL",
+        "Δ vs baseline",
+    )
     caption = (
-        "Short-term damage-equivalent loads (1 Hz equivalent over the analysed record), pooled over the done jobs "
-        "of each configuration at their summed equivalent cycles."
+        "Short-term damage-equivalent loads (1 Hz equivalent over the analysed record), pooled over the done seeds "
+        "of each configuration and wind speed at their summed equivalent cycles."
     )
     note = (
         f"Δ from {result_file_name('comparison')}: the pooled DELs of the jobs paired with the baseline on "
@@ -385,7 +421,8 @@ def loads_section(context: ReportContext) -> tuple[Section, Table | None, str]:
             f"{exceeding} of {len(design)} design load figures exceed {format_change(context.threshold)} against "
             f"the baseline; the largest change: {top['channel']} {metric_label(str(top['metric']))} "
             f"{format_change(top['relative_change'])} ({context.support_label((top['controller'], settings))}, "
-            f"{top['gearbox']}, DLC {top['dlc']}, {format_number(top['event_size'])} pu)."
+            f"{format_number(top['wind_speed'])} m/s, {top['gearbox']}, DLC {top['dlc']}, "
+            f"{format_number(top['event_size'])} pu)."
         )
     summary_worst, _ = worst_changes_table(context, WORST_CHANGES_IN_SUMMARY)
     return Section("loads", "Extremes and fatigue", reading, tuple(blocks)), summary_worst, worst_note
