@@ -23,6 +23,7 @@ Columns of each kind ("channel unit": the unit of the row's channel):
   event_size [pu], event_time [s], controller, gearbox, duration [s], transient [s], analysis, psf
   [-], probability, events_per_year, turbulence_class and a column per template key, dotted like
   ``control.inertial.H_wt``), then representative (whether the job keeps a series around its event),
+  window_start and window_end (absolute bounds of the event window [s], NaN without an event),
   status (``"done"`` or ``"failed"``), error (the reason of a failure, empty when done) and
   wall_time [s];
 * ``stats``, ``ldd``, ``del``, ``kpi``: the reductions of each done job, :data:`REDUCTION_COLUMNS`;
@@ -30,17 +31,41 @@ Columns of each kind ("channel unit": the unit of the row's channel):
   [ti, event_time, template keys]), then :data:`EXTREME_FIGURE_COLUMNS`;
 * ``lifetime``: channel, unit, m, controller, gearbox, event_size, [template keys], then
   :data:`LIFETIME_FIGURE_COLUMNS`;
-* ``comparison``: channel, dlc, wind_speed [m/s], gearbox, event_size, controller, [template keys], then
-  :data:`COMPARISON_FIGURE_COLUMNS`, one row per wind speed (never pooled over wind speeds); its
-  ``metric`` is ``max``, ``min``, one of :data:`EXTREME_METRICS` or a DEL metric (:func:`del_metric`).
+* ``comparison``: channel, dlc, wind_speed [m/s], gearbox, event_size, controller, [template keys],
+  window (``run`` or ``event``), then :data:`COMPARISON_FIGURE_COLUMNS`, one row per wind speed
+  (never pooled over wind speeds); its ``metric`` is ``max``, ``min``, one of
+  :data:`EXTREME_METRICS` or a DEL metric (:func:`del_metric`);
+* ``event_stats``, ``event_ldd``, ``event_del`` (:data:`REDUCTION_COLUMNS`) and ``event_extremes`` (the
+  columns of ``extremes``): the reductions of the event window of each event job, the window's
+  absolute bounds in ``jobs``' window_start and window_end [s] (NaN without an event).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-RESULT_KINDS = ("jobs", "stats", "ldd", "del", "kpi", "lifetime", "extremes", "comparison")
+EVENT_PREFIX = "event_"
+"""Start of the kinds reduced over the window around the event (``event_stats``, …) and of a record's keys."""
+
+EVENT_WINDOW_KINDS = ("event_stats", "event_ldd", "event_del", "event_extremes")
+"""The kinds of the event window: ``stats``, ``ldd``, ``del`` and ``extremes`` of the window
+``[event_time + start, event_time + end]`` of each event job (template section ``[analysis]``)."""
+
+RESULT_KINDS = (
+    "jobs",
+    "stats",
+    "ldd",
+    "del",
+    "kpi",
+    "lifetime",
+    "extremes",
+    "comparison",
+    *EVENT_WINDOW_KINDS,
+)
 """The Parquet tables of a campaign folder, in the order ``dlc run`` writes them (``OUTDIR/<kind>.parquet``)."""
+
+WINDOWS = ("run", "event")
+"""Values of the ``window`` column of ``comparison.parquet``: the whole analysed run, or the event window."""
 
 RESULT_SUFFIX = ".parquet"
 """Suffix of every result table and kept series."""
@@ -77,11 +102,15 @@ REDUCTION_COLUMNS = {
     "ldd": ("job_id", "channel", "level", "duration"),
     "del": ("job_id", "channel", "m", "n_eq", "del"),
     "kpi": ("job_id", *KPI_UNITS),
+    "event_stats": ("job_id", "channel", "unit", "min", "max", "mean", "std"),
+    "event_ldd": ("job_id", "channel", "level", "duration"),
+    "event_del": ("job_id", "channel", "m", "n_eq", "del"),
 }
 """Columns of the kinds reduced from each done job: ``stats`` (min, max, mean, std [channel unit], after
 the transient), ``ldd`` (level [channel unit], time at or above it [s], :data:`LDD_LEVELS` rows per job
 and channel), ``del`` (Wöhler exponent m [-], equivalent cycles n_eq = analysed duration [-], DEL
-[channel unit]) and ``kpi`` (:data:`KPI_UNITS`, event jobs only)."""
+[channel unit]) and ``kpi`` (:data:`KPI_UNITS`, event jobs only); the ``event_`` kinds are the same
+reductions of the event window of each event job (n_eq = the window's length [s])."""
 
 EXTREME_FIGURE_COLUMNS = (
     "analysis",
@@ -115,8 +144,9 @@ LIFETIME_FIGURE_COLUMNS = (
 [year], annual mean wind speed [m/s], summed wind-bin probability [-], done and failed jobs [-]."""
 
 COMPARISON_FIGURE_COLUMNS = ("metric", "baseline", "value", "relative_change", "unit", "n_pairs")
-"""Columns of ``comparison.parquet`` after the group: the metric, the baseline's and the variant's
-figure [channel unit], value / baseline − 1 [-], the unit and the pairs of jobs behind the row [-]."""
+"""Columns of ``comparison.parquet`` after the group and its ``window`` (:data:`WINDOWS`): the metric,
+the baseline's and the variant's figure [channel unit], value / baseline − 1 [-], the unit and the pairs
+of jobs behind the row [-]."""
 
 EXTREME_METRICS = ("extreme", "extreme_min")
 """Comparison metrics of the governing design maximum and minimum (with PSF)."""

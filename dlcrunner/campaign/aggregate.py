@@ -20,33 +20,38 @@ from dlcrunner.post.comparison import comparison_table
 from dlcrunner.post.extremes import characteristic_extremes
 from dlcrunner.post.lifetime import wind_class_mean_speed
 from dlcrunner.post.lifetime_table import lifetime_table
-from dlcrunner.results import KPI_UNITS, REDUCTION_COLUMNS, RESULT_KINDS, result_path
+from dlcrunner.results import EVENT_PREFIX, KPI_UNITS, REDUCTION_COLUMNS, RESULT_KINDS, result_path
 
 
 def record_frames(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
-    """Long-format ``stats``, ``ldd``, ``del`` and ``kpi`` frames of the done job records, in order.
+    """Long-format frames of the reductions of the done job records, in order, keyed by kind.
 
     Parameters
     ----------
     records : sequence of dict
         Job records (``job_id``, ``status`` and, when done, the reductions of
-        ``campaign.reduce``) [-].
+        ``campaign.reduce``; the ``event_`` ones only for event jobs) [-].
+
+    Returns
+    -------
+    dict of pandas.DataFrame
+        Every kind of :data:`dlcrunner.results.REDUCTION_COLUMNS` (empty where no record has it).
     """
-    stats, ldd, dels, kpi = [], [], [], []
+    rows: dict[str, list] = {kind: [] for kind in REDUCTION_COLUMNS}
     for record in records:
         if record["status"] != "done":
             continue
         job_id = record["job_id"]
-        stats += [{"job_id": job_id, **row} for row in record["stats"]]
-        for row in record["ldd"]:
-            ldd += [
-                {"job_id": job_id, "channel": row["channel"], "level": level, "duration": duration}
-                for level, duration in zip(row["level"], row["duration"], strict=True)
-            ]
-        dels += [{"job_id": job_id, **row} for row in record["del"]]
+        for prefix in ("", EVENT_PREFIX):
+            rows[f"{prefix}stats"] += [{"job_id": job_id, **row} for row in record.get(f"{prefix}stats") or ()]
+            for row in record.get(f"{prefix}ldd") or ():
+                rows[f"{prefix}ldd"] += [
+                    {"job_id": job_id, "channel": row["channel"], "level": level, "duration": duration}
+                    for level, duration in zip(row["level"], row["duration"], strict=True)
+                ]
+            rows[f"{prefix}del"] += [{"job_id": job_id, **row} for row in record.get(f"{prefix}del") or ()]
         if record.get("kpi"):
-            kpi.append({"job_id": job_id, **record["kpi"]})
-    rows = {"stats": stats, "ldd": ldd, "del": dels, "kpi": kpi}
+            rows["kpi"].append({"job_id": job_id, **record["kpi"]})
     return {kind: pd.DataFrame(rows[kind], columns=list(columns)) for kind, columns in REDUCTION_COLUMNS.items()}
 
 
@@ -65,12 +70,16 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
     job_table = jobs_frame(jobs)
     job_table["seed_index"] = [job.seed_index for job in jobs]
     job_table["representative"] = [is_representative(job) for job in jobs]
+    bounds = [record.get("event_window") or (float("nan"), float("nan")) for record in records]
+    job_table["window_start"] = [float(start) for start, _ in bounds]
+    job_table["window_end"] = [float(end) for _, end in bounds]
     job_table["status"] = [record["status"] for record in records]
     job_table["error"] = [record.get("error") or "" for record in records]
     job_table["wall_time"] = [float(record.get("wall_time", float("nan"))) for record in records]
 
     frames = {"jobs": job_table, **record_frames(records)}
     frames["extremes"] = characteristic_extremes(job_table, frames["stats"])
+    frames["event_extremes"] = characteristic_extremes(job_table, frames["event_stats"])
     frames["lifetime"] = lifetime_table(
         job_table,
         frames["del"],
@@ -79,7 +88,13 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
         lifetime_equivalent_cycles=turbine.fatigue.lifetime_equivalent_cycles,
         combine_with_normal_production=True,
     )
-    frames["comparison"] = comparison_table(job_table, frames["stats"], frames["del"], frames["extremes"])
+    comparisons = [
+        comparison_table(job_table, frames["stats"], frames["del"], frames["extremes"], window="run"),
+        comparison_table(
+            job_table, frames["event_stats"], frames["event_del"], frames["event_extremes"], window="event"
+        ),
+    ]
+    frames["comparison"] = pd.concat([c for c in comparisons if not c.empty] or comparisons[:1], ignore_index=True)
     return frames
 
 

@@ -1,4 +1,5 @@
-"""Reduce one simulation to the small results a campaign keeps: stats, LDD, DEL and KPIs.
+"""Reduce one simulation to the small results a campaign keeps: stats, LDD, DEL and KPIs, of the run and
+of the window around the event.
 
 Runs in the worker, so only these reductions travel back to the parent, never the time series.
 """
@@ -10,11 +11,12 @@ from typing import Any
 import numpy as np
 
 from dlcrunner.channels import CHANNEL_UNITS
+from dlcrunner.post.event_window import DEFAULT_EVENT_WINDOW, cut_to_window, event_window_bounds
 from dlcrunner.post.fatigue import damage_equivalent_load
 from dlcrunner.post.kpi import support_figures
 from dlcrunner.post.ldd import load_duration
 from dlcrunner.post.stats import channel_statistics
-from dlcrunner.results import LDD_LEVELS
+from dlcrunner.results import EVENT_PREFIX, LDD_LEVELS
 
 
 def analysed_channels(channels: dict[str, np.ndarray]) -> list[str]:
@@ -60,8 +62,16 @@ def reduce_channels(
     return {"stats": stats, "ldd": ldd, "del": dels}
 
 
-def reduce_simulation(result, transient: float, event_time: float, event_size: float, wohler_exponents, f0: float):
-    """Discard the transient, then reduce; KPIs only when there is an event.
+def reduce_simulation(
+    result,
+    transient: float,
+    event_time: float,
+    event_size: float,
+    wohler_exponents,
+    f0: float,
+    event_window: tuple[float, float] = DEFAULT_EVENT_WINDOW,
+):
+    """Discard the transient, then reduce; KPIs and the event-window reductions only when there is an event.
 
     Parameters
     ----------
@@ -72,11 +82,20 @@ def reduce_simulation(result, transient: float, event_time: float, event_size: f
     event_time : float
         Time of the event [s].
     event_size : float
-        Event size [pu]; 0 gives no KPIs.
+        Event size [pu]; 0 gives no KPIs and no event window.
     wohler_exponents : dict
         S-N slopes per channel [-].
     f0 : float
         Nominal grid frequency [Hz].
+    event_window : tuple of float
+        Start and end of the event window relative to ``event_time`` [s].
+
+    Returns
+    -------
+    dict
+        ``stats``, ``ldd``, ``del`` of the analysed run and ``kpi`` (None without an event); for an
+        event also ``event_stats``, ``event_ldd``, ``event_del`` of the window (DEL at n_eq = its
+        length) and ``event_window``, its absolute bounds [s].
     """
     channels = result.channels
     keep = channels["time"] >= transient - 1e-9
@@ -93,6 +112,11 @@ def reduce_simulation(result, transient: float, event_time: float, event_size: f
             event_time,
             f0,
         )
+        bounds = event_window_bounds(kept["time"], event_time, *event_window)
+        window = cut_to_window(kept, bounds)
+        around = reduce_channels(window, result.units, wohler_exponents, analysis_duration(window["time"]))
+        reduced.update({f"{EVENT_PREFIX}{kind}": rows for kind, rows in around.items()})
+        reduced["event_window"] = list(bounds)
     reduced["kpi"] = kpi
     return reduced
 

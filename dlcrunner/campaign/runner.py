@@ -20,8 +20,7 @@ from joblib import Parallel, delayed
 from dlcrunner.campaign.tables import Job
 from dlcrunner.errors import DlcError, InputError
 
-RESULT_VERSION = 1
-REPRESENTATIVE_WINDOW = (-10.0, 40.0)  # [s] around the event kept for the report
+RESULT_VERSION = 2  # 2: event-window reductions
 REPRESENTATIVE_CHANNELS = (
     "time",
     "wind_speed",
@@ -115,12 +114,12 @@ def representative_path(outdir: Path, job_id: str) -> Path:
     return Path(outdir) / "representative" / f"{job_id}.parquet"
 
 
-def representative_window(channels, event_time: float):
-    """The report's window of a few channels around the event (a small, kept time series)."""
+def representative_window(channels, event_time: float, event_window: tuple[float, float]):
+    """The report's series of a few channels over the event window (``[analysis]``, relative to the event) [s]."""
     import numpy as np
 
     time = np.asarray(channels["time"])
-    keep = (time >= event_time + REPRESENTATIVE_WINDOW[0]) & (time <= event_time + REPRESENTATIVE_WINDOW[1])
+    keep = (time >= event_time + event_window[0] - 1e-9) & (time <= event_time + event_window[1] + 1e-9)
     return {name: np.asarray(channels[name])[keep] for name in REPRESENTATIVE_CHANNELS}
 
 
@@ -131,7 +130,7 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
     -------
     dict
         ``job_id``, ``status`` (``"done"`` or ``"failed"``), ``error`` (the reason or None),
-        ``wall_time`` [s] and, when done, ``stats``, ``ldd``, ``del``, ``kpi``.
+        ``wall_time`` [s] and, when done, the reductions of :func:`dlcrunner.campaign.reduce.reduce_simulation`.
     """
     from dlcrunner.campaign.reduce import reduce_simulation
     from dlcrunner.config import SimulationCase
@@ -151,10 +150,11 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
         turbine = load_turbine(payload["turbine"], [tuple(item) for item in payload["overrides"]])
         case = SimulationCase.from_dict(payload["case"], source=payload["source"])
         result = simulate(turbine, case)
+        event_window = (turbine.analysis.event_window_start, turbine.analysis.event_window_end)
         if payload["timeseries_path"]:
             write_timeseries(Path(payload["timeseries_path"]), result.channels, result.units, result.metadata())
         if payload.get("representative_path"):
-            window = representative_window(result.channels, case.event_time)
+            window = representative_window(result.channels, case.event_time, event_window)
             metadata = {
                 "units": result.units,
                 "case": case.to_dict(),
@@ -169,6 +169,7 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
             case.event_size,
             dict(turbine.fatigue.wohler_exponents),
             turbine.grid.f0,
+            event_window,
         )
         record.update(status="done", **reduced)
     except DlcError as error:

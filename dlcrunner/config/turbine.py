@@ -399,6 +399,18 @@ class Fatigue:
 
 
 @dataclass(frozen=True)
+class Analysis:
+    """Post-processing of each job: the window around the event whose loads are reduced beside the whole run's."""
+
+    event_window_start: float = parameter(
+        "s", "start of the event window, relative to the event time", default=-10.0, maximum=0.0
+    )
+    event_window_end: float = parameter(
+        "s", "end of the event window, relative to the event time", default=40.0, minimum=0.0, exclusive_minimum=True
+    )
+
+
+@dataclass(frozen=True)
 class Turbine:
     """A complete turbine template."""
 
@@ -415,6 +427,7 @@ class Turbine:
     plant: Plant = parameter("-", "wind power plant")
     solver: Solver = parameter("-", "solver")
     fatigue: Fatigue = parameter("-", "fatigue post-processing", default_factory=Fatigue)
+    analysis: Analysis = parameter("-", "event-window post-processing", default_factory=Analysis)
 
     def validate(self):
         for index, name in enumerate(self.blade.airfoil):

@@ -83,6 +83,7 @@ def comparison_table(
     dels: pd.DataFrame,
     extremes: pd.DataFrame | None = None,
     baseline_controller: str = BASELINE_CONTROLLER,
+    window: str = "run",
 ) -> pd.DataFrame:
     """Each frequency-support controller against the baseline, on identical wind: relative changes.
 
@@ -101,12 +102,15 @@ def comparison_table(
         both sides pool exactly the same seeds. The two agree when no job failed [channel unit].
     baseline_controller : str
         Name of the reference controller [-].
+    window : str
+        What ``stats`` and ``dels`` reduce, written to the ``window`` column: ``"run"`` (the whole
+        analysed run) or ``"event"`` (the event window, ``event_stats`` and ``event_del``) [-].
 
     Returns
     -------
     pandas.DataFrame
         Long format with columns channel, dlc, wind_speed, gearbox, event_size, controller, [the
-        variant's template keys], metric, baseline, value, relative_change, unit, n_pairs: one row
+        variant's template keys], window, metric, baseline, value, relative_change, unit, n_pairs: one row
         per wind speed, never pooled over wind speeds. ``metric`` is one of
 
         * ``"max"`` / ``"min"``: largest maximum / smallest minimum over the paired jobs;
@@ -134,7 +138,7 @@ def comparison_table(
     done = done_jobs(jobs)
     templates = template_key_columns(jobs)
     summary_keys = ["channel", *COMPARISON_COLUMNS, *templates]
-    columns = [*summary_keys, *COMPARISON_FIGURE_COLUMNS]
+    columns = [*summary_keys, "window", *COMPARISON_FIGURE_COLUMNS]
     units = {**CHANNEL_UNITS, **dict(zip(stats["channel"], stats["unit"], strict=True))}
     pairs = pair_with_baseline(jobs, baseline_controller)
     load_columns = ["job_id", "channel", "min", "max"]
@@ -186,6 +190,7 @@ def comparison_table(
         table["relative_change"] = table["value"].to_numpy(float) / table["baseline"].to_numpy(float) - 1.0
     table["unit"] = table["channel"].map(lambda channel: units.get(channel, ""))
     table["n_pairs"] = table["n_pairs"].astype(int)
+    table["window"] = window
     for column in ("baseline", "value", "relative_change"):
         table[column] = table[column].astype(float)
     return table[columns].sort_values([*summary_keys, "metric"], ignore_index=True, na_position="first")

@@ -203,7 +203,7 @@ class ReportContext:
     @functools.cached_property
     def comparison_rows(self) -> dict[tuple, dict]:
         """Rows of ``comparison.parquet`` by (channel, metric, dlc, wind_speed, gearbox, event_size, controller,
-        settings): one wind speed each, as the table has them."""
+        settings, window): one wind speed each, as the table has them; window ``"run"`` or ``"event"``."""
         index = {}
         for row in self.results.frames["comparison"].to_dict("records"):
             key = (
@@ -215,6 +215,7 @@ class ReportContext:
                 float(row["event_size"]),
                 row["controller"],
                 self.settings_of(row),
+                str(row.get("window", "run")),
             )
             index[key] = row
         return index

@@ -13,8 +13,9 @@ import pytest
 from click.testing import CliRunner
 
 from dlcrunner.cli import main
+from dlcrunner.results import RESULT_KINDS
 
-RESULT_FILES = ("stats", "ldd", "del", "kpi", "lifetime", "extremes", "comparison")
+RESULT_FILES = tuple(kind for kind in RESULT_KINDS if kind != "jobs")
 
 TABLE = """dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,probability
 1.2-FS,7.5;12,2,30,5,10,0.08,baseline;inertial,2dof,ultimate,1/year

@@ -16,10 +16,11 @@ def pooled(values, m=4.0):
 def test_comparison_table_pairs_identical_wind():
     table = comparison_table(make_jobs(), make_stats(), make_dels())
     assert set(table["controller"]) == {"inertial"}
-    assert list(table.columns[:10]) == [
-        "channel", "dlc", "wind_speed", "gearbox", "event_size", "controller", "metric", "baseline", "value",
-        "relative_change",
+    assert list(table.columns[:11]) == [
+        "channel", "dlc", "wind_speed", "gearbox", "event_size", "controller", "window", "metric", "baseline",
+        "value", "relative_change",
     ]  # fmt: skip
+    assert set(table["window"]) == {"run"}
 
     def figure(dlc, metric, wind_speed):
         return row(table, dlc=dlc, metric=metric, wind_speed=wind_speed)

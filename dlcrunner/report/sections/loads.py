@@ -33,6 +33,8 @@ WORST_CHANGES_IN_REPORT = 20
 """Largest relative changes the report's table lists [-]."""
 WORST_CHANGES_IN_SUMMARY = 10
 """Largest relative changes the Markdown summary lists [-]."""
+WINDOW_LABELS = {"run": "run", "event": "event window"}
+"""Reader's name of the ``window`` of a comparison row: the whole analysed run or the window around the event."""
 
 
 def design_figures(context: ReportContext) -> pd.DataFrame:
@@ -65,7 +67,7 @@ def design_changes(context: ReportContext) -> pd.DataFrame:
     magnitude = design["baseline"].abs()
     # an extreme (max or min) is measured against the channel's extremes, a DEL against its DELs
     family = design["metric"].astype(str).map(lambda metric: "extreme" if metric.startswith("extreme") else metric)
-    scale = magnitude.groupby([design["channel"], family]).transform("max").to_numpy(float)
+    scale = magnitude.groupby([design["channel"], family, design["window"]]).transform("max").to_numpy(float)
     meaningful = np.isfinite(change) & (magnitude.to_numpy(float) >= NEAR_ZERO_SHARE * scale)
     ranked = design[meaningful]
     order = np.argsort(-np.abs(ranked["relative_change"].to_numpy(float)), kind="stable")
@@ -88,6 +90,7 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
                 Cell(flag, EXCEEDS if flag else ""),
                 Cell(f"{row['channel']} [{row['unit']}]"),
                 Cell(metric_label(str(row["metric"]))),
+                Cell(WINDOW_LABELS.get(str(row["window"]), str(row["window"]))),
                 Cell(str(row["dlc"]), NOWRAP),
                 number_cell(row["wind_speed"]),
                 Cell(str(row["gearbox"])),
@@ -100,8 +103,9 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
         )
     note = (
         f"{exceeding} of {len(design)} design figures exceed {format_change(context.threshold)} (▲): design max/min "
-        f"with PSF and pooled DELs of the load channels ({', '.join(load_channels(context))}) over the jobs paired "
-        f"with the baseline on identical wind; every channel's changes are in {result_file_name('comparison')}"
+        f"with PSF and pooled DELs of the load channels ({', '.join(load_channels(context))}), of the whole run and of "
+        "the event window, over the jobs paired with the baseline on identical wind; every channel's changes are in "
+        f"{result_file_name('comparison')}"
     )
     increase = design.loc[design["relative_change"].idxmax()]
     if increase["relative_change"] > 0:
@@ -121,6 +125,7 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
         "",
         "channel",
         "figure",
+        "window",
         "DLC",
         "wind speed [m/s]",
         "gearbox",
@@ -197,7 +202,7 @@ def design_extremes_table(context: ReportContext) -> Table | None:
         for metric, at in zip(EXTREME_METRICS, (at_max, at_min), strict=True):
             wind_speed = float(at["wind_speed"])
             found = context.comparison_rows.get(
-                (channel, metric, dlc, wind_speed, gearbox, event_size, controller, settings)
+                (channel, metric, dlc, wind_speed, gearbox, event_size, controller, settings, "run")
             )
             if is_baseline:
                 changes.append(Cell("ref.", NUMBER))
@@ -276,7 +281,7 @@ def del_table(context: ReportContext) -> Table | None:
         values = np.array(collected[(channel, m, wind_speed, configuration)], dtype=float)
         value = pooled_damage_equivalent_load(values[:, 0], values[:, 1], m)
         found = context.comparison_rows.get(
-            (channel, del_metric(m), dlc, wind_speed, gearbox, event_size, controller, settings)
+            (channel, del_metric(m), dlc, wind_speed, gearbox, event_size, controller, settings, "run")
         )
         change = (
             Cell("ref.", NUMBER)
