@@ -8,10 +8,12 @@ A campaign folder holds
 
 * ``<kind>.parquet`` for every kind of :data:`RESULT_KINDS` (:func:`result_path`), long format; the
   Parquet metadata of each carries ``channel_units`` (channel → unit), ``kpi_units``
-  (:data:`KPI_UNITS`), ``dlcrunner_version`` and the command's ``tables``, ``turbine`` and
-  ``overrides``;
+  (:data:`KPI_UNITS`), ``paired_kpi_units`` (:data:`PAIRED_KPI_UNITS`), ``dlcrunner_version`` and the
+  command's ``tables``, ``turbine`` and ``overrides``;
 * ``jobs/<job_id>.json`` (:data:`JOBS_FOLDER`, :func:`job_record_path`): the record of every job as it
-  finishes, so an interrupted campaign resumes;
+  finishes, so an interrupted campaign resumes; an event job's record also carries ``kpi_series``, the
+  :data:`KPI_SERIES_CHANNELS` over the event window at :data:`KPI_SERIES_STEP` as float32 base64
+  (:func:`dlcrunner.post.paired_kpi.compact_series`), about 8 kB for the default 50 s window;
 * ``representative/<job_id>.parquet`` (:data:`REPRESENTATIVE_FOLDER`, :func:`representative_path`):
   a window around the event of the first seed of each event variant, for the report;
 * ``timeseries/<name>_<job_id>.parquet`` (:data:`TIMESERIES_FOLDER`) with ``dlc run --timeseries``.
@@ -35,6 +37,8 @@ Columns of each kind ("channel unit": the unit of the row's channel):
   window (``run`` or ``event``), then :data:`COMPARISON_FIGURE_COLUMNS`, one row per wind speed
   (never pooled over wind speeds); its ``metric`` is ``max``, ``min``, one of
   :data:`EXTREME_METRICS` or a DEL metric (:func:`del_metric`);
+* ``paired_kpi``: job_id, baseline_job_id, then :data:`PAIRED_KPI_UNITS`, one row per done support
+  event job paired with its same-seed baseline job;
 * ``event_stats``, ``event_ldd``, ``event_del`` (:data:`REDUCTION_COLUMNS`) and ``event_extremes`` (the
   columns of ``extremes``): the reductions of the event window of each event job, the window's
   absolute bounds in ``jobs``' window_start and window_end [s] (NaN without an event).
@@ -61,6 +65,7 @@ RESULT_KINDS = (
     "extremes",
     "comparison",
     *EVENT_WINDOW_KINDS,
+    "paired_kpi",
 )
 """The Parquet tables of a campaign folder, in the order ``dlc run`` writes them (``OUTDIR/<kind>.parquet``)."""
 
@@ -93,9 +98,30 @@ KPI_UNITS = {
     "energy_delivered": "MWh",
     "min_rotor_speed": "rpm",
     "recovery_power_dip": "kW",
+    "rocof_500ms": "Hz/s",
 }
 """The frequency-support figures of :func:`dlcrunner.post.kpi.support_figures` and their units, in the
 column order of ``kpi.parquet``."""
+
+PAIRED_KPI_UNITS = {
+    "delta_nadir": "Hz",
+    "delta_rocof_500ms": "Hz/s",
+    "delta_max_rocof": "Hz/s",
+    "extra_energy": "kWh",
+    "net_extra_energy": "kWh",
+    "rotor_speed_dip": "rpm",
+    "recovery_dip": "kW",
+    "recovery_dip_time": "s",
+}
+"""The figures of a support job against its same-seed baseline job (:mod:`dlcrunner.post.paired_kpi`) and
+their units, in the column order of ``paired_kpi.parquet`` after job_id and baseline_job_id."""
+
+KPI_SERIES_CHANNELS = ("plant_power", "power_electric", "rotor_speed")
+"""Channels of the compact event-window series each event job record carries (``kpi_series``) for the
+paired figures [MW, kW, rpm]."""
+
+KPI_SERIES_STEP = 0.1
+"""Sample step of the compact series: the output decimated to 10 Hz [s]."""
 
 REDUCTION_COLUMNS = {
     "stats": ("job_id", "channel", "unit", "min", "max", "mean", "std"),

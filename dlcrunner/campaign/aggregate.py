@@ -20,7 +20,15 @@ from dlcrunner.post.comparison import comparison_table
 from dlcrunner.post.extremes import characteristic_extremes
 from dlcrunner.post.lifetime import wind_class_mean_speed
 from dlcrunner.post.lifetime_table import lifetime_table
-from dlcrunner.results import EVENT_PREFIX, KPI_UNITS, REDUCTION_COLUMNS, RESULT_KINDS, result_path
+from dlcrunner.post.paired_kpi import paired_kpi_table
+from dlcrunner.results import (
+    EVENT_PREFIX,
+    KPI_UNITS,
+    PAIRED_KPI_UNITS,
+    REDUCTION_COLUMNS,
+    RESULT_KINDS,
+    result_path,
+)
 
 
 def record_frames(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
@@ -88,6 +96,8 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
         lifetime_equivalent_cycles=turbine.fatigue.lifetime_equivalent_cycles,
         combine_with_normal_production=True,
     )
+    series = {record["job_id"]: record["kpi_series"] for record in records if record.get("kpi_series")}
+    frames["paired_kpi"] = paired_kpi_table(job_table, frames["kpi"], series)
     comparisons = [
         comparison_table(job_table, frames["stats"], frames["del"], frames["extremes"], window="run"),
         comparison_table(
@@ -103,5 +113,11 @@ def write_campaign(outdir: Path, frames: dict[str, pd.DataFrame], context: dict[
     and KPI units in the metadata."""
     from dlcrunner.io.campaign import write_frame
 
-    metadata = {"channel_units": CHANNEL_UNITS, "kpi_units": KPI_UNITS, "dlcrunner_version": __version__, **context}
+    metadata = {
+        "channel_units": CHANNEL_UNITS,
+        "kpi_units": KPI_UNITS,
+        "paired_kpi_units": PAIRED_KPI_UNITS,
+        "dlcrunner_version": __version__,
+        **context,
+    }
     return [write_frame(frames[kind], result_path(outdir, kind), metadata) for kind in RESULT_KINDS]

@@ -15,6 +15,7 @@ from dlcrunner.post.event_window import DEFAULT_EVENT_WINDOW, cut_to_window, eve
 from dlcrunner.post.fatigue import damage_equivalent_load
 from dlcrunner.post.kpi import support_figures
 from dlcrunner.post.ldd import load_duration
+from dlcrunner.post.paired_kpi import compact_series
 from dlcrunner.post.stats import channel_statistics
 from dlcrunner.results import EVENT_PREFIX, LDD_LEVELS
 
@@ -95,7 +96,8 @@ def reduce_simulation(
     dict
         ``stats``, ``ldd``, ``del`` of the analysed run and ``kpi`` (None without an event); for an
         event also ``event_stats``, ``event_ldd``, ``event_del`` of the window (DEL at n_eq = its
-        length) and ``event_window``, its absolute bounds [s].
+        length), ``event_window``, its absolute bounds [s], and ``kpi_series``, the compact series of
+        :func:`dlcrunner.post.paired_kpi.compact_series` for the pairing with the baseline.
     """
     channels = result.channels
     keep = channels["time"] >= transient - 1e-9
@@ -117,6 +119,7 @@ def reduce_simulation(
         around = reduce_channels(window, result.units, wohler_exponents, analysis_duration(window["time"]))
         reduced.update({f"{EVENT_PREFIX}{kind}": rows for kind, rows in around.items()})
         reduced["event_window"] = list(bounds)
+        reduced["kpi_series"] = compact_series(kept, bounds)
     reduced["kpi"] = kpi
     return reduced
 

@@ -20,7 +20,7 @@ from joblib import Parallel, delayed
 from dlcrunner.campaign.tables import Job
 from dlcrunner.errors import DlcError, InputError
 
-RESULT_VERSION = 2  # 2: event-window reductions
+RESULT_VERSION = 3  # 2: event-window reductions; 3: rocof_500ms and the compact KPI series
 REPRESENTATIVE_CHANNELS = (
     "time",
     "wind_speed",

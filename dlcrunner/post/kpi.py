@@ -79,6 +79,44 @@ def frequency_response(time, frequency, event_time, nominal_frequency, settle_wi
     )
 
 
+ROCOF_WINDOW = 0.5
+"""Measurement window of the RoCoF KPI [s]: the 500 ms of the usual protection-relay setting."""
+
+
+def windowed_rocof(time, frequency, event_time, window=ROCOF_WINDOW) -> float:
+    """Largest rate of change of frequency over a sliding window after the event, sign kept.
+
+    Parameters
+    ----------
+    time : array_like
+        Sample times, increasing [s].
+    frequency : array_like
+        Grid frequency [Hz].
+    event_time : float
+        Time of the event [s].
+    window : float
+        Length of the measurement window [s].
+
+    Returns
+    -------
+    float
+        ``(f(t + T_w) − f(t)) / T_w`` of the largest magnitude over ``t_ev <= t <= t_end − T_w`` [Hz/s];
+        ``f(t + T_w)`` interpolated linearly between samples (exact when ``T_w`` is a multiple of the step).
+
+    Notes
+    -----
+    The steepest sample slope (``max_rocof``) is the instant after the event before any support can act,
+    the same for every controller; over 500 ms the support's first action already counts.
+    """
+    time = np.asarray(time, dtype=float)
+    frequency = np.asarray(frequency, dtype=float)
+    starts = (time >= event_time - 1e-9) & (time + window <= time[-1] + 1e-9)
+    if not starts.any():
+        return 0.0
+    rate = (np.interp(time[starts] + window, time, frequency) - frequency[starts]) / window
+    return float(rate[np.argmax(np.abs(rate))])
+
+
 def support_figures(
     time, frequency, plant_power, power_electric, rotor_speed, event_time, nominal_frequency, pre_event_window=5.0
 ) -> dict:
@@ -106,7 +144,8 @@ def support_figures(
     Returns
     -------
     dict
-        ``frequency_nadir`` [Hz], ``nadir_time`` [s after the event], ``max_rocof`` [Hz/s],
+        ``frequency_nadir`` [Hz], ``nadir_time`` [s after the event], ``max_rocof`` [Hz/s] (steepest
+        sample slope), ``rocof_500ms`` [Hz/s] (:func:`windowed_rocof`, last in the dict),
         ``steady_state_deviation`` [Hz] (mean over the last 10 s), ``energy_delivered`` [MWh]
         (plant energy above its pre-event mean from the event to the end),
         ``min_rotor_speed`` [rpm] (after the event), ``recovery_power_dip`` [kW] (lowest turbine
@@ -141,4 +180,5 @@ def support_figures(
         "energy_delivered": float(energy),
         "min_rotor_speed": float(np.min(np.asarray(rotor_speed, dtype=float)[after])),
         "recovery_power_dip": dip,
+        "rocof_500ms": windowed_rocof(time, frequency, event_time),
     }

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from dlcrunner.post.kpi import frequency_response, refined_minimum, support_figures
+from dlcrunner.post.kpi import frequency_response, refined_minimum, support_figures, windowed_rocof
 
 
 def test_parabolic_refinement_finds_an_off_grid_minimum():
@@ -59,3 +59,22 @@ def test_support_figures_of_a_parabolic_frequency_dip(event_run):
     assert event_run["max_rocof"] == pytest.approx(-0.195, abs=1e-9)
     assert event_run["steady_state_deviation"] == pytest.approx(-0.32, abs=1e-9)
     assert event_run["min_rotor_speed"] == pytest.approx(11.4, abs=1e-12)
+
+
+def test_rocof_over_500_ms_of_an_exponential_dip():
+    time = np.arange(0.0, 100.0, 0.01)
+    after = np.clip(time - 20.0, 0.0, None)
+    frequency = 50.0 - 0.3 * (1.0 - np.exp(-after / 2.0)) + 0.2 * (1.0 - np.exp(-after / 4.0))
+    # the slope falls in magnitude from the event on, so the first window is the steepest:
+    # (−0.3 (1 − e^{−0.25}) + 0.2 (1 − e^{−0.125})) / 0.5 = −0.0857182 Hz/s, against −0.1 at the instant
+    expected = (-0.3 * (1.0 - np.exp(-0.25)) + 0.2 * (1.0 - np.exp(-0.125))) / 0.5
+    assert windowed_rocof(time, frequency, 20.0) == pytest.approx(expected, rel=1e-9)
+    assert windowed_rocof(time, frequency, 20.0, window=1.0) == pytest.approx(
+        -0.3 * (1.0 - np.exp(-0.5)) + 0.2 * (1.0 - np.exp(-0.25)), rel=1e-9
+    )
+
+
+def test_support_figures_carry_the_500_ms_rocof(event_run):
+    # (f(20.5) − f(20)) / 0.5 = 0.02 (4.5² − 5²) / 0.5 on the parabola
+    assert event_run["rocof_500ms"] == pytest.approx(-0.19, abs=1e-9)
+    assert list(event_run)[-1] == "rocof_500ms"
