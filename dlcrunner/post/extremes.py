@@ -16,6 +16,36 @@ from dlcrunner.post.variants import (
 from dlcrunner.results import EXTREME_FIGURE_COLUMNS
 
 
+def design_extreme(characteristic, psf, direction: int):
+    """Design extreme: the partial safety factor applied to a load in the direction of its extreme.
+
+    Parameters
+    ----------
+    characteristic : array_like
+        Characteristic maxima (``direction = +1``) or minima (``direction = −1``) [channel unit].
+    psf : array_like
+        Partial safety factors for loads γ_f [-].
+    direction : int
+        +1 for a maximum, −1 for a minimum [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``γ_f F_k`` where the extreme lies on its own side of zero (a maximum above zero, a minimum
+        below it: a load in that direction), else ``F_k`` unchanged [channel unit].
+
+    Notes
+    -----
+    IEC 61400-1 factors the characteristic load, ``F_d = γ_f F_k``. A minimum above zero (a shaft that
+    never reverses) or a maximum below zero is no load in the direction of that extreme: multiplying it
+    by γ_f > 1 would move it towards the other extreme (a 300 kNm minimum would become a 405 kNm
+    "design minimum"), so it is kept as characteristic.
+    """
+    characteristic = np.asarray(characteristic, dtype=float)
+    factored = np.asarray(psf, dtype=float) * characteristic
+    return np.where(direction * characteristic > 0.0, factored, characteristic)
+
+
 def characteristic_extremes_by(long: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
     """Characteristic and design extremes per ``keys`` of a frame of job attributes and stats.
 
@@ -61,8 +91,8 @@ def characteristic_extremes_by(long: pd.DataFrame, keys: list[str]) -> pd.DataFr
     table["rule"] = np.where(is_event, "max_over_seeds", "mean_of_seed_extremes")
     table["characteristic_max"] = np.where(is_event, table["largest_max"], table["mean_max"])
     table["characteristic_min"] = np.where(is_event, table["smallest_min"], table["mean_min"])
-    table["design_max"] = table["psf"] * table["characteristic_max"]
-    table["design_min"] = table["psf"] * table["characteristic_min"]
+    table["design_max"] = design_extreme(table["characteristic_max"].to_numpy(float), table["psf"].to_numpy(float), +1)
+    table["design_min"] = design_extreme(table["characteristic_min"].to_numpy(float), table["psf"].to_numpy(float), -1)
     table["max_job_id"], table["max_name"] = at_max["job_id"].to_numpy(), at_max["name"].to_numpy()
     table["min_job_id"], table["min_name"] = at_min["job_id"].to_numpy(), at_min["name"].to_numpy()
     return table.reset_index()[columns]
@@ -99,8 +129,9 @@ def characteristic_extremes(jobs: pd.DataFrame, stats: pd.DataFrame) -> pd.DataF
       (rule ``"max_over_seeds"``).
 
     The characteristic minimum (torque reversals) is the same with minima: the mean of the per-seed
-    minima, or the smallest minimum. Design values are ``psf · F_k`` with the sign kept (a negative
-    minimum becomes more negative). ``max_job_id``/``max_name`` name the driving job, the seed with
+    minima, or the smallest minimum. Design values are ``psf · F_k`` for a maximum above zero and a
+    minimum below zero (a negative minimum becomes more negative); a minimum above zero or a maximum
+    below zero stays ``F_k`` (:func:`design_extreme`). ``max_job_id``/``max_name`` name the driving job, the seed with
     the largest maximum (``largest_max``); ``min_job_id``/``min_name`` the one with the smallest
     minimum. ``analysis`` and ``psf`` must be the same for all seeds of a variant (else
     ``ValueError``). See :func:`governing_extremes` for the envelope over wind speeds.
