@@ -13,6 +13,7 @@ import click
 from dlcrunner import __version__
 from dlcrunner.config import CONTROLLER_NAMES, GEARBOX_NAMES, SimulationCase, parse_override
 from dlcrunner.config.case import case_default
+from dlcrunner.config.tolerances import ABSOLUTE_FLOOR_SHARE, envelope_tolerances
 from dlcrunner.control.controllers import CONTROLLERS
 from dlcrunner.errors import DlcError, InputError, SimulationError
 
@@ -493,6 +494,25 @@ def envelope(outdir, output):
     )
 
 
+def _floor_options(command):
+    command = click.option(
+        "--atol",
+        multiple=True,
+        metavar="CHANNEL=VALUE",
+        help="Absolute floor of one channel in its unit, replacing --floor's, e.g. --atol support_torque=0.5 "
+        "[kNm]. Repeatable.",
+    )(command)
+    command = click.option(
+        "--floor",
+        type=float,
+        default=ABSOLUTE_FLOOR_SHARE,
+        show_default=True,
+        help="Absolute floor of each figure's tolerance as a share of its channel's largest |extreme| (or |lifetime "
+        "DEL|) in the envelope: a figure passes when |change| <= max(rtol |envelope|, floor x that) [-].",
+    )(command)
+    return command
+
+
 @main.command()
 @click.argument("outdir", type=click.Path(exists=True, file_okay=False, path_type=Path))
 @click.option(
@@ -502,30 +522,39 @@ def envelope(outdir, output):
     help="Envelope file from `dlc envelope`.",
 )
 @click.option("--rtol", type=float, default=0.02, show_default=True, help="Allowed relative change of each figure [-].")
+@_floor_options
 @click.option(
     "--junit", type=click.Path(dir_okay=False, path_type=Path), default=None, help="Also write a JUnit XML report."
 )
-@click.option("--show", type=int, default=15, show_default=True, help="Rows of the worst offenders to print.")
+@click.option("--show", type=int, default=15, show_default=True, help="Rows of figures to print at the most.")
+@click.option(
+    "--all", "show_all", is_flag=True, help="Print the largest changes of every figure, not only the failures."
+)
 @_reports_errors
-def check(outdir, baseline, rtol, junit, show):
+def check(outdir, baseline, rtol, floor, atol, junit, show, show_all):
     """Check a campaign against a frozen envelope: exit 0 within tolerance, 1 otherwise."""
     from dlcrunner.io.campaign import read_campaign_envelope, read_envelope
-    from dlcrunner.post.envelope import check_failed, compare_envelopes
+    from dlcrunner.post.envelope import FAILING_STATUSES, check_failed, compare_envelopes
 
-    if not (math.isfinite(rtol) and rtol >= 0):
-        raise InputError("command line", "--rtol", f"{rtol!r} must be a number >= 0")
-    comparison = compare_envelopes(read_campaign_envelope(outdir), read_envelope(baseline), rtol)
+    tolerances = envelope_tolerances(rtol, floor, atol)
+    comparison = compare_envelopes(read_campaign_envelope(outdir), read_envelope(baseline), **tolerances)
     if junit is not None:
         from dlcrunner.io.junit import write_junit
 
         write_junit(comparison, junit, rtol)
     failed = check_failed(comparison)
     counts = comparison["status"].value_counts().to_dict()
-    worst = comparison.head(show).copy()
-    worst["relative_change"] = worst["relative_change"].map(lambda v: f"{v:+.2%}")
-    click.echo(worst.to_string(index=False, float_format=lambda v: f"{v:.5g}"))
+    shown = comparison if show_all else comparison[comparison["status"].isin(FAILING_STATUSES)]
+    if shown.empty:
+        click.echo("no figure outside tolerance (--all prints the largest changes)")
+    else:
+        worst = shown.head(show).copy()
+        worst["relative_change"] = worst["relative_change"].map(lambda v: f"{v:+.2%}")
+        click.echo(worst.to_string(index=False, float_format=lambda v: f"{v:.5g}"))
+        if len(shown) > len(worst):
+            click.echo(f"… {len(shown) - len(worst)} more (--show N prints more)")
     summary = ", ".join(f"{counts.get(k, 0)} {k}" for k in ("pass", "fail", "missing", "new"))
-    click.echo(f"envelope check (rtol {rtol:.2%}): {summary} -> {'FAILED' if failed else 'passed'}")
+    click.echo(f"envelope check (rtol {rtol:.2%}, floor {floor:g}): {summary} -> {'FAILED' if failed else 'passed'}")
     if failed:
         sys.exit(EXIT_FAILED)
 
@@ -561,8 +590,9 @@ def check(outdir, baseline, rtol, junit, show):
 @click.option(
     "--rtol", type=float, default=0.02, show_default=True, help="Tolerance of the envelope check, as `dlc check` [-]."
 )
+@_floor_options
 @_reports_errors
-def report(outdir, output, markdown, baseline, threshold, rtol):
+def report(outdir, output, markdown, baseline, threshold, rtol, floor, atol):
     """Write a self-contained HTML report of a campaign (plots embedded, no network) and a Markdown summary."""
     from dlcrunner.io.campaign import read_campaign_envelope, read_envelope
     from dlcrunner.io.report import read_campaign_results, read_report_template, write_text_atomic
@@ -572,12 +602,11 @@ def report(outdir, output, markdown, baseline, threshold, rtol):
 
     if not (math.isfinite(threshold) and threshold >= 0):
         raise InputError("command line", "--threshold", f"{threshold!r} must be a number >= 0")
-    if not (math.isfinite(rtol) and rtol >= 0):
-        raise InputError("command line", "--rtol", f"{rtol!r} must be a number >= 0")
+    tolerances = envelope_tolerances(rtol, floor, atol)
     results = read_campaign_results(outdir)
     envelope_check = None
     if baseline is not None:
-        envelope_check = compare_envelopes(read_campaign_envelope(outdir), read_envelope(baseline), rtol)
+        envelope_check = compare_envelopes(read_campaign_envelope(outdir), read_envelope(baseline), **tolerances)
     document = build_report(
         results,
         threshold=threshold,

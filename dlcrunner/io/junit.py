@@ -19,7 +19,8 @@ def write_junit(comparison: pd.DataFrame, path: Path, rtol: float, suite_name: s
         if row.status in FAILING_STATUSES:
             text = (
                 f"{row.kind} {row.channel} [{row.unit}] {row.key}: baseline {row.baseline:.6g}, now {row.value:.6g}, "
-                f"change {row.relative_change:+.2%} (tolerance ±{rtol:.2%})"
+                f"change {row.relative_change:+.2%} (tolerance ±{row.tolerance:.6g} {row.unit}: rtol {rtol:.2%} "
+                "or the absolute floor)"
                 if row.status == "fail"
                 else f"{row.kind} {row.channel} {row.key}: in the baseline envelope but not computed now"
             )

@@ -76,7 +76,13 @@ def campaign_envelope(extremes: pd.DataFrame, lifetime: pd.DataFrame) -> pd.Data
     return envelope[envelope["value"].notna()].reset_index(drop=True)[ENVELOPE_COLUMNS]
 
 
-def compare_envelopes(current: pd.DataFrame, baseline: pd.DataFrame, rtol: float) -> pd.DataFrame:
+def compare_envelopes(
+    current: pd.DataFrame,
+    baseline: pd.DataFrame,
+    rtol: float,
+    floor: float = 0.0,
+    atol: dict[str, float] | None = None,
+) -> pd.DataFrame:
     """Compare a new envelope with a frozen one.
 
     Parameters
@@ -85,31 +91,52 @@ def compare_envelopes(current: pd.DataFrame, baseline: pd.DataFrame, rtol: float
         Envelope tables (``ENVELOPE_COLUMNS``) [-].
     rtol : float
         Allowed relative change |value/baseline − 1| [-].
+    floor : float
+        Absolute floor as a share of the channel's scale in the frozen envelope: the largest |baseline|
+        of its extremes (max and min together) for an extreme, of its lifetime DELs for a DEL [-]; 0 for
+        none.
+    atol : dict of float, optional
+        Absolute floor per channel, replacing ``floor``'s for that channel [channel unit].
 
     Returns
     -------
     DataFrame
         One row per baseline figure and per new one: ``kind, channel, key, unit, baseline, value,
-        relative_change, status`` with status ``pass`` (within tolerance), ``fail`` (outside it),
-        ``missing`` (in the baseline, not computed now; a failure) or ``new`` (not in the
+        relative_change, tolerance, status`` with status ``pass`` (within tolerance), ``fail`` (outside
+        it), ``missing`` (in the baseline, not computed now; a failure) or ``new`` (not in the
         baseline; informative), sorted worst first.
+
+    Notes
+    -----
+    A figure passes when ``|value − baseline| <= tolerance = max(rtol |baseline|, floor_abs)``, with
+    ``floor_abs = atol[channel]`` when given, else ``floor`` × the channel's scale:
+    a figure near zero (a support torque's minimum of −0.07 kNm beside maxima of tens of kNm) is held
+    to an absolute change, where a relative one means nothing.
     """
     merged = baseline.merge(
         current, on=["kind", "channel", "key"], how="outer", suffixes=("_baseline", ""), indicator=True
     )
     merged["unit"] = merged["unit"].fillna(merged["unit_baseline"])
     merged = merged.rename(columns={"value_baseline": "baseline"})
-    scale = np.abs(merged["baseline"].to_numpy(dtype=float))
-    difference = merged["value"].to_numpy(dtype=float) - merged["baseline"].to_numpy(dtype=float)
+    reference = merged["baseline"].to_numpy(dtype=float)
+    scale = np.abs(reference)
+    family = merged["kind"].astype(str).map(lambda kind: "extreme" if kind.startswith("extreme") else kind)
+    channel_scale = pd.Series(scale).groupby([family, merged["channel"]]).transform("max").to_numpy(float)
+    absolute = np.nan_to_num(floor * channel_scale)
+    for channel, value in (atol or {}).items():
+        absolute = np.where(merged["channel"].to_numpy() == channel, float(value), absolute)
+    difference = merged["value"].to_numpy(dtype=float) - reference
     with np.errstate(divide="ignore", invalid="ignore"):
         relative = np.where(scale > 0.0, difference / scale, np.where(difference == 0.0, 0.0, np.inf))
+    tolerance = np.maximum(rtol * scale, absolute)
     merged["relative_change"] = relative
-    status = np.where(np.abs(relative) <= rtol, "pass", "fail")
+    merged["tolerance"] = tolerance
+    status = np.where(np.abs(difference) <= tolerance, "pass", "fail")
     status = np.where(merged["_merge"] == "left_only", "missing", status)
     status = np.where(merged["_merge"] == "right_only", "new", status)
     merged["status"] = status
     order = np.argsort(-np.nan_to_num(np.abs(relative), nan=np.inf), kind="stable")
-    columns = ["kind", "channel", "key", "unit", "baseline", "value", "relative_change", "status"]
+    columns = ["kind", "channel", "key", "unit", "baseline", "value", "relative_change", "tolerance", "status"]
     return merged.iloc[order][columns].reset_index(drop=True)
 
 

@@ -104,3 +104,27 @@ def test_expand_prints_the_job_matrix(tmp_path):
     assert len(output.strip().splitlines()) == 1 + 7
     code, output = dlc("expand", SMOKE, "--format", "parquet", "-o", tmp_path / "jobs.parquet")
     assert code == 0 and len(pd.read_parquet(tmp_path / "jobs.parquet")) == 7
+
+
+def test_check_prints_only_the_failures_by_default(smoke, tmp_path):
+    code, output = dlc("check", smoke / "out", "--baseline", smoke / "envelope.parquet")
+    assert code == 0 and "no figure outside tolerance" in output
+    assert "lss_torque" not in output  # no table of passing figures
+    code, output = dlc("check", smoke / "out", "--baseline", smoke / "envelope.parquet", "--all", "--show", 3)
+    assert code == 0 and len([line for line in output.splitlines() if "pass" in line.split()]) == 3
+    frozen = pd.read_parquet(smoke / "envelope.parquet")
+    moved = frozen.copy()
+    target = moved.index[(moved["kind"] == "extreme_max") & (moved["channel"] == "lss_torque")][0]
+    moved.loc[target, "value"] *= 0.9  # the campaign's figure is now 11 % above this envelope
+    moved.to_parquet(tmp_path / "moved.parquet")
+    code, output = dlc("check", smoke / "out", "--baseline", tmp_path / "moved.parquet")
+    assert code == 1 and "1 fail" in output
+    rows = [line for line in output.splitlines() if line.split()[:1] == ["extreme_max"]]
+    assert len(rows) == 1 and "lss_torque" in rows[0] and "fail" in rows[0]
+
+
+def test_check_names_a_bad_absolute_floor(smoke):
+    code, output = dlc("check", smoke / "out", "--baseline", smoke / "envelope.parquet", "--atol", "lss_torq=5")
+    assert code == 2 and "--atol" in output and "lss_torq=5" in output and "unknown channel" in output
+    code, output = dlc("check", smoke / "out", "--baseline", smoke / "envelope.parquet", "--atol", "lss_torque=-1")
+    assert code == 2 and "number >= 0" in output

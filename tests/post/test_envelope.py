@@ -73,3 +73,30 @@ def test_a_zero_baseline_that_moves_fails_and_only_pass_and_new_do_not_fail_the_
     assert moved["status"].tolist() == ["fail"] and math.isinf(moved["relative_change"].iloc[0])
     passing = envelope(("lifetime_del", "gen_torque", "m=4", "kNm", 0.0), ("extreme_max", "thrust", "a", "kN", 1.0))
     assert not check_failed(compare_envelopes(passing, baseline, rtol=0.02))
+
+
+def test_a_figure_near_zero_is_held_to_an_absolute_floor():
+    baseline = envelope(
+        ("extreme_max", "support_torque", "a", "kNm", 30.0),
+        ("extreme_min", "support_torque", "a", "kNm", -0.069),
+        ("extreme_max", "lss_torque", "a", "kNm", 1000.0),
+    )
+    current = envelope(
+        ("extreme_max", "support_torque", "a", "kNm", 30.0),
+        ("extreme_min", "support_torque", "a", "kNm", -0.048),  # −31 % of a figure near zero
+        ("extreme_max", "lss_torque", "a", "kNm", 1030.0),  # +3 %
+    )
+
+    def status(**tolerances):
+        comparison = compare_envelopes(current, baseline, rtol=0.02, **tolerances)
+        return {(row.kind, row.channel): (row.status, row.tolerance) for row in comparison.itertuples()}
+
+    assert status()[("extreme_min", "support_torque")] == ("fail", pytest.approx(0.02 * 0.069))
+    # 1 % of the channel's largest |extreme| (30 kNm, its maximum): 0.3 kNm > |−0.048 + 0.069| = 0.021 kNm
+    floored = status(floor=0.01)
+    assert floored[("extreme_min", "support_torque")] == ("pass", pytest.approx(0.3))
+    # the floor of the large figure (10 kNm) stays below its relative tolerance (20 kNm): +30 kNm still fails
+    assert floored[("extreme_max", "lss_torque")] == ("fail", pytest.approx(20.0))
+    # a channel's own absolute floor replaces the share
+    strict = status(floor=0.01, atol={"support_torque": 0.01})
+    assert strict[("extreme_min", "support_torque")] == ("fail", pytest.approx(0.01))
