@@ -30,6 +30,11 @@ from dlcrunner.results import (
     result_path,
 )
 
+EVENT_ANALYSES = ("fatigue", "ultimate")
+"""Analyses whose events per year enter the lifetime: an event classed ``ultimate`` for its extremes still
+does its fatigue damage N times a year; the lifetime's event groups (with the normal production of the same
+controller and gearbox) tell what the support costs against the same events without it."""
+
 
 def record_frames(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
     """Long-format frames of the reductions of the done job records, in order, keyed by kind.
@@ -95,6 +100,7 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
         lifetime_years=turbine.fatigue.lifetime_years,
         lifetime_equivalent_cycles=turbine.fatigue.lifetime_equivalent_cycles,
         combine_with_normal_production=True,
+        event_analyses=EVENT_ANALYSES,
     )
     series = {record["job_id"]: record["kpi_series"] for record in records if record.get("kpi_series")}
     frames["paired_kpi"] = paired_kpi_table(job_table, frames["kpi"], series)

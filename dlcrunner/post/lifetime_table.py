@@ -62,6 +62,7 @@ def lifetime_table(
     shape: float = 2.0,
     lifetime_equivalent_cycles: float = 1e7,
     combine_with_normal_production: bool = False,
+    event_analyses: tuple[str, ...] = ("fatigue",),
 ) -> pd.DataFrame:
     """Lifetime damage-equivalent loads per channel, S-N slope and configuration.
 
@@ -84,6 +85,10 @@ def lifetime_table(
         normal production; event_size ≠ 0: those events alone). True: the rows of event_size ≠ 0
         also include the normal production (event_size 0) of the same controller, gearbox and
         template keys, the lifetime of a turbine in normal production that also sees these events [-].
+    event_analyses : tuple of str
+        Analyses whose event jobs (counted in events per year) enter the lifetime: ``("fatigue",)``
+        by default; ``("fatigue", "ultimate")`` also counts the fatigue damage of events classed for
+        their extremes, which N events a year do whatever their analysis (the price of the service) [-].
 
     Returns
     -------
@@ -97,7 +102,8 @@ def lifetime_table(
 
     Notes
     -----
-    Jobs entering a lifetime: ``analysis == "fatigue"``, split by :func:`lifetime_weights` into
+    Jobs entering a lifetime: ``analysis == "fatigue"``, and events of ``event_analyses``, split by
+    :func:`lifetime_weights` into
 
     * normal production: ``share_i = P_bin(V_i) · probability_i``, with the Weibull bin
       probability of the job's wind speed among the distinct wind speeds of the normal-production
@@ -122,7 +128,8 @@ def lifetime_table(
     templates = template_key_columns(jobs)
     configuration = [*LIFETIME_COLUMNS, *templates]
     wind_configuration = ["controller", "gearbox", *templates]
-    jobs = jobs[jobs["analysis"] == "fatigue"].reset_index(drop=True)
+    counted = (jobs["analysis"] == "fatigue") | (lifetime_weights(jobs)[0] & jobs["analysis"].isin(event_analyses))
+    jobs = jobs[counted.to_numpy(bool)].reset_index(drop=True)
     is_event, weight = lifetime_weights(jobs)
     jobs["is_event"] = is_event
     if np.any(np.isnan(weight)):

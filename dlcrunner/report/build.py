@@ -1,4 +1,4 @@
-"""The report: its six sections built from one context, and the Markdown summary's content.
+"""The report: its seven sections built from one context, and the Markdown summary's content.
 
 Each section is a module of :mod:`dlcrunner.report.sections` computed from a
 :class:`dlcrunner.report.context.ReportContext` (the campaign tables with the keys, labels and
@@ -23,6 +23,7 @@ from dlcrunner.report.sections.event import event_section
 from dlcrunner.report.sections.frequency_support import frequency_section, kpi_headline_table
 from dlcrunner.report.sections.load_duration import load_duration_section
 from dlcrunner.report.sections.loads import loads_section
+from dlcrunner.report.sections.trade_off import trade_off_section
 
 
 def build_report(
@@ -50,10 +51,12 @@ def build_report(
     """
     context = ReportContext(results, threshold)
     frequency, headlines = frequency_section(context)
+    trade_off, trade_off_table = trade_off_section(context)
     loads, summary_worst, worst_note = loads_section(context)
     sections = (
         campaign_section(context),
         frequency,
+        trade_off,
         event_section(context),
         load_duration_section(context),
         loads,
@@ -71,6 +74,7 @@ def build_report(
         worst_changes=summary_worst,
         worst_changes_note=worst_note,
         kpi_headline=kpi_headline_table(context, headlines) if headlines else None,
+        trade_off=trade_off_table,
         envelope_verdict=envelope_verdict(envelope_check, rtol, baseline_name or "the envelope")
         if envelope_check is not None
         else None,

@@ -12,7 +12,7 @@ from typing import Any
 import pandas as pd
 
 from dlcrunner.channels import CHANNEL_UNITS
-from dlcrunner.results import KPI_UNITS
+from dlcrunner.results import KPI_UNITS, PAIRED_KPI_UNITS
 
 
 @dataclass(frozen=True)
@@ -71,3 +71,8 @@ class CampaignResults:
         """Unit of a frequency-support figure from the campaign metadata, else the KPI schema [-]."""
         units = self.metadata.get("kpi_units") or {}
         return units.get(kpi) or KPI_UNITS.get(kpi, "-")
+
+    def paired_kpi_unit(self, name: str) -> str:
+        """Unit of a paired support figure from the campaign metadata, else the schema [-]."""
+        units = self.metadata.get("paired_kpi_units") or {}
+        return units.get(name) or PAIRED_KPI_UNITS.get(name, "-")

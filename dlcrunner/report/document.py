@@ -137,6 +137,8 @@ class Summary:
         What the worst-changes table covers (metrics, threshold, what was left out) [-].
     kpi_headline : Table or None
         Frequency-support figures per controller; None without event jobs [-].
+    trade_off : Table or None
+        Cost versus benefit per wind speed and support setting; None without paired support jobs [-].
     envelope_verdict : str or None
         The envelope check's one-line verdict; None without ``--baseline`` [-].
     envelope_offenders : Table or None
@@ -149,6 +151,7 @@ class Summary:
     worst_changes: Table | None = None
     worst_changes_note: str = ""
     kpi_headline: Table | None = None
+    trade_off: Table | None = None
     envelope_verdict: str | None = None
     envelope_offenders: Table | None = None
 
@@ -164,7 +167,7 @@ class Report:
     subtitle : str
         Campaign folder, turbine and version line under the title [-].
     sections : tuple of Section
-        Sections 1–6 in order [-].
+        Sections 1–7 in order [-].
     summary : Summary
         The Markdown summary's content [-].
     """

@@ -292,3 +292,98 @@ def panels_in_rows(panels: Sequence[Panel], n_columns: int = MAX_PANEL_COLUMNS) 
     """Arrange ``panels`` in rows of at most ``n_columns`` (fewer when there are fewer panels)."""
     width = max(1, min(n_columns, len(panels)))
     return [list(panels[start : start + width]) for start in range(0, len(panels), width)]
+
+
+@dataclass(frozen=True)
+class Point:
+    """One marker of a trade-off panel: a controller setting on one gearbox model.
+
+    Parameters
+    ----------
+    label : str
+        Legend text (controller with its template keys) [-].
+    colour : str
+        Colour of the controller [-].
+    marker : str
+        Marker of the controller's template-key set [-].
+    fill : str
+        Matplotlib fill style of the gearbox model: ``full``, ``none`` (open), ``left``, … in the
+        campaign's gearbox order (:data:`GEARBOX_FILL_STYLES`) [-].
+    x, y : float
+        Benefit and cost, in the panel's axis units [axis units].
+    rank : int
+        Rank of the gearbox model: each further model is drawn a size larger, so that an open marker
+        rings a filled one at the same place [-].
+    """
+
+    label: str
+    colour: str
+    marker: str
+    fill: str
+    x: float
+    y: float
+    rank: int = 0
+
+
+GEARBOX_FILL_STYLES = ("full", "none", "left", "bottom", "right", "top")
+"""Marker fill of each gearbox model in a trade-off plot, in the campaign's gearbox order."""
+
+
+def scatter_grid_figure(
+    panels: Sequence[tuple[str, Sequence[Point]]], x_label: str, y_label: str, gearboxes: Sequence[str] = ()
+) -> str:
+    """Trade-off panels (benefit on x, cost on y, zero lines drawn) with one legend below, as a base64 PNG.
+
+    Parameters
+    ----------
+    panels : sequence of (str, sequence of Point)
+        Title and points of each panel, in rows of at most :data:`MAX_PANEL_COLUMNS` [-].
+    x_label, y_label : str
+        Axis labels with their units [-].
+    gearboxes : sequence of str
+        Gearbox models in the order of :data:`GEARBOX_FILL_STYLES`, listed in the legend when several [-].
+    """
+    rows = panels_in_rows(list(panels))
+    n_columns = max(len(row) for row in rows) if rows else 1
+    height = PANEL_HEIGHT * max(1, len(rows)) * 1.15 + LEGEND_HEIGHT + 0.3
+    figure = Figure(figsize=(FIGURE_WIDTH, height), layout="constrained")
+    axes_grid = figure.subplots(max(1, len(rows)), n_columns, squeeze=False)
+    handles: dict[str, Line2D] = {}
+    for row_index, row in enumerate(rows):
+        for column_index in range(n_columns):
+            axes = axes_grid[row_index][column_index]
+            if column_index >= len(row):
+                axes.set_visible(False)
+                continue
+            title, points = row[column_index]
+            axes.axhline(0.0, color="#999999", linewidth=0.6)
+            axes.axvline(0.0, color="#999999", linewidth=0.6)
+            for point in sorted(points, key=lambda p: -p.rank):
+                axes.plot(
+                    [point.x],
+                    [point.y],
+                    linestyle="none",
+                    marker=point.marker,
+                    markersize=5.5 + 3.0 * point.rank,
+                    markeredgecolor=point.colour,
+                    markerfacecolor=point.colour,
+                    fillstyle=point.fill,
+                )
+                handles.setdefault(point.label, _legend_handle(point.label, point.colour, "none", point.marker))
+            if not points:
+                axes.text(0.5, 0.5, "no pairs", transform=axes.transAxes, ha="center", va="center", fontsize=7)
+            axes.set_title(title, fontsize=8)
+            axes.tick_params(labelsize=7)
+            axes.grid(True, linewidth=0.3, color="#cccccc")
+            axes.set_xlabel(x_label, fontsize=7.5)
+            if column_index == 0:
+                axes.set_ylabel(y_label, fontsize=7.5)
+    legend = list(handles.values())
+    if len(gearboxes) > 1:
+        for gearbox, fill in zip(gearboxes, GEARBOX_FILL_STYLES, strict=False):
+            handle = _legend_handle(gearbox, NEUTRAL_COLOUR, "none", "o")
+            handle.set_fillstyle(fill)
+            legend.append(handle)
+    if legend:
+        figure.legend(handles=legend, loc="outside lower center", ncols=min(3, len(legend)), fontsize=7, frameon=False)
+    return figure_to_base64_png(figure)

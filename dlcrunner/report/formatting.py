@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from dlcrunner.channels import CHANNEL_INDEX
+from dlcrunner.channels import CHANNEL_BY_NAME, CHANNEL_INDEX
 from dlcrunner.report.document import EXCEEDS, NUMBER, RELIEF, Cell
 from dlcrunner.results import DEL_METRIC_PREFIX
 
@@ -128,3 +128,40 @@ def metric_label(metric: str) -> str:
 def channel_sort_key(channel: str) -> tuple:
     """Glossary order, then unknown channels by name."""
     return (CHANNEL_INDEX.get(channel, len(CHANNEL_INDEX)), channel)
+
+
+CHANNEL_LABELS = {
+    "time": "time",
+    "wind_speed": "wind speed",
+    "rotor_speed": "rotor speed",
+    "generator_speed": "generator speed",
+    "pitch": "pitch angle",
+    "tip_speed_ratio": "tip-speed ratio",
+    "aero_torque": "aerodynamic torque",
+    "aero_power": "aerodynamic power",
+    "lss_torque": "LSS torque",
+    "gen_torque": "generator torque (HSS)",
+    "support_torque": "support torque (HSS)",
+    "power_electric": "electrical power",
+    "thrust": "rotor thrust",
+    "grid_frequency": "grid frequency",
+    "plant_power": "plant power",
+    "tower_top_side_moment": "tower-top side-to-side moment",
+}
+"""Short reader's names of the glossary channels (:mod:`dlcrunner.channels`) for axis labels and tables."""
+
+
+def channel_label(channel: str, unit: str | None = None) -> str:
+    """``LSS torque [kNm]``: the channel's short name, else its glossary description, else its name, and the unit.
+
+    Parameters
+    ----------
+    channel : str
+        Glossary channel name [-].
+    unit : str or None
+        Unit to show; None takes the glossary's [-].
+    """
+    glossary = CHANNEL_BY_NAME.get(channel)
+    name = CHANNEL_LABELS.get(channel) or (glossary.description if glossary else channel)
+    unit = unit if unit is not None else (glossary.unit if glossary else "-")
+    return f"{name} [{unit}]"

@@ -16,6 +16,8 @@ FAILED_JOB_ROWS = 20
 """Failed jobs listed at most; the rest are counted."""
 KPI_ROWS = 30
 """Rows of the frequency-support headline at most."""
+TRADE_OFF_ROWS = 40
+"""Rows of the cost-versus-benefit table at most."""
 TRUNCATION_NOTE = "\n\n_… summary cut to fit a pull-request comment; the HTML report has everything._\n"
 
 
@@ -48,7 +50,7 @@ def markdown_table(table: Table, max_rows: int, what: str = "rows") -> str:
     return "\n".join(lines)
 
 
-def _render(summary: Summary, failed_rows: int, kpi_rows: int) -> str:
+def _render(summary: Summary, failed_rows: int, kpi_rows: int, trade_off_rows: int = TRADE_OFF_ROWS) -> str:
     parts = [f"## {summary.title}", "", f"**Campaign:** {summary.campaign_line}", ""]
     parts.append("### Failed jobs")
     if summary.failed_jobs is None:
@@ -65,6 +67,12 @@ def _render(summary: Summary, failed_rows: int, kpi_rows: int) -> str:
         parts.append("No event jobs in this campaign.")
     else:
         parts.append(markdown_table(summary.kpi_headline, kpi_rows))
+    parts += ["", "### Cost versus benefit per wind speed"]
+    if summary.trade_off is None:
+        parts.append("No support job paired with a baseline job of the same seed.")
+    else:
+        parts += [f"_{_cell_text(summary.trade_off.caption, 1000)}_", ""]
+        parts.append(markdown_table(summary.trade_off, trade_off_rows))
     if summary.envelope_verdict is not None:
         parts += ["", "### Envelope check", f"**{summary.envelope_verdict}**"]
         if summary.envelope_offenders is not None:
@@ -91,7 +99,7 @@ def render_markdown(summary: Summary, limit: int = CHARACTER_LIMIT) -> str:
     for failed_rows, kpi_rows in ((5, 10), (0, 0)):
         if len(text) < limit:
             break
-        text = _render(summary, failed_rows, kpi_rows)
+        text = _render(summary, failed_rows, kpi_rows, kpi_rows)
     if len(text) >= limit:
         text = text[: limit - len(TRUNCATION_NOTE) - 1] + TRUNCATION_NOTE
     return text

@@ -16,6 +16,7 @@ def series_panel(
     jobs: list[JobRow],
     channel: str,
     title: str,
+    window: tuple[float, float] | None = None,
 ) -> figures.Panel:
     """A panel of ``channel`` against the time after the event for representative ``jobs``.
 
@@ -30,6 +31,8 @@ def series_panel(
         Channel plotted [-].
     title : str
         Panel title [-].
+    window : tuple of float, optional
+        Only the samples from ``window[0]`` to ``window[1]`` after the event (a zoom) [s].
     """
     lines, missing = [], []
     for job in sorted(jobs, key=lambda j: context.variant_sort_key(j.variant)):
@@ -38,12 +41,14 @@ def series_panel(
             missing.append(context.missing_message(job))
             continue
         frame = series.frame
+        after = frame["time"].to_numpy(float) - job.event_time
+        keep = slice(None) if window is None else (after >= window[0] - 1e-9) & (after <= window[1] + 1e-9)
         lines.append(
             figures.PlotLine(
                 context.variant_label(job.variant),
                 context.style(job.variant),
-                frame["time"].to_numpy(float) - job.event_time,
-                frame[channel].to_numpy(float),
+                after[keep],
+                frame[channel].to_numpy(float)[keep],
                 **context.legend_parts(job.variant),
             )
         )

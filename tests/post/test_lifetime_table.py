@@ -61,3 +61,16 @@ def test_campaign_schema_flags_events_per_year_in_the_probability_column():
     jobs["events_per_year"] = is_event
     expected = lifetime_table(make_jobs(), make_dels(), "II")
     pd.testing.assert_frame_equal(lifetime_table(jobs, make_dels(), "II"), expected)
+
+
+def test_events_classed_ultimate_enter_the_lifetime_when_asked():
+    jobs, dels = make_jobs(), make_dels()
+    as_fatigue = lifetime_table(jobs, dels, "II", combine_with_normal_production=True)
+    ultimate = jobs.assign(analysis=np.where(jobs["dlc"] == "E1", "ultimate", jobs["analysis"]))
+    default = lifetime_table(ultimate, dels, "II", combine_with_normal_production=True)
+    assert set(default["event_size"]) == {0.0}  # an ultimate event is left out by default
+    counted = lifetime_table(
+        ultimate, dels, "II", combine_with_normal_production=True, event_analyses=("fatigue", "ultimate")
+    )
+    # the same damage as the events classed fatigue: N events a year damage the shaft whatever their analysis
+    pd.testing.assert_frame_equal(counted, as_fatigue)

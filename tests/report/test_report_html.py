@@ -9,6 +9,7 @@ PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 SECTION_TITLES = (
     "Campaign",
     "Frequency support",
+    "Cost versus benefit",
     "Time series around the event",
     "Load-duration distributions",
     "Extremes and fatigue",

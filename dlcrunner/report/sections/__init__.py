@@ -2,10 +2,11 @@
 
 1. :mod:`.campaign`: what ran, what failed and why, how long it took;
 2. :mod:`.frequency_support`: grid frequency after the event and the KPI tables;
-3. :mod:`.event`: torques (and the tower-top moment) around the event;
-4. :mod:`.load_duration`: load-duration distributions;
-5. :mod:`.loads`: design extremes, DELs and lifetime DELs against the baseline;
-6. :mod:`.envelope`: the envelope check with ``--baseline``.
+3. :mod:`.trade_off`: cost (event-window loads) versus benefit (nadir, energy) per wind speed;
+4. :mod:`.event`: torques, speeds and powers around the event;
+5. :mod:`.load_duration`: load-duration distributions;
+6. :mod:`.loads`: design extremes, DELs and lifetime DELs against the baseline;
+7. :mod:`.envelope`: the envelope check with ``--baseline``.
 
 Each builds its :class:`dlcrunner.report.document.Section` from a
 :class:`dlcrunner.report.context.ReportContext` (the envelope section from the check's table);

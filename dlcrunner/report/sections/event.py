@@ -1,18 +1,23 @@
-"""Section 3 of the report: generator torque, LSS torque (and the tower-top moment) around the event (Fig. 10)."""
+"""Section 4 of the report: torques (tower-top moment), rotor speed, powers and pitch around the event (Fig. 10)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from dlcrunner.config import GEARBOX_NAMES
 from dlcrunner.report import figures
 from dlcrunner.report.context import TOWER_TOP_SIDE_MOMENT, JobRow, ReportContext
 from dlcrunner.report.document import Block, Figure, Note, Section
-from dlcrunner.report.formatting import format_change, rank
+from dlcrunner.report.formatting import channel_label, format_change
 from dlcrunner.report.representative import missing_notes, representative_by_figure, series_panel
 
 EVENT_TORQUE_CHANNELS = ("gen_torque", "lss_torque")
 """Torques plotted around the event (the study's Fig. 10), before the tower-top moment."""
+
+EVENT_RESPONSE_CHANNELS = ("rotor_speed", "power_electric", "plant_power", "pitch")
+"""What the turbine and the plant do around the event, plotted beside the torques."""
+
+EVENT_PANEL_COLUMNS = 2
+"""Panels per row of the event figure [-]."""
 
 
 def _peak_after_event(context: ReportContext, job: JobRow, channel: str) -> float | None:
@@ -65,14 +70,18 @@ def _event_reading(context: ReportContext, by_figure: dict) -> str:
 
 
 def event_section(context: ReportContext) -> Section:
-    """Section 3: generator torque, LSS torque (and the tower-top side moment) around the event (study Fig. 10)."""
+    """Section 4: torques (tower-top side moment), rotor speed, powers and pitch around the event (study Fig. 10)."""
     title = "Time series around the event"
     if not context.event_jobs:
         return Section("event-time-series", title, "No event jobs in this campaign: no time series around an event.")
     tower_present = any(
         TOWER_TOP_SIDE_MOMENT in series.frame.columns for series in context.results.representative.values()
     )
-    channels = [*EVENT_TORQUE_CHANNELS, *([TOWER_TOP_SIDE_MOMENT] if tower_present else [])]
+    channels = [
+        *EVENT_TORQUE_CHANNELS,
+        *([TOWER_TOP_SIDE_MOMENT] if tower_present else []),
+        *EVENT_RESPONSE_CHANNELS,
+    ]
     by_figure = representative_by_figure(context)
     blocks: list[Block] = []
     if not tower_present:
@@ -85,27 +94,17 @@ def event_section(context: ReportContext) -> Section:
         )
     for group, cases in by_figure.items():
         for case, jobs in cases.items():
-            gearboxes = sorted({job.variant.gearbox for job in jobs}, key=lambda g: rank(g, GEARBOX_NAMES))
-            grid = []
-            for row_index, channel in enumerate(channels):
-                grid.append(
-                    [
-                        series_panel(
-                            context,
-                            [job for job in jobs if job.variant.gearbox == gearbox],
-                            channel,
-                            f"{context.case_label(case)}, {gearbox} drivetrain" if row_index == 0 else "",
-                        )
-                        for gearbox in gearboxes
-                    ]
-                )
-            y_labels = [f"{channel} [{context.results.channel_unit(channel)}]" for channel in channels]
-            image = figures.panel_grid_figure(grid, "time after the event [s]", y_labels, share_y_in_rows=True)
+            panels = [
+                series_panel(context, jobs, channel, channel_label(channel, context.results.channel_unit(channel)))
+                for channel in channels
+            ]
+            grid = figures.panels_in_rows(panels, EVENT_PANEL_COLUMNS)
+            image = figures.panel_grid_figure(grid, "time after the event [s]", [""] * len(grid))
             caption = (
-                f"Generator electromagnetic torque (gen_torque, HSS), LSS torque"
-                f"{' and tower-top side-to-side moment' if tower_present else ''} around the event, "
-                f"{context.case_label(case)}, {context.figure_group_label(group)}: first seed of each variant, "
-                "one column per gearbox model. Colour: controller; marker: template keys."
+                f"Around the event, {context.case_label(case)}, {context.figure_group_label(group)}: "
+                f"{', '.join(channel_label(channel).rsplit(' [', 1)[0] for channel in channels)}; first seed of "
+                "each variant, every gearbox model on the same axes (the study's Fig. 10). Colour: controller; "
+                "line style: gearbox model; marker: template keys."
             )
             blocks.append(Figure(image, caption))
             blocks += missing_notes(context, jobs, f"{context.case_label(case)}, {context.figure_group_label(group)}")

@@ -13,6 +13,7 @@ from dlcrunner.report import figures
 from dlcrunner.report.context import JobRow, ReportContext, Variant
 from dlcrunner.report.document import FAILED, NOWRAP, NUMBER, Block, Cell, Figure, Section, Table
 from dlcrunner.report.formatting import (
+    channel_label,
     clean_value,
     format_change,
     format_number,
@@ -27,12 +28,16 @@ from dlcrunner.report.representative import missing_notes, representative_by_fig
 KPI_TABLE_COLUMNS = (
     ("frequency_nadir", "nadir", 6),
     ("nadir_time", "nadir time after event", 3),
-    ("max_rocof", "max RoCoF", 3),
+    ("max_rocof", "initial RoCoF", 3),
+    ("rocof_500ms", "RoCoF 500 ms", 3),
     ("energy_delivered", "energy delivered", 3),
     ("min_rotor_speed", "min rotor speed", 4),
     ("recovery_power_dip", "recovery dip", 4),
 )
 """KPI column, heading and significant digits of the frequency-support table."""
+
+NADIR_ZOOM = (-1.0, 10.0)
+"""Time after the event shown by the zoomed nadir figure [s]."""
 
 
 @dataclass(frozen=True)
@@ -49,9 +54,10 @@ class KpiGroup:
         The seeds [-].
     means : dict
         Mean of each KPI over the done seeds [KPI units].
-    nadir_lift, rocof_change : float or None
-        Mean over the pairs with the baseline of the nadir difference [Hz] and of the change of
-        |max RoCoF| [Hz/s]; None for the baseline or without pairs.
+    nadir_lift, rocof_change, extra_energy : float or None
+        Mean over the pairs with the baseline of the nadir difference [Hz], of the 500 ms RoCoF
+        difference [Hz/s] (positive slows the fall) and of the extra energy to the nadir
+        (``paired_kpi.parquet``) [kWh]; None for the baseline or without pairs.
     """
 
     figure_group: tuple
@@ -61,6 +67,7 @@ class KpiGroup:
     means: dict
     nadir_lift: float | None
     rocof_change: float | None
+    extra_energy: float | None = None
 
     @property
     def n_done(self) -> int:
@@ -72,6 +79,8 @@ def kpi_groups(context: ReportContext) -> list[KpiGroup]:
     """KPIs per figure group, case and variant, sorted, the baseline first in each case."""
     kpi = context.results.frames["kpi"]
     by_job = {str(row["job_id"]): row for row in kpi.to_dict("records")}
+    paired = context.results.frames["paired_kpi"]
+    extra_energy = dict(zip(paired["job_id"].astype(str), paired["extra_energy"], strict=True))
     grouped: dict[tuple, list[JobRow]] = defaultdict(list)
     for job in context.event_jobs:
         grouped[(job.figure_group, job.case, job.variant)].append(job)
@@ -83,13 +92,14 @@ def kpi_groups(context: ReportContext) -> list[KpiGroup]:
             for column, _, _ in KPI_TABLE_COLUMNS
         }
         lifts, rocof_changes = [], []
+        energies = [extra_energy[job.job_id] for job in jobs if clean_value(extra_energy.get(job.job_id)) is not None]
         for job in jobs:
             baseline_id = context.pairs.get(job.job_id)
             if baseline_id is None or job.job_id not in by_job or baseline_id not in by_job:
                 continue
             own, reference = by_job[job.job_id], by_job[baseline_id]
             lifts.append(own["frequency_nadir"] - reference["frequency_nadir"])
-            rocof_changes.append(abs(own["max_rocof"]) - abs(reference["max_rocof"]))
+            rocof_changes.append(own["rocof_500ms"] - reference["rocof_500ms"])
         groups.append(
             KpiGroup(
                 figure_group,
@@ -99,6 +109,7 @@ def kpi_groups(context: ReportContext) -> list[KpiGroup]:
                 means,
                 float(np.mean(lifts)) if lifts else None,
                 float(np.mean(rocof_changes)) if rocof_changes else None,
+                float(np.mean(energies)) if energies else None,
             )
         )
     groups.sort(
@@ -159,7 +170,10 @@ def _kpi_table(context: ReportContext, groups: list[KpiGroup]) -> Table:
     caption = (
         "Frequency-support figures per case, gearbox and controller: mean over the done seeds; "
         "Δ nadir is the mean over the seeds of the difference with the baseline on the identical wind"
-        "; nadir time after the event; max RoCoF is the steepest df/dt after the event (sign kept)."
+        "; nadir time after the event; initial RoCoF is the steepest sample slope after the event, the instant "
+        "before any support acts; RoCoF 500 ms the largest (f(t + 0.5 s) − f(t)) / 0.5 s after it (signs kept); "
+        "energy delivered is the plant's energy above its own pre-event power (turbulence included: see the "
+        "paired extra energy of the cost-versus-benefit section)."
     )
     note = f"All rows: {', '.join(common)}." if common else ""
     return Table(caption, tuple(header), tuple(rows), note)
@@ -206,6 +220,7 @@ def kpi_headlines(context: ReportContext, groups: list[KpiGroup]) -> list[KpiHea
             if len(context.gearboxes) > 1:
                 where += f", {best.variant.gearbox}"
         rocof_changes = [g.rocof_change for g in done if g.rocof_change is not None]
+        energies = [g.extra_energy for g in done if g.extra_energy is not None]
         speeds = [g.means["min_rotor_speed"] for g in done if g.means["min_rotor_speed"] is not None]
         headlines.append(
             KpiHeadline(
@@ -219,8 +234,8 @@ def kpi_headlines(context: ReportContext, groups: list[KpiGroup]) -> list[KpiHea
                 largest_lift=best.nadir_lift if best is not None else None,
                 largest_lift_where=where,
                 mean_rocof_change=float(np.mean(rocof_changes)) if rocof_changes else None,
-                mean_rocof=mean_of("max_rocof"),
-                mean_energy=mean_of("energy_delivered"),
+                mean_rocof=mean_of("rocof_500ms"),
+                mean_energy=float(np.mean(energies)) if energies else None,
                 lowest_rotor_speed=min(speeds) if speeds else None,
             )
         )
@@ -239,8 +254,8 @@ def kpi_headlines(context: ReportContext, groups: list[KpiGroup]) -> list[KpiHea
 def kpi_headline_table(context: ReportContext, headlines: list[KpiHeadline]) -> Table:
     """The frequency-support headline per controller, for the report and the Markdown summary."""
     hz = context.results.kpi_unit("frequency_nadir")
-    rocof = context.results.kpi_unit("max_rocof")
-    energy = context.results.kpi_unit("energy_delivered")
+    rocof = context.results.kpi_unit("rocof_500ms")
+    energy = context.results.paired_kpi_unit("extra_energy")
     speed = context.results.kpi_unit("min_rotor_speed")
     header = (
         "controller",
@@ -250,8 +265,8 @@ def kpi_headline_table(context: ReportContext, headlines: list[KpiHeadline]) -> 
         f"mean nadir [{hz}]",
         f"mean Δ nadir vs baseline [{hz}]",
         f"largest Δ nadir [{hz}] (where)",
-        f"mean Δ|max RoCoF| [{rocof}]",
-        f"mean energy delivered [{energy}]",
+        f"mean Δ RoCoF 500 ms vs baseline [{rocof}]",
+        f"mean extra energy to nadir vs baseline [{energy}]",
         f"lowest rotor speed [{speed}]",
     )
     rows = []
@@ -270,15 +285,15 @@ def kpi_headline_table(context: ReportContext, headlines: list[KpiHeadline]) -> 
                 Cell("ref." if is_baseline else format_signed(h.mean_lift, 3), NUMBER),
                 Cell(largest, NUMBER),
                 Cell("ref." if is_baseline else format_signed(h.mean_rocof_change, 3), NUMBER),
-                number_cell(h.mean_energy, 3),
+                Cell("ref." if is_baseline else format_signed(h.mean_energy, 3), NUMBER),
                 number_cell(h.lowest_rotor_speed, 4),
             )
         )
     caption = (
         "Frequency support per controller, event size and wind speed (never averaged over wind speeds), over the "
         "gearbox models: "
-        "Δ are differences with the baseline on the identical wind (a positive Δ nadir lifts the nadir; "
-        "a negative Δ|max RoCoF| slows the fall)."
+        "Δ are differences with the baseline on the identical wind (a positive Δ nadir lifts the nadir, a positive "
+        "Δ RoCoF slows the fall over 500 ms; the extra energy is the plant's beyond the baseline's until the nadir)."
     )
     return Table(caption, header, tuple(rows))
 
@@ -359,23 +374,30 @@ def frequency_section(context: ReportContext) -> tuple[Section, list[KpiHeadline
     if not context.event_jobs:
         reading = "No event jobs in this campaign (event size 0 everywhere): no frequency response to show."
         return Section("frequency-support", title, reading), []
-    frequency_unit = context.results.channel_unit("grid_frequency")
+    frequency_label = channel_label("grid_frequency", context.results.channel_unit("grid_frequency"))
     blocks: list[Block] = []
     for group, cases in representative_by_figure(context).items():
-        panels = [
-            series_panel(context, jobs, "grid_frequency", context.case_label(case)) for case, jobs in cases.items()
-        ]
-        image = figures.panel_grid_figure(
-            figures.panels_in_rows(panels),
-            "time after the event [s]",
-            [f"grid frequency [{frequency_unit}]"] * len(panels),
-            share_x=True,
-        )
-        caption = (
-            f"Grid frequency after the generation loss, {context.figure_group_label(group)}, one panel per case: "
-            "first seed of each variant. Colour: controller; line style: gearbox model; marker: template keys."
-        )
-        blocks.append(Figure(image, caption))
+        for window in (None, NADIR_ZOOM):
+            panels = [
+                series_panel(context, jobs, "grid_frequency", context.case_label(case), window)
+                for case, jobs in cases.items()
+            ]
+            image = figures.panel_grid_figure(
+                figures.panels_in_rows(panels),
+                "time after the event [s]",
+                [frequency_label] * len(panels),
+                share_x=True,
+            )
+            what = (
+                "Grid frequency after the generation loss"
+                if window is None
+                else f"The nadir zoomed, {format_number(window[0])}…{format_number(window[1])} s after the event"
+            )
+            caption = (
+                f"{what}, {context.figure_group_label(group)}, one panel per case: first seed of each variant. "
+                "Colour: controller; line style: gearbox model; marker: template keys."
+            )
+            blocks.append(Figure(image, caption))
         for case, jobs in cases.items():
             blocks += missing_notes(context, jobs, f"{context.case_label(case)}, {context.figure_group_label(group)}")
     groups = kpi_groups(context)

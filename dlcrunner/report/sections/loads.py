@@ -173,6 +173,11 @@ def _configuration_sort_key(context: ReportContext, channel: str, configuration:
     )
 
 
+def driving_job(row: dict, side: str) -> str:
+    """The readable name of the job that drives a design extreme (``side``: "max" or "min"), else its id."""
+    return str(clean_value(row.get(f"{side}_name")) or row[f"{side}_job_id"])
+
+
 def design_extremes_table(context: ReportContext) -> Table | None:
     """Governing design extremes (over the cases) per load channel and configuration, with PSF,
     the driving job and the change versus the baseline."""
@@ -218,10 +223,10 @@ def design_extremes_table(context: ReportContext) -> Table | None:
                 number_cell(at_max["psf"], 3),
                 number_cell(at_max["design_max"]),
                 changes[0],
-                Cell(f"{at_max['max_job_id']} ({format_number(at_max['wind_speed'])} m/s)", "code"),
+                Cell(driving_job(at_max, "max"), "code"),
                 number_cell(at_min["design_min"]),
                 changes[1],
-                Cell(f"{at_min['min_job_id']} ({format_number(at_min['wind_speed'])} m/s)", "code"),
+                Cell(driving_job(at_min, "min"), "code"),
             )
         )
     header = (
@@ -325,6 +330,11 @@ def del_table(context: ReportContext) -> Table | None:
     return Table(caption, header, tuple(rows), note)
 
 
+def has_normal_production(row: dict) -> bool:
+    """Whether a row of ``lifetime.parquet`` includes normal production (its binned wind probability is set)."""
+    return clean_value(row.get("binned_wind_probability")) is not None
+
+
 def lifetime_table(context: ReportContext) -> Table | None:
     """Lifetime DELs per channel, Wöhler exponent and configuration, with the change versus the baseline."""
     lifetime = context.results.frames["lifetime"]
@@ -341,7 +351,7 @@ def lifetime_table(context: ReportContext) -> Table | None:
         for candidate in baselines:
             same = all(
                 clean_value(candidate[c]) == clean_value(row[c]) for c in ("channel", "m", "gearbox", "event_size")
-            )
+            ) and has_normal_production(candidate) == has_normal_production(row)
             theirs = dict(candidate["_settings"])
             if not same or any(own.get(k) != v for k, v in theirs.items()):
                 continue
@@ -358,13 +368,25 @@ def lifetime_table(context: ReportContext) -> Table | None:
             context.variant_sort_key(Variant(row["controller"], row["gearbox"], row["_settings"])),
         )
     )
+    without_events = {
+        (row["channel"], row["m"], row["gearbox"], row["controller"], row["_settings"]): clean_value(
+            row["lifetime_del"]
+        )
+        for row in records
+        if clean_value(row["event_size"]) == 0.0
+    }
     rows = []
     for row in records:
+        is_event_group = clean_value(row["event_size"]) not in (None, 0.0)
+        none = without_events.get((row["channel"], row["m"], row["gearbox"], row["controller"], row["_settings"]))
+        value = clean_value(row["lifetime_del"])
+        price = value / none - 1.0 if is_event_group and value is not None and none else None
+        price_cell = change_cell(price, context.threshold) if is_event_group else Cell("", NUMBER)
+        with_normal = "yes" if has_normal_production(row) else "no"
         if row["controller"] == BASELINE_CONTROLLER:
             change = Cell("ref.", NUMBER)
         else:
             reference = baseline_of(row)
-            value = clean_value(row["lifetime_del"])
             base = clean_value(reference["lifetime_del"]) if reference else None
             ratio = value / base - 1.0 if value is not None and base else None
             change = change_cell(ratio, context.threshold)
@@ -376,8 +398,10 @@ def lifetime_table(context: ReportContext) -> Table | None:
                 Cell(str(row["gearbox"])),
                 number_cell(row["event_size"]),
                 Cell(context.support_label((row["controller"], row["_settings"]))),
+                Cell(with_normal),
                 number_cell(row["lifetime_del"]),
                 change,
+                price_cell,
                 number_cell(row["lifetime_equivalent_cycles"], 3),
                 number_cell(row["lifetime_years"], 3),
                 Cell(str(int(row["n_jobs"])), NUMBER),
@@ -390,18 +414,25 @@ def lifetime_table(context: ReportContext) -> Table | None:
         "gearbox",
         "event [pu]",
         "controller",
+        "normal production",
         "lifetime DEL",
         "Δ vs baseline",
+        "Δ vs no events",
         "N_eq [-]",
         "lifetime [year]",
         "jobs",
         "failed jobs",
     )
     caption = (
-        "Lifetime damage-equivalent loads of the fatigue jobs (Weibull-weighted normal production, events per "
-        "year; event rows include the normal production)."
+        "Lifetime damage-equivalent loads: Weibull-weighted normal production (fatigue rows) and, in the event "
+        "groups (event > 0), N events a year of every analysis with the normal production of the same controller "
+        "and gearbox where the campaign has it: the price of the service."
     )
-    note = "Δ against the baseline lifetime of the same gearbox and event size (template keys equal or unset)."
+    note = (
+        "Δ vs baseline: against the baseline lifetime of the same gearbox and event size (template keys equal or "
+        "unset) and with normal production alike, for an event group what the support costs against the same events "
+        "without it; Δ vs no events: the event group against the same configuration's normal production alone."
+    )
     return Table(caption, header, tuple(rows), note)
 
 
