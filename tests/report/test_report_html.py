@@ -74,3 +74,10 @@ def test_missing_tower_channel_is_explained_in_one_line(smoke_report):
 def test_command_says_what_it_wrote(smoke_report):
     assert "report.html" in smoke_report["output"] and "summary.md" in smoke_report["output"]
     assert "envelope check: passed" in smoke_report["output"]
+
+
+def test_the_cost_versus_benefit_section_has_its_figures_and_table(smoke_report):
+    html = smoke_report["html"]
+    section = html.split('<section id="cost-benefit">')[1].split("</section>")[0]
+    assert section.count("<img ") == 2 and "<table>" in section  # nadir and energy trade-offs, then the table
+    assert "7.5 m/s" in section and "15 m/s" in section

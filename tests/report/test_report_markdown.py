@@ -59,3 +59,10 @@ def test_a_huge_summary_is_cut_below_the_limit():
     text = render_markdown(summary)
     assert len(text) < CHARACTER_LIMIT
     assert "cut to fit" in text or "not shown" in text
+
+
+def test_summary_carries_the_cost_versus_benefit_table_per_wind_speed(smoke_report):
+    section = smoke_report["markdown"].split("### Cost versus benefit per wind speed")[1].split("###")[0]
+    rows = [line for line in section.splitlines() if line.startswith("| 7.5 ") or line.startswith("| 15 ")]
+    assert {row.split("|")[1].strip() for row in rows} == {"7.5", "15"}
+    assert all("inertial" in row for row in rows)

@@ -298,9 +298,10 @@ def kpi_headline_table(context: ReportContext, headlines: list[KpiHeadline]) -> 
     return Table(caption, header, tuple(rows))
 
 
-def extremes_by_case(context: ReportContext, channel: str) -> dict[tuple, dict[Variant, dict]]:
-    """Rows of extremes.parquet of ``channel`` by (figure group, case), then by variant."""
-    extremes = context.results.frames["extremes"]
+def extremes_by_case(context: ReportContext, channel: str, kind: str = "extremes") -> dict[tuple, dict[Variant, dict]]:
+    """Rows of ``<kind>.parquet`` (``extremes`` or ``event_extremes``) of ``channel`` by (figure group, case), then by
+    variant."""
+    extremes = context.results.frames[kind]
     table: dict[tuple, dict[Variant, dict]] = defaultdict(dict)
     if extremes.empty:
         return table
@@ -337,7 +338,7 @@ def _frequency_reading(context: ReportContext, groups: list[KpiGroup]) -> str:
             f"{format_number(lowest.means['frequency_nadir'], 6)} Hz at {context.case_label(lowest.case)} "
             f"({context.variant_label(lowest.variant)})."
         )
-    lss_extremes = extremes_by_case(context, "lss_torque")
+    lss_extremes = extremes_by_case(context, "lss_torque", "event_extremes")
     several_events = len({g.figure_group[1] for g in groups}) > 1
     findings = []
     for support, members in by_support.items():
@@ -353,14 +354,15 @@ def _frequency_reading(context: ReportContext, groups: list[KpiGroup]) -> str:
     verb = "lifts" if lift >= 0 else "lowers"
     reading = f"{context.support_label(support)} {verb} the nadir most, by up to {abs(lift):.3f} Hz ({where})"
     if change is not None and abs(change) < 0.0005:
-        reading += ", and leaves the maximum LSS torque there unchanged"
+        reading += ", and leaves the event-window maximum LSS torque there unchanged"
     elif change is not None:
         reading += (
-            f", and {'raises' if change > 0 else 'lowers'} the maximum LSS torque there by {abs(100 * change):.1f} %"
+            f", and {'raises' if change > 0 else 'lowers'} the event-window maximum LSS torque there by "
+            f"{abs(100 * change):.1f} %"
         )
     others = [
         f"{context.support_label(s)} {lift:+.3f} Hz"
-        + (f" (LSS max {format_change(change)})" if change is not None else "")
+        + (f" (event-window LSS max {format_change(change)})" if change is not None else "")
         for lift, s, _, change in findings[1:]
     ]
     if others:
