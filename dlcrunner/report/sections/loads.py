@@ -33,6 +33,8 @@ WORST_CHANGES_IN_REPORT = 20
 """Largest relative changes the report's table lists [-]."""
 WORST_CHANGES_IN_SUMMARY = 10
 """Largest relative changes the Markdown summary lists [-]."""
+WINDOW_LABELS = {"run": "run", "event": "event window"}
+"""Reader's name of the ``window`` of a comparison row: the whole analysed run or the window around the event."""
 
 
 def design_figures(context: ReportContext) -> pd.DataFrame:
@@ -65,7 +67,7 @@ def design_changes(context: ReportContext) -> pd.DataFrame:
     magnitude = design["baseline"].abs()
     # an extreme (max or min) is measured against the channel's extremes, a DEL against its DELs
     family = design["metric"].astype(str).map(lambda metric: "extreme" if metric.startswith("extreme") else metric)
-    scale = magnitude.groupby([design["channel"], family]).transform("max").to_numpy(float)
+    scale = magnitude.groupby([design["channel"], family, design["window"]]).transform("max").to_numpy(float)
     meaningful = np.isfinite(change) & (magnitude.to_numpy(float) >= NEAR_ZERO_SHARE * scale)
     ranked = design[meaningful]
     order = np.argsort(-np.abs(ranked["relative_change"].to_numpy(float)), kind="stable")
@@ -88,7 +90,9 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
                 Cell(flag, EXCEEDS if flag else ""),
                 Cell(f"{row['channel']} [{row['unit']}]"),
                 Cell(metric_label(str(row["metric"]))),
+                Cell(WINDOW_LABELS.get(str(row["window"]), str(row["window"]))),
                 Cell(str(row["dlc"]), NOWRAP),
+                number_cell(row["wind_speed"]),
                 Cell(str(row["gearbox"])),
                 number_cell(row["event_size"]),
                 Cell(context.support_label((row["controller"], context.settings_of(row)))),
@@ -99,15 +103,16 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
         )
     note = (
         f"{exceeding} of {len(design)} design figures exceed {format_change(context.threshold)} (▲): design max/min "
-        f"with PSF and pooled DELs of the load channels ({', '.join(load_channels(context))}) over the jobs paired "
-        f"with the baseline on identical wind; every channel's changes are in {result_file_name('comparison')}"
+        f"with PSF and pooled DELs of the load channels ({', '.join(load_channels(context))}), of the whole run and of "
+        "the event window, over the jobs paired with the baseline on identical wind; every channel's changes are in "
+        f"{result_file_name('comparison')}"
     )
     increase = design.loc[design["relative_change"].idxmax()]
     if increase["relative_change"] > 0:
         label = context.support_label((increase["controller"], context.settings_of(increase.to_dict())))
         note += (
             f"; the largest increase: {increase['channel']} {metric_label(str(increase['metric']))} "
-            f"{format_change(increase['relative_change'])} ({label}, "
+            f"{format_change(increase['relative_change'])} ({label}, {format_number(increase['wind_speed'])} m/s, "
             f"{increase['gearbox']}, {format_number(increase['event_size'])} pu)"
         )
     if not_finite:
@@ -116,8 +121,24 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
             "largest extreme or DEL of their channel) are not ranked"
         )
     note += "."
-    header = ("", "channel", "figure", "DLC", "gearbox", "event [pu]", "controller", "baseline", "value", "change")
-    caption = f"The {min(limit, len(design))} largest relative changes versus the baseline controller."
+    header = (
+        "",
+        "channel",
+        "figure",
+        "window",
+        "DLC",
+        "wind speed [m/s]",
+        "gearbox",
+        "event [pu]",
+        "controller",
+        "baseline",
+        "value",
+        "change",
+    )
+    caption = (
+        f"The {min(limit, len(design))} largest relative changes versus the baseline controller, each at one wind "
+        "speed (never pooled over wind speeds)."
+    )
     return Table(caption, header, tuple(rows), note), note
 
 
@@ -152,6 +173,11 @@ def _configuration_sort_key(context: ReportContext, channel: str, configuration:
     )
 
 
+def driving_job(row: dict, side: str) -> str:
+    """The readable name of the job that drives a design extreme (``side``: "max" or "min"), else its id."""
+    return str(clean_value(row.get(f"{side}_name")) or row[f"{side}_job_id"])
+
+
 def design_extremes_table(context: ReportContext) -> Table | None:
     """Governing design extremes (over the cases) per load channel and configuration, with PSF,
     the driving job and the change versus the baseline."""
@@ -178,8 +204,11 @@ def design_extremes_table(context: ReportContext) -> Table | None:
         at_max, at_min = entry["max"], entry["min"]
         is_baseline = controller == BASELINE_CONTROLLER
         changes = []
-        for metric in EXTREME_METRICS:
-            found = context.comparison_rows.get((channel, metric, dlc, gearbox, event_size, controller, settings))
+        for metric, at in zip(EXTREME_METRICS, (at_max, at_min), strict=True):
+            wind_speed = float(at["wind_speed"])
+            found = context.comparison_rows.get(
+                (channel, metric, dlc, wind_speed, gearbox, event_size, controller, settings, "run")
+            )
             if is_baseline:
                 changes.append(Cell("ref.", NUMBER))
             else:
@@ -194,10 +223,10 @@ def design_extremes_table(context: ReportContext) -> Table | None:
                 number_cell(at_max["psf"], 3),
                 number_cell(at_max["design_max"]),
                 changes[0],
-                Cell(f"{at_max['max_job_id']} ({format_number(at_max['wind_speed'])} m/s)", "code"),
+                Cell(driving_job(at_max, "max"), "code"),
                 number_cell(at_min["design_min"]),
                 changes[1],
-                Cell(f"{at_min['min_job_id']} ({format_number(at_min['wind_speed'])} m/s)", "code"),
+                Cell(driving_job(at_min, "min"), "code"),
             )
         )
     header = (
@@ -220,7 +249,8 @@ def design_extremes_table(context: ReportContext) -> Table | None:
     )
     note = (
         "Characteristic extreme: the largest maximum over the seeds for events, the mean of the seed maxima "
-        f"without; Δ from {result_file_name('comparison')}, highlighted beyond ±{100 * context.threshold:g} %."
+        f"without; Δ from {result_file_name('comparison')}: against the baseline at the wind speed of the driving "
+        f"job, highlighted beyond ±{100 * context.threshold:g} %."
     )
     return Table(caption, header, tuple(rows), note)
 
@@ -241,19 +271,23 @@ def del_table(context: ReportContext) -> Table | None:
             continue
         variant = job.variant
         configuration = (job.dlc, variant.gearbox, job.event_size, variant.controller, variant.settings)
-        collected[(str(row["channel"]), float(row["m"]), configuration)].append((row["del"], row["n_eq"]))
+        wind_speed = float(context.wind_speed(job.case))
+        collected[(str(row["channel"]), float(row["m"]), wind_speed, configuration)].append((row["del"], row["n_eq"]))
         units[str(row["channel"])] = stats_units.get(row["channel"]) or context.results.channel_unit(row["channel"])
     rows = []
 
     def order(key):
-        channel, m, configuration = key
-        return (channel_sort_key(channel), m, _configuration_sort_key(context, channel, configuration)[1:])
+        channel, m, wind_speed, configuration = key
+        configuration_order = _configuration_sort_key(context, channel, configuration)[1:]
+        return (channel_sort_key(channel), m, configuration_order[0], wind_speed, configuration_order[1:])
 
-    for channel, m, configuration in sorted(collected, key=order):
+    for channel, m, wind_speed, configuration in sorted(collected, key=order):
         dlc, gearbox, event_size, controller, settings = configuration
-        values = np.array(collected[(channel, m, configuration)], dtype=float)
+        values = np.array(collected[(channel, m, wind_speed, configuration)], dtype=float)
         value = pooled_damage_equivalent_load(values[:, 0], values[:, 1], m)
-        found = context.comparison_rows.get((channel, del_metric(m), dlc, gearbox, event_size, controller, settings))
+        found = context.comparison_rows.get(
+            (channel, del_metric(m), dlc, wind_speed, gearbox, event_size, controller, settings, "run")
+        )
         change = (
             Cell("ref.", NUMBER)
             if controller == BASELINE_CONTROLLER
@@ -264,6 +298,7 @@ def del_table(context: ReportContext) -> Table | None:
                 Cell(f"{channel} [{units[channel]}]"),
                 number_cell(m, 3),
                 Cell(dlc, NOWRAP),
+                number_cell(wind_speed),
                 Cell(gearbox),
                 number_cell(event_size),
                 Cell(context.support_label((controller, settings))),
@@ -272,16 +307,32 @@ def del_table(context: ReportContext) -> Table | None:
                 change,
             )
         )
-    header = ("channel", "m [-]", "DLC", "gearbox", "event [pu]", "controller", "jobs", "DEL", "Δ vs baseline")
+    header = (
+        "channel",
+        "m [-]",
+        "DLC",
+        "wind speed [m/s]",
+        "gearbox",
+        "event [pu]",
+        "controller",
+        "jobs",
+        "DEL",
+        "Δ vs baseline",
+    )
     caption = (
-        "Short-term damage-equivalent loads (1 Hz equivalent over the analysed record), pooled over the done jobs "
-        "of each configuration at their summed equivalent cycles."
+        "Short-term damage-equivalent loads (1 Hz equivalent over the analysed record), pooled over the done seeds "
+        "of each configuration and wind speed at their summed equivalent cycles."
     )
     note = (
         f"Δ from {result_file_name('comparison')}: the pooled DELs of the jobs paired with the baseline on "
         "identical wind."
     )
     return Table(caption, header, tuple(rows), note)
+
+
+def has_normal_production(row: dict) -> bool:
+    """Whether a row of ``lifetime.parquet`` includes normal production (its binned wind probability is set)."""
+    return clean_value(row.get("binned_wind_probability")) is not None
 
 
 def lifetime_table(context: ReportContext) -> Table | None:
@@ -300,7 +351,7 @@ def lifetime_table(context: ReportContext) -> Table | None:
         for candidate in baselines:
             same = all(
                 clean_value(candidate[c]) == clean_value(row[c]) for c in ("channel", "m", "gearbox", "event_size")
-            )
+            ) and has_normal_production(candidate) == has_normal_production(row)
             theirs = dict(candidate["_settings"])
             if not same or any(own.get(k) != v for k, v in theirs.items()):
                 continue
@@ -317,13 +368,25 @@ def lifetime_table(context: ReportContext) -> Table | None:
             context.variant_sort_key(Variant(row["controller"], row["gearbox"], row["_settings"])),
         )
     )
+    without_events = {
+        (row["channel"], row["m"], row["gearbox"], row["controller"], row["_settings"]): clean_value(
+            row["lifetime_del"]
+        )
+        for row in records
+        if clean_value(row["event_size"]) == 0.0
+    }
     rows = []
     for row in records:
+        is_event_group = clean_value(row["event_size"]) not in (None, 0.0)
+        none = without_events.get((row["channel"], row["m"], row["gearbox"], row["controller"], row["_settings"]))
+        value = clean_value(row["lifetime_del"])
+        price = value / none - 1.0 if is_event_group and value is not None and none else None
+        price_cell = change_cell(price, context.threshold) if is_event_group else Cell("", NUMBER)
+        with_normal = "yes" if has_normal_production(row) else "no"
         if row["controller"] == BASELINE_CONTROLLER:
             change = Cell("ref.", NUMBER)
         else:
             reference = baseline_of(row)
-            value = clean_value(row["lifetime_del"])
             base = clean_value(reference["lifetime_del"]) if reference else None
             ratio = value / base - 1.0 if value is not None and base else None
             change = change_cell(ratio, context.threshold)
@@ -335,8 +398,10 @@ def lifetime_table(context: ReportContext) -> Table | None:
                 Cell(str(row["gearbox"])),
                 number_cell(row["event_size"]),
                 Cell(context.support_label((row["controller"], row["_settings"]))),
+                Cell(with_normal),
                 number_cell(row["lifetime_del"]),
                 change,
+                price_cell,
                 number_cell(row["lifetime_equivalent_cycles"], 3),
                 number_cell(row["lifetime_years"], 3),
                 Cell(str(int(row["n_jobs"])), NUMBER),
@@ -349,18 +414,25 @@ def lifetime_table(context: ReportContext) -> Table | None:
         "gearbox",
         "event [pu]",
         "controller",
+        "normal production",
         "lifetime DEL",
         "Δ vs baseline",
+        "Δ vs no events",
         "N_eq [-]",
         "lifetime [year]",
         "jobs",
         "failed jobs",
     )
     caption = (
-        "Lifetime damage-equivalent loads of the fatigue jobs (Weibull-weighted normal production, events per "
-        "year; event rows include the normal production)."
+        "Lifetime damage-equivalent loads: Weibull-weighted normal production (fatigue rows) and, in the event "
+        "groups (event > 0), N events a year of every analysis with the normal production of the same controller "
+        "and gearbox where the campaign has it: the price of the service."
     )
-    note = "Δ against the baseline lifetime of the same gearbox and event size (template keys equal or unset)."
+    note = (
+        "Δ vs baseline: against the baseline lifetime of the same gearbox and event size (template keys equal or "
+        "unset) and with normal production alike, for an event group what the support costs against the same events "
+        "without it; Δ vs no events: the event group against the same configuration's normal production alone."
+    )
     return Table(caption, header, tuple(rows), note)
 
 
@@ -385,7 +457,8 @@ def loads_section(context: ReportContext) -> tuple[Section, Table | None, str]:
             f"{exceeding} of {len(design)} design load figures exceed {format_change(context.threshold)} against "
             f"the baseline; the largest change: {top['channel']} {metric_label(str(top['metric']))} "
             f"{format_change(top['relative_change'])} ({context.support_label((top['controller'], settings))}, "
-            f"{top['gearbox']}, DLC {top['dlc']}, {format_number(top['event_size'])} pu)."
+            f"{format_number(top['wind_speed'])} m/s, {top['gearbox']}, DLC {top['dlc']}, "
+            f"{format_number(top['event_size'])} pu)."
         )
     summary_worst, _ = worst_changes_table(context, WORST_CHANGES_IN_SUMMARY)
     return Section("loads", "Extremes and fatigue", reading, tuple(blocks)), summary_worst, worst_note
