@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import math
 from collections import namedtuple
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 
 @dataclass(frozen=True)
@@ -34,6 +34,7 @@ class Channel:
     openfast: str | None = None
     openfast_unit: str | None = None
     openfast_scale: float = 1.0
+    label: str = ""  # short reader's name for axis labels and tables ("LSS torque"); "" = the description
 
 
 RPM_PER_RAD_S = 30.0 / math.pi
@@ -71,7 +72,7 @@ CHANNELS: tuple[Channel, ...] = (
         -1.0,
     ),
     Channel(
-        "tower_top_roll_moment",
+        "tower_top_side_moment",
         "kNm",
         "tower-top side-to-side (roll) moment from the drivetrain",
         1e-3,
@@ -83,6 +84,30 @@ CHANNELS: tuple[Channel, ...] = (
     Channel("grid_frequency", "Hz", "power-system frequency"),
     Channel("plant_power", "MW", "electrical power of the wind power plant", 1e-6),
 )
+
+_LABELS = {
+    "time": "time",
+    "wind_speed": "wind speed",
+    "rotor_speed": "rotor speed",
+    "generator_speed": "generator speed",
+    "pitch": "pitch angle",
+    "tip_speed_ratio": "tip-speed ratio",
+    "aero_torque": "aerodynamic torque",
+    "aero_power": "aerodynamic power",
+    "lss_torque": "LSS torque",
+    "gen_torque": "generator torque (HSS)",
+    "support_torque": "support torque (HSS)",
+    "power_electric": "electrical power",
+    "thrust": "rotor thrust",
+    "tower_top_fa_displacement": "tower-top fore-aft displacement",
+    "tower_top_ss_displacement": "tower-top side-to-side displacement",
+    "tower_top_side_moment": "tower-top side-to-side moment",
+    "tower_base_fa_moment": "tower-base fore-aft moment",
+    "tower_base_ss_moment": "tower-base side-to-side moment",
+    "grid_frequency": "grid frequency",
+    "plant_power": "plant power",
+}
+CHANNELS = tuple(replace(channel, label=_LABELS.get(channel.name, channel.description)) for channel in CHANNELS)
 
 CHANNEL_BY_NAME = {channel.name: channel for channel in CHANNELS}
 CHANNEL_NAMES = tuple(channel.name for channel in CHANNELS)

@@ -412,7 +412,7 @@ DEFAULT_WOHLER_EXPONENTS = types.MappingProxyType(
         "gen_torque": (4.0,),
         "aero_torque": (4.0,),
         "thrust": (3.0, 4.0),
-        "tower_top_roll_moment": (4.0,),
+        "tower_top_side_moment": (4.0,),
         "tower_base_fa_moment": (4.0,),
         "tower_base_ss_moment": (4.0,),
     }

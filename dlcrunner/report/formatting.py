@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from dlcrunner.channels import CHANNEL_BY_NAME, CHANNEL_INDEX
+from dlcrunner.channels import CHANNEL_BY_NAME, CHANNEL_INDEX, CHANNELS
 from dlcrunner.report.document import EXCEEDS, NUMBER, RELIEF, Cell
 from dlcrunner.results import DEL_METRIC_PREFIX
 
@@ -130,24 +130,7 @@ def channel_sort_key(channel: str) -> tuple:
     return (CHANNEL_INDEX.get(channel, len(CHANNEL_INDEX)), channel)
 
 
-CHANNEL_LABELS = {
-    "time": "time",
-    "wind_speed": "wind speed",
-    "rotor_speed": "rotor speed",
-    "generator_speed": "generator speed",
-    "pitch": "pitch angle",
-    "tip_speed_ratio": "tip-speed ratio",
-    "aero_torque": "aerodynamic torque",
-    "aero_power": "aerodynamic power",
-    "lss_torque": "LSS torque",
-    "gen_torque": "generator torque (HSS)",
-    "support_torque": "support torque (HSS)",
-    "power_electric": "electrical power",
-    "thrust": "rotor thrust",
-    "grid_frequency": "grid frequency",
-    "plant_power": "plant power",
-    "tower_top_side_moment": "tower-top side-to-side moment",
-}
+CHANNEL_LABELS = {channel.name: channel.label for channel in CHANNELS}
 """Short reader's names of the glossary channels (:mod:`dlcrunner.channels`) for axis labels and tables."""
 
 

@@ -163,7 +163,7 @@ def write_tower_channels(row, channels, state, thrust, roll_moment, tower):
     fa_acceleration, ss_acceleration = _modal_accelerations(state, thrust, roll_moment, tower)
     row[channels.tower_top_fa_displacement] = state[FA_DISPLACEMENT]
     row[channels.tower_top_ss_displacement] = state[SS_DISPLACEMENT]
-    row[channels.tower_top_roll_moment] = roll_moment
+    row[channels.tower_top_side_moment] = roll_moment
     row[channels.tower_base_fa_moment] = (
         thrust * tower.hub_height
         - tower.first_moment[0] * fa_acceleration

@@ -50,7 +50,7 @@ def test_steady_base_moment_is_thrust_times_hub_height_plus_p_delta(runner):
     mode = tower_mode(turbine.tower, turbine.tower.top_mass, "fore_aft")
     expected = c["thrust"] * turbine.rotor.hub_height + mode.weight_moment * 1e-3 * c["tower_top_fa_displacement"]
     np.testing.assert_allclose(c["tower_base_fa_moment"], expected, rtol=1e-9)
-    np.testing.assert_allclose(c["tower_top_roll_moment"], c["gen_torque"] * turbine.drivetrain.gear_ratio, rtol=1e-12)
+    np.testing.assert_allclose(c["tower_top_side_moment"], c["gen_torque"] * turbine.drivetrain.gear_ratio, rtol=1e-12)
 
 
 def test_side_to_side_free_vibration_at_the_mode_with_structural_damping():
