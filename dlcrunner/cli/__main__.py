@@ -1,0 +1,5 @@
+"""``python -m dlcrunner.cli``."""
+
+from dlcrunner.cli import main
+
+main()

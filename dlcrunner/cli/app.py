@@ -1,0 +1,103 @@
+"""The ``dlc`` command group, its error handling and the options every command shares."""
+
+from __future__ import annotations
+
+import functools
+import sys
+
+import click
+
+from dlcrunner import __version__
+from dlcrunner.config import parse_override
+from dlcrunner.control.controllers import CONTROLLERS
+from dlcrunner.errors import DlcError, InputError, SimulationError
+
+EXIT_FAILED = 1
+EXIT_BAD_INPUT = 2
+EXIT_INTERRUPTED = 130
+
+CONTROLLER_HELP = "Frequency-support controller: " + "; ".join(f"{c.name}: {c.summary}" for c in CONTROLLERS.values())
+
+
+def reports_errors(command):
+    """Turn dlcrunner errors into one line on stderr and an exit code, never a traceback."""
+
+    @functools.wraps(command)
+    def wrapper(*args, **kwargs):
+        try:
+            return command(*args, **kwargs)
+        except InputError as error:
+            click.echo(f"error: {error}", err=True)
+            sys.exit(EXIT_BAD_INPUT)
+        except SimulationError as error:
+            click.echo(f"error: simulation failed: {error}", err=True)
+            sys.exit(EXIT_FAILED)
+        except DlcError as error:
+            click.echo(f"error: {error}", err=True)
+            sys.exit(EXIT_FAILED)
+        except KeyboardInterrupt:
+            click.echo(
+                "\ninterrupted: every job that had finished is kept; run the same command again to resume",
+                err=True,
+            )
+            sys.exit(EXIT_INTERRUPTED)
+        except OSError as error:  # a file or folder the command cannot write or read
+            where = f"{error.filename}: " if error.filename else ""
+            click.echo(f"error: {where}{error.strerror or error}", err=True)
+            sys.exit(EXIT_FAILED)
+
+    return wrapper
+
+
+def turbine_options(command):
+    command = click.option(
+        "--set",
+        "overrides",
+        multiple=True,
+        metavar="SECTION.KEY=VALUE",
+        help="Override any template parameter, in the template's units, e.g. "
+        "--set control.inertial.H_wt=6 [s] or --set grid.M=10 [s]. Repeatable.",
+    )(command)
+    command = click.option(
+        "--turbine",
+        default="windpact_1.5mw",
+        show_default=True,
+        metavar="NAME|PATH",
+        help="Bundled template name (windpact_1.5mw, nrel_5mw) or path to a template .toml file.",
+    )(command)
+    return command
+
+
+table_format_option = click.option(
+    "--format",
+    "output_format",
+    type=click.Choice(["table", "csv"]),
+    default="table",
+    show_default=True,
+    help="Output format.",
+)
+
+
+def load_model(turbine: str, overrides: tuple[str, ...]):
+    from dlcrunner.io.templates import load_turbine
+
+    return load_turbine(turbine, [parse_override(text) for text in overrides])
+
+
+def format_frame(frame, output_format: str, units: dict[str, str]) -> str:
+    """Frame as CSV or as an aligned table, each column headed ``name [unit]``."""
+    labelled = frame.rename(columns=lambda c: f"{c} [{units.get(c, '-')}]")
+    if output_format == "csv":
+        return labelled.to_csv(index=False, float_format="%.6g")
+    return labelled.to_string(index=False, float_format=lambda v: f"{v:.4g}") + "\n"
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(__version__, prog_name="dlc")
+def main():
+    """dlcrunner: design-load-case campaigns for wind turbines giving grid frequency support.
+
+    A co-simulation kernel couples a turbine (BEM rotor, torsional drivetrain, generator,
+    torque and pitch control, frequency-support controllers) with a power-system frequency
+    model. Units are SI unless an option says otherwise.
+    """

@@ -1,0 +1,140 @@
+"""``dlc expand`` and ``dlc run``: load-case tables into jobs, and campaigns."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from pathlib import Path
+
+import click
+
+from dlcrunner.cli.app import (
+    EXIT_FAILED,
+    main,
+    reports_errors,
+    turbine_options,
+)
+from dlcrunner.config import parse_override
+from dlcrunner.errors import InputError
+
+
+def _expand(tables):
+    from dlcrunner.campaign.tables import expand_tables
+
+    return expand_tables([Path(t) for t in tables])
+
+
+@main.command()
+@click.argument("tables", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option(
+    "--format",
+    "output_format",
+    type=click.Choice(["table", "csv", "parquet"]),
+    default="table",
+    show_default=True,
+    help="Output format.",
+)
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False, path_type=Path),
+    default=None,
+    help="File to write (default: print; parquet needs -o).",
+)
+@reports_errors
+def expand(tables, output_format, output):
+    """Expand load-case tables into the job matrix (one row per simulation)."""
+    from dlcrunner.campaign.tables import jobs_frame
+
+    frame = jobs_frame(_expand(tables))
+    if output_format == "parquet":
+        if output is None:
+            raise InputError("command line", "--output", "--format parquet needs -o FILE")
+        from dlcrunner.io.campaign import write_frame
+
+        write_frame(frame, output, {"tables": list(tables)})
+        click.echo(f"wrote {output} ({len(frame)} jobs)")
+        return
+    text = frame.to_csv(index=False) if output_format == "csv" else frame.to_string(index=False) + "\n"
+    if output is None:
+        click.echo(text, nl=False)
+    else:
+        output.write_text(text)
+        click.echo(f"wrote {output} ({len(frame)} jobs)")
+
+
+def _progress_printer(total_width: int = 30):
+    interactive = sys.stderr.isatty()
+    state = {"last": -1}
+
+    def show(progress):
+        finished = progress.finished
+        if (
+            not interactive
+            and finished not in (0, progress.total)
+            and finished - state["last"] < max(1, progress.total // 10)
+        ):
+            return
+        state["last"] = finished
+        ran = progress.done + progress.failed
+        remaining = progress.total - finished
+        eta = progress.elapsed / ran * remaining if ran else float("nan")
+        filled = int(total_width * finished / max(progress.total, 1))
+        bar = "#" * filled + "-" * (total_width - filled)
+        eta_text = "--:--" if math.isnan(eta) else f"{int(eta // 60):02d}:{int(eta % 60):02d}"
+        line = (
+            f"[{bar}] {finished}/{progress.total} jobs: done {progress.done}, failed {progress.failed}, "
+            f"skipped {progress.skipped}, ETA {eta_text}"
+        )
+        click.echo(("\r" + line) if interactive else line, err=True, nl=not interactive)
+        if interactive and finished == progress.total:
+            click.echo("", err=True)
+
+    return show
+
+
+@main.command()
+@click.argument("tables", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option(
+    "-o",
+    "--outdir",
+    type=click.Path(file_okay=False, path_type=Path),
+    required=True,
+    help="Campaign folder for the results.",
+)
+@click.option(
+    "-j", "--jobs", "n_workers", type=int, default=-1, show_default=True, help="Parallel workers (-1: all cores)."
+)
+@turbine_options
+@click.option("--timeseries", is_flag=True, help="Also keep every job's full time series under OUTDIR/timeseries/.")
+@click.option("--resume/--no-resume", default=True, show_default=True, help="Skip jobs already finished in OUTDIR.")
+@reports_errors
+def run(tables, outdir, n_workers, turbine, overrides, timeseries, resume):
+    """Run load-case tables as a campaign and write the aggregated Parquet results to OUTDIR."""
+    from dlcrunner.campaign.aggregate import campaign_frames, write_campaign
+    from dlcrunner.campaign.runner import CampaignOptions, run_campaign
+
+    jobs = _expand(tables)
+    from dlcrunner.io.templates import load_turbine
+
+    parsed = tuple(parse_override(text) for text in overrides)
+    base = load_turbine(turbine, parsed)
+    options = CampaignOptions(turbine=turbine, overrides=parsed, keep_timeseries=timeseries)
+    if n_workers == 0 or n_workers < -1:
+        raise InputError("command line", "--jobs", f"{n_workers!r}: use a positive count or -1 for all cores")
+    start = time.perf_counter()
+    records = run_campaign(jobs, outdir, options, n_workers=n_workers, resume=resume, on_progress=_progress_printer())
+    frames = campaign_frames(jobs, records, base)
+    context = {"tables": [str(t) for t in tables], "turbine": turbine, "overrides": [list(o) for o in parsed]}
+    write_campaign(outdir, frames, context)
+    failed = [(job, record) for job, record in zip(jobs, records, strict=True) if record["status"] != "done"]
+    click.echo(
+        f"{len(jobs)} jobs: {len(jobs) - len(failed)} done, {len(failed)} failed "
+        f"({time.perf_counter() - start:.1f} s); results in {outdir}/"
+    )
+    if failed:
+        click.echo("failed jobs:", err=True)
+        for job, record in failed:
+            click.echo(f"  {job.name} ({job.job_id}, {job.source}): {record['error']}", err=True)
+        sys.exit(EXIT_FAILED)

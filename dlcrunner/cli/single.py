@@ -1,0 +1,229 @@
+"""``dlc sim``, ``dlc steady`` and ``dlc modes``: one turbine, one case or its steady curve and modes."""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+
+import click
+
+from dlcrunner import __version__
+from dlcrunner.cli.app import (
+    CONTROLLER_HELP,
+    format_frame,
+    load_model,
+    main,
+    reports_errors,
+    table_format_option,
+    turbine_options,
+)
+from dlcrunner.config import CONTROLLER_NAMES, GEARBOX_NAMES, SimulationCase
+from dlcrunner.config.case import case_default
+from dlcrunner.errors import InputError, SimulationError
+
+
+@main.command()
+@turbine_options
+@click.option("--wind-speed", type=float, required=True, help="Hub-height mean wind speed [m/s].")
+@click.option(
+    "--ti",
+    type=float,
+    default=None,
+    help="Turbulence intensity σ/V [-]; default: IEC NTM of the template's class; 0 = steady wind.",
+)
+@click.option("--seed", type=int, default=1, show_default=True, help="Turbulence seed [-].")
+@click.option("--duration", type=float, default=case_default("duration"), show_default=True, help="Simulated time [s].")
+@click.option(
+    "--event-time",
+    type=float,
+    default=case_default("event_time"),
+    show_default=True,
+    help="Time of the generation loss [s].",
+)
+@click.option(
+    "--event-size",
+    type=float,
+    default=0.0,
+    show_default=True,
+    help="Generation lost [pu of the system base grid.S_base].",
+)
+@click.option(
+    "--controller",
+    type=click.Choice(CONTROLLER_NAMES),
+    default=case_default("controller"),
+    show_default=True,
+    help=CONTROLLER_HELP,
+)
+@click.option(
+    "--gearbox",
+    type=click.Choice(GEARBOX_NAMES),
+    default=case_default("gearbox"),
+    show_default=True,
+    help="Drivetrain torsional model.",
+)
+@click.option(
+    "-o",
+    "--output",
+    type=click.Path(dir_okay=False, path_type=Path),
+    default=Path("ts.parquet"),
+    show_default=True,
+    help="File to write, format by extension: .parquet, .csv (units in the header), OpenFAST .outb or .out, "
+    "HAWC2 .sel (with its binary .dat).",
+)
+@click.option(
+    "--names",
+    type=click.Choice(["dlcrunner", "openfast"]),
+    default="dlcrunner",
+    show_default=True,
+    help="Channel names: the glossary's, or OpenFAST's (GenTq, RotSpeed, …) in OpenFAST's units [N-m, N, W].",
+)
+@click.option(
+    "--outb-format",
+    type=click.Choice(["float64", "int16"]),
+    default="float64",
+    show_default=True,
+    help=".outb channels: float64 (FileFmtID 3, exact) or int16 (FileFmtID 4, 1/65535 of each channel's range).",
+)
+@reports_errors
+def sim(turbine, overrides, output, names, outb_format, **options):
+    """Simulate one case and write its time series (one column per channel), format by extension."""
+    from dlcrunner.io.formats import WRITE_SUFFIXES, write_series
+    from dlcrunner.io.formats.names import renamed
+    from dlcrunner.simulation.run import simulate
+
+    if output.suffix.lower() not in WRITE_SUFFIXES:
+        allowed = ", ".join(WRITE_SUFFIXES)
+        raise InputError(str(output), "extension", f"{output.suffix or '(none)'!r}: allowed {allowed}")
+    model = load_model(turbine, overrides)
+    case = SimulationCase.from_dict(options, source="command line")  # the options are the case's keys
+    if case.event_size != 0.0 and case.event_time > case.duration:
+        at, end = options["event_time"], options["duration"]
+        raise InputError("command line", "event_time", f"{at!r} s is after the end of the run ({end!r} s)")
+    start = time.perf_counter()
+    result = simulate(model, case)
+    wall = time.perf_counter() - start
+    written, units = renamed(result.channels, result.units, names, "simulation")
+    text = (
+        f"dlcrunner sim: turbine {turbine}, wind {case.wind_speed} m/s, ti {case.ti}, seed {case.seed}, "
+        f"controller {case.controller}, gearbox {case.gearbox}, event {case.event_size} pu at {case.event_time} s"
+    )
+    program, metadata = f"dlcrunner {__version__}", {**result.metadata(), "units": units}
+    write_series(output, written, units, metadata, text, program, compressed=outb_format == "int16")
+    channels = result.channels
+    frequency = channels["grid_frequency"]
+    click.echo(f"wrote {output} ({len(channels['time'])} samples, {len(channels)} channels) in {wall:.2f} s")
+    click.echo(
+        f"  rotor speed {channels['rotor_speed'].min():.2f}..{channels['rotor_speed'].max():.2f} rpm, "
+        f"max LSS torque {channels['lss_torque'].max():.1f} kNm, "
+        f"mean power {channels['power_electric'].mean():.1f} kW"
+    )
+    if case.event_size != 0.0:
+        i = int(frequency.argmin())
+        click.echo(f"  frequency nadir {frequency[i]:.4f} Hz at t = {channels['time'][i]:.2f} s")
+
+
+@main.command()
+@turbine_options
+@click.option("--wind-step", type=float, default=1.0, show_default=True, help="Wind speed step of the curve [m/s].")
+@click.option(
+    "--controller",
+    type=click.Choice(CONTROLLER_NAMES),
+    default=case_default("controller"),
+    show_default=True,
+    help="Controller (deloaded shifts the curve).",
+)
+@table_format_option
+@reports_errors
+def steady(turbine, overrides, wind_step, controller, output_format):
+    """Steady operating curve from cut-in to cut-out wind speed."""
+    import numpy as np
+    import pandas as pd
+
+    from dlcrunner.control.operating_curve import steady_point
+
+    model = load_model(turbine, overrides)
+    if not wind_step > 0:
+        raise InputError("command line", "wind_step", f"{wind_step!r} m/s must be > 0")
+    c = model.control
+    rows = []
+    for v in np.arange(c.cut_in_wind_speed, c.cut_out_wind_speed + 1e-9, wind_step):
+        try:
+            p = steady_point(model, float(v), controller)
+        except ValueError as error:
+            raise SimulationError(str(error)) from error
+        rows.append(
+            {
+                "wind_speed": p.wind_speed,
+                "rotor_speed": p.rotor_speed * 30.0 / math.pi,
+                "pitch": math.degrees(p.pitch),
+                "power": p.aero_power * model.generator.efficiency * 1e-3,
+                "aero_power": p.aero_power * 1e-3,
+                "thrust": p.thrust * 1e-3,
+                "cp": p.power_coefficient,
+                "ct": p.thrust_coefficient,
+                "tsr": p.tip_speed_ratio,
+                "region": p.region,
+            }
+        )
+    frame = pd.DataFrame(rows)
+    units = {
+        "wind_speed": "m/s",
+        "rotor_speed": "rpm",
+        "pitch": "deg",
+        "power": "kW",
+        "aero_power": "kW",
+        "thrust": "kN",
+        "cp": "-",
+        "ct": "-",
+        "tsr": "-",
+        "region": "-",
+    }
+    click.echo(format_frame(frame, output_format, units), nl=False)
+
+
+@main.command()
+@turbine_options
+@click.option(
+    "--gearbox",
+    type=click.Choice(GEARBOX_NAMES),
+    default=case_default("gearbox"),
+    show_default=True,
+    help="Drivetrain torsional model.",
+)
+@table_format_option
+@reports_errors
+def modes(turbine, overrides, gearbox, output_format):
+    """Eigenfrequencies [Hz] and damping ratios of the linearised drivetrain and the tower's first modes."""
+    import pandas as pd
+
+    from dlcrunner.drivetrain import build_drivetrain
+    from dlcrunner.drivetrain import modes as drivetrain_modes
+    from dlcrunner.drivetrain.room import drivetrain_parameters
+    from dlcrunner.structure.tower_modes import tower_mode
+
+    model = load_model(turbine, overrides)
+    linear = build_drivetrain(gearbox, drivetrain_parameters(model))
+    rows = [
+        {
+            "mode": m.name,
+            "frequency": m.frequency,
+            "damped_frequency": m.damped_frequency,
+            "damping_ratio": m.damping_ratio,
+        }
+        for m in drivetrain_modes(linear)
+    ]
+    zeta = model.tower.damping_ratio
+    for direction, label in (("fore_aft", "fore-aft"), ("side_side", "side-to-side")):
+        f = tower_mode(model.tower, model.tower.top_mass, direction).frequency
+        rows.append(
+            {
+                "mode": f"tower 1st {label} (structural damping only)",
+                "frequency": f,
+                "damped_frequency": f * math.sqrt(1.0 - zeta**2),
+                "damping_ratio": zeta,
+            }
+        )
+    frame = pd.DataFrame(rows)
+    units = {"mode": "-", "frequency": "Hz", "damped_frequency": "Hz", "damping_ratio": "-"}
+    click.echo(format_frame(frame, output_format, units), nl=False)
