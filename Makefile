@@ -16,7 +16,7 @@ $(STAMP): pyproject.toml
 run: $(STAMP)
 	$(BIN)/dlc run dlc_tables/demo.csv -o $(OUT)
 	$(BIN)/dlc report $(OUT) -o $(OUT)/report.html --markdown $(OUT)/summary.md
-	@echo "demo campaign results: $(OUT)/ (jobs, stats, ldd, del, kpi, lifetime, extremes, comparison .parquet)"
+	@echo "demo campaign results: $(OUT)/ (jobs, stats, ldd, del, kpi, paired_kpi, event_*, lifetime, extremes, comparison .parquet)"
 	@echo "report: $(OUT)/report.html (summary for CI: $(OUT)/summary.md)"
 
 study: $(STAMP)  # the study's Figs. 9-11 case: 144 jobs
