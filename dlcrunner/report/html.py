@@ -1,6 +1,6 @@
 """Render a :class:`~dlcrunner.report.document.Report` as one self-contained HTML page.
 
-The page template (``templates/report.html``, read by :mod:`dlcrunner.io.report`) is a
+The page template (``dlcrunner/templates/report.html``, read by :mod:`dlcrunner.io.report`) is a
 ``string.Template`` with the placeholders ``$title``, ``$subtitle``, ``$contents``, ``$sections``
 and ``$generator``. Figures are embedded as base64 PNG data URIs; nothing refers to a network
 resource or another file.
@@ -76,7 +76,7 @@ def render_html(report: Report, page_template: str) -> str:
     report : Report
         Sections and titles [-].
     page_template : str
-        Text of ``templates/report.html`` [-].
+        Text of ``dlcrunner/templates/report.html`` [-].
 
     Returns
     -------
