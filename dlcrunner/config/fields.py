@@ -260,3 +260,78 @@ def describe(cls: type) -> list[tuple[str, str, str, str]]:
             )
         )
     return rows
+
+
+def field_rows(cls: type, instance: Any = None, prefix: str = "") -> list[dict[str, Any]]:
+    """Every field of ``cls``, recursively, as rows for ``dlc keys``.
+
+    Parameters
+    ----------
+    cls : type
+        A dataclass declared with :func:`parameter` [-].
+    instance : object, optional
+        A validated instance whose values fill the ``value`` column [-].
+    prefix : str
+        Dotted key of ``cls`` inside the whole template [-].
+
+    Returns
+    -------
+    list of dict
+        ``key, type, unit, value, default, allowed, description`` per field; ``default`` is
+        ``"required"`` for a key without one, ``allowed`` the range or the choices.
+    """
+    rows = []
+    hints = typing.get_type_hints(cls)
+    for field in dataclasses.fields(cls):
+        tp = hints[field.name]
+        key = f"{prefix}{field.name}"
+        value = getattr(instance, field.name) if instance is not None else None
+        if dataclasses.is_dataclass(tp):
+            rows.extend(field_rows(tp, value, prefix=f"{key}."))
+            continue
+        meta = field.metadata
+        if field.default is not dataclasses.MISSING:
+            default = field.default
+        elif field.default_factory is not dataclasses.MISSING:
+            default = field.default_factory()
+        else:
+            default = "required"
+        rows.append(
+            {
+                "key": key,
+                "type": _type_name(tp),
+                "unit": meta.get("unit", ""),
+                "value": _short(value) if instance is not None else "",
+                "default": _short(default),
+                "allowed": _allowed(meta),
+                "description": meta.get("description", ""),
+            }
+        )
+    return rows
+
+
+def _short(value: Any) -> str:
+    """A value in a few characters: scalars as they are, long lists and tables by their size."""
+    if isinstance(value, tuple | list) and len(value) > 4:
+        return f"[{len(value)} values]"
+    if isinstance(value, Mapping):
+        return f"{{{len(value)} entries}}"
+    if value is None:
+        return "none"
+    text = str(list(value)) if isinstance(value, tuple) else str(value)
+    first_line = text.splitlines()[0] if text else text
+    return first_line if len(first_line) <= 40 and first_line == text else first_line[:37] + "..."
+
+
+def _allowed(meta: Mapping[str, Any]) -> str:
+    """The range or the choices of a field, as text (``> 0``, ``0 .. 1``, ``a | b``)."""
+    if meta.get("choices"):
+        return " | ".join(meta["choices"])
+    low, high = meta.get("minimum"), meta.get("maximum")
+    if low is not None and high is not None:
+        return f"{'(' if meta.get('exclusive_minimum') else '['}{low:g} .. {high:g}]"
+    if low is not None:
+        return f"{'>' if meta.get('exclusive_minimum') else '>='} {low:g}"
+    if high is not None:
+        return f"<= {high:g}"
+    return ""

@@ -1,0 +1,65 @@
+"""``dlc keys`` and ``dlc templates``: what a template can say, and what is bundled."""
+
+from __future__ import annotations
+
+import click
+
+from dlcrunner.cli.app import format_frame, load_model, main, reports_errors, table_format_option, turbine_options
+
+
+@main.command()
+@turbine_options
+@table_format_option
+@reports_errors
+def keys(turbine, overrides, output_format):
+    """Every template key with its unit, the turbine's value, default, allowed values and meaning."""
+    import pandas as pd
+
+    from dlcrunner.config import Turbine
+    from dlcrunner.config.fields import field_rows
+
+    frame = pd.DataFrame(field_rows(Turbine, load_model(turbine, overrides)))
+    units = {column: "-" for column in frame.columns}
+    click.echo(format_frame(frame, output_format, units), nl=False)
+
+
+@main.command()
+@table_format_option
+@reports_errors
+def templates(output_format):
+    """The bundled turbine templates and the named grid sets (grid.preset)."""
+    import pandas as pd
+
+    from dlcrunner.grid.presets import GRID_PRESETS
+    from dlcrunner.io.templates import available_templates, load_turbine
+
+    turbines = []
+    for name in available_templates():
+        t = load_turbine(name)
+        turbines.append(
+            {
+                "template": name,
+                "turbine": t.meta.name,
+                "rating": t.generator.apparent_power / 1e6,
+                "rotor_diameter": 2.0 * t.rotor.tip_radius,
+                "hub_height": t.rotor.hub_height,
+                "grid_preset": t.grid.preset,
+            }
+        )
+    grids = [
+        {
+            "grid_preset": p.name,
+            "prime_mover": p.values["prime_mover"],
+            "M": p.values["M"],
+            "Kp": p.values["Kp"],
+            "Ki": p.values["Ki"],
+            "source": p.source if len(p.source) <= 60 else p.source[:57] + "...",
+        }
+        for p in GRID_PRESETS.values()
+    ]
+    turbine_units = {"template": "-", "turbine": "-", "rating": "MVA", "rotor_diameter": "m", "hub_height": "m",
+                     "grid_preset": "-"}  # fmt: skip
+    grid_units = {"grid_preset": "-", "prime_mover": "-", "M": "s", "Kp": "pu/pu", "Ki": "pu/(pu s)", "source": "-"}
+    click.echo(format_frame(pd.DataFrame(turbines), output_format, turbine_units), nl=False)
+    click.echo("")
+    click.echo(format_frame(pd.DataFrame(grids), output_format, grid_units), nl=False)

@@ -1,0 +1,45 @@
+"""dlc keys lists every template key from the field definitions; dlc templates lists what is bundled."""
+
+import io
+
+import pandas as pd
+from click.testing import CliRunner
+
+from dlcrunner.cli import main
+from dlcrunner.config import Turbine
+from dlcrunner.config.fields import describe
+from dlcrunner.grid.presets import GRID_PRESETS
+from dlcrunner.io.templates import available_templates
+
+
+def csv_frame(*args):
+    result = CliRunner().invoke(main, [*args, "--format", "csv"])
+    assert result.exit_code == 0, result.output
+    return result.output
+
+
+def keys_frame(*args):
+    frame = pd.read_csv(io.StringIO(csv_frame("keys", *args)), keep_default_na=False)
+    return frame.rename(columns=lambda c: c.split(" [")[0])  # headers are "name [unit]"
+
+
+def test_keys_lists_every_schema_key_with_its_unit():
+    frame = keys_frame()
+    assert list(frame["key"]) == [key for key, *_ in describe(Turbine)]
+    units = dict(zip(frame["key"], frame["unit"], strict=True))
+    assert units["grid.M"] == "s" and units["rotor.tip_radius"] == "m"
+
+
+def test_keys_shows_the_turbine_value_default_and_range_after_overrides():
+    frame = keys_frame("--set", "grid.preset=island")
+    row = frame.set_index("key").loc["grid.M"]
+    assert float(row["value"]) == 5.0 and row["default"] == "required" and row["allowed"] == "> 0"
+    choices = frame.set_index("key").loc["grid.prime_mover", "allowed"]
+    assert choices == "first_order | reheat"
+
+
+def test_templates_lists_the_bundled_turbines_and_grid_presets():
+    text = csv_frame("templates")
+    turbines, grids = text.strip().split("\n\n")
+    assert [line.split(",")[0] for line in turbines.splitlines()[1:]] == available_templates()
+    assert [line.split(",")[0] for line in grids.splitlines()[1:]] == list(GRID_PRESETS)
