@@ -33,6 +33,9 @@ REPRESENTATIVE_CHANNELS = (
     "support_torque",
     "power_electric",
     "thrust",
+    "tower_top_side_moment",
+    "tower_base_fa_moment",
+    "tower_base_ss_moment",
     "grid_frequency",
     "plant_power",
 )

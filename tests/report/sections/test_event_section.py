@@ -24,3 +24,11 @@ def test_tower_top_side_moment_is_plotted_once_the_series_carry_it(smoke_campaig
     captions = [block.caption for block in section.blocks if isinstance(block, Figure)]
     assert captions and all("tower-top side-to-side moment" in caption for caption in captions)
     assert not any("arrives with the tower model" in block.text for block in section.blocks if isinstance(block, Note))
+
+
+def test_the_campaigns_event_figures_carry_the_tower_top_side_moment(smoke_campaign):
+    # the representative windows keep the tower channels, so the study's Fig. 10 panel is drawn
+    results = read_campaign_results(smoke_campaign)
+    assert all(TOWER_TOP_SIDE_MOMENT in series.frame for series in results.representative.values())
+    section = sections_by_title(build_report(results))["Time series around the event"]
+    assert not any("arrives with the tower model" in block.text for block in section.blocks if isinstance(block, Note))
