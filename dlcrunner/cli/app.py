@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import os
 import sys
 
 import click
@@ -41,6 +42,9 @@ def reports_errors(command):
                 err=True,
             )
             sys.exit(EXIT_INTERRUPTED)
+        except BrokenPipeError:  # the reader went away (dlc keys | head): nothing to say
+            sys.stderr = open(os.devnull, "w")  # noqa: SIM115 (silence the flush at exit)
+            sys.exit(0)
         except OSError as error:  # a file or folder the command cannot write or read
             where = f"{error.filename}: " if error.filename else ""
             click.echo(f"error: {where}{error.strerror or error}", err=True)
@@ -92,7 +96,32 @@ def format_frame(frame, output_format: str, units: dict[str, str]) -> str:
     return labelled.to_string(index=False, float_format=lambda v: f"{v:.4g}") + "\n"
 
 
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+_NO_ARGS_IS_HELP = getattr(click.exceptions, "NoArgsIsHelpError", ())  # click >= 8.2 raises it for plain ``dlc``
+
+
+class OneLineErrors(click.Group):
+    """The ``dlc`` group: a usage error (unknown option, bad choice, missing file) is one line, exit 2."""
+
+    def main(self, *args, **kwargs):
+        standalone = kwargs.pop("standalone_mode", True)
+        try:
+            result = super().main(*args, standalone_mode=False, **kwargs)
+        except _NO_ARGS_IS_HELP as error:  # plain ``dlc``: the help, as asked
+            click.echo(error.format_message())
+            sys.exit(0)
+        except click.UsageError as error:
+            command = f"{error.ctx.command_path}: " if error.ctx is not None else ""
+            click.echo(f"error: {command}{error.format_message()}", err=True)
+            sys.exit(EXIT_BAD_INPUT)
+        except click.Abort:
+            click.echo("\ninterrupted", err=True)
+            sys.exit(EXIT_INTERRUPTED)
+        if standalone:
+            sys.exit(result if isinstance(result, int) else 0)
+        return result
+
+
+@click.group(cls=OneLineErrors, context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="dlc")
 def main():
     """dlcrunner: design-load-case campaigns for wind turbines giving grid frequency support.

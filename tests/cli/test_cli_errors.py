@@ -88,3 +88,21 @@ def test_stats_of_a_file_that_is_not_parquet(tmp_path):
     bad.write_text("hello")
     code, text = invoke("stats", str(bad))
     assert_clean_error(code, text, str(bad), "not a readable Parquet file")
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("sim", "--wind-speed", "8", "--controller", "inertal"),
+        ("report", "nodir"),
+        ("envelope", "nodir", "-o", "e.parquet"),
+        ("sim", "--wind-spee", "8"),
+    ],
+)
+def test_usage_errors_are_one_line(args):
+    # click's usage errors (bad choice, missing folder, unknown option) through the same one-line format
+    code, text = invoke(*args)
+    assert code == 2, text
+    lines = {line for line in text.splitlines() if line.strip()}  # the runner echoes stderr into output too
+    assert len(lines) == 1 and next(iter(lines)).startswith("error: "), text
+    assert "Usage:" not in text and "Traceback" not in text

@@ -67,8 +67,10 @@ def test_changes_above_the_threshold_are_highlighted(smoke_report):
     assert re.search(r'<td class="number exceeds">\+\d+\.\d %</td>', smoke_report["html"])
 
 
-def test_missing_tower_channel_is_explained_in_one_line(smoke_report):
-    assert "tower-top side-to-side moment arrives with the tower model" in smoke_report["html"]
+def test_the_tower_top_side_moment_is_reported_now_that_the_tower_exists(smoke_report):
+    # the campaign's series carry the tower channel: no "arrives with the tower model" note
+    assert "arrives with the tower model" not in smoke_report["html"]
+    assert "tower-top side-to-side moment" in smoke_report["html"]
 
 
 def test_command_says_what_it_wrote(smoke_report):
