@@ -160,10 +160,13 @@ def _floor_options(command):
 def check(outdir, baseline, rtol, floor, atol, junit, show, show_all):
     """Check a campaign against a frozen envelope: exit 0 within tolerance, 1 otherwise."""
     from dlcrunner.io.campaign import read_campaign_envelope, read_envelope
-    from dlcrunner.post.envelope import FAILING_STATUSES, check_failed, compare_envelopes
+    from dlcrunner.post.envelope import FAILING_STATUSES, baseline_figures, check_failed, compare_envelopes
 
     tolerances = envelope_tolerances(rtol, floor, atol)
     comparison = compare_envelopes(read_campaign_envelope(outdir), read_envelope(baseline), **tolerances)
+    if baseline_figures(comparison) == 0:
+        click.echo(f"error: {baseline}: the envelope holds no figures, so nothing is checked: FAILED", err=True)
+        sys.exit(EXIT_FAILED)
     if junit is not None:
         from dlcrunner.io.junit import write_junit
 

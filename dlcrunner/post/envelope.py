@@ -140,6 +140,14 @@ def compare_envelopes(
     return merged.iloc[order][columns].reset_index(drop=True)
 
 
+def baseline_figures(comparison: pd.DataFrame) -> int:
+    """How many figures of the frozen envelope the comparison checked (every status but ``new``)."""
+    return int((comparison["status"] != "new").sum())
+
+
 def check_failed(comparison: pd.DataFrame) -> bool:
-    """Whether any figure is outside tolerance or missing."""
-    return bool(comparison["status"].isin(FAILING_STATUSES).any())
+    """Whether any figure is outside tolerance or missing, or the frozen envelope held no figure.
+
+    An empty envelope checks nothing, so it never passes a check: a gate that cannot fail is no gate.
+    """
+    return baseline_figures(comparison) == 0 or bool(comparison["status"].isin(FAILING_STATUSES).any())

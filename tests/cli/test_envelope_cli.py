@@ -128,3 +128,12 @@ def test_check_names_a_bad_absolute_floor(smoke):
     assert code == 2 and "--atol" in output and "lss_torq=5" in output and "unknown channel" in output
     code, output = dlc("check", smoke / "out", "--baseline", smoke / "envelope.parquet", "--atol", "lss_torque=-1")
     assert code == 2 and "number >= 0" in output
+
+
+def test_check_against_an_empty_envelope_fails(smoke, tmp_path):
+    # an envelope with no figures checks nothing: it must not pass the CI gate
+    empty = pd.read_parquet(smoke / "envelope.parquet").iloc[:0]
+    empty.to_parquet(tmp_path / "empty.parquet")
+    code, output = dlc("check", smoke / "out", "--baseline", tmp_path / "empty.parquet")
+    assert code == 1, output
+    assert "no figures" in output and "empty.parquet" in output

@@ -100,3 +100,11 @@ def test_a_figure_near_zero_is_held_to_an_absolute_floor():
     # a channel's own absolute floor replaces the share
     strict = status(floor=0.01, atol={"support_torque": 0.01})
     assert strict[("extreme_min", "support_torque")] == ("fail", pytest.approx(0.01))
+
+
+def test_an_empty_baseline_fails_even_when_the_campaign_has_figures():
+    current = envelope(("extreme_max", "lss_torque", "a", "kNm", 100.0))
+    comparison = compare_envelopes(current, envelope(), rtol=0.02)
+    assert set(comparison["status"]) == {"new"}
+    assert check_failed(comparison)
+    assert check_failed(compare_envelopes(envelope(), envelope(), rtol=0.02))
