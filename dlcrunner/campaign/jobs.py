@@ -25,6 +25,7 @@ from __future__ import annotations
 import hashlib
 import itertools
 import json
+import math
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -39,17 +40,20 @@ from dlcrunner.wind import normal_turbulence_sigma
 
 __all__ = [
     "JOB_ID_LENGTH",
+    "MAX_JOBS",
     "SEED_LIMIT",
     "Job",
     "LoadCaseRow",
     "check_unique_ids",
     "expand_row",
     "jobs_frame",
+    "row_job_count",
     "turbulence_seed",
 ]
 
 SEED_LIMIT = 2**31  # [-] seeds are below this, valid for every common random generator
 JOB_ID_LENGTH = 12  # [-] hexadecimal characters of the sha256 digest
+MAX_JOBS = 100_000  # [-] jobs per run at the most unless raised (``--max-jobs``): a mistyped seeds cell cannot hang
 
 _UNSAFE_NAME_CHARACTERS = re.compile(r"[^A-Za-z0-9._+=-]")
 
@@ -264,6 +268,17 @@ class LoadCaseRow:
     probability: float
     events_per_year: bool
     template_columns: list[tuple[str, list[Any]]]
+
+
+def row_job_count(row: LoadCaseRow) -> int:
+    """How many jobs :func:`expand_row` gives for ``row``: the product of its list lengths [-].
+
+    Counted without building a job, so a row of ten million seeds is refused at once.
+    """
+    ti_count = len(row.explicit_ti) if row.explicit_ti is not None else 1
+    lengths = [len(row.wind_speeds), row.seeds, ti_count, len(row.event_sizes), len(row.controllers)]
+    lengths += [len(row.gearboxes), *(len(choices) for _, choices in row.template_columns)]
+    return math.prod(lengths)
 
 
 def expand_row(row: LoadCaseRow) -> list[Job]:

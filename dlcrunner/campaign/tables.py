@@ -38,6 +38,9 @@ expands as a Cartesian product, in this order: wind speed × seed index × ti ×
 controller × gearbox × each template-key column in header order. An empty cell means "the
 default" (template-key columns: "not set").
 
+A run (all tables together) gives at most :data:`MAX_JOBS` jobs unless the caller raises the limit;
+the count is the product of each row's list lengths, taken before any job is built.
+
 The seeds and the ids of the jobs are described in :mod:`dlcrunner.campaign.jobs`; cells are
 parsed by :mod:`dlcrunner.campaign.table_cells`.
 """
@@ -54,8 +57,17 @@ from typing import Any
 # Job, jobs_frame, turbulence_seed and the constants below were defined here before the split;
 # they stay importable from this module (runner, aggregate, cli and benchmarks import them).
 from dlcrunner.campaign.jobs import JOB_ID_LENGTH as JOB_ID_LENGTH
+from dlcrunner.campaign.jobs import MAX_JOBS as MAX_JOBS
 from dlcrunner.campaign.jobs import SEED_LIMIT as SEED_LIMIT
-from dlcrunner.campaign.jobs import Job, LoadCaseRow, check_unique_ids, expand_row, jobs_frame, turbulence_seed
+from dlcrunner.campaign.jobs import (
+    Job,
+    LoadCaseRow,
+    check_unique_ids,
+    expand_row,
+    jobs_frame,
+    row_job_count,
+    turbulence_seed,
+)
 from dlcrunner.campaign.table_cells import MAXIMUM_RANGE_VALUES as MAXIMUM_RANGE_VALUES
 from dlcrunner.campaign.table_cells import RANGE_TOLERANCE as RANGE_TOLERANCE
 from dlcrunner.campaign.table_cells import (
@@ -113,13 +125,15 @@ DEFAULT_CONTROLLER = case_default("controller")
 DEFAULT_GEARBOX = case_default("gearbox")
 
 
-def read_table(path: str | PathLike[str]) -> list[Job]:
+def read_table(path: str | PathLike[str], *, max_jobs: int = MAX_JOBS) -> list[Job]:
     """Read one load-case table and expand it into jobs.
 
     Parameters
     ----------
     path : str or path-like
         The CSV table [-].
+    max_jobs : int
+        Jobs the table may give at the most (:data:`MAX_JOBS` by default) [-].
 
     Returns
     -------
@@ -131,8 +145,42 @@ def read_table(path: str | PathLike[str]) -> list[Job]:
     InputError
         For any bad table: the message starts with ``file:line:column`` (``file:line`` for an
         error of a whole row, such as too many cells), shows the bad value and says what is
-        allowed. Two jobs with the same ``job_id`` are an error naming both rows.
+        allowed. Two jobs with the same ``job_id`` are an error naming both rows; so is a row
+        that takes the count of jobs above ``max_jobs`` (counted before any job is built).
     """
+    return _expand_rows(_table_rows(path), max_jobs)
+
+
+def expand_tables(paths: Iterable[str | PathLike[str]], *, max_jobs: int = MAX_JOBS) -> list[Job]:
+    """Read several load-case tables into one job list.
+
+    Parameters
+    ----------
+    paths : iterable of str or path-like
+        The CSV tables [-].
+    max_jobs : int
+        Jobs all the tables together may give at the most (:data:`MAX_JOBS` by default) [-].
+
+    Returns
+    -------
+    list of Job
+        In file order, then row order.
+
+    Raises
+    ------
+    InputError
+        For a bad table (see :func:`read_table`), when two rows (of any files) give a job
+        with the same ``job_id`` (the message names both rows), or when the jobs of all tables
+        would be more than ``max_jobs`` (the message names the row that crosses the limit).
+    """
+    rows: list[LoadCaseRow] = []
+    for path in paths:
+        rows.extend(_table_rows(path))
+    return _expand_rows(rows, max_jobs)
+
+
+def _table_rows(path: str | PathLike[str]) -> list[LoadCaseRow]:
+    """The validated rows of one table, not yet expanded."""
     path_text = str(path)
     try:
         text = Path(path).read_text(encoding="utf-8-sig")
@@ -144,35 +192,27 @@ def read_table(path: str | PathLike[str]) -> list[Job]:
     columns = _check_header(path_text, header_line, header)
     if not rows:
         raise InputError(f"{path_text}:{header_line}", "", "the table has a header but no load-case rows (empty table)")
+    return [_parse_row(path_text, line_number, columns, cells) for line_number, cells in rows]
+
+
+def _expand_rows(rows: list[LoadCaseRow], max_jobs: int) -> list[Job]:
+    """The jobs of ``rows``, refused before any is built when there would be more than ``max_jobs``."""
+    counted = 0
+    for row in rows:
+        count = row_job_count(row)
+        counted += count
+        if counted > max_jobs:
+            before = f" ({counted} jobs with the rows before it)" if counted != count else ""
+            raise InputError(
+                row.source,
+                "",
+                f"the row expands to {count} jobs{before}; at most {max_jobs} jobs per run are allowed "
+                "(the product of the row's list lengths: check its seeds and lists, or raise the limit "
+                "with --max-jobs N)",
+            )
     jobs: list[Job] = []
-    for line_number, cells in rows:
-        jobs.extend(expand_row(_parse_row(path_text, line_number, columns, cells)))
-    check_unique_ids(jobs)
-    return jobs
-
-
-def expand_tables(paths: Iterable[str | PathLike[str]]) -> list[Job]:
-    """Read several load-case tables into one job list.
-
-    Parameters
-    ----------
-    paths : iterable of str or path-like
-        The CSV tables [-].
-
-    Returns
-    -------
-    list of Job
-        In file order, then row order.
-
-    Raises
-    ------
-    InputError
-        For a bad table (see :func:`read_table`), or when two rows (of any files) give a job
-        with the same ``job_id``; the message names both rows.
-    """
-    jobs: list[Job] = []
-    for path in paths:
-        jobs.extend(read_table(path))
+    for row in rows:
+        jobs.extend(expand_row(row))
     check_unique_ids(jobs)
     return jobs
 

@@ -19,10 +19,24 @@ from dlcrunner.config import parse_override
 from dlcrunner.errors import InputError
 
 
-def _expand(tables):
+def _expand(tables, max_jobs):
     from dlcrunner.campaign.tables import expand_tables
 
-    return expand_tables([Path(t) for t in tables])
+    if max_jobs < 1:
+        raise InputError("command line", "--max-jobs", f"{max_jobs!r}: use a count >= 1")
+    return expand_tables([Path(t) for t in tables], max_jobs=max_jobs)
+
+
+def max_jobs_option(command):
+    from dlcrunner.campaign.jobs import MAX_JOBS
+
+    return click.option(
+        "--max-jobs",
+        type=int,
+        default=MAX_JOBS,
+        show_default=True,
+        help="Refuse tables that expand to more jobs than this (counted before any job is built).",
+    )(command)
 
 
 @main.command()
@@ -42,12 +56,13 @@ def _expand(tables):
     default=None,
     help="File to write (default: print; parquet needs -o).",
 )
+@max_jobs_option
 @reports_errors
-def expand(tables, output_format, output):
+def expand(tables, output_format, output, max_jobs):
     """Expand load-case tables into the job matrix (one row per simulation)."""
     from dlcrunner.campaign.tables import jobs_frame
 
-    frame = jobs_frame(_expand(tables))
+    frame = jobs_frame(_expand(tables, max_jobs))
     if output_format == "parquet":
         if output is None:
             raise InputError("command line", "--output", "--format parquet needs -o FILE")
@@ -109,13 +124,14 @@ def _progress_printer(total_width: int = 30):
 @turbine_options
 @click.option("--timeseries", is_flag=True, help="Also keep every job's full time series under OUTDIR/timeseries/.")
 @click.option("--resume/--no-resume", default=True, show_default=True, help="Skip jobs already finished in OUTDIR.")
+@max_jobs_option
 @reports_errors
-def run(tables, outdir, n_workers, turbine, overrides, timeseries, resume):
+def run(tables, outdir, n_workers, turbine, overrides, timeseries, resume, max_jobs):
     """Run load-case tables as a campaign and write the aggregated Parquet results to OUTDIR."""
     from dlcrunner.campaign.aggregate import campaign_frames, write_campaign
     from dlcrunner.campaign.runner import CampaignOptions, run_campaign
 
-    jobs = _expand(tables)
+    jobs = _expand(tables, max_jobs)
     from dlcrunner.io.templates import load_turbine
 
     parsed = tuple(parse_override(text) for text in overrides)
