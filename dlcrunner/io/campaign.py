@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -12,6 +10,7 @@ import pandas as pd
 import pyarrow as pa
 
 from dlcrunner.errors import InputError
+from dlcrunner.io.atomic import replacing
 from dlcrunner.io.timeseries import METADATA_KEY, read_parquet_table, write_table_atomic
 from dlcrunner.post.envelope import campaign_envelope
 from dlcrunner.results import job_record_path as job_record_path  # where the runner looks for it
@@ -22,15 +21,8 @@ ENVELOPE_REQUIRED_COLUMNS = ("kind", "channel", "key", "value")
 
 def write_job_record(path: Path, record: dict[str, Any]) -> None:
     """Write a job record atomically (temporary file in the same folder, then rename)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(handle, "w") as stream:
-            json.dump(record, stream, sort_keys=True, allow_nan=True)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    with replacing(path) as temporary, temporary.open("w") as stream:
+        json.dump(record, stream, sort_keys=True, allow_nan=True)
 
 
 def read_job_record(path: Path) -> dict[str, Any] | None:

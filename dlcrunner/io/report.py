@@ -7,20 +7,18 @@ in a :class:`dlcrunner.report.data.CampaignResults`.
 from __future__ import annotations
 
 import os
-import tempfile
 from importlib.resources import files
 from importlib.resources.abc import Traversable
 from pathlib import Path
 
 from dlcrunner.errors import InputError
+from dlcrunner.io.atomic import replacing
 from dlcrunner.io.campaign import read_result_tables
 from dlcrunner.report.data import CampaignResults, RepresentativeSeries
 from dlcrunner.results import REPRESENTATIVE_FOLDER, RESULT_KINDS, RESULT_SUFFIX
 
 REPORT_TEMPLATE: Traversable = files("dlcrunner") / "templates" / "report.html"
 """The page template of the HTML report (``string.Template`` syntax), package data."""
-
-READABLE_FILE_MODE = 0o644
 
 
 def read_campaign_results(outdir: Path) -> CampaignResults:
@@ -87,14 +85,6 @@ def write_text_atomic(path: Path, text: str) -> Path:
         Content [-].
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(handle, "w", encoding="utf-8") as stream:
-            stream.write(text)
-        os.chmod(temporary, READABLE_FILE_MODE)  # mkstemp makes 0600; a report is meant to be shared
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    with replacing(path) as temporary:
+        temporary.write_text(text, encoding="utf-8")
     return path

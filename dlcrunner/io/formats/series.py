@@ -9,15 +9,14 @@ the transient trimmed, the channels chosen and the time checked for equal steps.
 
 from __future__ import annotations
 
-import os
 import re
-import tempfile
 from pathlib import Path
 from typing import Any, NamedTuple
 
 import numpy as np
 
 from dlcrunner.errors import InputError
+from dlcrunner.io.atomic import replacing
 
 TIME_NAMES = ("time", "t")
 """Names (any case) of the column taken as time when ``--time-column`` is not given."""
@@ -109,15 +108,8 @@ def unique_names(names: list[str]) -> list[str]:
 def write_bytes_atomic(path: Path, data: bytes) -> Path:
     """Write ``data`` to ``path`` through a temporary file in the same folder, then rename."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    with replacing(path) as temporary:
+        temporary.write_bytes(data)
     return path
 
 

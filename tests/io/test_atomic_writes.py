@@ -1,0 +1,37 @@
+"""Every atomic writer leaves a file with the mode the umask gives (0644 under 022), not mkstemp's 0600."""
+
+import os
+import stat
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from dlcrunner.io.campaign import write_frame, write_job_record
+from dlcrunner.io.formats.series import write_bytes_atomic
+from dlcrunner.io.report import write_text_atomic
+from dlcrunner.io.timeseries import write_timeseries
+
+
+@pytest.fixture(params=[0o022, 0o002, 0o077])
+def umask(request):
+    previous = os.umask(request.param)
+    yield request.param
+    os.umask(previous)
+
+
+WRITERS = {
+    "job record": lambda path: write_job_record(path, {"status": "done"}),
+    "frame": lambda path: write_frame(pd.DataFrame({"a": [1.0]}), path),
+    "time series": lambda path: write_timeseries(path, {"time": np.arange(3.0)}, {"time": "s"}, {}),
+    "report": lambda path: write_text_atomic(path, "<html></html>"),
+    "bytes": lambda path: write_bytes_atomic(path, b"1,2\n"),
+}
+
+
+@pytest.mark.parametrize("writer", WRITERS)
+def test_written_files_respect_the_umask(tmp_path, umask, writer):
+    path = tmp_path / "sub" / "result.out"
+    WRITERS[writer](path)
+    assert stat.S_IMODE(path.stat().st_mode) == 0o666 & ~umask
+    assert [p.name for p in path.parent.iterdir()] == ["result.out"]  # no temporary file left
