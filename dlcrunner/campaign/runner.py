@@ -225,6 +225,7 @@ def run_campaign(
     n_workers: int = -1,
     resume: bool = True,
     on_progress: Callable[[Progress], None] | None = None,
+    on_warning: Callable[[str], None] | None = None,
 ) -> list[dict[str, Any]]:
     """Run every job not already finished and return all records in job-matrix order.
 
@@ -243,6 +244,9 @@ def run_campaign(
         matches [-]; failed jobs and jobs of another template or other overrides run again.
     on_progress : callable, optional
         Called with a :class:`Progress` after each job [-].
+    on_warning : callable, optional
+        Called with one line per job record that cannot be used (not a JSON object, a finished
+        record without its reductions, …); that job runs again and its record is rewritten [-].
     """
     from dlcrunner.io.campaign import job_record_path, read_job_record, write_job_record
     from dlcrunner.io.templates import template_digest
@@ -254,7 +258,9 @@ def run_campaign(
     records: dict[str, dict[str, Any]] = {}
     pending = []
     for job in jobs:
-        existing = read_job_record(job_record_path(outdir, job.job_id)) if resume else None
+        existing, problem = read_job_record(job_record_path(outdir, job.job_id)) if resume else (None, None)
+        if problem is not None and on_warning:
+            on_warning(f"{job_record_path(outdir, job.job_id)}: {problem}; the job runs again")
         if (
             existing is not None
             and existing.get("status") == "done"

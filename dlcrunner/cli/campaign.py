@@ -140,7 +140,15 @@ def run(tables, outdir, n_workers, turbine, overrides, timeseries, resume, max_j
     if n_workers == 0 or n_workers < -1:
         raise InputError("command line", "--jobs", f"{n_workers!r}: use a positive count or -1 for all cores")
     start = time.perf_counter()
-    records = run_campaign(jobs, outdir, options, n_workers=n_workers, resume=resume, on_progress=_progress_printer())
+    records = run_campaign(
+        jobs,
+        outdir,
+        options,
+        n_workers=n_workers,
+        resume=resume,
+        on_progress=_progress_printer(),
+        on_warning=lambda line: click.echo(f"warning: {line}", err=True),
+    )
     frames = campaign_frames(jobs, records, base)
     context = {"tables": [str(t) for t in tables], "turbine": turbine, "overrides": [list(o) for o in parsed]}
     write_campaign(outdir, frames, context)

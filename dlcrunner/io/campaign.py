@@ -25,13 +25,41 @@ def write_job_record(path: Path, record: dict[str, Any]) -> None:
         json.dump(record, stream, sort_keys=True, allow_nan=True)
 
 
-def read_job_record(path: Path) -> dict[str, Any] | None:
-    """The record at ``path``, or None when it is missing or unreadable (then the job reruns)."""
+FINISHED_RECORD_REDUCTIONS = ("stats", "ldd", "del")
+"""Lists every record with status ``done`` holds (the reductions of the analysed run)."""
+
+_JSON_TYPES = {list: "array", str: "string", int: "number", float: "number", bool: "true/false", type(None): "null"}
+
+
+def read_job_record(path: Path) -> tuple[dict[str, Any] | None, str | None]:
+    """The record at ``path`` and, when it cannot be used, why.
+
+    Returns
+    -------
+    (dict or None, str or None)
+        ``(record, None)`` for a job record; ``(None, None)`` when there is no file; ``(None, reason)``
+        when the file is unreadable, not JSON, not a JSON object, without a status ``done`` or
+        ``failed``, or ``done`` without its reductions. Such a record holds nothing the campaign can
+        use, so the caller runs the job again (and says so) rather than stopping the campaign.
+    """
     try:
         with path.open() as stream:
-            return json.load(stream)
-    except (OSError, ValueError):
-        return None
+            record = json.load(stream)
+    except FileNotFoundError:
+        return None, None
+    except OSError as error:
+        return None, f"cannot read the job record: {error.strerror or error}"
+    except ValueError as error:
+        return None, f"not valid JSON ({error}): a job record cut short?"
+    if not isinstance(record, dict):
+        return None, f"not a job record: a JSON {_JSON_TYPES.get(type(record), 'value')} instead of an object"
+    if record.get("status") not in ("done", "failed"):
+        return None, f"not a job record: status {record.get('status')!r}, expected 'done' or 'failed'"
+    if record["status"] == "done":
+        missing = [key for key in FINISHED_RECORD_REDUCTIONS if not isinstance(record.get(key), list)]
+        if missing:
+            return None, "a finished job record without its reductions " + ", ".join(map(repr, missing))
+    return record, None
 
 
 def write_frame(frame: pd.DataFrame, path: Path, metadata: dict[str, Any] | None = None) -> Path:

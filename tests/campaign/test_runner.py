@@ -184,3 +184,25 @@ def test_the_campaign_folder_follows_the_results_schema(serial_run):
     figures["comparison"] = COMPARISON_FIGURE_COLUMNS
     for kind, columns in figures.items():
         assert tuple(pd.read_parquet(serial_run / result_file_name(kind)).columns[-len(columns) :]) == columns, kind
+
+
+def test_resume_reruns_records_that_are_not_finished_job_records(serial_run, shared_table, tmp_path):
+    import json
+    import shutil
+
+    out = tmp_path / "out"
+    shutil.copytree(serial_run, out)
+    records = sorted((out / "jobs").glob("*.json"))
+    records[0].write_text("[]")
+    records[1].write_text("5")
+    without_stats = json.loads(records[2].read_text())
+    del without_stats["stats"]
+    records[2].write_text(json.dumps(without_stats))
+    result = CliRunner().invoke(main, ["run", str(shared_table), "-o", str(out), "-j", "1"])
+    assert result.exit_code == 0, result.output
+    warnings = [line for line in result.output.splitlines() if line.startswith("warning:")]
+    assert len(warnings) == 3
+    for path, problem in zip(records[:3], ("JSON array", "JSON number", "'stats'"), strict=True):
+        assert any(str(path) in line and problem in line and "runs again" in line for line in warnings)
+    assert f"skipped {len(records) - 3}" in result.output
+    assert_same_results(serial_run, out)
