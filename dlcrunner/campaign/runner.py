@@ -248,11 +248,18 @@ def run_campaign(
         Called with one line per job record that cannot be used (not a JSON object, a finished
         record without its reductions, …); that job runs again and its record is rewritten [-].
     """
-    from dlcrunner.io.campaign import job_record_path, read_job_record, write_job_record
+    from dlcrunner.io.campaign import check_writable_folders, job_record_path, read_job_record, write_job_record
     from dlcrunner.io.templates import template_digest
+    from dlcrunner.results import JOBS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER
 
     outdir = Path(outdir)
     validate_jobs(jobs, options)
+    folders = [outdir, outdir / JOBS_FOLDER]
+    if any(is_representative(job) for job in jobs):
+        folders.append(outdir / REPRESENTATIVE_FOLDER)
+    if options.keep_timeseries:
+        folders.append(outdir / TIMESERIES_FOLDER)
+    check_writable_folders(folders)
     digest = template_digest(options.turbine)
     fingerprints = {job.job_id: job_fingerprint(job, options, digest) for job in jobs}
     records: dict[str, dict[str, Any]] = {}

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import os
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -17,6 +19,34 @@ from dlcrunner.results import job_record_path as job_record_path  # where the ru
 from dlcrunner.results import result_path
 
 ENVELOPE_REQUIRED_COLUMNS = ("kind", "channel", "key", "value")
+
+
+def check_writable_folders(folders) -> None:
+    """Create each folder (and its parents) and write and remove a probe file in it.
+
+    Run before a campaign's first job, so that a folder that cannot be written is named at once
+    instead of after hours of simulation.
+
+    Raises
+    ------
+    InputError
+        Naming the folder: it exists as a file, or cannot be created or written (read-only, …).
+    """
+    for folder in map(Path, folders):
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except FileExistsError:
+            raise InputError(str(folder), "", "exists and is not a folder: give another -o/--outdir") from None
+        except OSError as error:
+            raise InputError(str(folder), "", f"cannot create the folder: {error.strerror or error}") from None
+        if not folder.is_dir():  # a file on the way, e.g. OUTDIR/jobs is a file
+            raise InputError(str(folder), "", "exists and is not a folder: give another -o/--outdir")
+        try:
+            handle, probe = tempfile.mkstemp(prefix=".dlcrunner-write-check.", dir=folder)
+            os.close(handle)
+            os.unlink(probe)
+        except OSError as error:
+            raise InputError(str(folder), "", f"cannot write into the folder: {error.strerror or error}") from None
 
 
 def write_job_record(path: Path, record: dict[str, Any]) -> None:

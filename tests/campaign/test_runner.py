@@ -206,3 +206,48 @@ def test_resume_reruns_records_that_are_not_finished_job_records(serial_run, sha
         assert any(str(path) in line and problem in line and "runs again" in line for line in warnings)
     assert f"skipped {len(records) - 3}" in result.output
     assert_same_results(serial_run, out)
+
+
+def test_an_outdir_whose_jobs_folder_is_a_file_stops_before_any_job(tmp_path):
+    table = write_table(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "jobs").write_text("not a folder")
+    result = CliRunner().invoke(main, ["run", str(table), "-o", str(out), "-j", "1"])
+    assert result.exit_code == 2, result.output
+    lines = result.output.strip().splitlines()
+    assert len(lines) == 1 and str(out / "jobs") in lines[0] and "not a folder" in lines[0]
+    assert "jobs:" not in lines[0].split(str(out / "jobs"))[0]  # no progress line: no job ran
+    assert sorted(p.name for p in out.iterdir()) == ["jobs"]
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only folders")
+def test_a_read_only_outdir_is_named_before_any_job(tmp_path):
+    table = write_table(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    out.chmod(0o555)
+    try:
+        result = CliRunner().invoke(main, ["run", str(table), "-o", str(out), "-j", "1"])
+    finally:
+        out.chmod(0o755)
+    assert result.exit_code == 2, result.output
+    lines = result.output.strip().splitlines()
+    assert len(lines) == 1 and str(out) in lines[0] and ".tmp" not in lines[0]
+    assert list(out.iterdir()) == []
+
+
+def test_a_folder_that_cannot_be_written_is_named_not_its_probe_file(tmp_path, monkeypatch):
+    # root writes into read-only folders, so the refusal of the file system is simulated
+    import tempfile
+
+    from dlcrunner.errors import InputError
+    from dlcrunner.io.campaign import check_writable_folders
+
+    def refuse(*args, dir=None, **kwargs):
+        raise PermissionError(13, "Permission denied", str(Path(dir) / ".probe.tmp"))
+
+    monkeypatch.setattr(tempfile, "mkstemp", refuse)
+    with pytest.raises(InputError) as error:
+        check_writable_folders([tmp_path / "out"])
+    assert str(error.value) == f"{tmp_path / 'out'}: cannot write into the folder: Permission denied"

@@ -35,3 +35,15 @@ def test_written_files_respect_the_umask(tmp_path, umask, writer):
     WRITERS[writer](path)
     assert stat.S_IMODE(path.stat().st_mode) == 0o666 & ~umask
     assert [p.name for p in path.parent.iterdir()] == ["result.out"]  # no temporary file left
+
+
+def test_a_refused_write_names_the_target_not_the_temporary_file(tmp_path, monkeypatch):
+    import tempfile
+
+    def refuse(*args, dir=None, **kwargs):
+        raise PermissionError(13, "Permission denied", str(tmp_path / ".result.out.x.tmp"))
+
+    monkeypatch.setattr(tempfile, "mkstemp", refuse)
+    with pytest.raises(PermissionError) as error:
+        write_text_atomic(tmp_path / "result.out", "text")
+    assert error.value.filename == str(tmp_path / "result.out")
