@@ -28,7 +28,9 @@ transient          ``0``    initial time discarded in post-processing [s], < dur
 psf                ``1.0``  partial safety factor for loads [-], > 0
 probability        ``1.0``  share of the lifetime in (0, 1], or events per year ``n/year``
 section.key        (none)   any dotted template key (``control.inertial.H_wt``, ``grid.M``): sets
-                            that parameter for the row's jobs, parsed like ``--set`` (list)
+                            that parameter for the row's jobs, parsed like ``--set`` (list);
+                            of ``fatigue.*`` only ``fatigue.wohler_exponents.*`` (the lifetime
+                            assumptions are one per campaign: ``--set``)
 ================== ======== ====================================================================
 
 With neither ``ti`` nor ``turbulence_class`` the jobs get ``ti = None``: the runner then uses the
@@ -116,6 +118,12 @@ OPTIONAL_COLUMNS = (
     "probability",
 )
 """Columns with a default; any dotted template key is allowed as well."""
+
+CAMPAIGN_WIDE_SECTION = "fatigue"
+"""Template section of the lifetime assumptions: one per campaign (``--set``), not a table column."""
+
+PER_ROW_FATIGUE_KEY = "fatigue.wohler_exponents"
+"""The fatigue key a table may set per row: each job's DELs use its own exponents."""
 
 ANALYSIS_TYPES = ("fatigue", "ultimate")
 """Allowed values of the ``analysis`` column."""
@@ -273,6 +281,14 @@ def _check_header(path: str, line: int, header: list[str]) -> list[str]:
         if "." in column:
             if _template_key_type(column, keys) is None:
                 raise InputError(where, "", _unknown_template_key_message(column, keys))
+            if _is_campaign_wide(column):
+                raise InputError(
+                    where,
+                    "",
+                    f"{column!r} cannot vary per row: the lifetime uses one set of fatigue assumptions per "
+                    f"campaign (a table value would be ignored); give it once with --set {column}=VALUE. "
+                    f"Of the fatigue keys only {PER_ROW_FATIGUE_KEY}.* works per row (the DELs' exponents)",
+                )
             continue
         hint = ""
         if ";" in column and len(header) == 1:
@@ -297,6 +313,13 @@ def _check_header(path: str, line: int, header: list[str]) -> list[str]:
                 f"missing required column {column!r}; required columns: {', '.join(REQUIRED_COLUMNS)}",
             )
     return list(header)
+
+
+def _is_campaign_wide(column: str) -> bool:
+    """Whether a template key holds a lifetime assumption, which the aggregation takes from the campaign."""
+    if not column.startswith(CAMPAIGN_WIDE_SECTION + "."):
+        return False
+    return column != PER_ROW_FATIGUE_KEY and not column.startswith(PER_ROW_FATIGUE_KEY + ".")
 
 
 def _template_key_type(column: str, keys: Mapping[str, str]) -> str | None:

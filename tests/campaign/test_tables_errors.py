@@ -162,3 +162,25 @@ def test_semicolon_separated_file_gets_a_hint(tmp_path):
 def test_missing_file_is_an_input_error(tmp_path):
     with pytest.raises(InputError, match="cannot read"):
         read_table(tmp_path / "absent.csv")
+
+
+@pytest.mark.parametrize(
+    ("column", "value"),
+    [("fatigue.lifetime_years", "40"), ("fatigue.wind_class", "I"), ("fatigue.lifetime_equivalent_cycles", "2e7")],
+)
+def test_a_lifetime_assumption_column_is_refused_with_a_pointer_to_set(tmp_path, column, value):
+    # the lifetime aggregation takes one set of assumptions per campaign: a per-row value was ignored
+    path, message = table_error(
+        tmp_path, f"dlc,wind_speed,seeds,duration,analysis,{column}", f"1.2,8,1,600,fatigue,{value}"
+    )
+    assert f"{path}:2:{column}" in message and "per campaign" in message and f"--set {column}=" in message
+    assert "fatigue.wohler_exponents" in message
+
+
+def test_wohler_exponent_columns_are_allowed_per_row(tmp_path):
+    path = tmp_path / "ok.csv"
+    path.write_text(
+        "dlc,wind_speed,seeds,duration,analysis,fatigue.wohler_exponents.lss_torque\n1.2,8,1,600,fatigue,[4]\n"
+    )
+    (job,) = read_table(path)
+    assert dict(job.overrides) == {"fatigue.wohler_exponents.lss_torque": [4.0]}
