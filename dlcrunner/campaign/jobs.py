@@ -51,7 +51,7 @@ __all__ = [
     "turbulence_seed",
 ]
 
-SEED_LIMIT = 2**31  # [-] seeds are below this, valid for every common random generator
+SEED_LIMIT = 2**63  # [-] seeds are below this: they fit a signed 64-bit integer (Parquet, JSON readers)
 JOB_ID_LENGTH = 12  # [-] hexadecimal characters of the sha256 digest
 MAX_JOBS = 100_000  # [-] jobs per run at the most unless raised (``--max-jobs``): a mistyped seeds cell cannot hang
 
@@ -136,13 +136,18 @@ def turbulence_seed(dlc: str, wind_speed: float, seed_index: int) -> int:
     Returns
     -------
     int
-        The first 4 bytes of sha256 of ``f"{dlc}|{wind_speed:.6f}|{seed_index}"`` as an unsigned
-        big-endian integer, reduced below 2**31 [-]. It depends on nothing else (row order,
-        other rows, worker), so a case keeps its wind when the table changes.
+        ``(base + seed_index) mod 2**63`` with ``base`` the first 8 bytes of sha256 of
+        ``f"{dlc}|{wind_speed:.6f}"`` as an unsigned big-endian integer shifted right by one [-]:
+        a counter keyed by the case, so the seeds of one case never collide (a 31-bit hash of the
+        index made 100 000 seeds of a case collide), and two cases overlap only when their
+        63-bit bases fall within a case's seed count of each other. It depends on nothing else
+        (row order, other rows, worker), so a case keeps its wind when the table changes. The
+        turbulence generator (PCG64 through numpy's SeedSequence) gives consecutive seeds
+        independent streams.
     """
-    text = f"{dlc}|{float(wind_speed):.6f}|{int(seed_index)}"
-    digest = hashlib.sha256(text.encode("utf-8")).digest()
-    return int.from_bytes(digest[:4], "big") % SEED_LIMIT
+    text = f"{dlc}|{float(wind_speed):.6f}"
+    base = int.from_bytes(hashlib.sha256(text.encode("utf-8")).digest()[:8], "big") >> 1
+    return (base + int(seed_index)) % SEED_LIMIT
 
 
 def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:

@@ -49,10 +49,11 @@ def test_changed_controller_gain_fails_the_check(smoke):
     assert code == 0, output
     code, output = dlc("check", changed, "--baseline", smoke / "envelope.parquet", "--junit", smoke / "bad.xml")
     assert code == 1, output
-    assert "FAILED" in output and "lss_torque" in output
+    # the support torque is the filter's own output; other channels move by what the seeds' wind allows
+    assert "FAILED" in output and "support_torque" in output
     suite = ET.parse(smoke / "bad.xml").getroot()
     failures = [case for case in suite.iter("testcase") if case.find("failure") is not None]
-    assert failures and any("lss_torque" in case.get("classname") for case in failures)
+    assert failures and any("support_torque" in case.get("classname") for case in failures)
     # baseline-controller figures do not depend on the inertial filter: they still pass
     passed = [case for case in suite.iter("testcase") if case.find("failure") is None]
     assert any("controller=baseline" in case.get("name") for case in passed)
