@@ -228,6 +228,7 @@ def run_campaign(
     n_workers: int = -1,
     resume: bool = True,
     on_progress: Callable[[Progress], None] | None = None,
+    on_warning: Callable[[str], None] | None = None,
 ) -> list[dict[str, Any]]:
     """Run every job not already finished and return all records in job-matrix order.
 
@@ -246,18 +247,30 @@ def run_campaign(
         matches [-]; failed jobs and jobs of another template or other overrides run again.
     on_progress : callable, optional
         Called with a :class:`Progress` after each job [-].
+    on_warning : callable, optional
+        Called with one line per job record that cannot be used (not a JSON object, a finished
+        record without its reductions, …); that job runs again and its record is rewritten [-].
     """
-    from dlcrunner.io.campaign import job_record_path, read_job_record, write_job_record
+    from dlcrunner.io.campaign import check_writable_folders, job_record_path, read_job_record, write_job_record
     from dlcrunner.io.templates import template_digest
+    from dlcrunner.results import JOBS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER
 
     outdir = Path(outdir)
     validate_jobs(jobs, options)
+    folders = [outdir, outdir / JOBS_FOLDER]
+    if any(is_representative(job) for job in jobs):
+        folders.append(outdir / REPRESENTATIVE_FOLDER)
+    if options.keep_timeseries:
+        folders.append(outdir / TIMESERIES_FOLDER)
+    check_writable_folders(folders)
     digest = template_digest(options.turbine)
     fingerprints = {job.job_id: job_fingerprint(job, options, digest) for job in jobs}
     records: dict[str, dict[str, Any]] = {}
     pending = []
     for job in jobs:
-        existing = read_job_record(job_record_path(outdir, job.job_id)) if resume else None
+        existing, problem = read_job_record(job_record_path(outdir, job.job_id)) if resume else (None, None)
+        if problem is not None and on_warning:
+            on_warning(f"{job_record_path(outdir, job.job_id)}: {problem}; the job runs again")
         if (
             existing is not None
             and existing.get("status") == "done"

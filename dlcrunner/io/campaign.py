@@ -12,6 +12,7 @@ import pandas as pd
 import pyarrow as pa
 
 from dlcrunner.errors import InputError
+from dlcrunner.io.atomic import replacing
 from dlcrunner.io.timeseries import METADATA_KEY, read_parquet_table, write_table_atomic
 from dlcrunner.post.envelope import campaign_envelope
 from dlcrunner.results import job_record_path as job_record_path  # where the runner looks for it
@@ -20,26 +21,75 @@ from dlcrunner.results import result_path
 ENVELOPE_REQUIRED_COLUMNS = ("kind", "channel", "key", "value")
 
 
+def check_writable_folders(folders) -> None:
+    """Create each folder (and its parents) and write and remove a probe file in it.
+
+    Run before a campaign's first job, so that a folder that cannot be written is named at once
+    instead of after hours of simulation.
+
+    Raises
+    ------
+    InputError
+        Naming the folder: it exists as a file, or cannot be created or written (read-only, …).
+    """
+    for folder in map(Path, folders):
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+        except FileExistsError:
+            raise InputError(str(folder), "", "exists and is not a folder: give another -o/--outdir") from None
+        except OSError as error:
+            raise InputError(str(folder), "", f"cannot create the folder: {error.strerror or error}") from None
+        if not folder.is_dir():  # a file on the way, e.g. OUTDIR/jobs is a file
+            raise InputError(str(folder), "", "exists and is not a folder: give another -o/--outdir")
+        try:
+            handle, probe = tempfile.mkstemp(prefix=".dlcrunner-write-check.", dir=folder)
+            os.close(handle)
+            os.unlink(probe)
+        except OSError as error:
+            raise InputError(str(folder), "", f"cannot write into the folder: {error.strerror or error}") from None
+
+
 def write_job_record(path: Path, record: dict[str, Any]) -> None:
     """Write a job record atomically (temporary file in the same folder, then rename)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(handle, "w") as stream:
-            json.dump(record, stream, sort_keys=True, allow_nan=True)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+    with replacing(path) as temporary, temporary.open("w") as stream:
+        json.dump(record, stream, sort_keys=True, allow_nan=True)
 
 
-def read_job_record(path: Path) -> dict[str, Any] | None:
-    """The record at ``path``, or None when it is missing or unreadable (then the job reruns)."""
+FINISHED_RECORD_REDUCTIONS = ("stats", "ldd", "del")
+"""Lists every record with status ``done`` holds (the reductions of the analysed run)."""
+
+_JSON_TYPES = {list: "array", str: "string", int: "number", float: "number", bool: "true/false", type(None): "null"}
+
+
+def read_job_record(path: Path) -> tuple[dict[str, Any] | None, str | None]:
+    """The record at ``path`` and, when it cannot be used, why.
+
+    Returns
+    -------
+    (dict or None, str or None)
+        ``(record, None)`` for a job record; ``(None, None)`` when there is no file; ``(None, reason)``
+        when the file is unreadable, not JSON, not a JSON object, without a status ``done`` or
+        ``failed``, or ``done`` without its reductions. Such a record holds nothing the campaign can
+        use, so the caller runs the job again (and says so) rather than stopping the campaign.
+    """
     try:
         with path.open() as stream:
-            return json.load(stream)
-    except (OSError, ValueError):
-        return None
+            record = json.load(stream)
+    except FileNotFoundError:
+        return None, None
+    except OSError as error:
+        return None, f"cannot read the job record: {error.strerror or error}"
+    except ValueError as error:
+        return None, f"not valid JSON ({error}): a job record cut short?"
+    if not isinstance(record, dict):
+        return None, f"not a job record: a JSON {_JSON_TYPES.get(type(record), 'value')} instead of an object"
+    if record.get("status") not in ("done", "failed"):
+        return None, f"not a job record: status {record.get('status')!r}, expected 'done' or 'failed'"
+    if record["status"] == "done":
+        missing = [key for key in FINISHED_RECORD_REDUCTIONS if not isinstance(record.get(key), list)]
+        if missing:
+            return None, "a finished job record without its reductions " + ", ".join(map(repr, missing))
+    return record, None
 
 
 def write_frame(frame: pd.DataFrame, path: Path, metadata: dict[str, Any] | None = None) -> Path:

@@ -49,10 +49,11 @@ def test_changed_controller_gain_fails_the_check(smoke):
     assert code == 0, output
     code, output = dlc("check", changed, "--baseline", smoke / "envelope.parquet", "--junit", smoke / "bad.xml")
     assert code == 1, output
-    assert "FAILED" in output and "lss_torque" in output
+    # the support torque is the filter's own output; other channels move by what the seeds' wind allows
+    assert "FAILED" in output and "support_torque" in output
     suite = ET.parse(smoke / "bad.xml").getroot()
     failures = [case for case in suite.iter("testcase") if case.find("failure") is not None]
-    assert failures and any("lss_torque" in case.get("classname") for case in failures)
+    assert failures and any("support_torque" in case.get("classname") for case in failures)
     # baseline-controller figures do not depend on the inertial filter: they still pass
     passed = [case for case in suite.iter("testcase") if case.find("failure") is None]
     assert any("controller=baseline" in case.get("name") for case in passed)
@@ -128,3 +129,12 @@ def test_check_names_a_bad_absolute_floor(smoke):
     assert code == 2 and "--atol" in output and "lss_torq=5" in output and "unknown channel" in output
     code, output = dlc("check", smoke / "out", "--baseline", smoke / "envelope.parquet", "--atol", "lss_torque=-1")
     assert code == 2 and "number >= 0" in output
+
+
+def test_check_against_an_empty_envelope_fails(smoke, tmp_path):
+    # an envelope with no figures checks nothing: it must not pass the CI gate
+    empty = pd.read_parquet(smoke / "envelope.parquet").iloc[:0]
+    empty.to_parquet(tmp_path / "empty.parquet")
+    code, output = dlc("check", smoke / "out", "--baseline", tmp_path / "empty.parquet")
+    assert code == 1, output
+    assert "no figures" in output and "empty.parquet" in output
