@@ -67,7 +67,7 @@ def apply_overrides(
         grid = result.setdefault("grid", {})
         if not isinstance(grid, dict):
             raise InputError(source, PRESET_KEY, "'grid' is a value, not a section")
-        if name not in GRID_PRESETS and name != CUSTOM:
+        if not isinstance(name, str) or (name not in GRID_PRESETS and name != CUSTOM):
             allowed = ", ".join(map(repr, (CUSTOM, *GRID_PRESETS)))
             raise InputError(source, PRESET_KEY, f"{name!r} is not a grid preset; allowed: {allowed}")
         grid.update(GRID_PRESETS[name].values if name in GRID_PRESETS else {})

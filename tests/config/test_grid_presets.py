@@ -39,3 +39,8 @@ def test_a_template_whose_values_contradict_its_preset_is_refused(tmp_path):
     bad.write_text(text.replace('[grid]\nprime_mover = "reheat"\nM = 8.0', '[grid]\nprime_mover = "reheat"\nM = 9.0'))
     with pytest.raises(InputError, match=r"grid\.M.*9\.0.*differs from grid\.preset 'anderson_mirheydar'"):
         load_turbine(str(bad))
+
+
+def test_a_preset_that_is_not_a_name_is_bad_input():
+    with pytest.raises(InputError, match=r"grid\.preset.*\[1\].*is not a grid preset"):
+        load_turbine("windpact_1.5mw", [("grid.preset", [1])])
