@@ -9,7 +9,8 @@ import sys
 import click
 
 from dlcrunner import __version__
-from dlcrunner.config import parse_override
+from dlcrunner.config import CONTROLLER_NAMES, GEARBOX_NAMES, parse_override
+from dlcrunner.config.case import case_default
 from dlcrunner.control.controllers import CONTROLLERS
 from dlcrunner.errors import DlcError, InputError, SimulationError
 
@@ -71,6 +72,26 @@ def turbine_options(command):
     )(command)
     return command
 
+
+def controller_option(help_text: str = CONTROLLER_HELP):
+    """``--controller``: the registry's names, the case's default."""
+    return click.option(
+        "--controller",
+        type=click.Choice(CONTROLLER_NAMES),
+        default=case_default("controller"),
+        show_default=True,
+        help=help_text,
+    )
+
+
+gearbox_option = click.option(
+    "--gearbox",
+    type=click.Choice(GEARBOX_NAMES),
+    default=case_default("gearbox"),
+    show_default=True,
+    help="Drivetrain torsional model.",
+)
+"""``--gearbox``: the drivetrain registry's names, the case's default."""
 
 table_format_option = click.option(
     "--format",

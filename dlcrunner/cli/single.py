@@ -10,15 +10,16 @@ import click
 
 from dlcrunner import __version__
 from dlcrunner.cli.app import (
-    CONTROLLER_HELP,
+    controller_option,
     format_frame,
+    gearbox_option,
     load_model,
     main,
     reports_errors,
     table_format_option,
     turbine_options,
 )
-from dlcrunner.config import CONTROLLER_NAMES, GEARBOX_NAMES, SimulationCase
+from dlcrunner.config import SimulationCase
 from dlcrunner.config.case import case_default
 from dlcrunner.errors import InputError, SimulationError
 
@@ -48,20 +49,8 @@ from dlcrunner.errors import InputError, SimulationError
     show_default=True,
     help="Generation lost [pu of the system base grid.S_base].",
 )
-@click.option(
-    "--controller",
-    type=click.Choice(CONTROLLER_NAMES),
-    default=case_default("controller"),
-    show_default=True,
-    help=CONTROLLER_HELP,
-)
-@click.option(
-    "--gearbox",
-    type=click.Choice(GEARBOX_NAMES),
-    default=case_default("gearbox"),
-    show_default=True,
-    help="Drivetrain torsional model.",
-)
+@controller_option()
+@gearbox_option
 @click.option(
     "-o",
     "--output",
@@ -126,13 +115,7 @@ def sim(turbine, overrides, output, names, outb_format, **options):
 @main.command()
 @turbine_options
 @click.option("--wind-step", type=float, default=1.0, show_default=True, help="Wind speed step of the curve [m/s].")
-@click.option(
-    "--controller",
-    type=click.Choice(CONTROLLER_NAMES),
-    default=case_default("controller"),
-    show_default=True,
-    help="Controller (deloaded shifts the curve).",
-)
+@controller_option("Controller (deloaded shifts the curve).")
 @table_format_option
 @reports_errors
 def steady(turbine, overrides, wind_step, controller, output_format):
@@ -184,13 +167,7 @@ def steady(turbine, overrides, wind_step, controller, output_format):
 
 @main.command()
 @turbine_options
-@click.option(
-    "--gearbox",
-    type=click.Choice(GEARBOX_NAMES),
-    default=case_default("gearbox"),
-    show_default=True,
-    help="Drivetrain torsional model.",
-)
+@gearbox_option
 @table_format_option
 @reports_errors
 def modes(turbine, overrides, gearbox, output_format):

@@ -13,7 +13,7 @@ import numpy as np
 from scipy import optimize
 
 from dlcrunner.aero.rotor import rotor_coefficients_at, rotor_loads, rotor_model
-from dlcrunner.control.controllers import controller
+from dlcrunner.control.controllers import BASELINE, controller
 from dlcrunner.control.torque import torque_demand, torque_law_from_control
 
 
@@ -131,7 +131,7 @@ def power_pitch_sensitivity(point: OperatingPoint, rotor, step: float = math.rad
     return (high - low) * point.rotor_speed / (2.0 * step)
 
 
-def steady_point(turbine, wind_speed: float, controller_name: str = "baseline") -> OperatingPoint:
+def steady_point(turbine, wind_speed: float, controller_name: str = BASELINE) -> OperatingPoint:
     """Steady operating point of ``turbine`` at ``wind_speed`` [m/s] under the controller ``controller_name``."""
     c = turbine.control
     return operating_point(

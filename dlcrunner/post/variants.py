@@ -25,6 +25,8 @@ from __future__ import annotations
 
 import pandas as pd
 
+from dlcrunner.config.case import BASELINE
+
 CASE_COLUMNS = ("dlc", "wind_speed", "controller", "gearbox", "event_size")
 """Variant columns every ``jobs`` frame has."""
 
@@ -38,8 +40,8 @@ COMPARISON_COLUMNS = ("dlc", "wind_speed", "gearbox", "event_size", "controller"
 """Columns of a row of ``comparison.parquet`` before the template keys: one wind speed each, so a
 comparison never pools wind speeds whose changes may have opposite signs."""
 
-BASELINE_CONTROLLER = "baseline"
-"""The reference controller every other controller is compared with."""
+BASELINE_CONTROLLER = BASELINE
+"""The reference controller every other controller is compared with (the registry's)."""
 
 
 def template_key_columns(jobs: pd.DataFrame) -> list[str]:
