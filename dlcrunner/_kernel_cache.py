@@ -18,8 +18,10 @@ import tempfile
 import zipfile
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import numpy as np
+if TYPE_CHECKING:  # numpy is imported where used: `dlc` sets its BLAS thread count before numpy loads
+    import numpy as np
 
 KERNEL_PACKAGES = ("aero", "control", "drivetrain", "generator", "grid", "numerics", "simulation", "structure", "wind")
 KERNEL_MODULES = ("channels.py", "status.py")
@@ -95,6 +97,8 @@ def cached_arrays(key: str, compute: Callable[[], dict[str, np.ndarray]]) -> dic
     compute : callable
         Returns the arrays by name [-].
     """
+    import numpy as np
+
     path = table_cache_folder() / f"{key}.npz"
     try:
         with np.load(path, allow_pickle=False) as stored:
@@ -115,6 +119,8 @@ def cached_arrays(key: str, compute: Callable[[], dict[str, np.ndarray]]) -> dic
 
 def digest_of(*parts) -> str:
     """SHA-256 (32 hex digits) of arrays (dtype, shape, bytes) and plain values (their repr)."""
+    import numpy as np
+
     digest = hashlib.sha256()
     for part in parts:
         if isinstance(part, np.ndarray):

@@ -8,10 +8,12 @@ scipy root finder), and import neither pandas nor the campaign, post-processing 
 
 import importlib
 import json
+import os
 import subprocess
 import sys
 
 import click
+import pytest
 
 from dlcrunner.cli.app import COMMAND_MODULES, main
 
@@ -79,3 +81,33 @@ def test_help_lists_every_command_from_a_fresh_process():
     listed = [line.split()[0] for line in output.split("Commands:")[1].splitlines() if line.strip()]
     assert listed == sorted(COMMAND_MODULES)
     assert isinstance(main, click.Group)
+
+
+BLAS_PROBE = """
+import os, sys
+import dlcrunner
+before = "numpy" in sys.modules
+import dlcrunner.cli
+import numpy
+matrix = numpy.ones((400, 400))
+matrix @ matrix  # a BLAS call large enough to start a multithreaded BLAS's threads
+print(before, len(os.listdir("/proc/self/task")))
+"""
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux") or (os.cpu_count() or 1) < 2, reason="counts Linux threads")
+def test_dlc_computes_with_one_blas_thread_when_the_user_sets_none():
+    # OpenBLAS's idle threads spin: a `dlc run -j 1` used 35 % of a second core for nothing while
+    # numpy was loaded (by the package's own import) before the CLI could set the thread count
+    env = {
+        k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+    }
+    plain = subprocess.run([sys.executable, "-c", "import os, numpy; m = numpy.ones((400, 400)); m @ m; "
+                            "print(len(os.listdir('/proc/self/task')))"], capture_output=True, text=True, env=env,
+                           check=True).stdout.split()  # fmt: skip
+    before, threads = subprocess.run(
+        [sys.executable, "-c", BLAS_PROBE], capture_output=True, text=True, env=env, check=True
+    ).stdout.split()
+    assert before == "False"  # importing the package does not load numpy
+    assert int(plain[0]) > 1  # the check can fail: without the setting, the BLAS starts threads here
+    assert int(threads) == 1
