@@ -226,7 +226,7 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
     except Exception as error:  # a job must never stop the campaign: record why it failed
         record["error"] = f"{type(error).__name__}: {error}"
     record["wall_time"] = time.perf_counter() - start
-    from dlcrunner.io.campaign import job_record_text
+    from dlcrunner.io.job_records import job_record_text
 
     record[TEXT_KEY] = job_record_text({key: value for key, value in record.items() if key != SERIES_KEY})
     return record

@@ -15,8 +15,12 @@ IEC 61400-1:2019, §7.6.2 (ultimate loads: components from the same load case an
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:  # pandas only for the campaign's table: a worker's job (concurrent_values) runs without it
+    import pandas as pd
 
 EXTREMES = ("max", "min")
 """The two extremes of a channel kept with their concurrent values [-]."""
@@ -72,6 +76,8 @@ def extreme_event_table(jobs: pd.DataFrame, events: pd.DataFrame) -> pd.DataFram
         (channel, extreme, dlc) of the done jobs: the job with the largest maximum (smallest minimum)
         of that channel; the first such job in job order on a tie.
     """
+    import pandas as pd
+
     value_columns = [c for c in events.columns if c not in ("job_id", "channel", "extreme", "time")]
     done = jobs.loc[jobs["status"] == "done", ["job_id", "name", "dlc"]]
     merged = events.merge(done, on="job_id", how="inner")

@@ -27,13 +27,15 @@ from __future__ import annotations
 
 import base64
 from collections.abc import Mapping
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
-from dlcrunner.post.comparison import pair_with_baseline
-from dlcrunner.post.variants import BASELINE_CONTROLLER, done_jobs
+from dlcrunner.config.case import BASELINE as BASELINE_CONTROLLER
 from dlcrunner.results import KPI_SERIES_CHANNELS, KPI_SERIES_STEP, PAIRED_KPI_UNITS
+
+if TYPE_CHECKING:  # pandas only for the campaign's table: a worker's job (compact_series) runs without it
+    import pandas as pd
 
 PEAK_SEARCH = 10.0
 """Time after the event in which the support's power peak is looked for [s]."""
@@ -167,6 +169,11 @@ def paired_kpi_table(
         the baseline).
     """
     columns = ["job_id", "baseline_job_id", *PAIRED_KPI_UNITS]
+    import pandas as pd
+
+    from dlcrunner.post.comparison import pair_with_baseline
+    from dlcrunner.post.variants import done_jobs
+
     events = done_jobs(jobs)
     events = events[events["event_size"] != 0.0]
     if events.empty:
