@@ -7,7 +7,7 @@ gives the same bytes whatever the worker count or completion order.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -149,7 +149,9 @@ def extreme_event_frame(records: Sequence[dict[str, Any]]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["job_id", "channel", "extreme", "time", *channels])
 
 
-def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turbine) -> dict[str, pd.DataFrame]:
+def campaign_frames(
+    jobs: Sequence[Job], records: Sequence[dict[str, Any]], turbine, campbell: pd.DataFrame | None = None
+) -> dict[str, pd.DataFrame]:
     """All result tables of a campaign, keyed by kind.
 
     Parameters
@@ -160,6 +162,9 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
         One record per job, same order (see ``runner.execute_job``) [-].
     turbine : Turbine
         The campaign's base turbine, for the fatigue assumptions [-].
+    campbell : pandas.DataFrame, optional
+        The campaign's :func:`campbell_frame`, when computed already (:func:`start_campbell_frame`,
+        while the jobs ran); otherwise it is computed here [-].
     """
     job_table = jobs_frame(jobs)
     job_table["seed_index"] = [job.seed_index for job in jobs]
@@ -197,22 +202,54 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
         ),
     ]
     frames["comparison"] = pd.concat([c for c in comparisons if not c.empty] or comparisons[:1], ignore_index=True)
-    frames["campbell"] = campbell_frame(turbine, sorted({job.case["gearbox"] for job in jobs}))
+    frames["campbell"] = campbell_frame(turbine, campaign_gearboxes(jobs)) if campbell is None else campbell
     return frames
+
+
+def campaign_gearboxes(jobs: Sequence[Job]) -> list[str]:
+    """The drivetrain models of a campaign's jobs, sorted (the Campbell diagram's) [-]."""
+    return sorted({job.case["gearbox"] for job in jobs})
+
+
+def start_campbell_frame(turbine, gearboxes: Sequence[str]) -> Callable[[], pd.DataFrame]:
+    """Compute :func:`campbell_frame` on a thread of its own, beside the jobs; returns the call that waits for it.
+
+    The diagram depends on the turbine alone, not on any job, and takes about a second (three
+    gearbox models); computed after the jobs it was serial time of every campaign, while the ``dlc``
+    process sleeps as its workers compute. The thread is a daemon: a stopped campaign does not wait
+    for it. The waiting call returns the frame or raises what :func:`campbell_frame` raised.
+    """
+    import threading
+
+    outcome: dict[str, Any] = {}
+
+    def compute():
+        try:
+            outcome["frame"] = campbell_frame(turbine, gearboxes)
+        except BaseException as error:  # re-raised by the waiting call, in the caller's thread
+            outcome["error"] = error
+
+    thread = threading.Thread(target=compute, name="dlcrunner-campbell", daemon=True)
+    thread.start()
+
+    def wait() -> pd.DataFrame:
+        thread.join()
+        if "error" in outcome:
+            raise outcome["error"]
+        return outcome["frame"]
+
+    return wait
 
 
 CAMPBELL_COLUMNS = ("gearbox", "wind_speed", "rotor_speed", "mode", "frequency")
 """Columns of ``campbell.parquet``: drivetrain model [-], wind speed [m/s], steady rotor speed [rpm],
 mode name [-], its undamped natural frequency [Hz]."""
 
-_CAMPBELL_MEMO: dict[tuple[str, str], Any] = {}
-
-
 def campbell_frame(turbine, gearboxes: Sequence[str]) -> pd.DataFrame:
     """The Campbell diagram of the campaign's turbine with each of its gearbox models, long format.
 
     The full-system modes along the baseline operating curve, cut-in to rated in 1 m/s steps
-    (:func:`dlcrunner.structure.campbell.campbell_diagram`, what ``dlc modes --campbell`` prints),
+    (:func:`dlcrunner.structure.campbell.baseline_campbell_diagram`, what ``dlc modes --campbell`` prints),
     so the report can draw them against the rotor harmonics. A turbine the full-system model does
     not cover (not three blades) gives an empty table.
 
@@ -228,19 +265,13 @@ def campbell_frame(turbine, gearboxes: Sequence[str]) -> pd.DataFrame:
     pandas.DataFrame
         :data:`CAMPBELL_COLUMNS`, one row per gearbox, operating point and mode.
     """
-    from dlcrunner.structure.campbell import campbell_diagram, operating_rotor_speeds
+    from dlcrunner.structure.campbell import baseline_campbell_diagram
 
     rows = []
     for gearbox in gearboxes:
-        key = (repr(turbine), gearbox)
-        if key not in _CAMPBELL_MEMO:  # one solve per turbine and gearbox and process (tests run many campaigns)
-            try:
-                wind_speed, rotor_speed = operating_rotor_speeds(turbine)
-                _CAMPBELL_MEMO[key] = campbell_diagram(turbine, wind_speed, rotor_speed, gearbox=gearbox)
-            except ValueError:
-                _CAMPBELL_MEMO[key] = None
-        diagram = _CAMPBELL_MEMO[key]
-        if diagram is None:
+        try:
+            diagram = baseline_campbell_diagram(turbine, gearbox)  # cached by content, in memory and on disk
+        except ValueError:
             continue
         rows += [
             (gearbox, float(v), float(omega * 30.0 / math.pi), name, float(f))

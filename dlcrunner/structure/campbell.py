@@ -15,16 +15,19 @@ References
 
 from __future__ import annotations
 
+import functools
+import json
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
+from dlcrunner._kernel_cache import cached_arrays, digest_of
 from dlcrunner.results import CAMPBELL_HARMONICS
 from dlcrunner.structure.blade_modes import blade_modes_of
 from dlcrunner.structure.system_modes import modes_of, system_model
 
-__all__ = ["HARMONICS", "CampbellDiagram", "campbell_diagram", "operating_rotor_speeds"]
+__all__ = ["HARMONICS", "CampbellDiagram", "baseline_campbell_diagram", "campbell_diagram", "operating_rotor_speeds"]
 
 HARMONICS = CAMPBELL_HARMONICS
 """Rotor harmonics listed beside the modes (1P, 3P, 6P) [-]."""
@@ -107,3 +110,45 @@ def campbell_diagram(turbine, wind_speed, rotor_speed, *, gearbox="2dof", locked
     frequency = np.array([[row.get(name, np.nan) for name in names] for row in rows])
     return CampbellDiagram(np.asarray(wind_speed, dtype=float), np.asarray(rotor_speed, dtype=float), tuple(names),
                            frequency)  # fmt: skip
+
+
+def baseline_campbell_diagram(turbine, gearbox: str = "2dof") -> CampbellDiagram:
+    """The diagram along the baseline operating curve, cut-in to rated in 1 m/s steps; cached by content.
+
+    What every campaign stores (``campbell.parquet``): :func:`campbell_diagram` at the points of
+    :func:`operating_rotor_speeds`. It depends on the turbine and the gearbox model alone and takes
+    about half a second per gearbox, so it is kept in memory and on disk
+    (:func:`dlcrunner._kernel_cache.cached_arrays`, keyed by the turbine's content, the gearbox and,
+    through the folder, the kernel's source), as the pitch design is.
+
+    Parameters
+    ----------
+    turbine : dlcrunner.config.turbine.Turbine
+        Validated turbine.
+    gearbox : str
+        Drivetrain model [-].
+
+    Raises
+    ------
+    ValueError
+        Where :func:`operating_rotor_speeds` or the full-system model does not cover the turbine
+        (nothing is stored).
+    """
+    return _baseline_diagram(json.dumps(turbine.to_dict(), sort_keys=True, default=str), gearbox)
+
+
+@functools.lru_cache(maxsize=8)
+def _baseline_diagram(turbine_json: str, gearbox: str) -> CampbellDiagram:
+    from dlcrunner.config import Turbine
+
+    def compute() -> dict[str, np.ndarray]:
+        turbine = Turbine.from_dict(json.loads(turbine_json), source="Campbell diagram")
+        wind_speed, rotor_speed = operating_rotor_speeds(turbine)
+        diagram = campbell_diagram(turbine, wind_speed, rotor_speed, gearbox=gearbox)
+        names = np.array(diagram.names, dtype=str)
+        return {"wind_speed": diagram.wind_speed, "rotor_speed": diagram.rotor_speed, "names": names,
+                "frequency": diagram.frequency}  # fmt: skip
+
+    arrays = cached_arrays(digest_of("campbell_diagram", turbine_json, gearbox), compute)
+    names = tuple(str(name) for name in arrays["names"])
+    return CampbellDiagram(arrays["wind_speed"], arrays["rotor_speed"], names, arrays["frequency"])

@@ -39,3 +39,26 @@ def test_diagram_columns_are_the_system_modes_at_each_speed(windpact):
             assert diagram.frequency[i, j] == pytest.approx(direct.get(name, np.nan), nan_ok=True)
     means = np.nanmean(diagram.frequency, axis=0)
     assert list(means) == sorted(means)
+
+
+def test_the_baseline_diagram_is_the_diagram_along_the_operating_curve_and_comes_from_disk_the_second_time(
+    windpact, tmp_path, monkeypatch
+):
+    from dlcrunner.structure import campbell
+
+    monkeypatch.setenv("DLCRUNNER_CACHE_DIR", str(tmp_path))  # a cold cache of its own
+    campbell._baseline_diagram.cache_clear()
+    winds, speeds = operating_rotor_speeds(windpact)
+    direct = campbell_diagram(windpact, winds, speeds, gearbox="rigid")
+    first = campbell.baseline_campbell_diagram(windpact, "rigid")
+    assert first.names == direct.names
+    for name in ("wind_speed", "rotor_speed", "frequency"):
+        np.testing.assert_array_equal(getattr(first, name), getattr(direct, name))
+    assert list(tmp_path.glob("tables-*/*.npz"))  # stored
+
+    campbell._baseline_diagram.cache_clear()  # a fresh process: memory empty, disk warm
+    monkeypatch.setattr(campbell, "campbell_diagram", lambda *a, **k: pytest.fail("solved again"))
+    second = campbell.baseline_campbell_diagram(windpact, "rigid")
+    assert second.names == first.names
+    np.testing.assert_array_equal(second.frequency, first.frequency)
+    campbell._baseline_diagram.cache_clear()
