@@ -10,21 +10,33 @@ Each file is written to a temporary name beside it and renamed when complete
 workers writing the same key write the same bytes. A file that cannot be read (missing, cut
 short by a full disk, another version) is a cache miss: the caller regenerates. A cache that
 cannot be written is skipped: the box is still used, only not kept.
+
+Workers that need the same missing entry at once (the variants of a case start together on the
+workers) would each generate it: :func:`claim_entry` lets the first one generate it while the
+others wait for its file, through an exclusively created claim file ``.<key>.npz.claim.tmp``
+beside the entry (the campaign's housekeeping removes one a killed worker left).
 """
 
 from __future__ import annotations
 
 import json
+import os
+import socket
+import time
 import zipfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 
-from dlcrunner.io.atomic import replacing
+from dlcrunner.io.atomic import TEMPORARY_SUFFIX, replacing
 
 __all__ = [
     "BOX_FOLDER",
+    "CLAIM_WAIT",
     "STENCIL_FOLDER",
+    "claim_entry",
     "read_box_entry",
     "read_stencil",
     "user_cache_folder",
@@ -48,6 +60,88 @@ def user_cache_folder() -> Path:
     base = os.environ.get("DLCRUNNER_CACHE_DIR")
     root = Path(base) if base else Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "dlcrunner"
     return root / "wind"
+
+
+CLAIM_WAIT = 120.0
+"""Longest wait for another process's claim on an entry before generating it anyway [s]."""
+
+CLAIM_POLL = 0.01
+"""Interval at which a waiting process looks whether a claim ended [s]."""
+
+
+@contextmanager
+def claim_entry(folder: Path, kind: str, key: str, wait: float = CLAIM_WAIT) -> Iterator[bool]:
+    """Claim the generation of the entry ``key`` of ``kind`` (:data:`BOX_FOLDER`, :data:`STENCIL_FOLDER`).
+
+    Parameters
+    ----------
+    folder : Path
+        The cache folder [-].
+    kind : str
+        Sub-folder of the entry [-].
+    key : str
+        Content key [-].
+    wait : float
+        Longest wait for another process's claim [s].
+
+    Yields
+    ------
+    bool
+        True when this process generates the entry: it holds the claim (released when the block
+        ends) or no claim can be made (a read-only cache); False when another process held the
+        claim and released it, or its holder died (same machine) or ``wait`` passed: the caller
+        reads the entry and generates it only if it is still missing.
+
+    Notes
+    -----
+    The claim file is created with ``O_CREAT | O_EXCL``, atomic on local file systems and on NFS v3
+    and later, and holds its holder's host and process id, so a waiter on the same host stops
+    waiting for a holder that was killed. Generating an entry twice is never wrong (a key's entry
+    is the same bytes wherever it is made), only wasted work: every failure here falls back to it.
+    """
+    claim = Path(folder) / kind / f".{key}.npz.claim{TEMPORARY_SUFFIX}"
+    try:
+        claim.parent.mkdir(parents=True, exist_ok=True)
+        handle = os.open(claim, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
+    except FileExistsError:
+        _wait_for_claim(claim, time.monotonic() + wait)
+        yield False
+        return
+    except OSError:
+        yield True
+        return
+    try:
+        os.write(handle, f"{socket.gethostname()} {os.getpid()}".encode())
+    finally:
+        os.close(handle)
+    try:
+        yield True
+    finally:
+        claim.unlink(missing_ok=True)
+
+
+def _wait_for_claim(claim: Path, deadline: float) -> None:
+    """Until ``claim`` is gone, its holder on this host has died, or ``deadline`` (``time.monotonic``) passed."""
+    while time.monotonic() < deadline:
+        try:
+            host, pid = claim.read_text().split()
+        except FileNotFoundError:
+            return
+        except (OSError, ValueError):  # being written, or not a claim: look again
+            host, pid = "", "0"
+        if host == socket.gethostname() and pid.isdigit() and not _alive(int(pid)):
+            return
+        time.sleep(CLAIM_POLL)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except OSError:  # exists, another user's
+        return True
+    return True
 
 
 def _write(path: Path, arrays: dict) -> bool:

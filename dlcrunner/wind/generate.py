@@ -5,12 +5,14 @@ wind speed, :func:`dlcrunner.wind.box.box_grid`), the wind speed, σ_1, the seed
 parameters (Mann: L, Γ; Kaimal: the length scales). Controller, gearbox and event variants of
 one case share the key, so a campaign generates each box once: the first worker to need it
 writes it to the campaign's cache folder (atomically, :mod:`dlcrunner.io.wind_cache`), the others
-read it. A worker that cannot read or write the cache generates the identical box from the key
+read it; those that need it while it is being made wait for it
+(:func:`dlcrunner.io.wind_cache.claim_entry`) rather than make it too. A worker that cannot read or write the cache generates the identical box from the key
 (same seed, same grid, same arithmetic). The Mann stencil, which depends on (L, Γ, grid) only,
 is kept in memory (the last two) and content-keyed on disk beside the boxes.
 
 The cache folder is set for a block of work by :func:`box_cache` (the campaign runner sets
-``OUTDIR/wind_cache`` around each job); without one, boxes are generated and not kept.
+``OUTDIR/wind_cache`` around each job); without one (``dlc sim``), boxes are generated and not
+kept, and the stencils are kept in the user's cache (:func:`dlcrunner.io.wind_cache.user_cache_folder`).
 """
 
 from __future__ import annotations
@@ -83,7 +85,7 @@ def box_key(fields: dict) -> str:
 
 def cached_stencil(parameters, grid: BoxGrid, folder: Path | None = None):
     """The Mann stencil of ``(parameters, grid)``: from memory, else ``folder``, else built (and kept)."""
-    from dlcrunner.io.wind_cache import read_stencil, write_stencil
+    from dlcrunner.io.wind_cache import STENCIL_FOLDER, claim_entry, read_stencil, write_stencil
     from dlcrunner.wind.mann import mann_stencil, stencil_key_fields
 
     key = content_key(stencil_key_fields(parameters, grid))
@@ -91,10 +93,14 @@ def cached_stencil(parameters, grid: BoxGrid, folder: Path | None = None):
         _STENCILS.move_to_end(key)
         return _STENCILS[key]
     stencil = read_stencil(folder, key) if folder else None
-    if stencil is None:
+    if stencil is None and folder:
+        with claim_entry(folder, STENCIL_FOLDER, key) as mine:  # one worker builds it, the others wait
+            stencil = None if mine else read_stencil(folder, key)
+            if stencil is None:
+                stencil = mann_stencil(parameters, grid)
+                write_stencil(folder, key, stencil)
+    elif stencil is None:
         stencil = mann_stencil(parameters, grid)
-        if folder:
-            write_stencil(folder, key, stencil)
     _STENCILS[key] = stencil
     while len(_STENCILS) > _STENCILS_KEPT:
         _STENCILS.popitem(last=False)
@@ -139,7 +145,7 @@ def generate_box(
 
 def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None) -> TurbulenceBox:
     """The box of ``case`` on ``turbine`` with ``model``: cached under ``cache_dir`` (or :func:`box_cache`'s)."""
-    from dlcrunner.io.wind_cache import read_box_entry, write_box_entry
+    from dlcrunner.io.wind_cache import BOX_FOLDER, claim_entry, read_box_entry, user_cache_folder, write_box_entry
     from dlcrunner.wind.inflow import turbulence_sigma
 
     grid = box_grid(turbine.rotor.tip_radius, case.duration, case.wind_speed)
@@ -148,11 +154,16 @@ def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None
     fields = box_key_fields(model, grid, case.wind_speed, sigma, case.seed, hub_height)
     key = box_key(fields)
     folder = Path(cache_dir) if cache_dir else _CACHE_FOLDER.get()
-    if folder is not None:
-        box = read_box_entry(folder, key)
-        if box is not None:
-            return box
-    box = generate_box(model, grid, case.wind_speed, sigma, case.seed, hub_height, folder)
-    if folder is not None:
-        write_box_entry(folder, key, box, fields)
+    if folder is None:
+        # outside a campaign (``dlc sim``) the Mann stencil, which depends on the grid alone, is kept in
+        # the user's cache as ``dlc wind`` keeps it: a repeated run does not build the spectral tensor
+        return generate_box(model, grid, case.wind_speed, sigma, case.seed, hub_height, user_cache_folder())
+    box = read_box_entry(folder, key)
+    if box is not None:
+        return box
+    with claim_entry(folder, BOX_FOLDER, key) as mine:  # the variants of a case start together: one generates
+        box = None if mine else read_box_entry(folder, key)
+        if box is None:
+            box = generate_box(model, grid, case.wind_speed, sigma, case.seed, hub_height, folder)
+            write_box_entry(folder, key, box, fields)
     return box

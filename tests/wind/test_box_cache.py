@@ -97,3 +97,59 @@ def test_concurrent_workers_get_the_same_whole_box(tmp_path):
     entries = list((tmp_path / wind_cache.BOX_FOLDER).iterdir())
     assert len(entries) == 1 and entries[0].suffix == ".npz"  # no temporary file left behind
     assert np.array_equal(wind_cache.read_box_entry(tmp_path, entries[0].stem).u, boxes[0])
+
+
+def test_workers_needing_the_same_missing_box_at_once_generate_it_once(turbine, tmp_path, monkeypatch):
+    # the variants of a case start together on the workers: one generates, the others wait for its file
+    import threading
+    import time
+
+    real, made = generate.generate_box, []
+
+    def slow_generation(*args, **kwargs):
+        made.append(threading.get_ident())
+        time.sleep(0.3)  # long enough for the other thread to find the claim
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(generate, "generate_box", slow_generation)
+    boxes = [None, None]
+
+    def work(index):
+        boxes[index] = generated_box("mann", turbine, case(controller=("baseline", "inertial")[index]), tmp_path)
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(2)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert len(made) == 1
+    assert np.array_equal(boxes[0].u, boxes[1].u)
+    assert sorted(p.name for p in (tmp_path / wind_cache.BOX_FOLDER).iterdir())[0].endswith(".npz")
+    assert not [p for p in tmp_path.rglob("*") if p.name.endswith(".tmp")]  # the claim is released
+
+
+def test_a_claim_left_by_a_killed_worker_is_not_waited_for_and_is_housekeeping(tmp_path):
+    import socket
+    import subprocess
+    import sys
+    import time
+
+    from dlcrunner.io.campaign import stale_temporaries
+
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
+    folder = tmp_path / wind_cache.BOX_FOLDER
+    folder.mkdir()
+    claim = folder / ".k.npz.claim.tmp"
+    claim.write_text(f"{socket.gethostname()} {dead.stdout.strip()}")
+    start = time.monotonic()
+    with wind_cache.claim_entry(tmp_path, wind_cache.BOX_FOLDER, "k", wait=60.0) as mine:
+        assert mine is False  # another process's claim: read the entry, generate it if still missing
+    assert time.monotonic() - start < 30.0  # its holder is dead: not the 60 s of a live one
+    assert stale_temporaries(folder) == [claim]  # removed on the campaign's start, resume and stop
+
+
+def test_a_read_only_cache_claims_nothing_and_generates(tmp_path):
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder")
+    with wind_cache.claim_entry(blocker, wind_cache.BOX_FOLDER, "k") as mine:
+        assert mine is True
