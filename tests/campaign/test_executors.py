@@ -28,3 +28,26 @@ def test_the_break_even_is_where_start_up_plus_shared_work_equals_the_work():
 @pytest.mark.parametrize(("requested", "jobs", "expected"), [(1, 100, 1), (3, 100, 3), (-1, 100, 4), (8, 2, 2)])
 def test_a_requested_count_is_kept_but_never_above_the_jobs(requested, jobs, expected):
     assert choose_workers([60.0] * jobs, requested, cores=4) == expected
+
+
+def _jobs(table_text, tmp_path):
+    from dlcrunner.campaign.tables import expand_tables
+
+    path = tmp_path / "table.csv"
+    path.write_text(table_text)
+    return expand_tables([path])
+
+
+def test_the_first_jobs_dispatched_need_different_stencils_and_boxes(tmp_path):
+    from dlcrunner.campaign.runner import dispatch_order
+
+    header = "dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,probability\n"
+    jobs = _jobs(header + "1.2-FS,7.5;15,2,20,5,10,0.08,baseline;inertial,rigid;2dof,ultimate,1/year\n", tmp_path)
+    ordered = dispatch_order(jobs)
+    assert sorted(j.job_id for j in ordered) == sorted(j.job_id for j in jobs)  # the same jobs
+    box = [(j.case["wind_speed"], j.case["seed"]) for j in ordered]
+    assert len(set(box[:4])) == 4  # one job of each of the 4 boxes first
+    assert box[0][0] != box[1][0]  # the two workers' first jobs need different stencils
+    for key in set(box):  # a box's users keep their job-matrix order
+        users = [j.job_id for j in ordered if (j.case["wind_speed"], j.case["seed"]) == key]
+        assert users == [j.job_id for j in jobs if (j.case["wind_speed"], j.case["seed"]) == key]
