@@ -25,6 +25,7 @@ from __future__ import annotations
 import os
 import platform
 import shutil
+import statistics
 import tempfile
 import time
 from itertools import product
@@ -233,6 +234,10 @@ def start_up_section():
         shutil.rmtree(folder, ignore_errors=True)
 
 
+CAMPAIGN_REPEATS = 3
+"""Interleaved runs of each setup on the 216-job table; the speed-up is the ratio of the medians."""
+
+
 def campaign_throughput():
     """Time `dlc run` as a user runs it: a fresh process and a fresh output folder each time.
 
@@ -266,18 +271,30 @@ def campaign_throughput():
                 f"{'setup':<20}{'load':>6}{'wall [s]':>10}{'CPU [s]':>9}{'jobs/min':>10}{'sim s / wall s':>16}"
                 f"{'speed-up':>10}"
             )
-            first = None
             cpus = []
-            for index, (label, options) in enumerate(setups):
-                out = folder / f"out-{table.stem}-{index}"
-                load = load_average()
-                wall, cpu = timed_cpu([*dlc, "run", str(table), "-o", str(out), *options])
-                first = first or wall
-                cpus.append(cpu)
-                print(
-                    f"{label:<20}{load:>6}{wall:>10.2f}{cpu:>9.1f}{60 * len(jobs) / wall:>10.0f}"
-                    f"{simulated / wall:>16.0f}{first / wall:>10.2f}"
-                )
+            walls: dict[int, list[float]] = {}
+            repeats = CAMPAIGN_REPEATS if table == bench_table else 1
+            for repeat in range(repeats):  # interleaved: the VM's speed drifts by ±5 % over minutes
+                first = None
+                for index, (label, options) in enumerate(setups):
+                    out = folder / f"out-{table.stem}-{index}"
+                    shutil.rmtree(out, ignore_errors=True)
+                    load = load_average()
+                    wall, cpu = timed_cpu([*dlc, "run", str(table), "-o", str(out), *options])
+                    first = first or wall
+                    walls.setdefault(index, []).append(wall)
+                    if repeat == 0:
+                        cpus.append(cpu)
+                    print(
+                        f"{label:<20}{load:>6}{wall:>10.2f}{cpu:>9.1f}{60 * len(jobs) / wall:>10.0f}"
+                        f"{simulated / wall:>16.0f}{first / wall:>10.2f}"
+                    )
+            if repeats > 1:
+                ratios = ", ".join(
+                    f"{label} {statistics.median(walls[0]) / statistics.median(walls[i]):.2f}x"
+                    for i, (label, _) in enumerate(setups) if i
+                )  # fmt: skip
+                print(f"  median of {repeats} interleaved runs each, speed-up against -j 1: {ratios}")
             load = load_average()
             wall, serial = timed_cpu([*dlc, "run", str(table), "-o", str(folder / f"out-{table.stem}-0"), "-j", "1"])
             print(f"{'serial part':<20}{load:>6}{wall:>10.2f}{serial:>9.1f}   (rerun of the -j 1 folder: jobs skipped)")
