@@ -6,8 +6,9 @@ parameters (Mann: L, Γ; Kaimal: the length scales). Controller, gearbox and eve
 one case share the key, so a campaign generates each box once: the first worker to need it
 writes it to the campaign's cache folder (atomically, :mod:`dlcrunner.io.wind_cache`), the others
 read it; those that need it while it is being made wait for it
-(:func:`dlcrunner.io.wind_cache.claim_entry`) rather than make it too. A worker that cannot read or write the cache generates the identical box from the key
-(same seed, same grid, same arithmetic). The Mann stencil, which depends on (L, Γ, grid) only,
+(:func:`dlcrunner.io.wind_cache.claim_entry`) rather than make it too. A worker that cannot read
+or write the cache generates the identical box from the key (same seed, same grid, same
+arithmetic). The Mann stencil, which depends on (L, Γ, grid) only,
 is kept in memory (the last two) and content-keyed on disk beside the boxes.
 
 The cache folder is set for a block of work by :func:`box_cache` (the campaign runner sets
