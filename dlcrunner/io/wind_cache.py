@@ -13,15 +13,17 @@ cannot be written is skipped: the box is still used, only not kept.
 
 Workers that need the same missing entry at once (the variants of a case start together on the
 workers) would each generate it: :func:`claim_entry` lets the first one generate it while the
-others wait for its file, through an exclusively created claim file ``.<key>.npz.claim.tmp``
-beside the entry (the campaign's housekeeping removes one a killed worker left).
+others wait for its file, through a claim file ``.<key>.npz.claim.tmp`` beside the entry (one
+left behind by a killed process is removed by the next waiter, and by the campaign's housekeeping).
 """
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import socket
+import tempfile
 import time
 import zipfile
 from collections.abc import Iterator
@@ -63,7 +65,7 @@ def user_cache_folder() -> Path:
 
 
 CLAIM_WAIT = 120.0
-"""Longest wait for another process's claim on an entry before generating it anyway [s]."""
+"""Longest wait for another process's claim, and the age after which a claim counts as left behind [s]."""
 
 CLAIM_POLL = 0.01
 """Interval at which a waiting process looks whether a claim ended [s]."""
@@ -71,7 +73,7 @@ CLAIM_POLL = 0.01
 
 @contextmanager
 def claim_entry(folder: Path, kind: str, key: str, wait: float = CLAIM_WAIT) -> Iterator[bool]:
-    """Claim the generation of the entry ``key`` of ``kind`` (:data:`BOX_FOLDER`, :data:`STENCIL_FOLDER`).
+    """Hold the claim on generating the entry ``key`` of ``kind`` (:data:`BOX_FOLDER`, :data:`STENCIL_FOLDER`).
 
     Parameters
     ----------
@@ -87,51 +89,92 @@ def claim_entry(folder: Path, kind: str, key: str, wait: float = CLAIM_WAIT) -> 
     Yields
     ------
     bool
-        True when this process generates the entry: it holds the claim (released when the block
-        ends) or no claim can be made (a read-only cache); False when another process held the
-        claim and released it, or its holder died (same machine) or ``wait`` passed: the caller
-        reads the entry and generates it only if it is still missing.
+        Whether this process holds the claim (released when the block ends). The caller reads the
+        entry again inside the block and generates it only if it is still missing: after waiting
+        for another holder, the entry is normally there. False (no claim: generate without one)
+        when the cache cannot hold a claim (read-only, full, a file in the way, no hard links) or
+        a live holder kept its claim longer than ``wait``.
 
     Notes
     -----
-    The claim file is created with ``O_CREAT | O_EXCL``, atomic on local file systems and on NFS v3
-    and later, and holds its holder's host and process id, so a waiter on the same host stops
-    waiting for a holder that was killed. Generating an entry twice is never wrong (a key's entry
-    is the same bytes wherever it is made), only wasted work: every failure here falls back to it.
+    The claim ``.<key>.npz.claim.tmp`` beside the entry holds its holder's host and process id. It
+    is written to a temporary file first and linked to its name (``os.link`` fails if the name
+    exists: atomic on local file systems and NFS), so a claim is never seen empty. A claim counts
+    as left behind, and a waiter removes it and claims anew, when its holder on this host is no
+    longer running or when it is older than :data:`CLAIM_WAIT` (a killed ``dlc sim`` or a worker on
+    another host; the campaign's housekeeping removes the claims in ``OUTDIR/wind_cache`` too).
+    Generating an entry twice is never wrong (a key's entry is the same bytes wherever it is made),
+    only wasted work: every failure here falls back to it.
     """
     claim = Path(folder) / kind / f".{key}.npz.claim{TEMPORARY_SUFFIX}"
+    held = _take_claim(claim, time.monotonic() + wait)
+    try:
+        yield held
+    finally:
+        if held:
+            claim.unlink(missing_ok=True)
+
+
+def _take_claim(claim: Path, deadline: float) -> bool:
+    """Create ``claim``, waiting for (or removing, when left behind) another one; False when it cannot."""
+    while True:
+        try:
+            _create_claim(claim)
+            return True
+        except FileExistsError:
+            pass
+        except OSError:
+            return False
+        if not _claim_ended(claim, deadline):
+            return False
+
+
+def _create_claim(claim: Path) -> None:
+    """Write the holder's host and pid to a temporary file and link it to ``claim`` (FileExistsError if taken)."""
     try:
         claim.parent.mkdir(parents=True, exist_ok=True)
-        handle = os.open(claim, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o644)
-    except FileExistsError:
-        _wait_for_claim(claim, time.monotonic() + wait)
-        yield False
-        return
-    except OSError:
-        yield True
-        return
+    except FileExistsError:  # a file where the folder should be: no claim can be made
+        raise NotADirectoryError(errno.ENOTDIR, "not a folder", str(claim.parent)) from None
+    handle, temporary = tempfile.mkstemp(prefix=f"{claim.name}.", suffix=TEMPORARY_SUFFIX, dir=claim.parent)
     try:
-        os.write(handle, f"{socket.gethostname()} {os.getpid()}".encode())
+        with os.fdopen(handle, "w") as stream:
+            stream.write(f"{socket.gethostname()} {os.getpid()}")
+        os.link(temporary, claim)
     finally:
-        os.close(handle)
-    try:
-        yield True
-    finally:
-        claim.unlink(missing_ok=True)
+        os.unlink(temporary)
 
 
-def _wait_for_claim(claim: Path, deadline: float) -> None:
-    """Until ``claim`` is gone, its holder on this host has died, or ``deadline`` (``time.monotonic``) passed."""
-    while time.monotonic() < deadline:
+def _claim_ended(claim: Path, deadline: float) -> bool:
+    """Wait until ``claim`` is gone (True), is left behind (removed; True), or ``deadline`` passes (False)."""
+    while True:
+        try:
+            status = claim.stat()
+        except FileNotFoundError:
+            return True
+        except OSError:
+            return False
         try:
             host, pid = claim.read_text().split()
         except FileNotFoundError:
-            return
-        except (OSError, ValueError):  # being written, or not a claim: look again
-            host, pid = "", "0"
-        if host == socket.gethostname() and pid.isdigit() and not _alive(int(pid)):
-            return
+            return True
+        except (OSError, ValueError):  # not a claim this code wrote: only its age tells
+            host, pid = "", ""
+        dead = host == socket.gethostname() and pid.isdigit() and not _alive(int(pid))
+        if dead or time.time() - status.st_mtime > CLAIM_WAIT:
+            _remove_if_same(claim, status)
+            return True
+        if time.monotonic() >= deadline:
+            return False
         time.sleep(CLAIM_POLL)
+
+
+def _remove_if_same(claim: Path, status: os.stat_result) -> None:
+    """Remove a left-behind claim unless it was replaced meanwhile (by a new holder)."""
+    try:
+        if os.stat(claim).st_ino == status.st_ino:
+            claim.unlink()
+    except FileNotFoundError:
+        pass
 
 
 def _alive(pid: int) -> bool:

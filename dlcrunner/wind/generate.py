@@ -12,8 +12,7 @@ arithmetic). The Mann stencil, which depends on (L, Γ, grid) only,
 is kept in memory (the last two) and content-keyed on disk beside the boxes.
 
 The cache folder is set for a block of work by :func:`box_cache` (the campaign runner sets
-``OUTDIR/wind_cache`` around each job); without one (``dlc sim``), boxes are generated and not
-kept, and the stencils are kept in the user's cache (:func:`dlcrunner.io.wind_cache.user_cache_folder`).
+``OUTDIR/wind_cache`` around each job); without one, boxes are generated and not kept.
 """
 
 from __future__ import annotations
@@ -95,8 +94,8 @@ def cached_stencil(parameters, grid: BoxGrid, folder: Path | None = None):
         return _STENCILS[key]
     stencil = read_stencil(folder, key) if folder else None
     if stencil is None and folder:
-        with claim_entry(folder, STENCIL_FOLDER, key) as mine:  # one worker builds it, the others wait
-            stencil = None if mine else read_stencil(folder, key)
+        with claim_entry(folder, STENCIL_FOLDER, key):  # one worker builds it, the others wait
+            stencil = read_stencil(folder, key)  # built by the claim's holder meanwhile, or just before
             if stencil is None:
                 stencil = mann_stencil(parameters, grid)
                 write_stencil(folder, key, stencil)
@@ -146,7 +145,7 @@ def generate_box(
 
 def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None) -> TurbulenceBox:
     """The box of ``case`` on ``turbine`` with ``model``: cached under ``cache_dir`` (or :func:`box_cache`'s)."""
-    from dlcrunner.io.wind_cache import BOX_FOLDER, claim_entry, read_box_entry, user_cache_folder, write_box_entry
+    from dlcrunner.io.wind_cache import BOX_FOLDER, claim_entry, read_box_entry, write_box_entry
     from dlcrunner.wind.inflow import turbulence_sigma
 
     grid = box_grid(turbine.rotor.tip_radius, case.duration, case.wind_speed)
@@ -156,14 +155,12 @@ def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None
     key = box_key(fields)
     folder = Path(cache_dir) if cache_dir else _CACHE_FOLDER.get()
     if folder is None:
-        # outside a campaign (``dlc sim``) the Mann stencil, which depends on the grid alone, is kept in
-        # the user's cache as ``dlc wind`` keeps it: a repeated run does not build the spectral tensor
-        return generate_box(model, grid, case.wind_speed, sigma, case.seed, hub_height, user_cache_folder())
+        return generate_box(model, grid, case.wind_speed, sigma, case.seed, hub_height)
     box = read_box_entry(folder, key)
     if box is not None:
         return box
-    with claim_entry(folder, BOX_FOLDER, key) as mine:  # the variants of a case start together: one generates
-        box = None if mine else read_box_entry(folder, key)
+    with claim_entry(folder, BOX_FOLDER, key):  # the variants of a case start together: one generates
+        box = read_box_entry(folder, key)  # made by the claim's holder while this one waited, or just before
         if box is None:
             box = generate_box(model, grid, case.wind_speed, sigma, case.seed, hub_height, folder)
             write_box_entry(folder, key, box, fields)

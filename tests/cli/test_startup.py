@@ -3,8 +3,7 @@
 Not timed (speed is ``make bench``'s): the start-up's known costs are checked by what a fresh process
 does. With the caches warm, ``dlc sim`` must load every compiled function from numba's cache (no
 compilation), read the pitch design and the steady point from their disk cache (no solve, so no
-scipy root finder) and the Mann stencil from the user's cache (no spectral tensor), and import
-neither pandas nor the campaign, post-processing or report code.
+scipy root finder), and import neither pandas nor the campaign, post-processing or report code.
 """
 
 import importlib
@@ -23,13 +22,11 @@ SIM = ["sim", "--wind-speed", "8", "--duration", "2", "-o"]
 PROBE = """
 import json, sys
 from dlcrunner.control import operating_curve, schedule
-from dlcrunner.wind import mann
 
 solved = []
-design, point, stencil = schedule._pitch_design, operating_curve.solve_steady_point, mann.mann_stencil
+design, point = schedule._pitch_design, operating_curve.solve_steady_point
 schedule._pitch_design = lambda *a: solved.append("pitch design") or design(*a)
 operating_curve.solve_steady_point = lambda *a: solved.append("steady point") or point(*a)
-mann.mann_stencil = lambda *a: solved.append("Mann stencil") or stencil(*a)
 from dlcrunner.cli import main
 try:
     main(sys.argv[1:])
@@ -61,7 +58,7 @@ def test_a_warm_dlc_sim_compiles_nothing_solves_nothing_and_imports_only_what_it
     assert second["code"] == 0
     assert second["compiled"] == []  # every function from numba's cache
     assert second["loaded"] > 0
-    assert second["solved"] == []  # the pitch design, the steady point and the Mann stencil from their disk caches
+    assert second["solved"] == []  # the pitch design and the steady point from their disk cache
     modules = set(second["modules"])
     for unused in ("pandas", "scipy.optimize", "matplotlib", "joblib", "dlcrunner.post", "dlcrunner.report",
                    "dlcrunner.campaign.tables", "dlcrunner.cli.post", "dlcrunner.cli.campaign"):  # fmt: skip

@@ -128,28 +128,77 @@ def test_workers_needing_the_same_missing_box_at_once_generate_it_once(turbine, 
     assert not [p for p in tmp_path.rglob("*") if p.name.endswith(".tmp")]  # the claim is released
 
 
-def test_a_claim_left_by_a_killed_worker_is_not_waited_for_and_is_housekeeping(tmp_path):
-    import socket
-    import subprocess
-    import sys
+def _claim_file(tmp_path, text, age=0.0):
+    import os
     import time
 
-    from dlcrunner.io.campaign import stale_temporaries
-
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True)
     folder = tmp_path / wind_cache.BOX_FOLDER
-    folder.mkdir()
+    folder.mkdir(exist_ok=True)
     claim = folder / ".k.npz.claim.tmp"
-    claim.write_text(f"{socket.gethostname()} {dead.stdout.strip()}")
+    claim.write_text(text)
+    os.utime(claim, (time.time() - age, time.time() - age))
+    return claim
+
+
+def _dead_pid():
+    import subprocess
+    import sys
+
+    command = [sys.executable, "-c", "import os; print(os.getpid())"]
+    return subprocess.run(command, capture_output=True, text=True).stdout
+
+
+@pytest.mark.parametrize(
+    ("holder", "age"),
+    [("this host, a pid no longer running", 0.0), ("another host, older than CLAIM_WAIT", 2 * wind_cache.CLAIM_WAIT)],
+)
+def test_a_claim_left_behind_is_not_waited_for_but_replaced(tmp_path, holder, age):
+    import socket
+    import time
+
+    host = socket.gethostname() if holder.startswith("this host") else "elsewhere.example"
+    claim = _claim_file(tmp_path, f"{host} {_dead_pid().strip()}", age)
     start = time.monotonic()
     with wind_cache.claim_entry(tmp_path, wind_cache.BOX_FOLDER, "k", wait=60.0) as mine:
-        assert mine is False  # another process's claim: read the entry, generate it if still missing
-    assert time.monotonic() - start < 30.0  # its holder is dead: not the 60 s of a live one
-    assert stale_temporaries(folder) == [claim]  # removed on the campaign's start, resume and stop
+        assert mine is True  # the left-behind claim removed, this process's own taken
+        assert claim.read_text().split()[1] == str(__import__("os").getpid())
+    assert time.monotonic() - start < 30.0  # not the 60 s of a live holder
+    assert not list(claim.parent.iterdir())  # released, no temporary left
 
 
-def test_a_read_only_cache_claims_nothing_and_generates(tmp_path):
-    blocker = tmp_path / "file"
-    blocker.write_text("not a folder")
-    with wind_cache.claim_entry(blocker, wind_cache.BOX_FOLDER, "k") as mine:
-        assert mine is True
+def test_a_live_holder_is_waited_for_at_most_the_wait(tmp_path):
+    import os
+    import socket
+
+    claim = _claim_file(tmp_path, f"{socket.gethostname()} {os.getppid()}")  # alive: this test's parent
+    with wind_cache.claim_entry(tmp_path, wind_cache.BOX_FOLDER, "k", wait=0.2) as mine:
+        assert mine is False  # no claim: generate without one
+    assert claim.exists()  # another's live claim is not removed
+
+
+def test_a_claim_is_housekeeping_for_the_campaign(tmp_path):
+    from dlcrunner.io.campaign import stale_temporaries
+
+    claim = _claim_file(tmp_path, "host 1")
+    assert stale_temporaries(claim.parent) == [claim]  # removed on the campaign's start, resume and stop
+
+
+@pytest.mark.parametrize("failure", ["full disk", "a file where the folder should be"])
+def test_a_cache_that_cannot_hold_a_claim_gives_none_and_leaves_nothing(tmp_path, monkeypatch, failure):
+    import os
+
+    folder = tmp_path / "cache"
+    if failure == "full disk":
+        folder.mkdir()
+
+        def no_space(*args):
+            raise OSError(28, "No space left on device")
+
+        monkeypatch.setattr(os, "link", no_space)
+    else:
+        (folder / wind_cache.BOX_FOLDER).parent.mkdir()
+        (folder / wind_cache.BOX_FOLDER).write_text("not a folder")
+    with wind_cache.claim_entry(folder, wind_cache.BOX_FOLDER, "k", wait=60.0) as mine:
+        assert mine is False
+    if failure == "full disk":
+        assert not list((folder / wind_cache.BOX_FOLDER).iterdir())  # no empty claim, no temporary
