@@ -94,6 +94,43 @@ def choose_workers(durations: Sequence[float], requested: int | None, cores: int
     return workers if workers > 1 and WORKER_START_UP + work / workers < work else 1
 
 
+def dispatch_order(payloads: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """The order in which job payloads go to parallel workers: the first users of each wind box spread out.
+
+    Parameters
+    ----------
+    payloads : sequence of dict
+        Job payloads (:func:`dlcrunner.campaign.runner.job_payload`), in job-matrix order [-].
+
+    Returns
+    -------
+    list of dict
+        The same payloads. Those that share a turbulence box (same wind speed, seed, turbulence,
+        duration and turbine; the controller, gearbox and event variants of a case) form a group,
+        and the groups of one Mann stencil (same wind speed, duration and turbine) a family. The
+        groups are taken first one of each family, then the rest family by family, and the jobs
+        dealt round-robin over them: the workers' first jobs make different stencils and boxes
+        side by side, the later boxes of a family follow one another (its stencil stays in a
+        worker's memory), and a box's other users come when it is on disk.
+
+    Notes
+    -----
+    In job-matrix order the variants of a case are adjacent, so two workers start the first two
+    jobs of a case together: one makes its box (and stencil: 0.8–1.1 s for the 216-job bench
+    table's 200 s boxes) while the other waits for it (:func:`dlcrunner.io.wind_cache.claim_entry`).
+    In-process jobs keep the job-matrix order (one process waits for nobody). The results do not
+    depend on the order: records are written and aggregated by job, in job-matrix order.
+    """
+    families: dict[tuple, dict[tuple, list[dict[str, Any]]]] = {}
+    for payload in payloads:
+        case = payload["case"]
+        family = (case["wind_speed"], case["duration"], payload.get("turbine_key"))
+        families.setdefault(family, {}).setdefault((case["seed"], case.get("ti")), []).append(payload)
+    groups = [list(boxes.values()) for boxes in families.values()]
+    ordered = [boxes[0] for boxes in groups] + [group for boxes in groups for group in boxes[1:]]
+    return [group[k] for k in range(max(map(len, ordered), default=0)) for group in ordered if k < len(group)]
+
+
 def in_process_records(execute: Callable[[dict], dict], payloads: Iterable[dict[str, Any]]) -> Iterator[dict[str, Any]]:
     """Run each payload in this process, in order."""
     for payload in payloads:

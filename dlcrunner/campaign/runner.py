@@ -232,43 +232,6 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
     return record
 
 
-def dispatch_order(jobs: Sequence[Job]) -> list[Job]:
-    """The order in which pending jobs go to the workers: the first users of each wind box spread out.
-
-    Parameters
-    ----------
-    jobs : sequence of Job
-        Pending jobs, in job-matrix order [-].
-
-    Returns
-    -------
-    list of Job
-        The same jobs. Those that share a turbulence box (same wind speed, seed, turbulence,
-        duration and overrides; the controller, gearbox and event variants of a case) are grouped,
-        and the groups of one Mann stencil (same wind speed, duration and overrides) too; jobs are
-        then dealt round-robin over the box groups, the groups taken alternately from each
-        stencil's. So the first jobs the workers start need different stencils and boxes, which
-        they make side by side, and a box's later users come when it is on disk.
-
-    Notes
-    -----
-    In job-matrix order the variants of a case are adjacent: two workers start the first two
-    jobs of a case together, one makes its box (and its stencil: 0.8–1.1 s for the 216-job bench
-    table's 200 s boxes) while the other waits for it (:func:`dlcrunner.io.wind_cache.claim_entry`),
-    once per stencil and box. The results do not depend on the order: records are written and
-    aggregated by job, in job-matrix order.
-    """
-    stencils: dict[tuple, dict[tuple, list[Job]]] = {}
-    for job in jobs:
-        case = job.case
-        stencil = (case["wind_speed"], case["duration"], overrides_key(job))
-        box = (case["seed"], case.get("ti"))
-        stencils.setdefault(stencil, {}).setdefault(box, []).append(job)
-    per_stencil = [list(boxes.values()) for boxes in stencils.values()]
-    groups = [g[i] for i in range(max(map(len, per_stencil), default=0)) for g in per_stencil if i < len(g)]
-    return [group[k] for k in range(max(map(len, groups), default=0)) for group in groups if k < len(group)]
-
-
 def overrides_key(job: Job) -> str:
     """A job's template-key overrides as text (list values are not hashable)."""
     import json
@@ -490,7 +453,7 @@ def run_campaign(
         wind_cache = str(Path(outdir) / WIND_CACHE_FOLDER)  # turbulence boxes shared by the variants of a case
         payloads = [
             job_payload(job, options, fingerprints[job.job_id], turbines[overrides_key(job)], wind_cache)
-            for job in dispatch_order(pending)
+            for job in pending
         ]
         arriving = _records(payloads, backend, n_workers, scheduler, on_start)
         try:
@@ -522,7 +485,7 @@ def _records(payloads, backend, n_workers, scheduler, on_start):
         workers = cores if n_workers in (None, -1) else n_workers
         return dask_records(
             execute_job,
-            payloads,
+            executors.dispatch_order(payloads),
             scheduler=scheduler,
             n_workers=workers if scheduler is None else (0 if n_workers in (None, -1) else n_workers),
             on_cluster=(lambda address: on_start(f"dask, scheduler {address}")) if on_start else None,
@@ -532,7 +495,7 @@ def _records(payloads, backend, n_workers, scheduler, on_start):
         on_start("in-process" if workers == 1 else f"loky, {workers} workers")
     if workers == 1:
         return executors.in_process_records(execute_job, payloads)
-    return executors.loky_records(execute_job, payloads, workers)
+    return executors.loky_records(execute_job, executors.dispatch_order(payloads), workers)
 
 
 def series_paths(outdir: Path, job: Job, options: CampaignOptions) -> dict[str, Path]:

@@ -30,24 +30,28 @@ def test_a_requested_count_is_kept_but_never_above_the_jobs(requested, jobs, exp
     assert choose_workers([60.0] * jobs, requested, cores=4) == expected
 
 
-def _jobs(table_text, tmp_path):
+def _payloads(table_text, tmp_path):
     from dlcrunner.campaign.tables import expand_tables
 
     path = tmp_path / "table.csv"
     path.write_text(table_text)
-    return expand_tables([path])
+    return [{"job_id": job.job_id, "case": dict(job.case), "turbine_key": "t"} for job in expand_tables([path])]
+
+
+HEADER = "dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,probability\n"
 
 
 def test_the_first_jobs_dispatched_need_different_stencils_and_boxes(tmp_path):
-    from dlcrunner.campaign.runner import dispatch_order
+    from dlcrunner.campaign.executors import dispatch_order
 
-    header = "dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,probability\n"
-    jobs = _jobs(header + "1.2-FS,7.5;15,2,20,5,10,0.08,baseline;inertial,rigid;2dof,ultimate,1/year\n", tmp_path)
-    ordered = dispatch_order(jobs)
-    assert sorted(j.job_id for j in ordered) == sorted(j.job_id for j in jobs)  # the same jobs
-    box = [(j.case["wind_speed"], j.case["seed"]) for j in ordered]
-    assert len(set(box[:4])) == 4  # one job of each of the 4 boxes first
+    row = "1.2-FS,7.5;15,3,20,5,10,0.08,baseline;inertial,rigid;2dof,ultimate,1/year\n"
+    payloads = _payloads(HEADER + row, tmp_path)
+    ordered = dispatch_order(payloads)
+    assert sorted(p["job_id"] for p in ordered) == sorted(p["job_id"] for p in payloads)  # the same jobs
+    box = [(p["case"]["wind_speed"], p["case"]["seed"]) for p in ordered]
+    assert len(set(box[:6])) == 6  # one job of each of the 6 boxes first
     assert box[0][0] != box[1][0]  # the two workers' first jobs need different stencils
+    assert [b[0] for b in box[2:6]] == [7.5, 7.5, 15.0, 15.0]  # then the other boxes, stencil by stencil
     for key in set(box):  # a box's users keep their job-matrix order
-        users = [j.job_id for j in ordered if (j.case["wind_speed"], j.case["seed"]) == key]
-        assert users == [j.job_id for j in jobs if (j.case["wind_speed"], j.case["seed"]) == key]
+        users = [p["job_id"] for p in ordered if (p["case"]["wind_speed"], p["case"]["seed"]) == key]
+        assert users == [p["job_id"] for p in payloads if (p["case"]["wind_speed"], p["case"]["seed"]) == key]
