@@ -7,7 +7,7 @@ gives the same bytes whatever the worker count or completion order.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -149,9 +149,7 @@ def extreme_event_frame(records: Sequence[dict[str, Any]]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["job_id", "channel", "extreme", "time", *channels])
 
 
-def campaign_frames(
-    jobs: Sequence[Job], records: Sequence[dict[str, Any]], turbine, campbell: pd.DataFrame | None = None
-) -> dict[str, pd.DataFrame]:
+def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turbine) -> dict[str, pd.DataFrame]:
     """All result tables of a campaign, keyed by kind.
 
     Parameters
@@ -161,10 +159,7 @@ def campaign_frames(
     records : sequence of dict
         One record per job, same order (see ``runner.execute_job``) [-].
     turbine : Turbine
-        The campaign's base turbine, for the fatigue assumptions [-].
-    campbell : pandas.DataFrame, optional
-        The campaign's :func:`campbell_frame`, when computed already (:func:`start_campbell_frame`,
-        while the jobs ran); otherwise it is computed here [-].
+        The campaign's base turbine, for the fatigue assumptions and the Campbell diagram [-].
     """
     job_table = jobs_frame(jobs)
     job_table["seed_index"] = [job.seed_index for job in jobs]
@@ -202,43 +197,13 @@ def campaign_frames(
         ),
     ]
     frames["comparison"] = pd.concat([c for c in comparisons if not c.empty] or comparisons[:1], ignore_index=True)
-    frames["campbell"] = campbell_frame(turbine, campaign_gearboxes(jobs)) if campbell is None else campbell
+    frames["campbell"] = campbell_frame(turbine, campaign_gearboxes(jobs))
     return frames
 
 
 def campaign_gearboxes(jobs: Sequence[Job]) -> list[str]:
     """The drivetrain models of a campaign's jobs, sorted (the Campbell diagram's) [-]."""
     return sorted({job.case["gearbox"] for job in jobs})
-
-
-def start_campbell_frame(turbine, gearboxes: Sequence[str]) -> Callable[[], pd.DataFrame]:
-    """Compute :func:`campbell_frame` on a thread of its own, beside the jobs; returns the call that waits for it.
-
-    The diagram depends on the turbine alone, not on any job, and takes about a second (three
-    gearbox models); computed after the jobs it was serial time of every campaign, while the ``dlc``
-    process sleeps as its workers compute. The thread is a daemon: a stopped campaign does not wait
-    for it. The waiting call returns the frame or raises what :func:`campbell_frame` raised.
-    """
-    import threading
-
-    outcome: dict[str, Any] = {}
-
-    def compute():
-        try:
-            outcome["frame"] = campbell_frame(turbine, gearboxes)
-        except BaseException as error:  # re-raised by the waiting call, in the caller's thread
-            outcome["error"] = error
-
-    thread = threading.Thread(target=compute, name="dlcrunner-campbell", daemon=True)
-    thread.start()
-
-    def wait() -> pd.DataFrame:
-        thread.join()
-        if "error" in outcome:
-            raise outcome["error"]
-        return outcome["frame"]
-
-    return wait
 
 
 CAMPBELL_COLUMNS = ("gearbox", "wind_speed", "rotor_speed", "mode", "frequency")

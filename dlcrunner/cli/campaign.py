@@ -169,7 +169,7 @@ def _progress_printer(total_width: int = 30):
 @reports_errors
 def run(tables, outdir, n_workers, backend, scheduler, dask_workers, turbine, overrides, timeseries, resume, max_jobs):
     """Run load-case tables as a campaign and write the aggregated Parquet results to OUTDIR."""
-    from dlcrunner.campaign.aggregate import campaign_frames, campaign_gearboxes, start_campbell_frame, write_campaign
+    from dlcrunner.campaign.aggregate import campaign_frames, write_campaign
     from dlcrunner.campaign.runner import CampaignOptions, run_campaign
 
     jobs = _expand(tables, max_jobs)
@@ -195,7 +195,6 @@ def run(tables, outdir, n_workers, backend, scheduler, dask_workers, turbine, ov
             )
     start = time.perf_counter()
     with stopping_on_signals():  # SIGTERM, SIGHUP: stop the workers, keep what finished (resumable)
-        campbell = start_campbell_frame(base, campaign_gearboxes(jobs))  # the turbine's alone: beside the jobs
         records = run_campaign(
             jobs,
             outdir,
@@ -208,7 +207,7 @@ def run(tables, outdir, n_workers, backend, scheduler, dask_workers, turbine, ov
             on_warning=lambda line: click.echo(f"warning: {line}", err=True),
             on_start=lambda where: click.echo(f"running {len(jobs)} jobs: {where}", err=True),
         )
-        frames = campaign_frames(jobs, records, base, campbell=campbell())
+        frames = campaign_frames(jobs, records, base)
         context = {"tables": [str(t) for t in tables], "turbine": turbine, "overrides": [list(o) for o in parsed]}
         write_campaign(outdir, frames, context, records)
     failed = [(job, record) for job, record in zip(jobs, records, strict=True) if record["status"] != "done"]

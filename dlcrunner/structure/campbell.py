@@ -128,6 +128,11 @@ def baseline_campbell_diagram(turbine, gearbox: str = "2dof") -> CampbellDiagram
     gearbox : str
         Drivetrain model [-].
 
+    Returns
+    -------
+    CampbellDiagram
+        Wind speed [m/s], rotor speed [rad/s], mode names and frequencies [Hz] at each point.
+
     Raises
     ------
     ValueError

@@ -54,7 +54,6 @@ def test_the_baseline_diagram_is_the_diagram_along_the_operating_curve_and_comes
     assert first.names == direct.names
     for name in ("wind_speed", "rotor_speed", "frequency"):
         np.testing.assert_array_equal(getattr(first, name), getattr(direct, name))
-    assert list(tmp_path.glob("tables-*/*.npz"))  # stored
 
     campbell._baseline_diagram.cache_clear()  # a fresh process: memory empty, disk warm
     monkeypatch.setattr(campbell, "campbell_diagram", lambda *a, **k: pytest.fail("solved again"))
