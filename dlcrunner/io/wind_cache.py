@@ -141,7 +141,10 @@ def _create_claim(claim: Path) -> None:
             stream.write(f"{socket.gethostname()} {os.getpid()}")
         os.link(temporary, claim)
     finally:
-        os.unlink(temporary)
+        try:
+            os.unlink(temporary)
+        except OSError:  # the claim (if linked) is this process's all the same; the housekeeping takes this
+            pass
 
 
 def _claim_ended(claim: Path, deadline: float) -> bool:
@@ -161,20 +164,22 @@ def _claim_ended(claim: Path, deadline: float) -> bool:
             host, pid = "", ""
         dead = host == socket.gethostname() and pid.isdigit() and not _alive(int(pid))
         if dead or time.time() - status.st_mtime > CLAIM_WAIT:
-            _remove_if_same(claim, status)
-            return True
+            return _remove_if_same(claim, status)
         if time.monotonic() >= deadline:
             return False
         time.sleep(CLAIM_POLL)
 
 
-def _remove_if_same(claim: Path, status: os.stat_result) -> None:
-    """Remove a left-behind claim unless it was replaced meanwhile (by a new holder)."""
+def _remove_if_same(claim: Path, status: os.stat_result) -> bool:
+    """Remove a left-behind claim unless a new holder replaced it; False when it cannot be removed."""
     try:
         if os.stat(claim).st_ino == status.st_ino:
             claim.unlink()
     except FileNotFoundError:
-        pass
+        return True
+    except OSError:  # not this user's to remove: no claim to be had, generate without one
+        return False
+    return True
 
 
 def _alive(pid: int) -> bool:

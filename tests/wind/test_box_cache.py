@@ -202,3 +202,22 @@ def test_a_cache_that_cannot_hold_a_claim_gives_none_and_leaves_nothing(tmp_path
         assert mine is False
     if failure == "full disk":
         assert not list((folder / wind_cache.BOX_FOLDER).iterdir())  # no empty claim, no temporary
+
+
+def test_a_left_behind_claim_that_cannot_be_removed_gives_no_claim_at_once(tmp_path, monkeypatch):
+    # another user's stale claim in a shared cache: no endless retry, no wait
+    import time
+
+    claim = _claim_file(tmp_path, f"elsewhere.example {_dead_pid().strip()}", age=2 * wind_cache.CLAIM_WAIT)
+    real_unlink = type(claim).unlink
+
+    def refused(path, *args, **kwargs):
+        if path == claim:
+            raise PermissionError(13, "Permission denied", str(path))
+        return real_unlink(path, *args, **kwargs)
+
+    monkeypatch.setattr(type(claim), "unlink", refused)
+    start = time.monotonic()
+    with wind_cache.claim_entry(tmp_path, wind_cache.BOX_FOLDER, "k", wait=60.0) as mine:
+        assert mine is False
+    assert time.monotonic() - start < 30.0
