@@ -197,18 +197,14 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
         ),
     ]
     frames["comparison"] = pd.concat([c for c in comparisons if not c.empty] or comparisons[:1], ignore_index=True)
-    frames["campbell"] = campbell_frame(turbine, campaign_gearboxes(jobs))
+    frames["campbell"] = campbell_frame(turbine, sorted({job.case["gearbox"] for job in jobs}))
     return frames
-
-
-def campaign_gearboxes(jobs: Sequence[Job]) -> list[str]:
-    """The drivetrain models of a campaign's jobs, sorted (the Campbell diagram's) [-]."""
-    return sorted({job.case["gearbox"] for job in jobs})
 
 
 CAMPBELL_COLUMNS = ("gearbox", "wind_speed", "rotor_speed", "mode", "frequency")
 """Columns of ``campbell.parquet``: drivetrain model [-], wind speed [m/s], steady rotor speed [rpm],
 mode name [-], its undamped natural frequency [Hz]."""
+
 
 def campbell_frame(turbine, gearboxes: Sequence[str]) -> pd.DataFrame:
     """The Campbell diagram of the campaign's turbine with each of its gearbox models, long format.
