@@ -7,6 +7,7 @@ untrusted data: that is where unknown keys, wrong types and out-of-range values 
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -511,6 +512,10 @@ class Turbine:
     def to_dict(self) -> dict[str, Any]:
         """Plain data of this turbine (round-trips through :meth:`from_dict`)."""
         return to_dict(self)
+
+    def content_text(self) -> str:
+        """:meth:`to_dict` as canonical JSON (sorted keys): the content key of what is cached per turbine."""
+        return json.dumps(self.to_dict(), sort_keys=True)
 
     # ---- derived quantities used across subsystems -------------------------------------
     @property

@@ -174,7 +174,7 @@ def steady_point(turbine, wind_speed: float, controller_name: str = BASELINE) ->
     stored floats are the solved ones, bit for bit); a wind speed without a steady point raises
     ``ValueError`` every time and stores nothing.
     """
-    return _steady_point_cached(json.dumps(turbine.to_dict(), sort_keys=True), float(wind_speed), controller_name)
+    return _steady_point_cached(turbine.content_text(), float(wind_speed), controller_name)
 
 
 @functools.lru_cache(maxsize=64)

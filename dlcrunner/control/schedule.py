@@ -68,7 +68,7 @@ def _pitch_design(turbine: Turbine) -> PitchGainDesign:
 
 def pitch_design(turbine: Turbine) -> PitchGainDesign:
     """Gain-scheduled PI pitch gains of ``turbine`` designed from the BEM sensitivities (cached in memory, on disk)."""
-    return _pitch_design_cached(json.dumps(turbine.to_dict(), sort_keys=True))
+    return _pitch_design_cached(turbine.content_text())
 
 
 def pitch_controller(turbine: Turbine) -> PitchController:

@@ -139,7 +139,7 @@ def baseline_campbell_diagram(turbine, gearbox: str = "2dof") -> CampbellDiagram
         Where :func:`operating_rotor_speeds` or the full-system model does not cover the turbine
         (nothing is stored).
     """
-    return _baseline_diagram(json.dumps(turbine.to_dict(), sort_keys=True, default=str), gearbox)
+    return _baseline_diagram(turbine.content_text(), gearbox)
 
 
 @functools.lru_cache(maxsize=8)
