@@ -17,6 +17,7 @@ The cache folder is set for a block of work by :func:`box_cache` (the campaign r
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 from collections import OrderedDict
@@ -85,21 +86,17 @@ def box_key(fields: dict) -> str:
 
 def cached_stencil(parameters, grid: BoxGrid, folder: Path | None = None):
     """The Mann stencil of ``(parameters, grid)``: from memory, else ``folder``, else built (and kept)."""
-    from dlcrunner.io.wind_cache import STENCIL_FOLDER, claim_entry, read_stencil, write_stencil
+    from dlcrunner.io.wind_cache import STENCIL_FOLDER, read_stencil, write_stencil
     from dlcrunner.wind.mann import mann_stencil, stencil_key_fields
 
     key = content_key(stencil_key_fields(parameters, grid))
     if key in _STENCILS:
         _STENCILS.move_to_end(key)
         return _STENCILS[key]
-    stencil = read_stencil(folder, key) if folder else None
-    if stencil is None and folder:
-        with claim_entry(folder, STENCIL_FOLDER, key):  # one worker builds it, the others wait
-            stencil = read_stencil(folder, key)  # built by the claim's holder meanwhile, or just before
-            if stencil is None:
-                stencil = mann_stencil(parameters, grid)
-                write_stencil(folder, key, stencil)
-    elif stencil is None:
+    if folder:
+        build = functools.partial(mann_stencil, parameters, grid)
+        stencil = _read_or_make(folder, STENCIL_FOLDER, key, read_stencil, build, write_stencil)
+    else:
         stencil = mann_stencil(parameters, grid)
     _STENCILS[key] = stencil
     while len(_STENCILS) > _STENCILS_KEPT:
@@ -145,7 +142,7 @@ def generate_box(
 
 def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None) -> TurbulenceBox:
     """The box of ``case`` on ``turbine`` with ``model``: cached under ``cache_dir`` (or :func:`box_cache`'s)."""
-    from dlcrunner.io.wind_cache import BOX_FOLDER, claim_entry, read_box_entry, write_box_entry
+    from dlcrunner.io.wind_cache import BOX_FOLDER, read_box_entry, write_box_entry
     from dlcrunner.wind.inflow import turbulence_sigma
 
     grid = box_grid(turbine.rotor.tip_radius, case.duration, case.wind_speed)
@@ -156,12 +153,26 @@ def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None
     folder = Path(cache_dir) if cache_dir else _CACHE_FOLDER.get()
     if folder is None:
         return generate_box(model, grid, case.wind_speed, sigma, case.seed, hub_height)
-    box = read_box_entry(folder, key)
-    if box is not None:
-        return box
-    with claim_entry(folder, BOX_FOLDER, key):  # the variants of a case start together: one generates
-        box = read_box_entry(folder, key)  # made by the claim's holder while this one waited, or just before
-        if box is None:
-            box = generate_box(model, grid, case.wind_speed, sigma, case.seed, hub_height, folder)
-            write_box_entry(folder, key, box, fields)
-    return box
+    make = functools.partial(generate_box, model, grid, case.wind_speed, sigma, case.seed, hub_height, folder)
+    keep = functools.partial(write_box_entry, fields=fields)
+    return _read_or_make(folder, BOX_FOLDER, key, read_box_entry, make, keep)
+
+
+def _read_or_make(folder: Path, kind: str, key: str, read, make, write):
+    """The cache entry ``key`` of ``kind``: ``read(folder, key)``, else ``make()``, kept by ``write(folder, key, it)``.
+
+    The variants of a case start together on the workers: the first to miss the entry claims it
+    (:func:`dlcrunner.io.wind_cache.claim_entry`) and makes it, the others wait for its file and read
+    it; it is read again inside the claim, since its holder may have made it meanwhile.
+    """
+    from dlcrunner.io.wind_cache import claim_entry
+
+    entry = read(folder, key)
+    if entry is not None:
+        return entry
+    with claim_entry(folder, kind, key):
+        entry = read(folder, key)
+        if entry is None:
+            entry = make()
+            write(folder, key, entry)
+    return entry
