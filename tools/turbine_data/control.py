@@ -10,6 +10,7 @@ import math
 from dataclasses import dataclass, replace
 
 from dlcrunner.grid.presets import GRID_PRESETS
+from dlcrunner.io.toml_text import fmt
 
 from .aerodynamics import power_coefficient, power_coefficient_peak, rated_wind_speed, tracking_tip_speed_ratio
 from .constants import (
@@ -26,7 +27,6 @@ from .constants import (
 from .generator import synchronous_speed
 from .part import TemplatePart
 from .sources import TurbineSources
-from .toml_format import fmt
 
 CUT_IN_WIND_SPEED = 3.0  # [m/s] chosen for both (Jonkman et al. 2009 for the 5 MW)
 

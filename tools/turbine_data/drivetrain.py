@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass
 
 from dlcrunner.drivetrain import DrivetrainParameters, Mode, build_drivetrain, modes, two_inertia_equivalents
+from dlcrunner.io.toml_text import fmt
 
 from .constants import (
     GEARBOX_5MW,
@@ -23,7 +24,6 @@ from .constants import (
 )
 from .part import TemplatePart
 from .sources import TurbineSources
-from .toml_format import fmt
 
 
 def exact_third_ratio(gear_ratio: float) -> float:

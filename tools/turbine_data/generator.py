@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+from dlcrunner.io.toml_text import fmt
+
 from .constants import (
     CONVERTER_TIME_CONSTANT,
     DFIG_2MW,
@@ -14,7 +16,6 @@ from .constants import (
 )
 from .part import TemplatePart
 from .sources import TurbineSources
-from .toml_format import fmt
 
 
 def dfig_per_unit(rated_power: float, rated_voltage: float) -> dict[str, float]:

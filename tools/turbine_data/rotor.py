@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from dlcrunner.io.toml_text import fmt
+
 from .part import TemplatePart
 from .sources import TurbineSources
-from .toml_format import fmt
 
 
 def trapezoid(values: np.ndarray, positions: np.ndarray) -> float:

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from dlcrunner.io.toml_text import toml_document
+
 from .aerodynamics import bem_options_part, rotor_aerodynamics
 from .control import control_part, control_settings, frequency_support_part, site_part
 from .drivetrain import drivetrain_part
@@ -11,7 +13,6 @@ from .generator import generator_part
 from .part import TemplatePart
 from .rotor import airfoils_part, blade_part, rotor_part, tower_part
 from .sources import TurbineFiles, TurbineSources, read_turbine_sources
-from .toml_format import toml_document
 
 DISCON_SOURCE = (
     "- DISCON.F90 constants: RT : OG/5MW_Baseline/ServoData/DISCON/DISCON.F90 @ "

@@ -1,4 +1,7 @@
-"""TOML output of the templates, formatted by hand (no dependency) in the committed layout."""
+"""TOML text of turbine templates, formatted by hand (no dependency) in the layout of the bundled ones.
+
+Used by ``dlc turbine import`` and by ``tools/convert_turbine_data.py`` (the bundled templates).
+"""
 
 from __future__ import annotations
 
