@@ -115,7 +115,7 @@ def turbine_options(command):
         default="windpact_1.5mw",
         show_default=True,
         metavar="NAME|PATH",
-        help="Bundled template name (windpact_1.5mw, nrel_5mw) or path to a template .toml file.",
+        help="Bundled template name (windpact_1.5mw, nrel_5mw, iea_3.4mw) or path to a template .toml file.",
     )(command)
     return command
 
