@@ -71,12 +71,13 @@ class Progress:
         return self.done + self.failed + self.skipped
 
 
-def job_fingerprint(job: Job, options: CampaignOptions, template_digest: str) -> str:
+def job_fingerprint(job: Job, options: CampaignOptions, template_digest: str, trace: Any = None) -> str:
     """Hash of everything that defines a job's results beyond its table row.
 
     ``job_id`` comes from the table alone; the same row run on another template or with other
     ``--set`` overrides is another simulation, so a finished record is reused only when its
-    fingerprint (template file content, every override, the case, the result format) matches.
+    fingerprint (template file content, every override, the case, the result format, and the
+    points of an imposed frequency trace, which the overrides name only by their file) matches.
     """
     import hashlib
     import json
@@ -91,6 +92,8 @@ def job_fingerprint(job: Job, options: CampaignOptions, template_digest: str) ->
         "result_version": RESULT_VERSION,
         "dlcrunner_version": __version__,
     }
+    if trace:
+        content["trace"] = trace
     return hashlib.sha256(json.dumps(content, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
@@ -280,6 +283,12 @@ def validate_jobs(jobs: Sequence[Job], options: CampaignOptions) -> dict[str, Re
     return resolved
 
 
+def _trace_points(turbine: ResolvedTurbine):
+    """The points of the turbine's imposed frequency trace, or None (they enter the job's fingerprint)."""
+    event = turbine.data.get("event", {})
+    return [event.get("trace_time"), event.get("trace_frequency")] if event.get("trace_time") else None
+
+
 def row_error(job: Job, error: InputError) -> InputError:
     """A turbine's refusal of a row's template-key cells, as ``file:line:column`` when one column is to blame."""
     columns = [key for key, _ in job.overrides]
@@ -427,7 +436,9 @@ def run_campaign(
         verb = "moved in" if recovered == "completed" else "discarded"
         on_warning(f"{outdir}: a killed run had begun writing its result set; that set was {verb}")
     digest = template_digest(options.turbine)
-    fingerprints = {job.job_id: job_fingerprint(job, options, digest) for job in jobs}
+    fingerprints = {
+        job.job_id: job_fingerprint(job, options, digest, _trace_points(turbines[overrides_key(job)])) for job in jobs
+    }
     records: dict[str, dict[str, Any]] = {}
     pending = []
     for job in jobs:

@@ -24,14 +24,15 @@ from dlcrunner.config.support import (
     SupportActuation,
 )
 from dlcrunner.generator.names import DEFAULT_GENERATOR, GENERATOR_NAMES
+from dlcrunner.grid.events import EVENT_KINDS, FREQUENCY_TRACE, STEP
 from dlcrunner.grid.presets import CUSTOM, GRID_PRESETS, PRIME_MOVERS
 from dlcrunner.wind.inflow import WIND_MODEL_SUMMARIES
 
 __all__ = [  # the sections of the template, wherever their records live
     "DEFAULT_WOHLER_EXPONENTS", "WIND_CLASS_NAMES", "Aero", "AirfoilTable", "Analysis", "Blade", "Control",
-    "DeloadedControl", "Drivetrain", "DroopControl", "Fatigue", "Generator", "Grid", "InertialCompensationControl",
-    "InertialControl", "Meta", "Plant", "PowerSetpointControl", "Rotor", "SNCurveTable", "Solver",
-    "SupportActuation", "Tower", "Turbine", "Wind",
+    "DeloadedControl", "Drivetrain", "DroopControl", "Event", "Fatigue", "Generator", "Grid",
+    "InertialCompensationControl", "InertialControl", "Meta", "Plant", "PowerSetpointControl", "Rotor",
+    "SNCurveTable", "Solver", "SupportActuation", "Tower", "Turbine", "Wind",
 ]  # fmt: skip
 
 TURBULENCE_CLASS_NAMES = ("A+", "A", "B", "C")
@@ -438,6 +439,37 @@ class Solver:
             yield "output_step", f"{self.output_step!r} s must be a whole multiple of time_step {self.time_step!r} s"
 
 
+@dataclass(frozen=True)
+class Event:
+    """What the case's event is (:data:`dlcrunner.grid.events.EVENT_KINDS`); it happens when ``event_size ≠ 0``."""
+
+    kind: str = parameter(
+        "-", "event: step (generation loss), frequency_trace or frequency_ramp (frequency imposed at the plant)",
+        default=STEP, choices=tuple(EVENT_KINDS),
+    )  # fmt: skip
+    trace: str | None = parameter(
+        "-", "CSV file of the frequency_trace: columns time [s] after event_time, frequency [Hz]", default=None
+    )
+    trace_time: tuple[float, ...] = parameter(
+        "s", "the trace's times after event_time (read from event.trace)", default=(), minimum=0
+    )
+    trace_frequency: tuple[float, ...] = parameter(
+        "Hz", "the trace's frequencies (read from event.trace)", default=(), minimum=0, exclusive_minimum=True
+    )
+    rocof: float = parameter(
+        "Hz/s", "rate of change of frequency of the frequency_ramp", default=0.5, minimum=0, exclusive_minimum=True
+    )
+    depth: float = parameter("Hz", "frequency fall of the frequency_ramp (negative: a rise)", default=0.5)
+
+    def validate(self):
+        if len(self.trace_time) != len(self.trace_frequency):
+            yield "trace_frequency", f"{len(self.trace_frequency)} values for {len(self.trace_time)} trace_time values"
+        elif self.kind == FREQUENCY_TRACE and len(self.trace_time) < 1:
+            yield "trace", "event.kind = 'frequency_trace' needs event.trace = PATH.csv (time [s], frequency [Hz])"
+        elif any(b <= a for a, b in zip(self.trace_time, self.trace_time[1:], strict=False)):
+            yield "trace_time", "times must increase strictly"
+
+
 MAX_PLANT_SHARE = 1.0
 """Largest plant rating as a share of the system base: the plant is one part of the power system [-]."""
 
@@ -487,6 +519,7 @@ class Turbine:
     fatigue: Fatigue = parameter("-", "fatigue post-processing", default_factory=Fatigue)
     analysis: Analysis = parameter("-", "event-window post-processing", default_factory=Analysis)
     aero: Aero = parameter("-", "per-blade rotor aerodynamics options", default_factory=Aero)
+    event: Event = parameter("-", "the case's grid event", default_factory=Event)
 
     def validate(self):
         for index, name in enumerate(self.blade.airfoil):

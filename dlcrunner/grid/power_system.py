@@ -12,9 +12,12 @@ turbulent wind (instance 0) and in the steady mean wind (instance 1), and
 coherently, their uncorrelated turbulent fluctuations as √N. ``N = 0`` disconnects the plant
 (one instance only, no feedback on the grid).
 
-**Event**: a generation loss, a step of ``ΔP_L = event_size`` [pu] from ``event_time`` on.
-The frequency model of :mod:`.frequency` is stepped exactly (zero-order hold) with the input
-``(P_plant − P_plant,0)/S_base − ΔP_L`` held over the step.
+**Event** (``event.kind``, :mod:`.events`): a generation loss, a step of ``ΔP_L = event_size`` [pu]
+from ``event_time`` on. The frequency model of :mod:`.frequency` is stepped exactly (zero-order
+hold) with the input ``(P_plant − P_plant,0)/S_base − ΔP_L`` held over the step. An *imposed*
+event (``frequency_trace``, ``frequency_ramp``) replaces that step by the prescribed deviation
+sampled on the step grid, ``Δω_{n+1} = f_imp(t_{n+1})/f0 − 1``: the plant meets the frequency
+and does not change it (the grid not coupled).
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ import numpy as np
 from numba import njit
 
 from dlcrunner import status
+from dlcrunner.grid.events import IMPOSED_KINDS, imposed_frequency
 from dlcrunner.grid.frequency import grid_matrices
 from dlcrunner.numerics import step_linear, zero_order_hold
 
@@ -56,6 +60,7 @@ class GridModel(NamedTuple):
     nominal_frequency: float  # [Hz] f0
     event_step: int  # [-] first step of the generation loss (past the end when there is none)
     event_size: float  # [pu] generation lost
+    imposed: np.ndarray  # [pu] frequency deviation imposed at every step, (n_steps + 2,); empty: the coupled model
 
 
 class PlantModel(NamedTuple):
@@ -74,6 +79,11 @@ def grid_model(turbine, case, time_step: float) -> GridModel:
     a_grid, b_grid = grid_matrices(g)
     transition, input_gain = zero_order_hold(a_grid, b_grid[:, None], time_step)
     event_step = int(round(case.event_time / time_step))
+    imposed = np.zeros(0)
+    if case.event_size != 0.0 and turbine.event.kind in IMPOSED_KINDS:
+        times = time_step * np.arange(n_steps + 2)
+        imposed = imposed_frequency(turbine.event, times, case.event_time, g.f0) / g.f0 - 1.0
+        event_step = n_steps + 10  # no generation loss
     return GridModel(
         transition=np.ascontiguousarray(transition),
         input_gain=np.ascontiguousarray(input_gain[:, 0]),
@@ -81,6 +91,7 @@ def grid_model(turbine, case, time_step: float) -> GridModel:
         nominal_frequency=g.f0,
         event_step=event_step if case.event_size != 0.0 else n_steps + 10,
         event_size=case.event_size,
+        imposed=np.ascontiguousarray(imposed),
     )
 
 
@@ -96,8 +107,14 @@ def plant_model(turbine, initial_turbine_power: float) -> PlantModel:
 
 
 def grid_initial_state(grid: GridModel) -> np.ndarray:
-    """All deviations zero: nominal frequency, governor and prime mover at their set-points [pu]."""
-    return np.zeros(grid.transition.shape[0])
+    """All deviations zero: nominal frequency, governor and prime mover at their set-points [pu].
+
+    With an imposed event the frequency deviation starts at the imposed one (zero unless the event is at ``t = 0``).
+    """
+    state = np.zeros(grid.transition.shape[0])
+    if grid.imposed.shape[0] > 0:
+        state[0] = grid.imposed[0]
+    return state
 
 
 @njit(cache=True, inline="always")
@@ -119,8 +136,12 @@ def step_grid(state, power, reference_power, step, grid, plant, scratch):
     """Advance the grid ``state`` in place over mechanical ``step`` with the plant's ``power`` [W] held.
 
     ``reference_power`` [W] is the plant's power in the initial equilibrium (the delta variables'
-    zero): ``plant.initial_power``, or what the turbines settled at before ``t = 0``.
+    zero): ``plant.initial_power``, or what the turbines settled at before ``t = 0``. With an imposed
+    event (``grid.imposed`` not empty) the deviation at the step's end is the imposed one instead.
     """
+    if grid.imposed.shape[0] > 0:
+        state[0] = grid.imposed[step + 1]
+        return
     plant_deviation = (power - reference_power) / grid.system_base
     load_step = grid.event_size if step >= grid.event_step else 0.0
     step_linear(grid.transition, state, grid.input_gain, plant_deviation - load_step, scratch)

@@ -84,8 +84,23 @@ def load_turbine(name_or_path: str = DEFAULT_TURBINE, overrides: Iterable[tuple[
     """
     path = resolve_template(name_or_path)
     data = read_template(path)
-    turbine = Turbine.from_dict(data, source=str(path))
+    turbine = Turbine.from_dict(_with_trace(data), source=str(path))
     overrides = list(overrides)
     if not overrides:
         return turbine
-    return Turbine.from_dict(apply_overrides(data, overrides), source="--set")
+    return Turbine.from_dict(_with_trace(apply_overrides(data, overrides)), source="--set")
+
+
+def _with_trace(data: dict[str, Any]) -> dict[str, Any]:
+    """``data`` with the points of its ``event.trace`` file read into ``event.trace_time``, ``event.trace_frequency``.
+
+    The turbine then carries the trace itself, so a worker needs no access to the file and the
+    turbine's content digest (resume, caches) changes with the file's content.
+    """
+    event = data.get("event")
+    if not isinstance(event, dict) or not isinstance(event.get("trace"), str):
+        return data
+    from dlcrunner.io.frequency_trace import read_frequency_trace
+
+    times, frequencies = read_frequency_trace(event["trace"])
+    return {**data, "event": {**event, "trace_time": list(times), "trace_frequency": list(frequencies)}}
