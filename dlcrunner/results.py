@@ -332,6 +332,39 @@ def required_columns(kind: str) -> tuple[str, ...]:
     }.get(kind, ())
 
 
+TUNE_BENEFITS = {"nadir_lift": "Hz", "rocof_500ms": "Hz/s", "energy_to_nadir": "kWh"}
+"""``dlc tune``'s benefits (larger is better), each the mean over the seeds of a paired figure of
+:data:`PAIRED_KPI_UNITS`: ``delta_nadir``, ``delta_rocof_500ms``, ``extra_energy``."""
+
+TUNE_COSTS = {"lss_torque_max": "kNm", "tower_top_side_moment_max": "kNm", "rotor_speed_dip": "rpm"}
+"""``dlc tune``'s costs (smaller is better), each the mean over the seeds of a paired change: the event
+window's maximum of the channel less the baseline's, and the rotor-speed dip ``−rotor_speed_dip``."""
+
+TUNE_CONSTRAINTS = {"min_rotor_speed": "rpm", "max_torque": "kNm", "max_load_increase": "%"}
+"""``dlc tune``'s constraints: the support jobs' lowest rotor speed after the event at least, their largest
+event-window LSS torque at most, the mean paired relative increase of each cost channel's window maximum
+at most; ``constraint.<name>`` in ``trials.parquet`` is the violation (the figure beyond the limit, <= 0
+when met) in the same unit."""
+
+TUNE_KINDS = ("trials", "pareto")
+"""``dlc tune``'s tables in its folder: every finished trial, and the non-dominated feasible ones."""
+
+TUNE_UNITS = {
+    "trial": "-",
+    "state": "-",
+    "feasible": "-",
+    "pareto": "-",
+    **{f"benefit.{name}": unit for name, unit in TUNE_BENEFITS.items()},
+    **{f"cost.{name}": unit for name, unit in TUNE_COSTS.items()},
+    **{f"constraint.{name}": unit for name, unit in TUNE_CONSTRAINTS.items()},
+}
+"""Units of the columns of ``trials.parquet`` and ``pareto.parquet`` beside ``params.<template key>``
+(whose unit is its key's)."""
+
+TUNE_PARAMS_PREFIX = "params."
+"""Start of the column of a searched template key in ``trials.parquet`` (``params.control.inertial.H_wt``)."""
+
+
 CHANNEL_UNIT = "channel unit"
 """Field unit of a column measured in the unit of its row's channel (long format): the field's metadata
 then also carries ``unit_key = channel``, and the file-level ``channel_units`` gives each channel's unit
@@ -372,6 +405,7 @@ COLUMN_UNITS = {
     "lifetime_years": "year",
     **KPI_UNITS,
     **PAIRED_KPI_UNITS,
+    **TUNE_UNITS,
 }
 """Unit of every column of the result tables by name (one unit per name across all kinds, so a join
 keeps its meaning); template-key columns take their field's unit from the template schema. ``-`` for

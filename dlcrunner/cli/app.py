@@ -202,6 +202,7 @@ COMMAND_MODULES = {
     "check": "post",
     "report": "post",
     "wind": "wind",
+    "tune": "tune",
 }
 """Which module of :mod:`dlcrunner.cli` registers each command: a command's module (and what it imports) is
 loaded only when that command runs or is listed (``dlc --help``, shell completion)."""

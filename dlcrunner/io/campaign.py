@@ -24,7 +24,7 @@ from dlcrunner.io.job_records import (  # noqa: F401  (the job records' own modu
 )
 from dlcrunner.io.timeseries import METADATA_KEY, read_parquet_table, table_metadata, write_table_atomic
 from dlcrunner.post.envelope import campaign_envelope
-from dlcrunner.results import CHANNEL_UNIT, COLUMN_UNITS, required_columns, result_path
+from dlcrunner.results import CHANNEL_UNIT, COLUMN_UNITS, TUNE_PARAMS_PREFIX, required_columns, result_path
 
 ENVELOPE_REQUIRED_COLUMNS = ("kind", "channel", "key", "value")
 
@@ -106,6 +106,8 @@ def field_metadata(column: str) -> dict[bytes, bytes]:
     template key's unit), with ``unit_key = channel`` for a figure in its row's channel unit; ``{}`` for a
     column of unknown unit."""
     unit = COLUMN_UNITS.get(column) or CHANNEL_UNITS.get(column) or _template_key_units().get(column)
+    if unit is None and column.startswith(TUNE_PARAMS_PREFIX):  # dlc tune's searched template keys
+        unit = _template_key_units().get(column.removeprefix(TUNE_PARAMS_PREFIX))
     if unit is None:
         return {}
     if unit == CHANNEL_UNIT:

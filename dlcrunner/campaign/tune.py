@@ -1,0 +1,347 @@
+"""``dlc tune``: the Pareto front of a support law's benefit against its cost, searched by Optuna.
+
+Each trial is one setting of the law's parameters (:data:`SEARCH_SPACES`, bounds changeable per key)
+run as ordinary campaign jobs through :func:`dlcrunner.campaign.runner.run_campaign` (parallel,
+resumable, the same backends as ``dlc run``): one support job per seed, each paired with the baseline
+job of the same seed, which every trial shares (content-derived job ids: the baselines run once).
+Its benefits, costs and constraint violations are :func:`dlcrunner.post.pareto.trial_figures`.
+
+The search is Optuna's multi-objective TPE sampler (Ozaki et al., "Multiobjective tree-structured
+Parzen estimator", JAIR 75, 2022), constraints handled as in Optuna's constrained TPE, with the study
+in an SQLite database ``DIR/study.db``: a trial is committed there once its jobs are done, so a
+``dlc tune`` killed at any moment resumes where it stopped. Trials are asked in batches of
+``batch``; the sampler of each batch is seeded from ``(seed, first trial number)`` and asks after
+the previous batch is told, so the trials depend only on the seed and the figures, never on when
+the process was killed: a trial left running by a kill is evaluated again with its own parameters
+(its finished jobs are read back, not rerun).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import warnings
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from dlcrunner.errors import InputError
+from dlcrunner.results import TUNE_BENEFITS, TUNE_CONSTRAINTS, TUNE_COSTS, TUNE_PARAMS_PREFIX
+
+__all__ = ["SEARCH_SPACES", "TuneParameter", "TuneSpec", "run_tune", "search_space"]
+
+STUDY_FILE = "study.db"
+"""Optuna's SQLite storage in the tune folder."""
+CAMPAIGN_FOLDER = "campaign"
+"""The tune folder's campaign folder: every trial's job records (``dlc run``'s layout)."""
+STUDY_NAME = "dlc-tune"
+
+
+@dataclass(frozen=True)
+class TuneParameter:
+    """One searched template key and its bounds [the key's unit]."""
+
+    key: str
+    low: float
+    high: float
+    log: bool = False
+
+
+SEARCH_SPACES: Mapping[str, tuple[TuneParameter, ...]] = {
+    "inertial": (
+        TuneParameter("control.inertial.H_wt", 1.0, 8.0),
+        TuneParameter("control.inertial.T_filter", 0.05, 1.0, log=True),
+        TuneParameter("control.support.max_power", 1.0, 1.2),
+    ),
+    "inertial_comp": (
+        TuneParameter("control.inertial_comp.gain", 1.0, 16.0, log=True),
+        TuneParameter("control.inertial_comp.natural_frequency", 0.5, 5.0, log=True),
+        TuneParameter("control.inertial_comp.damping", 0.3, 1.0),
+    ),
+    "droop": (TuneParameter("control.droop.k_dr", 5.0, 50.0), TuneParameter("control.support.max_power", 1.0, 1.2)),
+    "power_setpoint": (
+        TuneParameter("control.power_setpoint.K_pf", 5.0, 50.0),
+        TuneParameter("control.power_setpoint.P_max", 0.02, 0.2),
+        TuneParameter("control.power_setpoint.rate_max", 0.05, 1.0, log=True),
+    ),
+    "deloaded": (
+        TuneParameter("control.deloaded.margin", 0.02, 0.2),
+        TuneParameter("control.deloaded.k_dr", 5.0, 50.0),
+    ),
+}
+"""Each support controller's default search space: its law's gains, filter and limits."""
+
+
+@dataclass(frozen=True)
+class TuneSpec:
+    """What a tune study searches, on which case; everything but ``trials`` and ``batch`` fixes the study."""
+
+    controller: str
+    parameters: tuple[TuneParameter, ...]
+    wind_speed: float  # [m/s]
+    seeds: int  # [-]
+    duration: float  # [s]
+    event_time: float  # [s]
+    event_size: float  # [pu]
+    ti: float | None = None  # [-] (None: the template's NTM class)
+    gearbox: str = "2dof"
+    transient: float = 0.0  # [s]
+    constraints: tuple[tuple[str, float], ...] = ()  # (name of TUNE_CONSTRAINTS, limit [its unit])
+    seed: int = 1  # [-] the sampler's
+    trials: int = 12  # [-]
+    batch: int = 2  # [-] trials asked and run together
+    overrides: tuple[tuple[str, Any], ...] = field(default=())  # --set and fixed --param values
+
+    def identity(self) -> dict[str, Any]:
+        """The settings a resumed study must share (all but the budget and the batch size)."""
+        data = asdict(self)
+        data.pop("trials")
+        data.pop("batch")
+        return json.loads(json.dumps(data, default=str))
+
+
+def search_space(controller: str, bounds: Sequence[tuple[str, str]], keys: Mapping[str, str]):
+    """The parameters of ``controller``'s default space with the ``--param`` changes applied.
+
+    Parameters
+    ----------
+    controller : str
+        A support controller of :data:`SEARCH_SPACES` [-].
+    bounds : sequence of (str, str)
+        ``(template key, "LOW:HIGH")`` to search that key between its bounds, or ``(key, "VALUE")`` to
+        fix it [the key's unit].
+    keys : mapping
+        Every template key → its type name (``number``, ...), to name the allowed keys [-].
+
+    Returns
+    -------
+    tuple
+        The searched :class:`TuneParameter` in order, and the fixed ``(key, value)`` overrides.
+    """
+    if controller not in SEARCH_SPACES:
+        raise InputError("--controller", controller, f"has nothing to tune; use one of {', '.join(SEARCH_SPACES)}")
+    space = {p.key: p for p in SEARCH_SPACES[controller]}
+    fixed: list[tuple[str, float]] = []
+    for key, text in bounds:
+        if not keys.get(key, "").startswith("number"):
+            raise InputError("--param", key, "not a numeric template key (see dlc keys)")
+        parts = text.split(":")
+        try:
+            values = [float(part) for part in parts]
+        except ValueError:
+            raise InputError("--param", key, f"{text!r}: give LOW:HIGH or one VALUE, numbers") from None
+        if len(values) == 1:
+            space.pop(key, None)
+            fixed.append((key, values[0]))
+            continue
+        if len(values) != 2 or not values[0] < values[1] or not all(map(math.isfinite, values)):
+            raise InputError("--param", key, f"{text!r}: give LOW:HIGH with LOW < HIGH")
+        log = space[key].log if key in space else False
+        if log and values[0] <= 0.0:
+            raise InputError("--param", key, f"{text!r}: this key is searched on a log scale; LOW must be > 0")
+        space[key] = TuneParameter(key, values[0], values[1], log)
+    if not space:
+        raise InputError("--param", "", "every parameter is fixed: nothing left to search")
+    return tuple(space.values()), tuple(fixed)
+
+
+def _rows(spec: TuneSpec, controller: str, params: Mapping[str, float]):
+    """The jobs of one controller on the spec's case, each searched key a template column of one value."""
+    from dlcrunner.campaign.jobs import LoadCaseRow, expand_row
+
+    row = LoadCaseRow(
+        dlc="tune",
+        description=f"dlc tune {spec.controller}",
+        source="dlc tune",
+        wind_speeds=[spec.wind_speed],
+        seeds=spec.seeds,
+        explicit_ti=None if spec.ti is None else [spec.ti],
+        turbulence_class=None,
+        event_sizes=[spec.event_size],
+        event_time=spec.event_time,
+        duration=spec.duration,
+        controllers=[controller],
+        gearboxes=[spec.gearbox],
+        transient=spec.transient,
+        analysis="ultimate",
+        psf=1.0,
+        probability=1.0,
+        events_per_year=True,
+        template_columns=[(key, [value]) for key, value in params.items()],
+    )
+    return expand_row(row)
+
+
+def _objectives(figures: Mapping[str, float]) -> list[float]:
+    return [figures[f"benefit.{name}"] for name in TUNE_BENEFITS] + [figures[f"cost.{name}"] for name in TUNE_COSTS]
+
+
+def _violations(trial) -> list[float]:
+    """Optuna's constraints function: the trial's violations (<= 0 when met), none for a failed trial."""
+    figures = trial.user_attrs.get("figures") or {}
+    return [figures.get(f"constraint.{name}", 0.0) for name in TUNE_CONSTRAINTS if f"constraint.{name}" in figures]
+
+
+def _sampler(spec: TuneSpec, first_number: int):
+    import optuna
+
+    with warnings.catch_warnings():  # constraints in TPE are "experimental" in Optuna's terms
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        return optuna.samplers.TPESampler(
+            seed=(spec.seed * 1_000_003 + first_number) % 2**32,
+            n_startup_trials=max(2, min(10, spec.trials // 2)),
+            constraints_func=_violations if spec.constraints else None,
+        )
+
+
+def _open_study(spec: TuneSpec, folder: Path):
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    storage = f"sqlite:///{folder / STUDY_FILE}"
+    directions = ["maximize"] * len(TUNE_BENEFITS) + ["minimize"] * len(TUNE_COSTS)
+    study = optuna.create_study(
+        storage=storage, study_name=STUDY_NAME, directions=directions, sampler=_sampler(spec, 0), load_if_exists=True
+    )
+    identity = json.dumps(spec.identity(), sort_keys=True)
+    stored = study.user_attrs.get("spec")
+    if stored is None:
+        study.set_user_attr("spec", identity)
+    elif stored != identity:
+        old, new = json.loads(stored), json.loads(identity)
+        changed = ", ".join(key for key in new if old.get(key) != new.get(key))
+        raise InputError(
+            "--output", str(folder), f"holds a tune study of other settings ({changed} differ); use another folder"
+        )
+    return study
+
+
+def _evaluate(spec, trials, base, campaign, run_jobs) -> list[tuple[Any, dict | None, str]]:
+    """Run the jobs of ``trials`` (Optuna trials, their parameters set) with the baselines.
+
+    Returns ``(trial, figures, error)`` per trial: figures None (and the reason) when a job failed.
+    """
+    from dlcrunner.campaign.aggregate import record_frames
+    from dlcrunner.campaign.jobs import jobs_frame
+    from dlcrunner.post.paired_kpi import paired_kpi_table
+    from dlcrunner.post.pareto import trial_figures
+
+    own = {trial.number: _rows(spec, spec.controller, trial.params) for trial in trials}
+    jobs = base + [job for number in sorted(own) for job in own[number]]
+    records = run_jobs(jobs, campaign)
+    frames = record_frames(records)
+    table = jobs_frame(jobs)
+    table["status"] = [record["status"] for record in records]
+    series = {record["job_id"]: record["kpi_series"] for record in records if record.get("kpi_series")}
+    paired = paired_kpi_table(table, frames["kpi"], series)
+    errors = {record["job_id"]: record.get("error") for record in records if record["status"] != "done"}
+    limits = dict(spec.constraints)
+    results = []
+    for trial in trials:
+        ids = [job.job_id for job in own[trial.number]]
+        failed = [errors[i] for i in [job.job_id for job in base] + ids if i in errors]
+        pairs = paired[paired["job_id"].isin(ids)]
+        figures = None
+        if not failed and len(pairs) == len(ids):
+            figures = trial_figures(pairs, frames["event_stats"], frames["kpi"], limits)
+            if not all(math.isfinite(value) for value in figures.values()):
+                failed, figures = ["a figure is not finite (too few samples after the event?)"], None
+        results.append((trial, figures, "; ".join(str(f) for f in failed) or ("no pair" if figures is None else "")))
+    return results
+
+
+def run_tune(
+    spec: TuneSpec,
+    folder: Path,
+    run_jobs: Callable[[list, Path], list[dict[str, Any]]],
+    on_trial: Callable[[int, str, dict | None, str], None] | None = None,
+):
+    """Search ``spec`` until ``spec.trials`` trials are finished in ``folder``; return the tables.
+
+    Parameters
+    ----------
+    spec : TuneSpec
+        The study's settings [-].
+    folder : Path
+        The tune folder: ``study.db``, ``campaign/`` [-].
+    run_jobs : callable
+        ``run_jobs(jobs, campaign_folder)`` runs the jobs as a campaign (skipping those done) and
+        returns their records in order (:func:`dlcrunner.campaign.runner.run_campaign`) [-].
+    on_trial : callable, optional
+        Called with ``(number, state, figures, error)`` after each trial is told [-].
+
+    Returns
+    -------
+    tuple of pandas.DataFrame
+        ``trials`` and ``pareto`` (:func:`tune_tables`).
+    """
+    import optuna
+    from optuna.distributions import FloatDistribution
+    from optuna.trial import TrialState
+
+    folder.mkdir(parents=True, exist_ok=True)
+    study = _open_study(spec, folder)
+    base = _rows(spec, "baseline", {})
+    distributions = {p.key: FloatDistribution(p.low, p.high, log=p.log) for p in spec.parameters}
+    campaign = folder / CAMPAIGN_FOLDER
+    while True:
+        running = study.get_trials(deepcopy=False, states=(TrialState.RUNNING,))
+        stale = [optuna.Trial(study, t._trial_id) for t in running]  # left by a kill: evaluated again
+        finished = len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.FAIL)))
+        if stale:
+            batch = stale
+        elif finished < spec.trials:
+            study.sampler = _sampler(spec, finished)
+            batch = [study.ask(distributions) for _ in range(min(spec.batch, spec.trials - finished))]
+        else:
+            break
+        for trial, figures, error in _evaluate(spec, batch, base, campaign, run_jobs):
+            if figures is None:
+                trial.set_user_attr("error", error)
+                study.tell(trial, state=TrialState.FAIL)
+            else:
+                trial.set_user_attr("figures", figures)
+                study.tell(trial, _objectives(figures))
+            if on_trial:
+                on_trial(trial.number, "failed" if figures is None else "complete", figures, error)
+    return tune_tables(study, spec)
+
+
+def tune_tables(study, spec: TuneSpec):
+    """``trials`` (every finished trial in number order) and ``pareto`` (its non-dominated feasible rows).
+
+    Columns: trial, state (``complete``/``failed``), ``params.<key>`` [the key's unit],
+    ``benefit.<name>``, ``cost.<name>``, ``constraint.<name>`` of the limited constraints
+    (:data:`dlcrunner.results.TUNE_UNITS`), feasible, pareto, error.
+    """
+    import numpy as np
+    import pandas as pd
+    from optuna.trial import TrialState
+
+    from dlcrunner.post.pareto import non_dominated
+
+    figure_columns = [f"benefit.{n}" for n in TUNE_BENEFITS] + [f"cost.{n}" for n in TUNE_COSTS]
+    figure_columns += [f"constraint.{name}" for name, _ in spec.constraints]
+    rows = []
+    for trial in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.FAIL)):
+        figures = trial.user_attrs.get("figures") or {}
+        row = {"trial": trial.number, "state": "complete" if trial.state == TrialState.COMPLETE else "failed"}
+        row |= {f"{TUNE_PARAMS_PREFIX}{p.key}": float(trial.params[p.key]) for p in spec.parameters}
+        row |= {column: float(figures.get(column, np.nan)) for column in figure_columns}
+        row["error"] = trial.user_attrs.get("error", "")
+        rows.append(row)
+    columns = ["trial", "state", *(f"{TUNE_PARAMS_PREFIX}{p.key}" for p in spec.parameters), *figure_columns]
+    trials = pd.DataFrame(rows, columns=[*columns, "error"]).sort_values("trial", ignore_index=True)
+    limits = trials[[f"constraint.{name}" for name, _ in spec.constraints]].to_numpy(float)
+    trials["feasible"] = (trials["state"] == "complete").to_numpy() & np.all(limits <= 0.0, axis=1)
+    trials["pareto"] = False
+    feasible = trials[trials["feasible"]]
+    if not feasible.empty:
+        front = non_dominated(
+            feasible[[f"benefit.{n}" for n in TUNE_BENEFITS]].to_numpy(float),
+            feasible[[f"cost.{n}" for n in TUNE_COSTS]].to_numpy(float),
+        )
+        trials.loc[feasible.index[front], "pareto"] = True
+    trials = trials[[*columns, "feasible", "pareto", "error"]]
+    return trials, trials[trials["pareto"]].reset_index(drop=True)

@@ -1,0 +1,134 @@
+"""``dlc tune``: search a support law's parameters for the Pareto front of benefit against cost."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+from dlcrunner.campaign.tune import SEARCH_SPACES
+from dlcrunner.cli.app import EXIT_FAILED, gearbox_option, main, reports_errors, stopping_on_signals, turbine_options
+from dlcrunner.config import parse_override
+from dlcrunner.errors import InputError
+from dlcrunner.results import TUNE_BENEFITS, TUNE_CONSTRAINTS, TUNE_COSTS, TUNE_UNITS
+
+
+def _pairs(texts, option):
+    pairs = []
+    for text in texts:
+        key, sep, value = text.partition("=")
+        if not sep or not key.strip() or not value.strip():
+            raise InputError("command line", option, f"{text!r}: use {option} KEY=VALUE")
+        pairs.append((key.strip(), value.strip()))
+    return pairs
+
+
+def _constraints(texts):
+    limits = []
+    for name, value in _pairs(texts, "--constraint"):
+        if name not in TUNE_CONSTRAINTS:
+            raise InputError("--constraint", name, f"unknown constraint; allowed: {', '.join(TUNE_CONSTRAINTS)}")
+        try:
+            limits.append((name, float(value)))
+        except ValueError:
+            raise InputError("--constraint", name, f"{value!r} is not a number [{TUNE_CONSTRAINTS[name]}]") from None
+    return tuple(limits)
+
+
+@main.command()
+@click.option(
+    "--controller",
+    type=click.Choice(tuple(SEARCH_SPACES)),
+    required=True,
+    help="Support law whose parameters are searched.",
+)
+@turbine_options
+@click.option(
+    "--param",
+    "params",
+    multiple=True,
+    metavar="KEY=LOW:HIGH|VALUE",
+    help="Search a template key between bounds, or fix it (e.g. --param control.inertial.H_wt=1:8 [s]). "
+    "Repeatable; default: the controller's gains, filter and limits (docs/tune.md).",
+)
+@click.option(
+    "--constraint",
+    "constraints",
+    multiple=True,
+    metavar="NAME=LIMIT",
+    help="min_rotor_speed=RPM, max_torque=kNm (LSS, event window), max_load_increase=% (paired, mean). Repeatable.",
+)
+@click.option("--wind-speed", type=float, required=True, help="Hub-height mean wind speed [m/s].")
+@click.option("--ti", type=float, default=None, help="Turbulence intensity σ/V [-]; default: the template's NTM class.")
+@click.option("--seeds", type=int, default=2, show_default=True, help="Turbulence seeds per trial (paired) [-].")
+@click.option("--duration", type=float, default=60.0, show_default=True, help="Simulated time of a job [s].")
+@click.option("--event-time", type=float, default=20.0, show_default=True, help="Time of the event [s].")
+@click.option("--event-size", type=float, default=0.08, show_default=True, help="Generation lost [pu of grid.S_base].")
+@gearbox_option
+@click.option("--trials", type=int, default=12, show_default=True, help="Trials to finish (a resumed study goes on).")
+@click.option("--batch", type=int, default=2, show_default=True, help="Trials asked and run together [-].")
+@click.option("--seed", "sampler_seed", type=int, default=1, show_default=True, help="Seed of the sampler [-].")
+@click.option("-o", "--output", type=click.Path(file_okay=False, path_type=Path), required=True, help="Tune folder.")
+@click.option("-j", "--jobs", "n_workers", type=int, default=None, help="Parallel workers (as dlc run).")
+@click.option("--backend", type=click.Choice(["loky", "dask"]), default="loky", show_default=True, help="As dlc run.")
+@reports_errors
+def tune(controller, turbine, overrides, params, constraints, output, n_workers, backend, sampler_seed, **case):
+    """Search a support law's parameters for the Pareto front of benefit (nadir lift, ΔRoCoF 500 ms, energy to
+    the nadir) against cost (paired change of the event-window maxima of LSS torque and tower-top side
+    moment, rotor-speed dip); write OUTDIR/trials.parquet and OUTDIR/pareto.parquet. Killed, the same
+    command resumes."""
+    from dlcrunner.campaign.runner import CampaignOptions, run_campaign
+    from dlcrunner.campaign.tune import TuneSpec, run_tune, search_space
+    from dlcrunner.config.fields import describe
+    from dlcrunner.config.turbine import Turbine
+    from dlcrunner.io.campaign import write_frame
+    from dlcrunner.io.templates import load_turbine
+
+    for name in ("seeds", "trials", "batch"):
+        if case[name] < 1:
+            raise InputError("command line", f"--{name}", f"{case[name]!r}: use a count >= 1")
+    keys = {key: type_name for key, type_name, _, _ in describe(Turbine)}
+    parameters, fixed = search_space(controller, _pairs(params, "--param"), keys)
+    parsed = tuple(parse_override(text) for text in overrides) + fixed
+    for parameter in parameters:  # both bounds must be values the template accepts
+        for value in (parameter.low, parameter.high):
+            try:
+                load_turbine(turbine, [*parsed, (parameter.key, value)])
+            except InputError as error:
+                raise InputError("--param", parameter.key, f"bound {value!r}: {error.message}") from None
+    spec = TuneSpec(
+        controller=controller, parameters=parameters, constraints=_constraints(constraints), seed=sampler_seed,
+        overrides=parsed, **case,
+    )  # fmt: skip
+    options = CampaignOptions(turbine=turbine, overrides=parsed)
+
+    def run_jobs(jobs, folder):
+        return run_campaign(
+            jobs, folder, options, n_workers=n_workers, backend=backend, resume=True,
+            on_warning=lambda line: click.echo(f"warning: {line}", err=True),
+        )  # fmt: skip
+
+    def show(number, state, figures, error):
+        if figures is None:
+            click.echo(f"trial {number}: failed: {error}", err=True)
+            return
+        text = ", ".join(
+            f"{name} {figures[f'{kind}.{name}']:.4g} {TUNE_UNITS[f'{kind}.{name}']}"
+            for kind, names in (("benefit", TUNE_BENEFITS), ("cost", TUNE_COSTS))
+            for name in names
+        )
+        click.echo(f"trial {number}: {text}", err=True)
+
+    with stopping_on_signals():
+        trials, pareto = run_tune(spec, output, run_jobs, on_trial=show)
+    metadata = {"spec": spec.identity(), "units": TUNE_UNITS}
+    write_frame(trials, output / "trials.parquet", metadata)
+    write_frame(pareto, output / "pareto.parquet", metadata)
+    failed = int((trials["state"] == "failed").sum())
+    click.echo(
+        f"{len(trials)} trials ({failed} failed, {int(trials['feasible'].sum())} feasible), "
+        f"{len(pareto)} on the Pareto front; results in {output}/"
+    )
+    if failed == len(trials):
+        sys.exit(EXIT_FAILED)
