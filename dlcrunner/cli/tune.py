@@ -125,10 +125,17 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
     metadata = {"spec": spec.identity(), "units": TUNE_UNITS}
     write_frame(trials, output / "trials.parquet", metadata)
     write_frame(pareto, output / "pareto.parquet", metadata)
+    from dlcrunner.io.report import read_report_template, write_text_atomic
+    from dlcrunner.report import render_html
+    from dlcrunner.report.sections.tune import tune_report
+
+    units = {key: unit for key, _, unit, _ in describe(Turbine)}
+    document = tune_report(trials, pareto, spec.identity(), units, str(output))
+    write_text_atomic(output / "report.html", render_html(document, read_report_template()))
     failed = int((trials["state"] == "failed").sum())
     click.echo(
         f"{len(trials)} trials ({failed} failed, {int(trials['feasible'].sum())} feasible), "
-        f"{len(pareto)} on the Pareto front; results in {output}/"
+        f"{len(pareto)} on the Pareto front; results and report.html in {output}/"
     )
     if failed == len(trials):
         sys.exit(EXIT_FAILED)

@@ -127,3 +127,12 @@ def test_bad_bounds_are_one_line_exit_2(tmp_path, param, words):
     assert result.stderr.startswith(words), result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
     assert not (tmp_path / "study.db").exists()
+
+
+def test_the_report_shows_the_front(uninterrupted):
+    folder, _ = uninterrupted
+    page = (folder / "report.html").read_text()
+    pareto = pd.read_parquet(folder / "pareto.parquet")
+    assert "Pareto front" in page and "data:image/png;base64," in page
+    assert "nadir lift [Hz]" in page and "Δ max LSS torque [kNm]" in page  # every label with its unit
+    assert f"{len(pareto)} on the Pareto front" in page
