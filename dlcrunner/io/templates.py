@@ -84,23 +84,27 @@ def load_turbine(name_or_path: str = DEFAULT_TURBINE, overrides: Iterable[tuple[
     """
     path = resolve_template(name_or_path)
     data = read_template(path)
-    turbine = Turbine.from_dict(_with_trace(data), source=str(path))
+    turbine = Turbine.from_dict(_with_trace(data, str(path)), source=str(path))
     overrides = list(overrides)
     if not overrides:
         return turbine
-    return Turbine.from_dict(_with_trace(apply_overrides(data, overrides)), source="--set")
+    return Turbine.from_dict(_with_trace(apply_overrides(data, overrides), "--set"), source="--set")
 
 
-def _with_trace(data: dict[str, Any]) -> dict[str, Any]:
+def _with_trace(data: dict[str, Any], source: str) -> dict[str, Any]:
     """``data`` with the points of its ``event.trace`` file read into ``event.trace_time``, ``event.trace_frequency``.
 
     The turbine then carries the trace itself, so a worker needs no access to the file and the
-    turbine's content digest (resume, caches) changes with the file's content.
+    turbine's content digest (resume, caches) changes with the file's content. A defect of the file
+    is reported against ``source`` and ``event.trace``, naming the file, its line and its column.
     """
     event = data.get("event")
     if not isinstance(event, dict) or not isinstance(event.get("trace"), str):
         return data
     from dlcrunner.io.frequency_trace import read_frequency_trace
 
-    times, frequencies = read_frequency_trace(event["trace"])
+    try:
+        times, frequencies = read_frequency_trace(event["trace"])
+    except InputError as error:
+        raise InputError(source, "event.trace", str(error)) from None
     return {**data, "event": {**event, "trace_time": list(times), "trace_frequency": list(frequencies)}}

@@ -67,5 +67,27 @@ def test_dlc_sim_with_a_bad_trace_exits_2_in_one_line(tmp_path):
                "-o", str(tmp_path / "out.parquet")]  # fmt: skip
     result = subprocess.run(command, capture_output=True, text=True, check=False)
     assert result.returncode == 2
-    assert result.stderr.strip() == f"error: {path}:3: frequency: '4x' is not a number"
+    assert result.stderr.strip() == f"error: --set: event.trace: {path}:3: frequency: '4x' is not a number"
     assert not (tmp_path / "out.parquet").exists()
+
+
+def test_a_table_column_sets_the_trace_and_a_bad_one_names_the_row_and_the_file(tmp_path):
+    from dlcrunner.campaign.runner import CampaignOptions, validate_jobs
+    from dlcrunner.campaign.tables import read_table
+
+    good, bad = write(tmp_path, "time,frequency\n0,50\n2,49.5\n"), tmp_path / "bad.csv"
+    bad.write_text("time,frequency\n0,50\n2,x\n")
+    table = tmp_path / "events.csv"
+    table.write_text(
+        "dlc,wind_speed,seeds,duration,analysis,event_time,event_size,controller,event.kind,event.trace\n"
+        "ramp,7.5,1,30,ultimate,10,0.01,inertial,frequency_ramp,\n"
+        f"trace,7.5,1,30,ultimate,10,0.01,inertial,frequency_trace,{good}\n"
+    )
+    jobs = read_table(table)
+    turbines = validate_jobs(jobs, CampaignOptions("windpact_1.5mw"))
+    events = sorted((t.data["event"]["kind"], tuple(t.data["event"].get("trace_time", ()))) for t in turbines.values())
+    assert events == [("frequency_ramp", ()), ("frequency_trace", (0.0, 2.0))]
+    table.write_text(table.read_text().replace(str(good), str(bad)))
+    with pytest.raises(InputError) as caught:
+        validate_jobs(read_table(table), CampaignOptions("windpact_1.5mw"))
+    assert str(caught.value) == f"{table}:3:event.trace: {bad}:3: frequency: 'x' is not a number"
