@@ -136,3 +136,16 @@ def test_the_report_shows_the_front(uninterrupted):
     assert "Pareto front" in page and "data:image/png;base64," in page
     assert "nadir lift [Hz]" in page and "Δ max LSS torque [kNm]" in page  # every label with its unit
     assert f"{len(pareto)} on the Pareto front" in page
+
+
+def test_a_violated_constraint_keeps_the_trial_off_the_front(tmp_path):
+    result = tune(tmp_path, "--trials", "2", "--constraint", "max_load_increase=-100", "--constraint",
+                  "min_rotor_speed=0")  # fmt: skip
+    assert "0 feasible" in result.stdout
+    trials = pd.read_parquet(tmp_path / "trials.parquet")
+    assert (trials["constraint.max_load_increase"] > 0).all()  # any change is above -100 %
+    assert (trials["constraint.min_rotor_speed"] < 0).all()  # the rotor never stops
+    assert not trials["feasible"].any()
+    assert pd.read_parquet(tmp_path / "pareto.parquet").empty
+    unit = pq.read_schema(tmp_path / "trials.parquet").field("constraint.max_load_increase").metadata[b"unit"]
+    assert unit == b"%"
