@@ -10,10 +10,14 @@ The search is Optuna's multi-objective TPE sampler (Ozaki et al., "Multiobjectiv
 Parzen estimator", JAIR 75, 2022), constraints handled as in Optuna's constrained TPE, with the study
 in an SQLite database ``DIR/study.db``: a trial is committed there once its jobs are done, so a
 ``dlc tune`` killed at any moment resumes where it stopped. Trials are asked in batches of
-``batch``; the sampler of each batch is seeded from ``(seed, first trial number)`` and asks after
-the previous batch is told, so the trials depend only on the seed and the figures, never on when
-the process was killed: a trial left running by a kill is evaluated again with its own parameters
-(its finished jobs are read back, not rerun).
+``batch``, all of a batch before any of its jobs runs, each by a sampler seeded from ``(seed, its
+position)``, so each draw depends only on the seed, the position and the trials finished before the
+batch. A kill leaves the batch's trials running: on resume they are evaluated again with their own
+parameters (their finished jobs are read back, not rerun), a trial caught half-asked (its
+parameters or position not all stored) is marked ``interrupted`` and left out, and the batch is
+asked up to its size again at the same positions. A killed and resumed study therefore gives the
+tables of an uninterrupted one; ``trial`` in them is the position, Optuna's own numbering counting
+the interrupted trials too.
 """
 
 from __future__ import annotations
@@ -227,7 +231,7 @@ def _evaluate(spec, trials, base, campaign, run_jobs) -> list[tuple[Any, dict | 
     from dlcrunner.post.paired_kpi import paired_kpi_table
     from dlcrunner.post.pareto import trial_figures
 
-    own = {trial.number: _rows(spec, spec.controller, trial.params) for trial in trials}
+    own = {trial.number: _rows(spec, spec.controller, trial.params) for trial in trials}  # Optuna's unique number
     jobs = base + [job for number in sorted(own) for job in own[number]]
     records = run_jobs(jobs, campaign)
     frames = record_frames(records)
@@ -251,11 +255,46 @@ def _evaluate(spec, trials, base, campaign, run_jobs) -> list[tuple[Any, dict | 
     return results
 
 
+POSITION = "position"
+"""User attribute of a trial: its place in the study's sequence (the ``trial`` column), set once it is asked."""
+INTERRUPTED = "interrupted"
+"""User attribute of a trial caught by a kill while it was being asked: it never ran and is left out."""
+
+
+def _finished(study):
+    """The trials told complete or failed, interrupted ones left out, in position order."""
+    from optuna.trial import TrialState
+
+    told = study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.FAIL))
+    return sorted((t for t in told if not t.user_attrs.get(INTERRUPTED)), key=lambda t: t.user_attrs[POSITION])
+
+
+def _resume_state(study, distributions):
+    """How many trials are finished, and the running ones left by a kill (fully asked, in position order).
+
+    A running trial without all its parameters or its position was caught half-asked: it is told
+    failed with :data:`INTERRUPTED` set, and its position is asked again.
+    """
+    import optuna
+    from optuna.trial import TrialState
+
+    stale = []
+    for frozen in study.get_trials(deepcopy=False, states=(TrialState.RUNNING,)):
+        trial = optuna.Trial(study, frozen._trial_id)  # Optuna's ask-and-tell handle of a stored trial
+        if set(frozen.params) == set(distributions) and POSITION in frozen.user_attrs:
+            stale.append(trial)
+        else:
+            trial.set_user_attr(INTERRUPTED, True)
+            study.tell(trial, state=TrialState.FAIL)
+    return len(_finished(study)), sorted(stale, key=lambda trial: trial.user_attrs[POSITION])
+
+
 def run_tune(
     spec: TuneSpec,
     folder: Path,
     run_jobs: Callable[[list, Path], list[dict[str, Any]]],
     on_trial: Callable[[int, str, dict | None, str], None] | None = None,
+    on_batch: Callable[[Any, Any], None] | None = None,
 ):
     """Search ``spec`` until ``spec.trials`` trials are finished in ``folder``; return the tables.
 
@@ -269,14 +308,15 @@ def run_tune(
         ``run_jobs(jobs, campaign_folder)`` runs the jobs as a campaign (skipping those done) and
         returns their records in order (:func:`dlcrunner.campaign.runner.run_campaign`) [-].
     on_trial : callable, optional
-        Called with ``(number, state, figures, error)`` after each trial is told [-].
+        Called with ``(position, state, figures, error)`` after each trial is told [-].
+    on_batch : callable, optional
+        Called with the tables of :func:`tune_tables` after each batch (to write them as the study goes) [-].
 
     Returns
     -------
     tuple of pandas.DataFrame
         ``trials`` and ``pareto`` (:func:`tune_tables`).
     """
-    import optuna
     from optuna.distributions import FloatDistribution
     from optuna.trial import TrialState
 
@@ -286,16 +326,15 @@ def run_tune(
     distributions = {p.key: FloatDistribution(p.low, p.high, log=p.log) for p in spec.parameters}
     campaign = folder / CAMPAIGN_FOLDER
     while True:
-        running = study.get_trials(deepcopy=False, states=(TrialState.RUNNING,))
-        stale = [optuna.Trial(study, t._trial_id) for t in running]  # left by a kill: evaluated again
-        finished = len(study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.FAIL)))
-        if stale:
-            batch = stale
-        elif finished < spec.trials:
-            study.sampler = _sampler(spec, finished)
-            batch = [study.ask(distributions) for _ in range(min(spec.batch, spec.trials - finished))]
-        else:
+        finished, stale = _resume_state(study, distributions)
+        if not stale and finished >= spec.trials:
             break
+        batch = stale  # a killed batch: its asked trials, topped up below at the positions it lacked
+        for position in range(finished + len(stale), finished + min(spec.batch, spec.trials - finished)):
+            study.sampler = _sampler(spec, position)
+            trial = study.ask(distributions)
+            trial.set_user_attr(POSITION, position)
+            batch.append(trial)
         for trial, figures, error in _evaluate(spec, batch, base, campaign, run_jobs):
             if figures is None:
                 trial.set_user_attr("error", error)
@@ -304,13 +343,24 @@ def run_tune(
                 trial.set_user_attr("figures", figures)
                 study.tell(trial, _objectives(figures))
             if on_trial:
-                on_trial(trial.number, "failed" if figures is None else "complete", figures, error)
+                on_trial(trial.user_attrs[POSITION], "failed" if figures is None else "complete", figures, error)
+        if on_batch:
+            on_batch(*tune_tables(study, spec))
     return tune_tables(study, spec)
 
 
 def tune_tables(study, spec: TuneSpec):
-    """``trials`` (every finished trial in number order) and ``pareto`` (its non-dominated feasible rows).
+    """``trials`` (every finished trial in position order) and ``pareto`` (its non-dominated feasible rows).
 
+    Parameters
+    ----------
+    study : optuna.Study
+        The study of :func:`run_tune` [-].
+    spec : TuneSpec
+        Its settings: the searched keys and the limited constraints name the columns [-].
+
+    Notes
+    -----
     Columns: trial, state (``complete``/``failed``), ``params.<key>`` [the key's unit],
     ``benefit.<name>``, ``cost.<name>``, ``constraint.<name>`` of the limited constraints
     (:data:`dlcrunner.results.TUNE_UNITS`), feasible, pareto, error.
@@ -324,9 +374,12 @@ def tune_tables(study, spec: TuneSpec):
     figure_columns = [f"benefit.{n}" for n in TUNE_BENEFITS] + [f"cost.{n}" for n in TUNE_COSTS]
     figure_columns += [f"constraint.{name}" for name, _ in spec.constraints]
     rows = []
-    for trial in study.get_trials(deepcopy=False, states=(TrialState.COMPLETE, TrialState.FAIL)):
+    for trial in _finished(study):
         figures = trial.user_attrs.get("figures") or {}
-        row = {"trial": trial.number, "state": "complete" if trial.state == TrialState.COMPLETE else "failed"}
+        row = {
+            "trial": trial.user_attrs[POSITION],
+            "state": "complete" if trial.state == TrialState.COMPLETE else "failed",
+        }
         row |= {f"{TUNE_PARAMS_PREFIX}{p.key}": float(trial.params[p.key]) for p in spec.parameters}
         row |= {column: float(figures.get(column, np.nan)) for column in figure_columns}
         row["error"] = trial.user_attrs.get("error", "")

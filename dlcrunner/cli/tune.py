@@ -120,11 +120,15 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
         )
         click.echo(f"trial {number}: {text}", err=True)
 
-    with stopping_on_signals():
-        trials, pareto = run_tune(spec, output, run_jobs, on_trial=show)
     metadata = {"spec": spec.identity(), "units": TUNE_UNITS}
-    write_frame(trials, output / "trials.parquet", metadata)
-    write_frame(pareto, output / "pareto.parquet", metadata)
+
+    def write_tables(trials, pareto):  # after every batch: the files follow the study
+        write_frame(trials, output / "trials.parquet", metadata)
+        write_frame(pareto, output / "pareto.parquet", metadata)
+
+    with stopping_on_signals():
+        trials, pareto = run_tune(spec, output, run_jobs, on_trial=show, on_batch=write_tables)
+    write_tables(trials, pareto)
     from dlcrunner.io.report import read_report_template, write_text_atomic
     from dlcrunner.report import render_html
     from dlcrunner.report.sections.tune import tune_report

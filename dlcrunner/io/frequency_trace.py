@@ -23,6 +23,16 @@ TRACE_COLUMNS = ("time", "frequency")
 def read_frequency_trace(path: str | Path) -> tuple[tuple[float, ...], tuple[float, ...]]:
     """Times [s] after the event and frequencies [Hz] of the trace file ``path``.
 
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file (module documentation for its format) [-].
+
+    Returns
+    -------
+    tuple of tuple of float
+        The times [s after event_time], increasing strictly, and the frequencies [Hz].
+
     Raises
     ------
     InputError

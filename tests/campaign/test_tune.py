@@ -91,10 +91,26 @@ def test_a_killed_study_resumes_without_losing_or_changing_a_trial(uninterrupted
     before = states(folder)
     assert before.get("RUNNING", 0) == 1 and 1 <= before.get("COMPLETE", 0) < 4
     tune(folder)
-    assert states(folder) == {"COMPLETE": 4}
+    after = states(folder)  # a kill inside ``ask`` leaves one trial told failed as interrupted, out of the tables
+    assert after.get("COMPLETE") == 4 and after.get("FAIL", 0) <= 1 and "RUNNING" not in after
     pd.testing.assert_frame_equal(
         pd.read_parquet(folder / "trials.parquet"), pd.read_parquet(reference / "trials.parquet"), check_exact=True
     )
+
+
+def test_a_trial_caught_half_asked_is_left_out_and_its_place_asked_again(uninterrupted, tmp_path):
+    import optuna
+
+    reference, _ = uninterrupted
+    tune(tmp_path, "--trials", "2")
+    study = optuna.load_study(study_name="dlc-tune", storage=f"sqlite:///{tmp_path / 'study.db'}")
+    study.ask()  # what a kill inside ``ask`` leaves: a running trial without its parameters
+    tune(tmp_path)  # the same study, extended to the 4 trials of the reference
+    pd.testing.assert_frame_equal(
+        pd.read_parquet(tmp_path / "trials.parquet"), pd.read_parquet(reference / "trials.parquet"), check_exact=True
+    )
+    interrupted = [t.number for t in study.get_trials() if t.user_attrs.get("interrupted")]
+    assert interrupted == [2] and len(study.get_trials()) == 5
 
 
 def test_another_seed_searches_other_parameters(uninterrupted, tmp_path):

@@ -122,6 +122,14 @@ def tune_section(trials: pd.DataFrame, pareto: pd.DataFrame, spec: Mapping[str, 
 
 
 def tune_report(trials: pd.DataFrame, pareto: pd.DataFrame, spec: Mapping[str, Any], units, folder: str) -> Report:
-    """A one-section report of a tune folder (rendered by :func:`dlcrunner.report.render_html`)."""
+    """A one-section report of a tune folder (rendered by :func:`dlcrunner.report.render_html`).
+
+    Parameters
+    ----------
+    trials, pareto, spec, units
+        As :func:`tune_section` [-].
+    folder : str
+        The tune folder, for the subtitle [-].
+    """
     section = tune_section(trials, pareto, spec, units)
     return Report(f"dlc tune: {spec.get('controller')}", f"Tune folder {folder}", (section,))
