@@ -177,6 +177,23 @@ def _rows(spec: TuneSpec, controller: str, params: Mapping[str, float]):
     return expand_row(row)
 
 
+def check_case(spec: TuneSpec) -> None:
+    """Refuse a case that cannot give a paired figure: no event, or an event outside the analysed run.
+
+    Raises
+    ------
+    InputError
+        ``--event-size`` 0, or ``--event-time`` not after ``transient`` and before ``--duration`` [s].
+    """
+    if spec.event_size == 0.0:
+        raise InputError("--event-size", "0", "gives no event, so nothing to pair; use e.g. 0.08 [pu]")
+    if not spec.transient < spec.event_time < spec.duration:
+        raise InputError(
+            "--event-time", f"{spec.event_time!r}", f"must lie inside the run, between {spec.transient:g} and "
+            f"--duration {spec.duration:g} s",
+        )  # fmt: skip
+
+
 def _objectives(figures: Mapping[str, float]) -> list[float]:
     return [figures[f"benefit.{name}"] for name in TUNE_BENEFITS] + [figures[f"cost.{name}"] for name in TUNE_COSTS]
 
@@ -244,7 +261,7 @@ def _evaluate(spec, trials, base, campaign, run_jobs) -> list[tuple[Any, dict | 
     results = []
     for trial in trials:
         ids = [job.job_id for job in own[trial.number]]
-        failed = [errors[i] for i in [job.job_id for job in base] + ids if i in errors]
+        failed = list(dict.fromkeys(errors[i] for i in [job.job_id for job in base] + ids if i in errors))
         pairs = paired[paired["job_id"].isin(ids)]
         figures = None
         if not failed and len(pairs) == len(ids):
@@ -320,9 +337,10 @@ def run_tune(
     from optuna.distributions import FloatDistribution
     from optuna.trial import TrialState
 
+    check_case(spec)
+    base = _rows(spec, "baseline", {})  # a bad case is refused before the study exists
     folder.mkdir(parents=True, exist_ok=True)
     study = _open_study(spec, folder)
-    base = _rows(spec, "baseline", {})
     distributions = {p.key: FloatDistribution(p.low, p.high, log=p.log) for p in spec.parameters}
     campaign = folder / CAMPAIGN_FOLDER
     while True:

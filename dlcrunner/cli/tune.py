@@ -97,6 +97,9 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
                 load_turbine(turbine, [*parsed, (parameter.key, value)])
             except InputError as error:
                 raise InputError("--param", parameter.key, f"bound {value!r}: {error.message}") from None
+    from dlcrunner.campaign.runner import check_wind_speed
+
+    check_wind_speed(load_turbine(turbine, parsed), case["wind_speed"], "--wind-speed")
     spec = TuneSpec(
         controller=controller, parameters=parameters, constraints=_constraints(constraints), seed=sampler_seed,
         overrides=parsed, **case,

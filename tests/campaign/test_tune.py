@@ -165,3 +165,21 @@ def test_a_violated_constraint_keeps_the_trial_off_the_front(tmp_path):
     assert pd.read_parquet(tmp_path / "pareto.parquet").empty
     unit = pq.read_schema(tmp_path / "trials.parquet").field("constraint.max_load_increase").metadata[b"unit"]
     assert unit == b"%"
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "words"),
+    [
+        ("--wind-speed", "30", "error: --wind-speed: 30.0 m/s is outside the turbine's operating range"),
+        ("--ti", "2", "error: dlc tune: ti: 2.0 is out of range; must be <= 1"),
+        ("--event-time", "100", "error: --event-time: 100.0: must lie inside the run"),
+        ("--event-size", "0", "error: --event-size: 0: gives no event"),
+    ],
+)
+def test_a_bad_case_is_refused_before_the_study_exists(tmp_path, option, value, words):
+    """Refused after the study was created, the corrected command would meet 'a study of other settings'."""
+    result = tune(tmp_path, option, value, check=False)
+    assert result.returncode == 2
+    assert result.stderr.startswith(words), result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / "study.db").exists()
