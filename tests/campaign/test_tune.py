@@ -74,6 +74,7 @@ def test_the_pareto_file_holds_exactly_the_non_dominated_trials(uninterrupted):
     assert len(expected) >= 1
 
 
+@pytest.mark.slow
 def test_a_killed_study_resumes_without_losing_or_changing_a_trial(uninterrupted, tmp_path):
     reference, _ = uninterrupted
     folder = tmp_path / "killed"
@@ -98,6 +99,7 @@ def test_a_killed_study_resumes_without_losing_or_changing_a_trial(uninterrupted
     )
 
 
+@pytest.mark.slow
 def test_a_trial_caught_half_asked_is_left_out_and_its_place_asked_again(uninterrupted, tmp_path):
     import optuna
 
