@@ -203,6 +203,7 @@ COMMAND_MODULES = {
     "report": "post",
     "wind": "wind",
     "turbine": "turbine",
+    "tune": "tune",
 }
 """Which module of :mod:`dlcrunner.cli` registers each command: a command's module (and what it imports) is
 loaded only when that command runs or is listed (``dlc --help``, shell completion)."""
