@@ -23,12 +23,16 @@ from pathlib import Path
 import pytest
 
 REPOSITORY = Path(__file__).resolve().parents[1]
-SMOKE_TABLE = REPOSITORY / "dlc_tables" / "smoke.csv"
 PACKAGE_DATA = [
     "dlcrunner/py.typed",
     "dlcrunner/templates/windpact_1.5mw.toml",
     "dlcrunner/templates/nrel_5mw.toml",
     "dlcrunner/templates/report.html",
+    "dlcrunner/examples/smoke.csv",
+    "dlcrunner/examples/demo.csv",
+    "dlcrunner/examples/study.csv",
+    "dlcrunner/examples/iec61400-1_dlc12.csv",
+    "dlcrunner/examples/frequency_support.csv",
 ]
 CAMPAIGN_TABLES = ["jobs", "stats", "ldd", "del", "kpi", "lifetime", "extremes", "comparison"]
 TIMEOUT = 600  # [s] per command, far above the few seconds each takes
@@ -93,19 +97,20 @@ def installed(tmp_path_factory) -> dict[str, Path]:
     wheel = build_wheel(folder)
     venv_bin = install_into_fresh_venv(wheel, folder / "venv")
     work = folder / "work"
-    (work / "dlc_tables").mkdir(parents=True)
-    shutil.copy2(SMOKE_TABLE, work / "dlc_tables" / "smoke.csv")
+    work.mkdir()
     return {"wheel": wheel, "bin": venv_bin, "work": work}
 
 
 @pytest.fixture(scope="module")
 def campaign(installed) -> tuple[Path, str]:
-    """``dlc run dlc_tables/smoke.csv -o out`` with the installed ``dlc``, in the work folder."""
-    result = run([installed["bin"] / "dlc", "run", "dlc_tables/smoke.csv", "-o", "out", "-j", "2"], installed["work"])
+    """``dlc examples -o ex && dlc run ex/smoke.csv -o out`` with the installed ``dlc``, in the work folder:
+    the Quick start, from the tables the wheel carries."""
+    run([installed["bin"] / "dlc", "examples", "-o", "ex"], installed["work"])
+    result = run([installed["bin"] / "dlc", "run", "ex/smoke.csv", "-o", "out", "-j", "2"], installed["work"])
     return installed["work"] / "out", result.stdout + result.stderr
 
 
-def test_wheel_carries_the_templates_the_report_page_and_py_typed(installed):
+def test_wheel_carries_the_templates_the_example_tables_the_report_page_and_py_typed(installed):
     with zipfile.ZipFile(installed["wheel"]) as wheel:
         names = set(wheel.namelist())
         (metadata,) = [name for name in names if name.endswith(".dist-info/METADATA")]
@@ -128,6 +133,11 @@ def test_installed_dlc_steady_finds_the_bundled_templates(installed):
         rows = list(csv.DictReader(io.StringIO(result.stdout)))
         assert len(rows) >= 20, result.stdout  # cut-in 3 m/s to cut-out 25 m/s in 1 m/s steps
         assert all(float(row["power [kW]"]) > 0.0 for row in rows), result.stdout
+
+
+def test_installed_dlc_examples_writes_the_bundled_tables_as_in_the_source(installed, campaign):
+    for name in ("smoke.csv", "demo.csv", "study.csv", "iec61400-1_dlc12.csv", "frequency_support.csv"):
+        assert (installed["work"] / "ex" / name).read_bytes() == (REPOSITORY / "dlc_tables" / name).read_bytes(), name
 
 
 def test_installed_dlc_run_writes_the_campaign_tables(campaign):

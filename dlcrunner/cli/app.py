@@ -195,6 +195,7 @@ COMMAND_MODULES = {
     "modes": "single",
     "keys": "info",
     "templates": "info",
+    "examples": "info",
     "expand": "campaign",
     "run": "campaign",
     "stats": "post",

@@ -1,6 +1,8 @@
-"""``dlc keys`` and ``dlc templates``: what a template can say, and what is bundled."""
+"""``dlc keys``, ``dlc templates`` and ``dlc examples``: what a template can say, and what is bundled."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import click
 
@@ -88,3 +90,30 @@ def templates(output_format):
     click.echo(format_frame(pd.DataFrame(turbines), output_format, turbine_units), nl=False)
     click.echo("")
     click.echo(format_frame(pd.DataFrame(grids), output_format, grid_units), nl=False)
+
+
+@main.command()
+@click.option(
+    "-o",
+    "--output",
+    "folder",
+    type=click.Path(file_okay=False, path_type=Path),
+    default=Path("dlc_tables"),
+    show_default=True,
+    help="Folder to write the tables into (created when missing).",
+)
+@click.option("--force", is_flag=True, help="Replace a file of the same name that has other content.")
+@reports_errors
+def examples(folder, force):
+    """Write the bundled load-case tables (smoke, demo, study, IEC DLC 1.2, frequency support) into a folder.
+
+    Run one with ``dlc run FOLDER/smoke.csv -o out``; edit a copy to make your own campaign.
+    """
+    from dlcrunner.io.examples import available_examples, write_examples
+
+    written = set(write_examples(folder, overwrite=force))
+    for name in available_examples():
+        path = folder / name
+        state = "written" if path in written else "unchanged"
+        click.echo(f"{path}  ({state})")
+    click.echo(f"try: dlc run {folder / 'smoke.csv'} -o results/smoke", err=True)
