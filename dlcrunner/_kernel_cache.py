@@ -130,3 +130,156 @@ def digest_of(*parts) -> str:
             digest.update(repr(part).encode())
         digest.update(b"|")
     return digest.hexdigest()[:32]
+
+
+def kernel_compiled() -> bool | None:
+    """Whether numba's cache holds the compiled time loop for this kernel source.
+
+    Reads the cache index of :func:`dlcrunner.simulation.kernel.simulate_loop` (numba's own
+    ``.nbi`` file, in :func:`cache_folder`): ``False`` when it has no compiled overload, so the next
+    simulation compiles the kernel (about a minute on one core). ``None`` when numba's cache
+    cannot be read this way (another numba version's internals): then nothing is said in advance and
+    :class:`CompileWatch` still reports a compile when it starts.
+    """
+    from dlcrunner.simulation.kernel import simulate_loop
+
+    try:
+        return bool(simulate_loop._cache._cache_file._load_index())
+    except Exception:  # noqa: BLE001 (numba internals; a wrong guess only loses the early notice)
+        return None
+
+
+KERNEL_ENTRY_POINTS = ("simulate_loop", "simulate_loop_recording")
+"""The time loops (``simulation/kernel.py``): compiled last, with everything they call inlined."""
+
+
+class CompileWatch:
+    """Counts numba compiles (cache misses) while installed, and calls back as they go.
+
+    ``on_start()`` is called once, at the first compile; then, from a helper thread every
+    ``interval`` seconds while a compile runs, ``on_progress(functions, elapsed, name)`` with the
+    functions compiled so far [-], the time since the first compile started [s] and the name of
+    the function being compiled (numba compiles a caller's callees first, the caller last: the
+    time loop ``simulate_loop`` takes the longest, as it is optimised with everything inlined);
+    and ``on_done(functions, elapsed)`` once the time loop (:data:`KERNEL_ENTRY_POINTS`) is compiled,
+    or numba has been idle for :attr:`IDLE` seconds after other compiles, or when the watch ends.
+    Cache loads are not compiles: with a warm cache no callback is called. Used as a context
+    manager around a command's simulations.
+
+    Parameters
+    ----------
+    on_start : callable
+        Called at the first compile [-].
+    on_progress : callable
+        Called with (functions compiled [-], elapsed [s], function being compiled) [-].
+    on_done : callable
+        Called with (functions compiled [-], elapsed [s]) after each burst of compiles [-].
+    interval : float
+        Time between progress calls [s].
+    """
+
+    IDLE = 10.0
+    """Time without a compile after which a burst of compiles that is not the time loop counts as done [s]."""
+
+    def __init__(
+        self,
+        on_start: Callable[[], None],
+        on_progress: Callable[[int, float, str], None],
+        on_done: Callable[[int, float], None],
+        interval: float = 5.0,
+    ):
+        import threading
+
+        self.on_start, self.on_progress, self.on_done, self.interval = on_start, on_progress, on_done, interval
+        self.functions = 0  # compiles finished [-]
+        self.started: float | None = None  # time.monotonic() of the first compile [s]
+        self._compiling: list[str] = []  # the functions being compiled, outermost first
+        self._last_event = 0.0  # time.monotonic() of the last start or end of a compile [s]
+        self._last_outer = ""  # the last function compiled at the outermost level
+        self._reported = 0  # self.functions at the last on_done [-]
+        self._lock = threading.Lock()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self._listener = None
+
+    @property
+    def elapsed(self) -> float:
+        """Time since the first compile started [s]; 0 when nothing was compiled."""
+        import time
+
+        return 0.0 if self.started is None else time.monotonic() - self.started
+
+    def _begin(self, name: str) -> None:
+        import threading
+        import time
+
+        with self._lock:
+            self._last_event = time.monotonic()
+            self._compiling.append(name)
+            first = self.started is None
+            if first:
+                self.started = self._last_event
+        if first:
+            self.on_start()
+            self._thread = threading.Thread(target=self._tick, name="dlcrunner-compile-progress", daemon=True)
+            self._thread.start()
+
+    def _finish(self) -> None:
+        import time
+
+        with self._lock:
+            self._last_event = time.monotonic()
+            if self._compiling:
+                name = self._compiling.pop()
+                if not self._compiling:
+                    self._last_outer = name
+            self.functions += 1
+
+    def _report_done(self) -> None:
+        with self._lock:
+            due = self.functions > self._reported and not self._compiling
+            self._reported = self.functions if due else self._reported
+        if due:
+            self.on_done(self.functions, self.elapsed)
+
+    def _tick(self) -> None:
+        import time
+
+        last_progress = time.monotonic()
+        while not self._stop.wait(min(0.25, self.interval)):
+            now = time.monotonic()
+            with self._lock:
+                compiling = self._compiling[-1] if self._compiling else None
+                idle = now - self._last_event
+                kernel_done = self._last_outer in KERNEL_ENTRY_POINTS
+            if compiling is not None and now - last_progress >= self.interval:
+                last_progress = now
+                self.on_progress(self.functions, self.elapsed, compiling)
+            elif compiling is None and (kernel_done or idle >= self.IDLE):
+                self._report_done()
+
+    def __enter__(self) -> CompileWatch:
+        from numba.core import event
+
+        watch = self
+
+        class _Listener(event.Listener):
+            def on_start(self, event_):
+                function = getattr(event_.data.get("dispatcher"), "py_func", None)
+                watch._begin(getattr(function, "__name__", "?"))
+
+            def on_end(self, _event):
+                watch._finish()
+
+        self._listener = _Listener()
+        event.register("numba:compile", self._listener)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        from numba.core import event
+
+        event.unregister("numba:compile", self._listener)
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join()
+        self._report_done()

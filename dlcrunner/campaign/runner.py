@@ -474,6 +474,22 @@ def run_campaign(
     return [records[job.job_id] for job in jobs]
 
 
+WARM_UP_DURATION = 1.0
+"""Simulated time of the warm-up job that compiles the kernel before the workers start [s]."""
+
+
+def warm_up(payload: dict[str, Any]) -> None:
+    """Compile the kernel in this process by running ``payload``'s job for :data:`WARM_UP_DURATION`.
+
+    With a cold numba cache every loky worker would compile the same kernel at once (numba
+    compiles one function at a time, so ``n`` workers take ``n`` times the CPU for one result);
+    compiled here first, the workers load it from the cache. Its record is discarded and nothing
+    is written but the cache; a failure is left for the job itself to report.
+    """
+    case = {**payload["case"], "duration": min(float(payload["case"]["duration"]), WARM_UP_DURATION)}
+    execute_job({**payload, "case": case, "keep_timeseries": False, "representative": False, "wind_cache": None})
+
+
 def _records(payloads, backend, n_workers, scheduler, on_start):
     """The records of ``payloads`` from the chosen executor, in completion order."""
     from dlcrunner.campaign import executors
@@ -491,6 +507,11 @@ def _records(payloads, backend, n_workers, scheduler, on_start):
             on_cluster=(lambda address: on_start(f"dask, scheduler {address}")) if on_start else None,
         )
     workers = executors.choose_workers([p["case"]["duration"] for p in payloads], n_workers)
+    if workers > 1:
+        from dlcrunner._kernel_cache import kernel_compiled
+
+        if kernel_compiled() is False:
+            warm_up(payloads[0])
     if on_start:
         on_start("in-process" if workers == 1 else f"loky, {workers} workers")
     if workers == 1:

@@ -101,6 +101,51 @@ def reports_errors(command):
     return wrapper
 
 
+COMPILE_NOTICE = "compiling the simulation kernel for this machine, once: about a minute"
+"""What a command says on stderr when the numba kernel is not in the cache yet (a new machine or kernel source)."""
+
+
+@contextmanager
+def explaining_compiles(announce_early: bool = True):
+    """Within the block, a compile of the numba kernel is announced on stderr, with its progress.
+
+    The notice (:data:`COMPILE_NOTICE`) comes at once when ``announce_early`` and the cache index
+    shows that the kernel is not compiled (``_kernel_cache.kernel_compiled``), else at the first
+    compile numba reports in this process; then what is being compiled every few seconds, and the
+    count and time when it is done. With a warm cache nothing is printed.
+
+    Parameters
+    ----------
+    announce_early : bool
+        Check the cache before anything runs (false when the kernel runs elsewhere, on a Dask
+        cluster) [-].
+    """
+    from dlcrunner._kernel_cache import CompileWatch, cache_folder, kernel_compiled
+
+    interactive = sys.stderr.isatty()
+    said, width = [], [0]  # the notice given; the longest progress line (overwritten in place on a terminal)
+
+    def announce():
+        if not said:
+            said.append(True)
+            click.echo(f"{COMPILE_NOTICE} (cache: {cache_folder()})", err=True)
+
+    def progress(functions: int, elapsed: float, name: str):
+        line = f"  compiling: {functions} functions done, now {name}, {elapsed:.0f} s"
+        click.echo(("\r" + line.ljust(width[0])) if interactive else line, err=True, nl=not interactive)
+        width[0] = max(width[0], len(line))
+
+    def done(functions: int, elapsed: float):
+        line = f"  compiled {functions} functions in {elapsed:.0f} s; later runs load them from the cache"
+        click.echo(("\r" + line.ljust(width[0])) if interactive else line, err=True)
+        width[0] = 0
+
+    if announce_early and kernel_compiled() is False:
+        announce()
+    with CompileWatch(announce, progress, done, interval=2.0 if interactive else 10.0):
+        yield
+
+
 def turbine_options(command):
     command = click.option(
         "--set",

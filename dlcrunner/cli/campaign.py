@@ -11,6 +11,7 @@ import click
 
 from dlcrunner.cli.app import (
     EXIT_FAILED,
+    explaining_compiles,
     main,
     reports_errors,
     stopping_on_signals,
@@ -194,7 +195,8 @@ def run(tables, outdir, n_workers, backend, scheduler, dask_workers, turbine, ov
                 err=True,
             )
     start = time.perf_counter()
-    with stopping_on_signals():  # SIGTERM, SIGHUP: stop the workers, keep what finished (resumable)
+    # SIGTERM, SIGHUP: stop the workers, keep what finished (resumable); a first compile is announced
+    with stopping_on_signals(), explaining_compiles(announce_early=backend == "loky"):
         records = run_campaign(
             jobs,
             outdir,

@@ -11,6 +11,7 @@ import click
 from dlcrunner import __version__
 from dlcrunner.cli.app import (
     controller_option,
+    explaining_compiles,
     format_frame,
     gearbox_option,
     load_model,
@@ -95,7 +96,8 @@ def sim(turbine, overrides, output, names, outb_format, **options):
 
     check_wind_speed(model, case.wind_speed, "command line: --wind-speed")
     start = time.perf_counter()
-    result = simulate(model, case)
+    with explaining_compiles():
+        result = simulate(model, case)
     wall = time.perf_counter() - start
     written, units = renamed(result.channels, result.units, names, "simulation")
     text = (
