@@ -13,7 +13,9 @@ side-to-side displacement and acceleration, positive with the roll moment, i.e. 
 the blade tip's in-plane deflection, positive in the direction of rotation (ElastoDyn's ``IPDefl``
 is along ``y_c``, against it): their factor is −1. Blade root moments are in the coned, unpitched
 blade frame (``RootMxc``/``RootMyc``).
-Channels without a counterpart keep their name.
+A channel without a counterpart has a ``short`` name instead, at most :data:`SHORT_NAME_LENGTH`
+characters in OpenFAST's style (``GridFreq``), for the files whose names have OpenFAST's ten
+characters (``.outb``): under ``--names openfast`` every channel then has a unique name that fits.
 
 The kernel addresses its output columns through :data:`CHANNEL_LAYOUT` by name, so adding a
 channel is one line here plus the write in the owning room's ``write_*_channels`` function.
@@ -38,6 +40,11 @@ class Channel:
     openfast_unit: str | None = None
     openfast_scale: float = 1.0
     label: str = ""  # short reader's name for axis labels and tables ("LSS torque"); "" = the description
+    short: str = ""  # OpenFAST-style name of a channel without an OpenFAST counterpart (≤ 10 characters)
+
+
+SHORT_NAME_LENGTH = 10
+"""Characters of an OpenFAST channel name (``ChanLen``; the names of ``.outb`` FileFmtID 1–3)."""
 
 
 RPM_PER_RAD_S = 30.0 / math.pi
@@ -174,7 +181,24 @@ _LABELS = {
     "grid_frequency": "grid frequency",
     "plant_power": "plant power",
 }
-CHANNELS = tuple(replace(channel, label=_LABELS.get(channel.name, channel.description)) for channel in CHANNELS)
+_SHORT_NAMES = {
+    "support_torque": "SupportTq",
+    "stator_power": "GenStPwr",
+    "rotor_power": "GenRtrPwr",
+    "reactive_power": "GenReacPwr",
+    "slip": "GenSlip",
+    "rotor_current_d": "GenIrd",
+    "rotor_current_q": "GenIrq",
+    "stator_current": "GenIs",
+    "rotor_voltage": "GenVr",
+    "copper_loss": "GenCuLoss",
+    "grid_frequency": "GridFreq",
+    "plant_power": "PlantPwr",
+}
+CHANNELS = tuple(
+    replace(channel, label=_LABELS.get(channel.name, channel.description), short=_SHORT_NAMES.get(channel.name, ""))
+    for channel in CHANNELS
+)
 
 CHANNEL_BY_NAME = {channel.name: channel for channel in CHANNELS}
 CHANNEL_NAMES = tuple(channel.name for channel in CHANNELS)

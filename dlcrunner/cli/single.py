@@ -24,6 +24,9 @@ from dlcrunner.config import SimulationCase
 from dlcrunner.config.case import case_default
 from dlcrunner.errors import InputError, SimulationError
 
+OPENFAST_SUFFIXES = (".outb", ".out")
+"""Files ``dlc sim`` writes with OpenFAST's channel names unless ``--names`` says otherwise."""
+
 
 @main.command()
 @turbine_options
@@ -64,16 +67,18 @@ from dlcrunner.errors import InputError, SimulationError
 @click.option(
     "--names",
     type=click.Choice(["dlcrunner", "openfast"]),
-    default="dlcrunner",
-    show_default=True,
-    help="Channel names: the glossary's, or OpenFAST's (GenTq, RotSpeed, …) in OpenFAST's units [N-m, N, W].",
+    default=None,
+    help="Channel names: the glossary's, or OpenFAST's (GenTq, RotSpeed, …) in OpenFAST's units [N-m, N, W], "
+    "ten-character ones (GridFreq, …) for the channels OpenFAST lacks. Default: openfast for .outb and .out "
+    "(what OpenFAST's readers expect), dlcrunner otherwise.",
 )
 @click.option(
     "--outb-format",
-    type=click.Choice(["float64", "int16"]),
-    default="float64",
+    type=click.Choice(["int16", "float64"]),
+    default="int16",
     show_default=True,
-    help=".outb channels: float64 (FileFmtID 3, exact) or int16 (FileFmtID 4, 1/65535 of each channel's range).",
+    help=".outb channels: int16 (FileFmtID 4, as OpenFAST writes it, 1/65535 of each channel's range; every reader "
+    "opens it) or float64 (FileFmtID 3, exact, names of 10 characters; weio/pyDatView need use_buffer=True).",
 )
 @reports_errors
 def sim(turbine, overrides, output, names, outb_format, **options):
@@ -99,6 +104,8 @@ def sim(turbine, overrides, output, names, outb_format, **options):
     with explaining_compiles():
         result = simulate(model, case)
     wall = time.perf_counter() - start
+    if names is None:
+        names = "openfast" if output.suffix.lower() in OPENFAST_SUFFIXES else "dlcrunner"
     written, units = renamed(result.channels, result.units, names, "simulation")
     text = (
         f"dlcrunner sim: turbine {turbine}, wind {case.wind_speed} m/s, ti {case.ti}, seed {case.seed}, "

@@ -44,7 +44,7 @@ def wind(turbine, overrides, wind_speed, ti, seed, model, duration, grid_text, f
     from dlcrunner.config import SimulationCase
     from dlcrunner.io.wind_boxes import write_hawc2_set, write_turbsim
     from dlcrunner.io.wind_cache import user_cache_folder
-    from dlcrunner.wind.box import box_grid, grid_axes
+    from dlcrunner.wind.box import box_grid
     from dlcrunner.wind.generate import generate_box
     from dlcrunner.wind.inflow import turbulence_sigma
     from dlcrunner.wind.shear import SHEAR_MODELS, shear_factor
@@ -66,17 +66,19 @@ def wind(turbine, overrides, wind_speed, ti, seed, model, duration, grid_text, f
     if file_format == "hawc2":
         written = write_hawc2_set(output, box, {"hub_height": rotor.hub_height, "turbine": model_turbine.meta.name})
     else:
-        _, z = grid_axes(grid)
         wind_room = model_turbine.wind
-        profile = [
-            case.wind_speed
-            * shear_factor(
-                rotor.hub_height + height, rotor.hub_height, SHEAR_MODELS[wind_room.shear_model],
-                wind_room.shear_exponent, wind_room.roughness_length,
-            )
-            for height in z
-        ]  # fmt: skip
-        written = [write_turbsim(output / "box.bts", box, rotor.hub_height, profile)]
+
+        def mean_speed(heights):
+            return [
+                case.wind_speed
+                * shear_factor(
+                    height, rotor.hub_height, SHEAR_MODELS[wind_room.shear_model],
+                    wind_room.shear_exponent, wind_room.roughness_length,
+                )
+                for height in heights
+            ]  # fmt: skip
+
+        written = [write_turbsim(output / "box.bts", box, rotor.hub_height, mean_speed)]
     ny, nz = box.u.shape[1:]
     hub_u, hub_v, hub_w = (component[:, ny // 2, nz // 2] for component in (box.u, box.v, box.w))
     click.echo(

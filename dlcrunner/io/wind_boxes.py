@@ -16,7 +16,7 @@ import numpy as np
 
 from dlcrunner.errors import InputError
 from dlcrunner.io.formats.hawc2_box import SIDECAR_NAME, read_hawc2_box, write_hawc2_box
-from dlcrunner.io.formats.turbsim_box import read_bts, write_bts
+from dlcrunner.io.formats.turbsim_box import read_bts, tower_heights, write_bts
 
 __all__ = ["read_box", "write_hawc2_set", "write_turbsim"]
 
@@ -90,13 +90,45 @@ def write_hawc2_set(folder: Path, box, extra: dict | None = None) -> list[Path]:
     return write_hawc2_box(Path(folder), {"u": box.u, "v": box.v, "w": box.w}, sidecar)
 
 
-def write_turbsim(path: Path, box, hub_height: float, mean_profile=None) -> Path:
-    """Write ``box`` as a TurbSim ``.bts``: u plus the mean profile (``(nz,)`` [m/s], default uniform V)."""
+def write_turbsim(path: Path, box, hub_height: float, mean_speed=None) -> Path:
+    """Write ``box`` as a TurbSim ``.bts``: u plus the mean wind, with TurbSim's tower points.
+
+    Parameters
+    ----------
+    path : Path
+        File to write [-].
+    box : TurbulenceBox
+        The fluctuations [m/s]; ``metadata["mean_wind_speed"]`` is the hub-height mean [m/s].
+    hub_height : float
+        Hub height [m]; the grid's rows are at ``hub_height + box.z0 + k dz``.
+    mean_speed : callable, optional
+        Mean wind [m/s] at an array of heights above the ground [m]; default uniform, the hub's.
+
+    Notes
+    -----
+    The box has no points below its grid, where TurbSim also simulates the tower points
+    (:func:`~dlcrunner.io.formats.turbsim_box.tower_heights`). They are written as the mean wind at
+    their height plus the fluctuation of the grid's bottom centre (the middle column, or the mean
+    of the two middle ones for an even ``ny``) at every time: fully correlated down the tower
+    line, which makes the tower's wind loads no smoother than the lowest blade passage sees. The
+    first tower point is at the bottom row itself, as in TurbSim.
+    """
     speed = float(box.metadata.get("mean_wind_speed", 0.0))
-    nz = box.u.shape[2]
-    profile = np.full(nz, speed) if mean_profile is None else np.asarray(mean_profile, dtype=float)
+    ny, nz = box.u.shape[1:]
+    if mean_speed is None:
+        def mean_speed(heights):
+            return np.full(np.shape(heights), speed)
+    z_bottom = hub_height + box.z0
+    grid_heights = z_bottom + box.dz * np.arange(nz)
+    stick_heights = tower_heights(z_bottom, box.dz)
+    profile = np.asarray(mean_speed(grid_heights), dtype=float)
+    stick_profile = np.asarray(mean_speed(stick_heights), dtype=float)
     velocities = np.stack([box.u + profile[None, None, :], box.v, box.w])
+    middle = [ny // 2] if ny % 2 else [ny // 2 - 1, ny // 2]
+    bottom_centre = [np.asarray(c, dtype=np.float64)[:, middle, 0].mean(axis=1) for c in (box.u, box.v, box.w)]
+    tower = np.stack([fluctuation[:, None] + np.zeros(len(stick_heights)) for fluctuation in bottom_centre])
+    tower[0] += stick_profile[None, :]
     return write_bts(
-        path, velocities, box.time_step, box.dy, box.dz, speed, hub_height, hub_height + box.z0,
-        periodic=box.periodic, description=f"dlcrunner {box.metadata.get('model', '')} box",
+        path, velocities, box.time_step, box.dy, box.dz, speed, hub_height, z_bottom,
+        periodic=box.periodic, description=f"dlcrunner {box.metadata.get('model', '')} box", tower=tower,
     )  # fmt: skip

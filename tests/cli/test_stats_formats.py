@@ -25,8 +25,9 @@ def dlc(*args):
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     folder = tmp_path_factory.mktemp("formats")
+    exact = {"outb": ["--outb-format", "float64", "--names", "dlcrunner"], "out": ["--names", "dlcrunner"]}
     for suffix in ("parquet", "outb", "out", "csv", "sel"):
-        code, output = dlc("sim", *CASE, "-o", folder / f"x.{suffix}")
+        code, output = dlc("sim", *CASE, "-o", folder / f"x.{suffix}", *exact.get(suffix, []))
         assert code == 0, output
     code, output = dlc("sim", *CASE, "-o", folder / "of.csv", "--names", "openfast")
     assert code == 0, output
@@ -117,7 +118,7 @@ def test_glob_transient_and_n_eq(runs, tmp_path):
 def test_openfast_names_in_sim_and_stats(runs, tmp_path):
     header = (runs / "of.csv").read_text().splitlines()[0].split(",")
     assert header[:3] == ["Time [s]", "RtVAvgxh [m/s]", "RotSpeed [rpm]"]
-    assert "RtAeroMxh [N-m]" in header and "RtAeroFxh [N]" in header and "grid_frequency [Hz]" in header
+    assert "RtAeroMxh [N-m]" in header and "RtAeroFxh [N]" in header and "GridFreq [Hz]" in header
     glossary = pd.read_parquet(runs / "x.parquet")
     openfast = pd.read_csv(runs / "of.csv")
     assert np.allclose(openfast["RtAeroMxh [N-m]"], glossary["aero_torque"] * 1e3, rtol=1e-15)

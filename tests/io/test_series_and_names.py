@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from dlcrunner.channels import CHANNEL_BY_NAME, CHANNELS
+from dlcrunner.channels import CHANNEL_BY_NAME, CHANNELS, SHORT_NAME_LENGTH
 from dlcrunner.errors import InputError
 from dlcrunner.io.formats import read_series, write_series
 from dlcrunner.io.formats.names import renamed
@@ -61,12 +61,12 @@ def test_openfast_names_convert_to_openfast_units_and_back():
         "time": np.array([0.0, 1.0]),
         "aero_torque": np.array([1.5, 2.0]),  # kNm
         "thrust": np.array([300.0, 310.0]),  # kN
-        "grid_frequency": np.array([50.0, 49.9]),  # no OpenFAST counterpart
+        "grid_frequency": np.array([50.0, 49.9]),  # no OpenFAST counterpart: its short name
     }
     units = {c: CHANNEL_BY_NAME[c].unit for c in channels}
     of, of_units = renamed(channels, units, "openfast", "f")
-    assert list(of) == ["Time", "RtAeroMxh", "RtAeroFxh", "grid_frequency"]
-    assert of_units == {"Time": "s", "RtAeroMxh": "N-m", "RtAeroFxh": "N", "grid_frequency": "Hz"}
+    assert list(of) == ["Time", "RtAeroMxh", "RtAeroFxh", "GridFreq"]
+    assert of_units == {"Time": "s", "RtAeroMxh": "N-m", "RtAeroFxh": "N", "GridFreq": "Hz"}
     assert of["RtAeroMxh"].tolist() == [1500.0, 2000.0] and of["RtAeroFxh"].tolist() == [300e3, 310e3]
     back, back_units = renamed(of, of_units, "dlcrunner", "f")
     assert back_units == units and all(np.allclose(back[c], channels[c], rtol=1e-15) for c in channels)
@@ -83,6 +83,13 @@ def test_glossary_openfast_names_are_unique_and_carry_units():
     expected = {"lss_torque": "LSShftTq", "gen_torque": "GenTq", "rotor_speed": "RotSpeed", "pitch": "BldPitch1"}
     assert {c: CHANNEL_BY_NAME[c].openfast for c in expected} == expected
     assert {"GenPwr", "RtAeroFxh", "RtAeroMxh", "RtAeroPwr"} <= {c.openfast for c in named}
+
+
+def test_every_channel_without_an_openfast_name_has_a_unique_short_one_that_clashes_with_none():
+    shorts = [c.short for c in CHANNELS if not c.openfast]
+    assert all(shorts) and len(set(shorts)) == len(shorts)
+    assert all(len(s) <= SHORT_NAME_LENGTH for s in shorts + [c.openfast for c in CHANNELS if c.openfast])
+    assert not set(shorts) & {c.openfast for c in CHANNELS} and not any(c.short for c in CHANNELS if c.openfast)
 
 
 def test_unknown_extensions_are_bad_input(tmp_path, monkeypatch):

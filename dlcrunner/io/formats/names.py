@@ -2,9 +2,11 @@
 
 ``openfast`` renames every glossary channel that has an OpenFAST counterpart
 (:attr:`dlcrunner.channels.Channel.openfast`) and converts its values to the OpenFAST unit
-(``RtAeroMxh`` in N-m, ``RtAeroFxh`` in N, ``RtAeroPwr`` in W); ``dlcrunner`` does the reverse for a
-file with OpenFAST names, so one tool's results can be set beside the other's. ``file`` keeps the
-names as they are. The conversion touches no file: it sits here beside the formats it serves.
+(``RtAeroMxh`` in N-m, ``RtAeroFxh`` in N, ``RtAeroPwr`` in W), and gives every other channel its
+``short`` name in the glossary's unit (``GridFreq`` in Hz), so that every name is unique within
+OpenFAST's ten characters; ``dlcrunner`` does the reverse for a file with OpenFAST names, so one
+tool's results can be set beside the other's. ``file`` keeps the names as they are. The conversion
+touches no file: it sits here beside the formats it serves.
 """
 
 from __future__ import annotations
@@ -17,8 +19,11 @@ from dlcrunner.errors import InputError
 NAMINGS = ("file", "dlcrunner", "openfast")
 """Choices of ``--names``: keep the file's names, glossary names, OpenFAST names."""
 
-_TO_OPENFAST = {c.name: c for c in CHANNELS if c.openfast}
-_FROM_OPENFAST = {c.openfast: c for c in CHANNELS if c.openfast}
+_TO_OPENFAST = {c.name: (c.openfast, c.unit, c.openfast_unit, c.openfast_scale) for c in CHANNELS if c.openfast}
+_TO_OPENFAST |= {c.name: (c.short, c.unit, c.unit, 1.0) for c in CHANNELS if c.short}
+"""Glossary name: (OpenFAST or short name, glossary unit, its unit there, factor from the glossary unit to it)."""
+_FROM_OPENFAST = {new: (name, there, unit, scale) for name, (new, unit, there, scale) in _TO_OPENFAST.items()}
+"""The reverse: OpenFAST or short name: (glossary name, its unit there, glossary unit, the same factor)."""
 
 
 def _same_unit(a: str, b: str) -> bool:
@@ -66,21 +71,18 @@ def renamed(
     out_channels, out_units = {}, {}
     for name, values in channels.items():
         unit = units.get(name, "")
-        channel = table.get(name)
-        if channel is None:
+        entry = table.get(name)
+        if entry is None:
             new_name, new_unit, new_values = name, unit, values
-        elif naming == "openfast":
-            if unit and not _same_unit(unit, channel.unit):
-                message = f"unit {unit!r}; its OpenFAST name {channel.openfast} needs {channel.unit!r}"
-                raise InputError(source, name, message)
-            new_name, new_unit = channel.openfast, channel.openfast_unit
-            new_values = values if channel.openfast_scale == 1.0 else np.asarray(values) * channel.openfast_scale
         else:
-            if unit and not _same_unit(unit, channel.openfast_unit):
-                message = f"unit {unit!r}; as OpenFAST's {name} it must be {channel.openfast_unit!r}"
-                raise InputError(source, name, message)
-            new_name, new_unit = channel.name, channel.unit
-            new_values = values if channel.openfast_scale == 1.0 else np.asarray(values) / channel.openfast_scale
+            new_name, expected, new_unit, scale = entry
+            if unit and not _same_unit(unit, expected):
+                side = f"its OpenFAST name {new_name} needs" if naming == "openfast" else f"as {name} it must be"
+                raise InputError(source, name, f"unit {unit!r}; {side} {expected!r}")
+            if scale == 1.0:
+                new_values = values
+            else:
+                new_values = np.asarray(values) * scale if naming == "openfast" else np.asarray(values) / scale
         if new_name in out_channels:
             raise InputError(source, name, f"renamed to {new_name!r}, which another column already has")
         out_channels[new_name], out_units[new_name] = new_values, new_unit

@@ -10,8 +10,13 @@ Layout (TurbSim user's guide, Jonkman 2009, App. B; read by OpenFAST InflowWind)
     int16   for each time step: the grid (iz slowest, then iy, then u, v, w), then the nTwr
             tower points below the grid (u, v, w)
 
-A velocity is ``(stored − offset) / slope`` [m/s]; the writer maps each component's range onto
-−32768 .. 32767 as TurbSim does. The grid's y runs from −(ny − 1) dy / 2 upwards (y to the left
+A velocity is ``(stored − offset) / slope`` [m/s]; the writer maps each component's range (grid
+and tower points together) onto −32768 .. 32767 as TurbSim does (``WrBinTURBSIM``). The tower
+points are TurbSim's "lollipop stick": at y = 0, the first at the grid's bottom height, then down
+in steps of dz while above the ground, ``nTwr = int((z_bottom − 10⁻⁴ m) / dz) + 1`` of them (none
+when that int is 0; TurbSim ``CreateGrid``); OpenFAST's InflowWind reads them top first
+(``Read_TurbSim_BTS``) and interpolates between the last one and zero at the ground, so a point of
+the tower below the grid has a wind speed. The grid's y runs from −(ny − 1) dy / 2 upwards (y to the left
 looking downwind), z from ``z_bottom`` upwards; the velocities are total (mean wind included).
 """
 
@@ -25,10 +30,39 @@ import numpy as np
 from dlcrunner.errors import InputError
 from dlcrunner.io.atomic import replacing
 
-__all__ = ["read_bts", "write_bts"]
+__all__ = ["read_bts", "tower_heights", "write_bts"]
 
 _HEADER = struct.Struct("<h4i6f6fi")
 _INT_MIN, _INT_MAX = -32768, 32767
+TOLERANCE = 1e-4
+"""TurbSim's ``Tolerance``: the lowest tower point stays this far above the ground [m]."""
+
+
+def tower_heights(z_bottom: float, dz: float) -> np.ndarray:
+    """Heights of TurbSim's tower points below a grid whose lowest row is at ``z_bottom`` [m].
+
+    Parameters
+    ----------
+    z_bottom : float
+        Height of the grid's lowest row above the ground [m].
+    dz : float
+        Vertical grid spacing [m].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``z_bottom − i dz`` for ``i = 0 … n − 1``, ``n = int((z_bottom − TOLERANCE)/dz) + 1``, top
+        first; empty when no point fits between the grid and the ground [m].
+
+    Notes
+    -----
+    TurbSim's ``CreateGrid`` (OpenFAST ``modules/turbsim/src/TSsubs.f90``): ``NTwrPts =
+    INT((Zbottom − Tolerance)/GridRes_Z)``, ``NTwrIndx = NTwrPts + 1``, no tower when ``NTwrPts < 1``.
+    """
+    below = int((z_bottom - TOLERANCE) / dz)
+    if below < 1:
+        return np.zeros(0)
+    return z_bottom - dz * np.arange(below + 1)
 
 
 def write_bts(
@@ -43,6 +77,7 @@ def write_bts(
     *,
     periodic: bool = True,
     description: str = "written by dlcrunner",
+    tower: np.ndarray | None = None,
 ) -> Path:
     """Write total velocities ``(3, nt, ny, nz)`` [m/s] (y index to +y, z up) as a ``.bts`` file.
 
@@ -60,26 +95,37 @@ def write_bts(
         ID 8 (the field repeats after nt steps) or 7 [-].
     description : str
         ASCII text kept in the header [-].
+    tower : numpy.ndarray, optional
+        u, v, w [m/s] of the tower points ``(3, nt, nTwr)``, top first, at :func:`tower_heights`;
+        none by default (``nTwr = 0``).
     """
     velocities = np.asarray(velocities, dtype=np.float64)
     _, nt, ny, nz = velocities.shape
+    tower = np.zeros((3, nt, 0)) if tower is None else np.asarray(tower, dtype=np.float64)
+    if tower.shape[:2] != (3, nt):
+        raise ValueError(f"tower points of shape {tower.shape}: expected (3, {nt}, nTwr)")
+    n_tower = tower.shape[2]
     slopes, offsets = [], []
-    for component in velocities:
-        low, high = float(component.min()), float(component.max())
+    for component, stick in zip(velocities, tower, strict=True):
+        low = min(float(component.min()), float(stick.min(initial=np.inf)))
+        high = max(float(component.max()), float(stick.max(initial=-np.inf)))
         slope = (_INT_MAX - _INT_MIN) / (high - low) if high > low else 1.0
         slopes.append(slope)
         offsets.append(_INT_MIN - slope * low)
     scale = np.array(slopes)[:, None, None, None]
     shift = np.array(offsets)[:, None, None, None]
     stored = np.clip(np.rint(velocities * scale + shift), _INT_MIN, _INT_MAX).astype("<i2")
-    data = np.ascontiguousarray(np.transpose(stored, (1, 3, 2, 0)))  # (nt, nz, ny, 3)
+    grid = np.transpose(stored, (1, 3, 2, 0)).reshape(nt, 3 * ny * nz)  # (nt, nz, ny, 3)
+    scale, shift = scale[:, :, :, 0], shift[:, :, :, 0]
+    stick = np.clip(np.rint(tower * scale + shift), _INT_MIN, _INT_MAX).astype("<i2")
+    data = np.concatenate([grid, np.transpose(stick, (1, 2, 0)).reshape(nt, 3 * n_tower)], axis=1)
     text = description.encode("ascii", "replace")
     header = _HEADER.pack(
-        8 if periodic else 7, nz, ny, 0, nt, dz, dy, dt, hub_speed, hub_height, z_bottom,
+        8 if periodic else 7, nz, ny, n_tower, nt, dz, dy, dt, hub_speed, hub_height, z_bottom,
         slopes[0], offsets[0], slopes[1], offsets[1], slopes[2], offsets[2], len(text),
     )  # fmt: skip
     with replacing(Path(path)) as temporary:
-        temporary.write_bytes(header + text + data.tobytes())
+        temporary.write_bytes(header + text + np.ascontiguousarray(data).tobytes())
     return Path(path)
 
 
@@ -89,7 +135,8 @@ def read_bts(path: Path) -> dict:
     Returns
     -------
     dict
-        ``velocities`` float32 (3, nt, ny, nz) [m/s] (y index to +y, z up), ``dt`` [s], ``dy``,
+        ``velocities`` float32 (3, nt, ny, nz) [m/s] (y index to +y, z up), ``tower`` float32
+        (3, nt, nTwr) [m/s] (top first, at :func:`tower_heights`), ``dt`` [s], ``dy``,
         ``dz`` [m], ``hub_speed`` [m/s], ``hub_height``, ``z_bottom`` [m], ``periodic``,
         ``description``.
 
@@ -119,8 +166,11 @@ def read_bts(path: Path) -> dict:
     data = np.frombuffer(raw, dtype="<i2", count=per_step * nt, offset=start).reshape(nt, per_step)
     grid = data[:, : 3 * ny * nz].reshape(nt, nz, ny, 3)
     velocities = (np.transpose(grid, (3, 0, 2, 1)) - offsets[:, None, None, None]) / slopes[:, None, None, None]
+    stick = data[:, 3 * ny * nz :].reshape(nt, n_tower, 3)
+    tower = (np.transpose(stick, (2, 0, 1)) - offsets[:, None, None]) / slopes[:, None, None]
     return {
         "velocities": velocities.astype(np.float32),
+        "tower": tower.astype(np.float32),
         "dt": dt,
         "dy": dy,
         "dz": dz,
