@@ -5,12 +5,14 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= results/demo
 
-.PHONY: run study test bench lint clean clean-cache
+.PHONY: run study test bench lint docs clean clean-cache
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet -e '.[dev,docs]'
+	@# compile the numba kernel once for this machine (a minute or two; cached by the kernel's source)
+	$(BIN)/dlc sim --wind-speed 8 --duration 2 -o $(VENV)/warm-up.parquet
 	touch $(STAMP)
 
 run: $(STAMP)
@@ -33,9 +35,13 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(BIN)/ruff check dlcrunner tests tools benchmarks
 
+docs: $(STAMP)  # the site from docs/ into site/; a broken link or a stale generated page fails
+	$(BIN)/python tools/generated_docs.py --check
+	$(BIN)/mkdocs build --strict
+
 clean-cache:  # compiled kernels (keyed by the kernel source) and __pycache__
 	rm -rf "$${DLCRUNNER_CACHE_DIR:-$${XDG_CACHE_HOME:-$$HOME/.cache}/dlcrunner}"
 	find dlcrunner -name __pycache__ -type d -prune -exec rm -rf {} +
 
 clean: clean-cache
-	rm -rf $(VENV) results .pytest_cache
+	rm -rf $(VENV) results site .pytest_cache

@@ -1,6 +1,6 @@
 """The reference of every template key as Markdown, generated from the field definitions.
 
-``python tools/template_keys.py`` writes it to ``docs/template-keys.md``; a test checks that the committed
+``python tools/generated_docs.py`` writes it to ``docs/template-keys.md``; a test checks that the committed
 file is what the fields give, so the reference cannot drift from the code. The same rows feed ``dlc keys``
 (:func:`dlcrunner.config.fields.field_rows`).
 """
@@ -11,11 +11,11 @@ from dlcrunner.config.fields import field_rows
 
 HEADER = """# Template keys (generated)
 
-Generated from the field definitions (`dlcrunner/config/turbine.py`) by `python tools/template_keys.py`;
+Generated from the field definitions (`dlcrunner/config/turbine.py`) by `python tools/generated_docs.py`;
 do not edit. `dlc keys [--turbine T]` prints the same with a turbine's values. The meaning of each section,
-the conventions and the provenance are in `docs/template-schema.md`. Keys are set in a template `.toml`,
-with `--set section.key=value` or as a load-case table column named like the key. `<channel>` stands for a
-channel of the glossary (README, "Channels").
+the conventions and the provenance are in the [template schema](template-schema.md). Keys are set in a
+template `.toml`, with `--set section.key=value` or as a load-case table column named like the key.
+`<channel>` stands for a channel of the [glossary](channels.md).
 """
 
 

@@ -1,4 +1,4 @@
-"""The README's SLURM/PBS recipe (dask-jobqueue) gives a sane job script: one single-threaded worker per job."""
+"""The SLURM/PBS recipe of docs/campaigns.md (dask-jobqueue) gives a sane job script: one 1-thread worker per job."""
 
 import re
 import shlex
@@ -9,18 +9,19 @@ import pytest
 
 jobqueue = pytest.importorskip("dask_jobqueue")
 
-README = Path(__file__).resolve().parents[2] / "README.md"
+RECIPE_PAGE = Path(__file__).resolve().parents[2] / "docs" / "campaigns.md"
 
 
 def recipe_arguments() -> str:
-    """The keyword arguments of the README's ``SLURMCluster(...)`` line."""
-    (line,) = [line for line in README.read_text().splitlines() if line.startswith("cluster = SLURMCluster(")]
+    """The keyword arguments of the page's ``SLURMCluster(...)`` line."""
+    lines = RECIPE_PAGE.read_text(encoding="utf-8").splitlines()
+    (line,) = [line for line in lines if line.startswith("cluster = SLURMCluster(")]
     return line.split("(", 1)[1].rsplit(")", 1)[0]
 
 
 @pytest.mark.parametrize("kind", ["SLURMCluster", "PBSCluster"])
 def test_the_recipe_gives_one_single_threaded_worker_per_batch_job(kind):
-    arguments = eval(f"dict({recipe_arguments()})")  # the README's own arguments
+    arguments = eval(f"dict({recipe_arguments()})")  # the page's own arguments
     cluster_class = getattr(jobqueue, kind)
     with cluster_class(**arguments, scheduler_options={"host": "127.0.0.1"}) as cluster:
         script = cluster.job_script()

@@ -1,4 +1,4 @@
-"""docs/template-keys.md is what the field definitions give (regenerate with tools/template_keys.py)."""
+"""docs/template-keys.md is what the field definitions give (regenerate with tools/generated_docs.py)."""
 
 import subprocess
 import sys
@@ -11,7 +11,7 @@ REPOSITORY = Path(__file__).resolve().parents[2]
 
 def test_the_committed_key_reference_is_current():
     committed = (REPOSITORY / "docs" / "template-keys.md").read_text(encoding="utf-8")
-    assert committed == schema_markdown(), "run python tools/template_keys.py"
+    assert committed == schema_markdown(), "run python tools/generated_docs.py"
 
 
 def test_every_field_is_in_the_reference():
@@ -24,5 +24,5 @@ def test_every_field_is_in_the_reference():
 
 
 def test_the_tool_checks_the_file():
-    result = subprocess.run([sys.executable, str(REPOSITORY / "tools" / "template_keys.py"), "--check"], check=False)
+    result = subprocess.run([sys.executable, str(REPOSITORY / "tools" / "generated_docs.py"), "--check"], check=False)
     assert result.returncode == 0

@@ -4,7 +4,7 @@ The mechanical side steps at ``solver.time_step`` (0.01 s), the DFIG at ``time_s
 electrical_substeps`` (1 ms), exchanging speed and torque once per mechanical step. The reference
 runs both at 1 ms (one electrical step per mechanical step). The study's case, inertial response,
 2dof, on the quasi-steady table rotor (``rotor.model = table``), so that the error measured is the
-generator coupling's and the drivetrain's, not the per-blade rotor's own step error. README
+generator coupling's and the drivetrain's, not the per-blade rotor's own step error. docs/model.md,
 "Multirate coupling" quotes the figures.
 """
 

@@ -26,8 +26,8 @@ def test_every_registered_model_has_its_summary_and_mann_is_the_templates_defaul
         assert (turbine.wind.turbulence, turbine.rotor.model) == ("mann", "bem")  # as the study's HAWC2 runs
 
 
-def test_readme_lists_every_wind_model_of_the_registry_in_order():
-    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+def test_the_model_page_lists_every_wind_model_of_the_registry_in_order():
+    readme = (Path(__file__).resolve().parents[2] / "docs" / "model.md").read_text(encoding="utf-8")
     label = "one of the wind models (`wind.turbulence`):"
     start = readme.index(label) + len(label)
     assert re.findall(r"`([^`]+)`", readme[start : readme.index(".", start)]) == list(WIND_MODELS)

@@ -1,0 +1,51 @@
+# The documentation site: `make docs` (mkdocs build --strict: a broken link or anchor fails the build).
+# A page added as docs/<topic>.md builds without being listed here; list it under nav to place it.
+site_name: dlcrunner
+site_description: Design-load-case campaigns for wind turbines giving grid frequency support
+repo_name: dlcrunner
+docs_dir: docs
+site_dir: site
+strict: true
+theme:
+  name: material
+  features:
+    - navigation.sections
+    - navigation.top
+    - content.code.copy
+    - search.highlight
+validation:
+  omitted_files: warn
+  absolute_links: warn
+  unrecognized_links: warn
+  anchors: warn
+markdown_extensions:
+  - tables
+  - admonition
+  - attr_list
+  - toc:
+      permalink: true
+  - pymdownx.superfences
+  - pymdownx.highlight
+  - pymdownx.snippets:  # docs/changelog.md shows the repository's CHANGELOG.md
+      base_path: ["."]
+      check_paths: true
+nav:
+  - Home: index.md
+  - Getting started: getting-started.md
+  - User guide:
+      - Commands: user-guide.md
+      - Load-case tables and campaigns: campaigns.md
+      - Turbine templates: templates.md
+      - Template schema: template-schema.md
+      - Template keys: template-keys.md
+      - File formats: file-formats.md
+      - The report: report.md
+  - Tutorial (the study): tutorial-study.md
+  - Reference:
+      - Model: model.md
+      - Channel glossary: channels.md
+      - Architecture: architecture.md
+      - Performance: performance.md
+      - References: references.md
+  - Verification: verification.md
+  - Changelog: changelog.md
