@@ -23,7 +23,7 @@ Torque and power are in per unit of the generator base: ``S_base`` [VA] and
 ``T_base = S_base/ω_sm`` [N m] with ``ω_sm`` the mechanical synchronous speed.
 
 :data:`CONTROLLERS` feeds the CLI choices, the table validation, the case validation, the error
-messages and the README; nothing else lists the names. This module imports neither numba nor
+messages and docs/user-guide.md; nothing else lists the names. This module imports neither numba nor
 the configuration, so every layer may use it.
 """
 

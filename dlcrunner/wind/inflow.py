@@ -195,7 +195,7 @@ WIND_MODEL_SUMMARIES: MappingProxyType[str, str] = MappingProxyType(
         "kaimal": "IEC Kaimal 3-D box with the IEC exponential coherence",
     }
 )
-"""One line per entry of :data:`WIND_MODELS` (template key description, ``dlc keys``, README)."""
+"""One line per entry of :data:`WIND_MODELS` (template key description, ``dlc keys``, docs/model.md)."""
 
 
 def wind_model(turbine, case, time_step: float, name: str | None = None) -> WindModel:
