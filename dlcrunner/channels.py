@@ -118,13 +118,20 @@ CHANNELS: tuple[Channel, ...] = (
     Channel(
         "tower_top_side_moment",
         "kNm",
-        "tower-top side-to-side (roll) moment from the drivetrain",
+        "tower-top side-to-side (roll) moment of the rotor-nacelle assembly: drivetrain reaction, lateral force, "
+        "weight and inertia",
         1e-3,
         "YawBrMxp",
         "kN-m",
     ),
-    Channel("tower_top_fa_moment", "kNm", "tower-top fore-aft (tilt) moment from the rotor", 1e-3,
-            "YawBrMyp", "kN-m"),  # fmt: skip
+    Channel("tower_top_fa_moment", "kNm", "tower-top fore-aft (tilt) moment of the rotor-nacelle assembly: rotor "
+            "loads, weight offset and inertia", 1e-3, "YawBrMyp", "kN-m"),  # fmt: skip
+    Channel("tower_top_fa_force", "kN", "tower-top fore-aft shear force of the rotor-nacelle assembly (downwind "
+            "positive)", 1e-3, "YawBrFxp", "kN"),  # fmt: skip
+    Channel("tower_top_ss_force", "kN", "tower-top side-to-side shear force of the rotor-nacelle assembly (+y)",
+            1e-3, "YawBrFyp", "kN"),  # fmt: skip
+    Channel("tower_top_axial_force", "kN", "tower-top axial force of the rotor-nacelle assembly (up positive: "
+            "about minus its weight)", 1e-3, "YawBrFzp", "kN"),  # fmt: skip
     Channel("tower_top_fa_acceleration", "m/s^2", "tower-top fore-aft acceleration (downwind positive)",
             1.0, "YawBrTAxp", "m/s^2"),  # fmt: skip
     Channel("tower_top_ss_acceleration", "m/s^2", "tower-top side-to-side acceleration (positive with the roll "
@@ -169,6 +176,9 @@ _LABELS = {
     "tower_top_fa_displacement": "tower-top fore-aft displacement",
     "tower_top_ss_displacement": "tower-top side-to-side displacement",
     "tower_top_side_moment": "tower-top side-to-side moment",
+    "tower_top_fa_force": "tower-top fore-aft force",
+    "tower_top_ss_force": "tower-top side-to-side force",
+    "tower_top_axial_force": "tower-top axial force",
     "tower_base_fa_moment": "tower-base fore-aft moment",
     "tower_base_ss_moment": "tower-base side-to-side moment",
     "grid_frequency": "grid frequency",

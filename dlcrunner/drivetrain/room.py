@@ -30,6 +30,7 @@ from dlcrunner.drivetrain.parameters import DrivetrainParameters
 from dlcrunner.numerics import step_linear_inputs, zero_order_hold
 
 __all__ = [
+    "angular_momentum_row",
     "DrivetrainModel",
     "collective_edge_of",
     "drivetrain_initial_state",
@@ -60,7 +61,9 @@ class DrivetrainModel(NamedTuple):
     lss_torque_row: np.ndarray  # [N m / state unit] LSS torque = row · x + input_row · u, (n,)
     lss_torque_input_row: np.ndarray  # [-] (3,)
     rated_rotor_speed: float  # [rad/s] for the divergence bounds
-    gear_ratio: float  # [-] N, for the reaction on the nacelle
+    gear_ratio: float  # [-] N
+    momentum_rate_row: np.ndarray  # [N m per state unit] ḣ = row · x + input_row · u, h the angular momentum (n,)
+    momentum_rate_input_row: np.ndarray  # [-] (3,)
     n_mechanical: int  # [-] states of the drivetrain model proper (then q_c, q̇_c with flexible blades)
     edge_index: int  # [-] index of q_c (-1: rigid blades)
 
@@ -114,6 +117,7 @@ def drivetrain_model(turbine, case, time_step: float, edge=None) -> tuple[Drivet
             model.state_matrix, model.input_matrix, model.rotor_speed_index, edge
         )
     transition, input_gain = zero_order_hold(state_matrix, input_matrix, time_step)
+    momentum = angular_momentum_row(model, state_matrix.shape[0], edge)
     rated_generator_speed = turbine.control.rated_generator_speed * (math.pi / 30.0)  # rpm to rad/s
     record = DrivetrainModel(
         transition=np.ascontiguousarray(transition),
@@ -124,6 +128,8 @@ def drivetrain_model(turbine, case, time_step: float, edge=None) -> tuple[Drivet
         lss_torque_input_row=np.ascontiguousarray(lss_input_row, dtype=np.float64),
         rated_rotor_speed=rated_generator_speed / turbine.drivetrain.gear_ratio,
         gear_ratio=float(turbine.drivetrain.gear_ratio),
+        momentum_rate_row=np.ascontiguousarray(momentum @ state_matrix),
+        momentum_rate_input_row=np.ascontiguousarray(momentum @ input_matrix),
         n_mechanical=n,
         edge_index=-1 if edge is None else n,
     )
@@ -172,17 +178,64 @@ def lss_torque(state, inputs, drive):
     return torque
 
 
-@njit(cache=True, inline="always")
-def nacelle_roll_moment(generator_torque, drive):
-    """Roll moment of the drivetrain on the nacelle [N m]: ``N T_em`` for the generator torque [N m] (HSS).
+def angular_momentum_row(model: LinearDrivetrain, n_states: int, edge=None) -> np.ndarray:
+    """Row ``L`` of the drivetrain's angular momentum about the shaft relative to the nacelle, ``h = L · x`` [N m s].
+
+    Parameters
+    ----------
+    model : LinearDrivetrain
+        The model: each inertia ``J_i`` at its own speed ``x[speed_index]`` [kg m^2].
+    n_states : int
+        Length of the state the kernel steps (with the collective edge mode: ``n + 2``) [-].
+    edge : CollectiveEdge, optional
+        The blades' collective edge mode [SI].
+
+    Returns
+    -------
+    ndarray, shape (n_states,)
+        ``L`` [kg m^2 on the speeds, kg m on the edge rate].
 
     Notes
     -----
-    The gearbox housing and the generator stator take the reaction of the torque passed to the
-    generator; with co-rotating stages and the rotating inertias inside the drivetrain model it
-    is the gear ratio times the electromagnetic torque.
+    ``h = Σ_i J_i ω_i + B S q̇_c``: every body turns about an axis parallel to the shaft at its
+    own speed (co-rotating stages), and the blades' collective edge motion carries the
+    moment participation ``S`` of each of the ``B`` blades (:mod:`.edge_coupling`).
     """
-    return drive.gear_ratio * generator_torque
+    row = np.zeros(n_states)
+    for inertia in model.inertias:
+        row[inertia.speed_index] += inertia.inertia
+    if edge is not None:
+        row[model.state_count + 1] = edge.n_blades * edge.participation
+    return row
+
+
+@njit(cache=True, inline="always")
+def nacelle_roll_moment(state, inputs, drive):
+    """Roll moment of the drivetrain and the rotor on the nacelle about the shaft [N m], ``u_0 − ḣ``.
+
+    Parameters
+    ----------
+    state : ndarray
+        Drivetrain state [rad/s, rad, m, m/s].
+    inputs : ndarray, shape (3,)
+        The step's inputs: the rotor's torque about the shaft (aerodynamic plus the deflected
+        blades' weight) [N m], the generator torque [N m] (HSS), the collective edge force [N].
+
+    Notes
+    -----
+    The angular-momentum balance of everything that turns relative to the nacelle (rotor,
+    gear stages, generator rotor, the blades' collective edge motion): the external torque on it
+    less the rate of its angular momentum ``h`` (:func:`angular_momentum_row`) is what the
+    bearings, the gearbox housing and the generator stator pass to the nacelle. In steady
+    rotation it is ``N T_em`` (the generator torque's reaction); while the generator accelerates
+    the geared inertias add ``N (N − 1) J_g ω̇_r`` and the like.
+    """
+    rate = 0.0
+    for i in range(state.shape[0]):
+        rate += drive.momentum_rate_row[i] * state[i]
+    for j in range(inputs.shape[0]):
+        rate += drive.momentum_rate_input_row[j] * inputs[j]
+    return inputs[0] - rate
 
 
 @njit(cache=True, inline="always")

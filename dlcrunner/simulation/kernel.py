@@ -18,9 +18,11 @@ at the start of the step, as in the study's co-simulation, Sec. II). For every t
    ``u = [aerodynamic torque + the edge-deflected blades' weight moment, generator torque,
    collective edge force]``;
 6. **tower** (:mod:`dlcrunner.structure.tower`): exact step of its fore-aft and side-to-side
-   modes under the rotor's thrust, tilt moment and lateral force and the drivetrain's roll
-   moment; its top velocities enter the rotor's relative wind at the next step (aerodynamic
-   damping);
+   modes, with the rotor-nacelle assembly as a rigid body on top, under the rotor's thrust,
+   tilt moment and lateral force, the weight and the drivetrain's roll reaction (the
+   angular-momentum balance of everything turning relative to the nacelle,
+   :func:`dlcrunner.drivetrain.room.nacelle_roll_moment`); its top velocities enter the rotor's
+   relative wind at the next step (aerodynamic damping);
 7. **blades** (:mod:`dlcrunner.structure.blades`): their modes under the rotor's loads;
 8. the new pitch and azimuth take effect; the rooms' divergence checks.
 
@@ -59,7 +61,6 @@ from dlcrunner.drivetrain.room import (
 from dlcrunner.generator import (
     electrical_power,
     generator_status,
-    generator_torque_of,
     step_generator,
     write_generator_channels,
 )
@@ -260,13 +261,12 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                 control,
                 scratch_filter,
             )
-            torque = generator_torque_of(generator_state[k])
             turbine_power[k] = electrical_power(generator_state[k], generator_speed, generator)
             u = inputs[k]
             u[0] = loads[LOAD_TORQUE] + edge_gravity_torque(blade_state[k], edge_deflection, azimuth, blades)
             u[1] = step_generator(generator_state[k], demand, generator_speed, deviation, generator)
             u[2] = collective_edge_force(loads, azimuth, blades)
-            roll_moment = nacelle_roll_moment(u[1], drivetrain)
+            roll_moment = nacelle_roll_moment(x, u, drivetrain)
             hub_acceleration = tower_top_acceleration(
                 tower_state[k], thrust, tilt, lateral, roll_moment, tower, tower_forces
             )
@@ -278,8 +278,8 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                 write_control_channels(row, channels, control_state[k], support_torque)
                 write_generator_channels(row, channels, generator_state[k], turbine_power[k])
                 write_drivetrain_channels(row, channels, x, u, drivetrain)
-                roll = nacelle_roll_moment(torque, drivetrain)
-                write_tower_channels(row, channels, tower_state[k], thrust, tilt, lateral, roll, tower, tower_forces)
+                write_tower_channels(row, channels, tower_state[k], thrust, tilt, lateral, roll_moment, tower,
+                                     tower_forces)  # fmt: skip
                 write_blade_channels(
                     row,
                     channels,

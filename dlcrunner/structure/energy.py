@@ -33,6 +33,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg
 
+from dlcrunner.structure.tower import modal_state_space
+
 __all__ = ["newmark_step_terms", "tower_state_space", "zoh_step_integrals"]
 
 
@@ -83,16 +85,7 @@ def zoh_step_integrals(state_matrix, input_matrix, time_step: float, weight):
 
 def tower_state_space(tower):
     """Continuous ``(A, B)`` of the tower room's modes (states ``[q_j, q̇_j]``, inputs ``Q_j`` [N])."""
-    n = tower.modal_mass.shape[0]
-    a = np.zeros((2 * n, 2 * n))
-    b = np.zeros((2 * n, n))
-    for j in range(n):
-        m = tower.modal_mass[j]
-        a[2 * j, 2 * j + 1] = 1.0
-        a[2 * j + 1, 2 * j] = -tower.modal_stiffness[j] / m
-        a[2 * j + 1, 2 * j + 1] = -tower.modal_damping[j] / m
-        b[2 * j + 1, j] = 1.0 / m
-    return a, b
+    return modal_state_space(tower.mass_inverse, tower.stiffness_matrix, tower.modal_damping)
 
 
 def newmark_step_terms(forces, displacement, velocity, stiffness, damping, time_step: float):

@@ -5,37 +5,59 @@ Contract (as every kernel room): a parameter record :class:`TowerModel`, its bui
 (steady deflection under the mean loads) and the numba functions :func:`tower_top_motion`,
 :func:`step_tower`, :func:`tower_status` and :func:`write_tower_channels`.
 
-Each direction has the first two modes of :mod:`.tower_modes` (``q_j``, unit top displacement
-each)::
+Each direction has the first two modes of :mod:`.tower_modes` (``q_j``, unit top displacement,
+top slope ``φ_j'``), computed with the rotor-nacelle assembly (RNA, :mod:`.rna`) as a point mass
+on top. The RNA is a rigid body on the tower top, so its centre of mass above the top (``S_z``)
+and its rotary inertia (``I``) couple the two modes of a direction::
 
-    m_j q̈_j + 2 ζ m_j ω_j q̇_j + k_j q_j = Q_j,
+    M q̈ + C q̇ + K q = Q,
+    M_jk = m_j δ_jk + S_z (φ_j' + φ_k') + I φ_j' φ_k',    K_jk = k_j δ_jk − g S_z φ_j' φ_k',
 
-fore-aft ``Q_j = φ_j(H) F + φ_j'(H) (M_y + a F)`` from the rotor thrust ``F`` at the hub, a
-height ``a = h_hub − H`` above the top, and the rotor's aerodynamic tilt moment ``M_y``;
-side-to-side (coordinate towards −y, positive with the roll moment)
-``Q_j = −φ_j(H) F_y + φ_j'(H) (M_x − a F_y)`` from the rotor's lateral force ``F_y`` and the
-drivetrain's roll moment on the nacelle ``M_x = N T_em`` (the reaction of the gearbox housing and
-the generator stator: ElastoDyn's tower-top slope coupling, the path from an inertial-response
-torque to the tower-top side moment). All are stepped exactly for loads held over the step
-(zero-order hold). The rotor sees the tower-top velocities in its relative wind, so aerodynamic
-damping arises by itself.
+``I`` the RNA's tilt inertia about the top fore-aft (without the blades' own with flexible
+blades, :mod:`.rna`) and its roll inertia (rotor spin left out) side-to-side, ``−g S_z`` the
+weight of the raised centre of mass (P-Δ above the top; the tower's own and the top mass's are
+in ``k_j``), ``C`` the modes' damping. The external loads on the RNA
+(the rotor's thrust ``T`` along the tilted shaft, its tilt moment ``M_t`` and lateral force
+``F_y`` at the apex ``(x_h, z_h)``, the drivetrain's roll reaction ``R`` about the shaft, and the
+weight) give
 
-Loads (ElastoDyn's sign conventions: x downwind, z up, moments right-handed):
+* fore-aft ``Q_j = T cos τ + φ_j' (M_t + z_h T cos τ − x_h T sin τ + g S_x)``,
+* side-to-side (coordinate towards −y, positive with the roll moment)
+  ``Q_j = −F_y + φ_j' (R cos τ − z_h F_y)``,
 
-* tower-top roll moment (``YawBrMxp``): ``N T_em``; fore-aft (``YawBrMyp``): ``M_y + a F``
-  (aerodynamic; the rotor-nacelle weight's offset moment is not included);
-* tower-base fore-aft moment (``TwrBsMyt``): ``F h_hub + M_y − Σ S_j q̈_j + Σ W_j q_j`` and
-  side-to-side (``TwrBsMxt``): ``M_x − F_y h_hub − Σ S_j q̈_j + Σ W_j q_j``, with the inertial
-  first moment ``S = Σ m z φ`` and the weight moment ``W = g Σ m φ`` of each mode (d'Alembert
-  plus P-Δ).
+``τ`` the shaft tilt, ``g S_x`` the weight's moment about the top (negative for an RNA whose
+centre of mass is upwind). All is stepped exactly for loads held over the step (zero-order
+hold). The rotor sees the hub's velocities in its relative wind (the top's translation plus
+its rotation times ``z_h``), so aerodynamic damping arises by itself.
 
-Not modelled: the rotor-nacelle assembly's rotary inertia and mass offsets (the templates carry
-neither), the tower-top rotation's feedback into the drivetrain and rotor speed, torsion.
+**Tower-top loads** (ElastoDyn's ``YawBr*p``, the RNA on the tower, in the frame that turns with
+the top) come from the RNA's equilibrium (d'Alembert), with the top's translation ``a`` and
+angular acceleration ``α`` and rotation ``θ``::
+
+    Fx = T cos τ + m g θ_y − m a_fa − S_z α_y,        Fy = F_y − m g θ_x + m a_ss + S_z α_x,
+    Fz = T sin τ − m g + S_x α_y,
+    Mx = R cos τ − z_h F_y + g S_z θ_x − S_z a_ss − I_x α_x,
+    My = M_t + z_h T cos τ − x_h T sin τ + g (S_x + S_z θ_y) − S_z a_fa − I_y α_y.
+
+The **tower-base moments** are the top loads carried down the tower plus the tower's own
+inertia and weight (d'Alembert and P-Δ of its distributed mass, ``S^t_j = Σ m z φ``,
+``W^t_j = g Σ m φ`` over the tower alone)::
+
+    TwrBsMyt = My + H Fx' − u_fa Fz − Σ S^t_j q̈_j + Σ W^t_j q_j,
+    TwrBsMxt = Mx − H Fy' − u_ss Fz − Σ S^t_j q̈_j + Σ W^t_j q_j,
+
+``Fx' = Fx − m g θ_y`` and ``Fy' = Fy + m g θ_x`` the top forces in the base frame, ``u`` the top
+displacements.
+
+Not modelled: torsion and yaw; the RNA's products of inertia (it is symmetric about x–z) and the
+rotor's gyroscopic moments; the RNA's centripetal accelerations (second order).
 
 References
 ----------
 .. [1] J. M. Jonkman, M. L. Buhl, *FAST User's Guide*, NREL/EL-500-38230, 2005 (ElastoDyn
-   degrees of freedom and output channels).
+   degrees of freedom and output channels ``YawBrFxp`` … ``YawBrMyp``, ``TwrBsMxt``, ``TwrBsMyt``).
+.. [2] J. M. Jonkman, *Dynamics Modeling and Loads Analysis of an Offshore Floating Wind Turbine*,
+   NREL/TP-500-41958, 2007, §4 (ElastoDyn's tower-top and base loads from Kane's equations).
 """
 
 from __future__ import annotations
@@ -48,11 +70,13 @@ from numba import njit
 
 from dlcrunner import status
 from dlcrunner.numerics import step_linear_inputs, zero_order_hold
-from dlcrunner.structure.tower_modes import tower_modes
+from dlcrunner.structure.rna import rotor_nacelle_body
+from dlcrunner.structure.tower_modes import GRAVITY, tower_modes
 
 __all__ = [
     "TowerModel",
     "generalised_forces",
+    "modal_state_space",
     "step_tower",
     "tower_dissipation_power",
     "tower_energy",
@@ -61,7 +85,9 @@ __all__ = [
     "tower_state_size",
     "tower_status",
     "tower_top_acceleration",
+    "tower_top_loads",
     "tower_top_motion",
+    "tower_top_rotation",
     "tower_top_velocity",
     "write_tower_channels",
 ]
@@ -70,6 +96,8 @@ N_MODES_PER_DIRECTION = 2
 FORE_AFT, SIDE_SIDE = 0, 1
 DEFLECTION_LIMIT = 0.2
 """Largest plausible top deflection as a share of the tower height [-]."""
+TOP_FX, TOP_FY, TOP_FZ, TOP_MX, TOP_MY, BASE_MY, BASE_MX = range(7)
+"""Order of :func:`tower_top_loads`' result."""
 
 
 class TowerModel(NamedTuple):
@@ -80,20 +108,74 @@ class TowerModel(NamedTuple):
     direction: np.ndarray  # [-] FORE_AFT or SIDE_SIDE per mode (n,)
     top_shape: np.ndarray  # [-] φ_j(H) (n,)
     top_slope: np.ndarray  # [1/m] φ_j'(H) (n,)
-    modal_mass: np.ndarray  # [kg] (n,)
+    modal_mass: np.ndarray  # [kg] of each mode with the RNA as a point mass (n,)
     modal_stiffness: np.ndarray  # [N/m] (n,)
     modal_damping: np.ndarray  # [N s/m] (n,)
-    first_moment: np.ndarray  # [kg m] S_j (n,)
-    weight_moment: np.ndarray  # [N] W_j (n,)
-    frequency: np.ndarray  # [Hz] (n,)
+    mass_matrix: np.ndarray  # [kg] M with the RNA's rigid body (n, n)
+    mass_inverse: np.ndarray  # [1/kg] M⁻¹ (n, n)
+    stiffness_matrix: np.ndarray  # [N/m] K with the raised centre of mass's P-Δ (n, n)
+    first_moment: np.ndarray  # [kg m] S^t_j of the tower alone (n,)
+    weight_moment: np.ndarray  # [N] W^t_j of the tower alone (n,)
+    frequency: np.ndarray  # [Hz] (n,) of the point-mass modes
     hub_height: float  # [m] thrust arm about the tower base
-    shaft_height: float  # [m] a = h_hub − H, the hub above the tower top
-    height: float  # [m] tower height, for the deflection bound
+    shaft_height: float  # [m] z_h, the rotor apex above the tower top
+    apex_downwind: float  # [m] x_h, the rotor apex downwind of the yaw axis (negative upwind)
+    shaft_cos: float  # [-] cos τ
+    shaft_sin: float  # [-] sin τ (negative: upwind end up)
+    rna_mass: float  # [kg] m
+    rna_first_moment_x: float  # [kg m] S_x
+    rna_first_moment_z: float  # [kg m] S_z
+    rna_tilt_inertia: float  # [kg m^2] I_y about the top
+    rna_roll_inertia: float  # [kg m^2] I_x about the top, without the rotor's spin
+    height: float  # [m] tower height H
 
 
 def tower_state_size(tower: TowerModel) -> int:
     """Length of one instance's tower state [-]."""
     return 2 * tower.modal_mass.shape[0]
+
+
+def _rigid_body_matrices(direction, slope, mass, stiffness, body):
+    """``(M, K)`` of the modes with the RNA as a rigid body (module notes) [kg], [N/m]."""
+    n = slope.shape[0]
+    m_matrix, k_matrix = np.diag(mass), np.diag(stiffness)
+    for j in range(n):
+        for k in range(n):
+            if direction[j] != direction[k]:
+                continue
+            inertia = body.tilt_inertia if direction[j] == FORE_AFT else body.roll_inertia
+            m_matrix[j, k] += body.first_moment_z * (slope[j] + slope[k]) + inertia * slope[j] * slope[k]
+            k_matrix[j, k] -= GRAVITY * body.first_moment_z * slope[j] * slope[k]
+    return m_matrix, k_matrix
+
+
+def modal_state_space(mass_inverse, stiffness_matrix, damping):
+    """Continuous ``(A, B)`` of ``M q̈ + C q̇ + K q = Q`` with the states ``[q_1, q̇_1, q_2, q̇_2, …]``.
+
+    Parameters
+    ----------
+    mass_inverse : ndarray, shape (n, n)
+        M⁻¹ [1/kg].
+    stiffness_matrix : ndarray, shape (n, n)
+        K [N/m].
+    damping : ndarray, shape (n,)
+        The modal dampers, C = diag(c) [N s/m].
+
+    Returns
+    -------
+    state_matrix : ndarray, shape (2n, 2n)
+        A [1/s, 1/s^2].
+    input_matrix : ndarray, shape (2n, n)
+        B [1/kg] for the generalised forces [N].
+    """
+    n = damping.shape[0]
+    state_matrix = np.zeros((2 * n, 2 * n))
+    input_matrix = np.zeros((2 * n, n))
+    state_matrix[0::2, 1::2] = np.eye(n)
+    state_matrix[1::2, 0::2] = -mass_inverse @ stiffness_matrix
+    state_matrix[1::2, 1::2] = -mass_inverse * damping[None, :]
+    input_matrix[1::2, :] = mass_inverse
+    return state_matrix, input_matrix
 
 
 def tower_model(turbine, case, time_step: float, n_modes: int = N_MODES_PER_DIRECTION) -> TowerModel:
@@ -106,54 +188,73 @@ def tower_model(turbine, case, time_step: float, n_modes: int = N_MODES_PER_DIRE
         )
         modes += found
         direction += [code] * len(found)
-    n = len(modes)
+    direction = np.array(direction, dtype=np.int64)
+    body = rotor_nacelle_body(turbine)
+    if turbine.blade.flexible and turbine.rotor.model == "bem":  # the flap modes carry the blades' own tilt inertia
+        body = body._replace(tilt_inertia=body.tilt_inertia - body.blade_tilt_inertia)
+    slope = np.array([m.top_slope for m in modes])
     mass = np.array([m.modal_mass for m in modes])
     stiffness = np.array([m.modal_stiffness for m in modes])
     damping = 2.0 * tower.damping_ratio * np.sqrt(stiffness * mass)
-    state_matrix = np.zeros((2 * n, 2 * n))
-    input_matrix = np.zeros((2 * n, n))
-    for j in range(n):
-        block = slice(2 * j, 2 * j + 2)
-        state_matrix[block, block] = [[0.0, 1.0], [-stiffness[j] / mass[j], -damping[j] / mass[j]]]
-        input_matrix[2 * j + 1, j] = 1.0 / mass[j]
+    mass_matrix, stiffness_matrix = _rigid_body_matrices(direction, slope, mass, stiffness, body)
+    mass_inverse = np.linalg.inv(mass_matrix)
+    state_matrix, input_matrix = modal_state_space(mass_inverse, stiffness_matrix, damping)
     transition, input_gain = zero_order_hold(state_matrix, input_matrix, time_step)
+    tilt = body.shaft_tilt
     return TowerModel(
         transition=np.ascontiguousarray(transition),
         input_gain=np.ascontiguousarray(input_gain),
-        direction=np.array(direction, dtype=np.int64),
+        direction=direction,
         top_shape=np.array([m.shape[-1] for m in modes]),
-        top_slope=np.array([m.top_slope for m in modes]),
+        top_slope=slope,
         modal_mass=mass,
         modal_stiffness=stiffness,
         modal_damping=damping,
-        first_moment=np.array([m.first_moment for m in modes]),
-        weight_moment=np.array([m.weight_moment for m in modes]),
+        mass_matrix=np.ascontiguousarray(mass_matrix),
+        mass_inverse=np.ascontiguousarray(mass_inverse),
+        stiffness_matrix=np.ascontiguousarray(stiffness_matrix),
+        first_moment=np.array([m.first_moment - tower.top_mass * tower.height * m.shape[-1] for m in modes]),
+        weight_moment=np.array([m.weight_moment - GRAVITY * tower.top_mass * m.shape[-1] for m in modes]),
         frequency=np.array([m.frequency for m in modes]),
         hub_height=float(turbine.rotor.hub_height),
-        shaft_height=float(turbine.rotor.hub_height - tower.height),
+        shaft_height=float(body.apex[1]),
+        apex_downwind=float(body.apex[0]),
+        shaft_cos=math.cos(tilt),
+        shaft_sin=math.sin(tilt),
+        rna_mass=body.mass,
+        rna_first_moment_x=body.first_moment_x,
+        rna_first_moment_z=body.first_moment_z,
+        rna_tilt_inertia=body.tilt_inertia,
+        rna_roll_inertia=body.roll_inertia,
         height=float(tower.height),
     )
 
 
 def tower_initial_state(tower: TowerModel, thrust: float, roll_moment: float, tilt_moment: float = 0.0,
                         lateral_force: float = 0.0) -> np.ndarray:  # fmt: skip
-    """Steady deflection under the mean hub loads [N], [N m], at rest."""
+    """Steady deflection ``K q = Q`` under the mean hub loads [N], [N m] and the weight, at rest."""
     state = np.zeros(tower_state_size(tower))
     forces = np.empty(tower.modal_mass.shape[0])
     generalised_forces(tower, thrust, tilt_moment, lateral_force, roll_moment, forces)
-    state[0::2] = forces / tower.modal_stiffness
+    state[0::2] = np.linalg.solve(tower.stiffness_matrix, forces)
     return state
 
 
 @njit(cache=True, inline="always")
 def generalised_forces(tower, thrust, tilt_moment, lateral_force, roll_moment, out):
-    """Generalised forces ``Q_j`` [N] of the hub loads into ``out`` (see the module notes)."""
-    a = tower.shaft_height
+    """Generalised forces ``Q_j`` [N] of the hub loads and the RNA's weight into ``out`` (module notes).
+
+    ``thrust`` [N] along the shaft, ``tilt_moment`` [N m] at the apex, ``lateral_force`` [N] (+y),
+    ``roll_moment`` [N m] the drivetrain's reaction about the shaft.
+    """
+    fx, fz = thrust * tower.shaft_cos, thrust * tower.shaft_sin
+    pitch = tilt_moment + tower.shaft_height * fx - tower.apex_downwind * fz + GRAVITY * tower.rna_first_moment_x
+    roll = roll_moment * tower.shaft_cos - tower.shaft_height * lateral_force
     for j in range(out.shape[0]):
         if tower.direction[j] == FORE_AFT:
-            out[j] = tower.top_shape[j] * thrust + tower.top_slope[j] * (tilt_moment + a * thrust)
+            out[j] = tower.top_shape[j] * fx + tower.top_slope[j] * pitch
         else:
-            out[j] = -tower.top_shape[j] * lateral_force + tower.top_slope[j] * (roll_moment - a * lateral_force)
+            out[j] = -tower.top_shape[j] * lateral_force + tower.top_slope[j] * roll
 
 
 @njit(cache=True, inline="always")
@@ -172,6 +273,21 @@ def tower_top_motion(state, tower):
 
 
 @njit(cache=True, inline="always")
+def tower_top_rotation(state, tower):
+    """Tower-top tilt and roll angles [rad] and rates [rad/s]: ``(θ_y, θ̇_y, θ_x, θ̇_x)`` (roll positive about x)."""
+    t_y = w_y = t_x = w_x = 0.0
+    for j in range(tower.top_slope.shape[0]):
+        slope = tower.top_slope[j]
+        if tower.direction[j] == FORE_AFT:
+            t_y += slope * state[2 * j]
+            w_y += slope * state[2 * j + 1]
+        else:
+            t_x += slope * state[2 * j]
+            w_x += slope * state[2 * j + 1]
+    return t_y, w_y, t_x, w_x
+
+
+@njit(cache=True, inline="always")
 def tower_top_velocity(state, tower):
     """Fore-aft and side-to-side velocities of the tower top [m/s] (downwind; towards −y), seen by the rotor."""
     _, v_fa, _, v_ss = tower_top_motion(state, tower)
@@ -179,13 +295,33 @@ def tower_top_velocity(state, tower):
 
 
 @njit(cache=True, inline="always")
+def _residual_forces(state, forces, tower):
+    """``Q − C q̇ − K q`` into ``forces`` (which holds Q on entry) [N]."""
+    n = forces.shape[0]
+    for j in range(n):
+        value = forces[j] - tower.modal_damping[j] * state[2 * j + 1]
+        for k in range(n):
+            value -= tower.stiffness_matrix[j, k] * state[2 * k]
+        forces[j] = value
+
+
+@njit(cache=True, inline="always")
+def _modal_acceleration(j, forces, tower):
+    """``q̈_j = (M⁻¹ r)_j`` for the residual forces ``r`` [m/s^2]."""
+    value = 0.0
+    for k in range(forces.shape[0]):
+        value += tower.mass_inverse[j, k] * forces[k]
+    return value
+
+
+@njit(cache=True, inline="always")
 def tower_top_acceleration(state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces):
     """Tower-top fore-aft and side-to-side accelerations [m/s^2] under the hub loads; ``forces`` is scratch."""
     generalised_forces(tower, thrust, tilt_moment, lateral_force, roll_moment, forces)
+    _residual_forces(state, forces, tower)
     fa = ss = 0.0
     for j in range(forces.shape[0]):
-        q, rate = state[2 * j], state[2 * j + 1]
-        modal = (forces[j] - tower.modal_damping[j] * rate - tower.modal_stiffness[j] * q) / tower.modal_mass[j]
+        modal = _modal_acceleration(j, forces, tower)
         if tower.direction[j] == FORE_AFT:
             fa += tower.top_shape[j] * modal
         else:
@@ -216,37 +352,68 @@ def tower_status(state, tower):
 
 
 @njit(cache=True, inline="always")
-def write_tower_channels(row, channels, state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces):
-    """Write the tower's channels (SI) into one output ``row``: top deflections, accelerations, top and base moments.
+def tower_top_loads(state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces):
+    """The RNA's loads on the tower top and the tower-base moments [N], [N m] (module notes).
 
-    ``forces`` is scratch of the number of modes.
+    Returns ``(Fx, Fy, Fz, Mx, My, TwrBsMyt, TwrBsMxt)`` (order :data:`TOP_FX` …); ``forces`` is scratch.
     """
     generalised_forces(tower, thrust, tilt_moment, lateral_force, roll_moment, forces)
-    x_fa, _, x_ss, _ = tower_top_motion(state, tower)
-    acceleration_fa = acceleration_ss = inertia_fa = inertia_ss = weight_fa = weight_ss = 0.0
+    _residual_forces(state, forces, tower)
+    a_fa = alpha_y = a_ss = alpha_x = inertia_fa = inertia_ss = weight_fa = weight_ss = 0.0
     for j in range(forces.shape[0]):
-        q, rate = state[2 * j], state[2 * j + 1]
-        modal = (forces[j] - tower.modal_damping[j] * rate - tower.modal_stiffness[j] * q) / tower.modal_mass[j]
+        modal = _modal_acceleration(j, forces, tower)
+        q = state[2 * j]
         if tower.direction[j] == FORE_AFT:
-            acceleration_fa += tower.top_shape[j] * modal
+            a_fa += tower.top_shape[j] * modal
+            alpha_y += tower.top_slope[j] * modal
             inertia_fa += tower.first_moment[j] * modal
             weight_fa += tower.weight_moment[j] * q
         else:
-            acceleration_ss += tower.top_shape[j] * modal
+            a_ss += tower.top_shape[j] * modal
+            alpha_x += tower.top_slope[j] * modal
             inertia_ss += tower.first_moment[j] * modal
             weight_ss += tower.weight_moment[j] * q
+    x_fa, _, x_ss, _ = tower_top_motion(state, tower)
+    theta_y, _, theta_x, _ = tower_top_rotation(state, tower)
+    m, s_x, s_z = tower.rna_mass, tower.rna_first_moment_x, tower.rna_first_moment_z
+    fx_aero, fz_aero = thrust * tower.shaft_cos, thrust * tower.shaft_sin
+    fx_base = fx_aero - m * a_fa - s_z * alpha_y  # the top force in the base frame
+    fy_base = lateral_force + m * a_ss + s_z * alpha_x
+    fz = fz_aero - m * GRAVITY + s_x * alpha_y
+    mx = (roll_moment * tower.shaft_cos - tower.shaft_height * lateral_force + GRAVITY * s_z * theta_x
+          - s_z * a_ss - tower.rna_roll_inertia * alpha_x)  # fmt: skip
+    my = (tilt_moment + tower.shaft_height * fx_aero - tower.apex_downwind * fz_aero
+          + GRAVITY * (s_x + s_z * theta_y) - s_z * a_fa - tower.rna_tilt_inertia * alpha_y)  # fmt: skip
+    h = tower.height
+    base_my = my + h * fx_base - x_fa * fz - inertia_fa + weight_fa
+    base_mx = mx - h * fy_base - x_ss * fz - inertia_ss + weight_ss
+    return fx_base + m * GRAVITY * theta_y, fy_base - m * GRAVITY * theta_x, fz, mx, my, base_my, base_mx
+
+
+@njit(cache=True, inline="always")
+def write_tower_channels(row, channels, state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces):
+    """Write the tower's channels (SI) into one output ``row``: top deflections, accelerations, top and base loads.
+
+    ``forces`` is scratch of the number of modes.
+    """
+    x_fa, _, x_ss, _ = tower_top_motion(state, tower)
+    a_fa, a_ss = tower_top_acceleration(state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces)
+    loads = tower_top_loads(state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces)
     row[channels.tower_top_fa_displacement] = x_fa
     row[channels.tower_top_ss_displacement] = x_ss
-    row[channels.tower_top_fa_acceleration] = acceleration_fa
-    row[channels.tower_top_ss_acceleration] = acceleration_ss
-    row[channels.tower_top_side_moment] = roll_moment
-    row[channels.tower_top_fa_moment] = tilt_moment + tower.shaft_height * thrust
-    row[channels.tower_base_fa_moment] = thrust * tower.hub_height + tilt_moment - inertia_fa + weight_fa
-    row[channels.tower_base_ss_moment] = roll_moment - lateral_force * tower.hub_height - inertia_ss + weight_ss
+    row[channels.tower_top_fa_acceleration] = a_fa
+    row[channels.tower_top_ss_acceleration] = a_ss
+    row[channels.tower_top_fa_force] = loads[TOP_FX]
+    row[channels.tower_top_ss_force] = loads[TOP_FY]
+    row[channels.tower_top_axial_force] = loads[TOP_FZ]
+    row[channels.tower_top_side_moment] = loads[TOP_MX]
+    row[channels.tower_top_fa_moment] = loads[TOP_MY]
+    row[channels.tower_base_fa_moment] = loads[BASE_MY]
+    row[channels.tower_base_ss_moment] = loads[BASE_MX]
 
 
 def tower_energy(state, tower: TowerModel):
-    """Kinetic plus strain and gravity potential energy of the tower modes [J].
+    """Kinetic plus strain and gravity potential energy of the tower modes and the RNA's rigid body [J].
 
     Parameters
     ----------
@@ -258,18 +425,22 @@ def tower_energy(state, tower: TowerModel):
     Returns
     -------
     ndarray or float
-        ``Σ_j ½ m_j q̇_j² + ½ k_j q_j²`` [J].
+        ``½ q̇ᵀ M q̇ + ½ qᵀ K q`` [J].
 
     Notes
     -----
-    The modal stiffness ``k_j`` is the beam's bending stiffness less the geometric stiffness of
-    the tower's and the top mass's weight (gravity softening, :mod:`.tower_modes`), so ``½ k q²``
-    is the strain energy plus the (negative, second-order) change of the weight's potential: the
-    P-Δ work. The modes are orthogonal in mass and stiffness, so the sum has no cross terms.
+    ``K`` is the beam's bending stiffness less the geometric stiffness of the tower's and the top
+    mass's weight (gravity softening, :mod:`.tower_modes`) and the raised centre of mass's
+    ``g S_z φ'φ'``, so ``½ qᵀ K q`` is the strain energy plus the (negative, second-order) change
+    of the weight's potential: the P-Δ work. The weight's first-order moment ``g S_x`` is a
+    constant generalised force, whose work is the potential ``−g S_x θ_y``
+    (:func:`generalised_forces`), not part of this energy.
     """
     state = np.asarray(state, dtype=float)
     q, rate = state[..., 0::2], state[..., 1::2]
-    return 0.5 * np.sum(tower.modal_mass * rate**2 + tower.modal_stiffness * q**2, axis=-1)
+    kinetic = np.einsum("...j,jk,...k->...", rate, tower.mass_matrix, rate)
+    strain = np.einsum("...j,jk,...k->...", q, tower.stiffness_matrix, q)
+    return 0.5 * (kinetic + strain)
 
 
 def tower_dissipation_power(state, tower: TowerModel):

@@ -75,6 +75,7 @@ class Ledger:
     stored_tower: float
     stored_blades: float
     gravity_potential: float  # Δ of the edges' weight potential
+    gravity_tower: float  # the rotor-nacelle assembly's weight offset moment on the tower modes (conservative)
     tower_from_blade_inertia: float  # the blades' modal inertia on the hub, on the tower modes
     blades_from_tower_motion: float  # the tower top's acceleration on the blade modes
     kinetic_coupling: float  # Δ cross kinetic energy blades × tower top
@@ -99,7 +100,7 @@ class Ledger:
     def residual(self, drop=()) -> float:
         """``aero + internal exchanges − (generator + dissipation + ΔE)`` [J], the ``drop`` exchanges left out."""
         exchanges = sum(getattr(self, name) for name in INTERNAL if name not in drop)
-        return self.aero + exchanges - (self.generator + self.dissipation + self.stored)
+        return self.aero + self.gravity_tower + exchanges - (self.generator + self.dissipation + self.stored)
 
 
 def recorded_run(inputs):
@@ -179,14 +180,16 @@ def _tower_terms(inputs, r, dt):
     z = np.concatenate([t, total], axis=1)
     step = np.zeros_like(t[:, 0::2])
     step[:-1] = t[1:, 0::2] - t[:-1, 0::2]
-    aero = _tower_forces(tower, loads[:, LOAD_THRUST], loads[:, LOAD_TILT], loads[:, LOAD_LATERAL], zero)
+    weight = _tower_forces(tower, zero, zero, zero, zero)  # the constant weight offset moment, in every call
+    aero = _tower_forces(tower, loads[:, LOAD_THRUST], loads[:, LOAD_TILT], loads[:, LOAD_LATERAL], zero) - weight
     fore_aft = tower.direction == FORE_AFT
-    translation = np.where(fore_aft, tower.top_shape * loads[:, LOAD_THRUST, None],
+    translation = np.where(fore_aft, tower.top_shape * tower.shaft_cos * loads[:, LOAD_THRUST, None],
                            -tower.top_shape * loads[:, LOAD_LATERAL, None])  # fmt: skip
     inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], zero,
-                            hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero)  # fmt: skip
-    roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL])
+                            hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero) - weight  # fmt: skip
+    roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL]) - weight
     s = SimpleNamespace(
+        weight=np.sum(weight * step, axis=1),
         aero=np.sum(aero * step, axis=1),
         rotation=np.sum((aero - translation) * step, axis=1),  # the slope terms: the top's rotation
         inertia=np.sum(inertia * step, axis=1),
@@ -195,7 +198,7 @@ def _tower_terms(inputs, r, dt):
         energy=tower_energy(t, tower),
         transition_error=np.max(np.abs(t[1:] - (t[:-1] @ tower.transition.T + total[:-1] @ tower.input_gain.T))),
     )
-    works = s.aero + s.inertia + s.roll - s.dissipation
+    works = s.aero + s.weight + s.inertia + s.roll - s.dissipation
     s.residual = (s.energy[-1] - s.energy[1]) - np.sum(works[STEPS])
     return s
 
@@ -282,6 +285,7 @@ def ledger(inputs, output, record) -> Ledger:
         stored_tower=float(t.energy[-1] - t.energy[1]),
         stored_blades=float(b.energy[-1] - b.energy[1]),
         gravity_potential=float(potential[-1] - potential[1]),
+        gravity_tower=total(t.weight),
         tower_from_blade_inertia=total(t.inertia),
         blades_from_tower_motion=float(b.base),
         kinetic_coupling=float(coupling[-1] - coupling[1]),

@@ -80,7 +80,7 @@ def test_every_room_balances_its_energy_to_rounding(gearbox, run_2dof):
 
 def physical_residual(book):
     """Air's work on the moving structure − (generator + dissipation + Δ(kinetic + strain + gravity)) [J]."""
-    stored = book.stored + book.kinetic_coupling + book.gravity_potential
+    stored = book.stored + book.kinetic_coupling + book.gravity_potential - book.gravity_tower
     return book.aero_rotor_view - (book.generator + book.dissipation + stored)
 
 

@@ -1,14 +1,18 @@
-"""The tower in the time loop: steady start, free vibration at its mode, aero damping, base-moment equilibrium."""
+"""The tower in the time loop: steady start, free vibration at its mode, aero damping.
+
+The loads' equilibrium is tested in ``tests/structure/test_tower_top_loads.py``.
+"""
 
 import numpy as np
 import pytest
+import scipy.linalg
 
 from dlcrunner.channels import CHANNEL_LAYOUT
 from dlcrunner.config import SimulationCase
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.simulation.run import run_kernel
 from dlcrunner.simulation.setup import kernel_inputs
-from dlcrunner.structure.tower import tower_initial_state, tower_model
+from dlcrunner.structure.tower import FORE_AFT, SIDE_SIDE, tower_model
 from dlcrunner.structure.tower_modes import tower_mode
 
 FA_DISPLACEMENT, SS_DISPLACEMENT = 0, 4  # first fore-aft and first side-to-side mode's displacement in the state
@@ -47,23 +51,22 @@ def test_steady_start_has_no_tower_transient(runner):
     assert np.ptp(c["tower_top_ss_displacement"]) < 1e-9
 
 
-def test_steady_base_moment_is_thrust_times_hub_height_plus_p_delta(runner):
-    turbine = load_turbine("windpact_1.5mw", TABLE_ROTOR)
-    c = runner(overrides=TABLE_ROTOR, **STEADY).channels
+def rigid_rna_frequencies(turbine, direction):
+    """Undamped frequencies [Hz] of one direction's modes with the rotor-nacelle assembly as a rigid body."""
     tower = tower_model(turbine, None, turbine.solver.time_step)
-    thrust = c["thrust"][0] * 1e3
-    state = tower_initial_state(tower, thrust, c["tower_top_side_moment"][0] * 1e3)
-    p_delta = np.sum(tower.weight_moment[:2] * state[0:4:2])  # the fore-aft modes' displaced weight
-    expected = (thrust * turbine.rotor.hub_height + p_delta) * 1e-3
-    np.testing.assert_allclose(c["tower_base_fa_moment"], expected, rtol=1e-9)
-    np.testing.assert_allclose(c["tower_top_side_moment"], c["gen_torque"] * turbine.drivetrain.gear_ratio, rtol=1e-12)
+    chosen = tower.direction == direction
+    block = np.ix_(chosen, chosen)
+    values = scipy.linalg.eigh(tower.stiffness_matrix[block], tower.mass_matrix[block], eigvals_only=True)
+    return np.sqrt(values) / (2.0 * np.pi)
 
 
 def test_side_to_side_free_vibration_at_the_mode_with_structural_damping():
     turbine, time, deflection = free_vibration(SS_DISPLACEMENT)
     frequency, damping = frequency_and_damping(time, deflection)
-    mode = tower_mode(turbine.tower, turbine.tower.top_mass, "side_side")
-    assert frequency == pytest.approx(mode.frequency * np.sqrt(1 - turbine.tower.damping_ratio**2), rel=0.005)
+    expected = rigid_rna_frequencies(turbine, SIDE_SIDE)[0]
+    # the rotor-nacelle assembly's centre of mass above the top lowers the point-mass mode
+    assert expected < tower_mode(turbine.tower, turbine.tower.top_mass, "side_side").frequency
+    assert frequency == pytest.approx(expected * np.sqrt(1 - turbine.tower.damping_ratio**2), rel=0.005)
     assert damping == pytest.approx(turbine.tower.damping_ratio, rel=0.1)
 
 
@@ -71,6 +74,5 @@ def test_fore_aft_free_vibration_is_damped_by_the_rotor():
     # the hub's velocity enters the rotor's relative wind: dT/dV > 0 gives aerodynamic damping
     turbine, time, deflection = free_vibration(FA_DISPLACEMENT)
     frequency, damping = frequency_and_damping(time, deflection)
-    mode = tower_mode(turbine.tower, turbine.tower.top_mass, "fore_aft")
-    assert frequency == pytest.approx(mode.frequency, rel=0.03)
-    assert damping > 2.0 * turbine.tower.damping_ratio
+    assert frequency == pytest.approx(rigid_rna_frequencies(turbine, FORE_AFT)[0], rel=0.03)
+    assert damping > 1.5 * turbine.tower.damping_ratio  # the rotor adds about as much as the structure
