@@ -1,4 +1,4 @@
-"""A generator-torque step on the tower: the top side moment steps by N ΔT_gen, the base rings at its modes.
+"""A generator-torque step on the tower: the top side moment rises by N ΔT_gen, the base rings at its modes.
 
 The step: the power set-point law with a very high gain saturates at its P_max within one step of
 a frequency event (rate limit lifted), so the generator torque rises by about 0.1 pu through the
@@ -8,9 +8,13 @@ steady wind keeps every other input of the tower constant.
 
 import numpy as np
 import pytest
+import scipy.linalg
 
+from dlcrunner.drivetrain import build_drivetrain
+from dlcrunner.drivetrain.models import DEFAULT_MODEL
+from dlcrunner.drivetrain.room import drivetrain_parameters
 from dlcrunner.io.templates import load_turbine
-from dlcrunner.structure.tower_modes import tower_mode_pair
+from dlcrunner.structure.tower import SIDE_SIDE, tower_model
 
 EVENT_TIME = 20.0  # [s]
 STEP_OVERRIDES = [
@@ -31,17 +35,44 @@ def torque_step(runner):
     return turbine, c, int(np.searchsorted(c["time"], EVENT_TIME))
 
 
-def test_the_tower_top_side_moment_steps_by_gear_ratio_times_the_generator_torque_step(torque_step):
+def test_the_tower_top_side_moment_rises_by_gear_ratio_times_the_generator_torque_step(torque_step):
     turbine, c, i = torque_step
     step = c["gen_torque"][i + 5] - c["gen_torque"][i - 1]  # [kNm] over 0.06 s
     assert step > 0.15 * c["gen_torque"][i - 1]  # a real step: > 15 % of the pre-event torque
-    top = c["tower_top_side_moment"][i + 5] - c["tower_top_side_moment"][i - 1]
-    assert top == pytest.approx(turbine.drivetrain.gear_ratio * step, rel=1e-9)
+    reaction = turbine.drivetrain.gear_ratio * step * np.cos(np.radians(turbine.rotor.shaft_tilt))
+    t, top = c["time"], c["tower_top_side_moment"]
+    # at once the rotor-nacelle assembly's roll inertia takes part of the reaction: the top rises by less
+    assert 0.0 < top[i + 5] - top[i - 1] < reaction
+    # then the moment swings about the new reaction, over whole periods of the 1st side-to-side mode: the
+    # angular-momentum balance of the geared drivetrain, ḣ = T_aero − N T_em with h = Σ J_i n_i ω_r and
+    # J_eq = Σ J_i n_i², gives R = T_aero − ḣ = (1 − k) T_aero + k N T_em, k = Σ J_i n_i / Σ J_i n_i²: while
+    # the rotor slows down, the geared generator inertia keeps part of the torque step from the nacelle
+    model = build_drivetrain(DEFAULT_MODEL, drivetrain_parameters(turbine))
+    inertias = model.inertias
+    k = sum(j.inertia * j.speed_ratio for j in inertias) / sum(j.inertia * j.speed_ratio**2 for j in inertias)
+    assert k < 0.95  # the reduction is real for this turbine
+    reaction = (1.0 - k) * c["aero_torque"] + k * turbine.drivetrain.gear_ratio * c["gen_torque"]
+    first = rigid_rna_frequencies(turbine)[0]
+    window = (t > EVENT_TIME + 0.5) & (t < EVENT_TIME + 0.5 + 3.0 / first)
+    cos_tilt = np.cos(np.radians(turbine.rotor.shaft_tilt))
+    expected = cos_tilt * (reaction[window].mean() - reaction[i - 1])
+    assert top[window].mean() - top[i - 1] == pytest.approx(expected, rel=0.02)
+    torque_step = c["gen_torque"][window].mean() - c["gen_torque"][i - 1]
+    assert expected < 0.95 * cos_tilt * turbine.drivetrain.gear_ratio * torque_step
+
+
+def rigid_rna_frequencies(turbine):
+    """Side-to-side frequencies [Hz] of the tower room's modes (rotor-nacelle assembly as a rigid body)."""
+    tower = tower_model(turbine, None, turbine.solver.time_step)
+    block = np.ix_(tower.direction == SIDE_SIDE, tower.direction == SIDE_SIDE)
+    return np.sqrt(scipy.linalg.eigh(tower.stiffness_matrix[block], tower.mass_matrix[block], eigvals_only=True)) / (
+        2.0 * np.pi
+    )
 
 
 def test_the_tower_base_rings_at_the_side_to_side_modes_about_the_new_mean(torque_step):
     turbine, c, i = torque_step
-    first, second = tower_mode_pair(turbine.tower, turbine.tower.top_mass, "side_side")
+    first, second = rigid_rna_frequencies(turbine)
     t, base, top = c["time"], c["tower_base_ss_moment"], c["tower_top_side_moment"]
     after = t > EVENT_TIME + 0.5
     ringing = (base - top)[after]  # the base moment less the quasi-static top moment
@@ -50,9 +81,9 @@ def test_the_tower_base_rings_at_the_side_to_side_modes_about_the_new_mean(torqu
     spectrum = np.abs(np.fft.rfft(ringing * np.hanning(ringing.size), n=n))
     frequency = np.fft.rfftfreq(n, t[1] - t[0])
     for mode, (low, high) in ((first, (0.5, 1.5)), (second, (0.7, 1.3))):
-        band = (frequency > low * mode.frequency) & (frequency < high * mode.frequency)
-        assert frequency[band][np.argmax(spectrum[band])] == pytest.approx(mode.frequency, rel=0.01)
-    window = (t > EVENT_TIME + 2.5) & (t < EVENT_TIME + 2.5 + 2.0 / first.frequency)  # two 1st-mode periods
+        band = (frequency > low * mode) & (frequency < high * mode)
+        assert frequency[band][np.argmax(spectrum[band])] == pytest.approx(mode, rel=0.01)
+    window = (t > EVENT_TIME + 2.5) & (t < EVENT_TIME + 2.5 + 2.0 / first)  # two 1st-mode periods
     shift_base = base[window].mean() - base[i - 1]
     shift_top = top[window].mean() - top[i - 1]
     assert shift_top > 0.0
