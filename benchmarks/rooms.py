@@ -42,7 +42,7 @@ REPEATS = 5
 @njit(_nrt=False, fastmath=CONTRACT)
 def _rotor_loop(rotor, state, wind, instance, rotor_speed, pitch, rates, loads, dt, scratch, n_calls):
     for n in range(n_calls):
-        step_aero(rotor, state, wind, n, instance, rotor_speed, pitch, (0.0, 0.0), rates, loads, dt, scratch)
+        step_aero(rotor, state, wind, n, instance, rotor_speed, pitch, (0.0, 0.0, 0.0, 0.0), rates, loads, dt, scratch)
         state[0] = (state[0] + rotor_speed * dt) % (2.0 * math.pi)
     return loads[0]
 
@@ -52,7 +52,7 @@ def _pass_loop(which, rotor, state, wind, instance, rotor_speed, pitch, rates, l
     # one of the rotor step's passes alone, on the scratch of a full step (blade_rotor.step_blade_rotor)
     for n in range(n_calls):
         if which == 0:
-            blade_rotor._inflow_pass(rotor, state, wind, n, instance, rotor_speed, (0.0, 0.0), rates, scratch)
+            blade_rotor._inflow_pass(rotor, state, wind, n, instance, rotor_speed, (0.0, 0.0, 0.0, 0.0), rates, scratch)
         elif which == 1:
             blade_rotor._angle_pass(rotor, pitch, scratch)
         elif which == 2:
@@ -171,7 +171,7 @@ def main():
     ]  # fmt: skip
     for instance, label in ((0, "turbulent"), (1, "companion")):
         state = s0.rotor[0].copy()
-        step_aero(m.rotor, state, m.wind, 0, instance, omega, pitch, (0.0, 0.0), rates, loads, dt, scratch)
+        step_aero(m.rotor, state, m.wind, 0, instance, omega, pitch, (0.0, 0.0, 0.0, 0.0), rates, loads, dt, scratch)
         for which, name in enumerate(ROTOR_PASSES):
             rows.append((f"  {label}: {name}", lambda which=which, state=state, instance=instance: _pass_loop(
                 which, m.rotor.blades, state, m.wind, instance, omega, pitch, rates, loads, dt, scratch, n)))

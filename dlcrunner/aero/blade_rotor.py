@@ -332,8 +332,10 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
     pitch : float
         Collective pitch [rad].
     hub_velocity : tuple of float
-        Tower-top fore-aft (downwind) and side-to-side (the tower room's coordinate, towards −y)
-        velocities [m/s].
+        The tower top's motion as the rotor sees it (:func:`dlcrunner.structure.tower.tower_top_velocity`):
+        the hub's fore-aft (downwind) and side-to-side (the tower room's coordinate, towards −y)
+        velocities [m/s], and the top's tilt and roll rates [rad/s] (an element ``z`` above the
+        hub moves downwind by ``ω_y z``; the roll adds ``ω_x r cos τ`` to its speed in the plane).
     blade_rates : ndarray
         Modal velocities of flap 1, flap 2, edge 1 per blade, (n_blades, 3) [m/s].
     loads : ndarray
@@ -364,10 +366,12 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
 def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, blade_rates, scratch):
     """Free-stream and relative inflow of every element: normal, its wind part, and v_n, v_t [m/s]."""
     n = rotor.radius.shape[0]
-    fa_velocity, ss_velocity = hub_velocity
+    fa_velocity, ss_velocity, tilt_rate, roll_rate = hub_velocity
     plane = wind_plane_position(wind, step)  # the box's planes of this step, for every element
     cos_tilt, sin_tilt, cos_cone = rotor.cos_tilt, rotor.sin_tilt, rotor.cos_cone
     normal_fa = fa_velocity * cos_tilt * cos_cone
+    normal_tilt = tilt_rate * cos_tilt * cos_cone  # per metre above the hub
+    spin = rotor_speed + roll_rate * cos_tilt  # the rotor's speed in space: relative to the nacelle plus its roll
     for b in range(rotor.n_blades):
         psi = state[AZIMUTH] + 2.0 * math.pi * b / rotor.n_blades
         s = math.sin(psi)
@@ -385,8 +389,9 @@ def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, 
                 u *= tower_shadow_factor(rotor, y, z_plane, rotor.cone_offset[i])
             wind_normal = (u * cos_tilt - w * sin_tilt) * cos_cone
             wind_tangential = -v * c - s * (u * sin_tilt + w * cos_tilt)
-            normal = wind_normal - normal_fa - rotor.flap_shape[0, i] * flap1_rate - rotor.flap_shape[1, i] * flap2_rate
-            tangential = rotor_speed * r + ss_velocity * c + rotor.edge_shape[i] * edge_rate - wind_tangential
+            normal = (wind_normal - normal_fa - normal_tilt * z_plane - rotor.flap_shape[0, i] * flap1_rate
+                      - rotor.flap_shape[1, i] * flap2_rate)  # fmt: skip
+            tangential = spin * r + ss_velocity * c + rotor.edge_shape[i] * edge_rate - wind_tangential
             k = _element_index(rotor, b, i)
             scratch[S_NORMAL, e] = normal
             scratch[S_WIND_NORMAL, e] = wind_normal

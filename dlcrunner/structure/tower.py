@@ -28,7 +28,8 @@ weight) give
 ``τ`` the shaft tilt, ``g S_x`` the weight's moment about the top (negative for an RNA whose
 centre of mass is upwind). All is stepped exactly for loads held over the step (zero-order
 hold). The rotor sees the hub's velocities in its relative wind (the top's translation plus
-its rotation times ``z_h``), so aerodynamic damping arises by itself.
+its rotation times ``z_h``) and each element the top's tilt and roll rates times its distance
+from the hub (:func:`tower_top_velocity`), so aerodynamic damping arises by itself.
 
 **Tower-top loads** (ElastoDyn's ``YawBr*p``, the RNA on the tower, in the frame that turns with
 the top) come from the RNA's equilibrium (d'Alembert), with the top's translation ``a`` and
@@ -289,9 +290,15 @@ def tower_top_rotation(state, tower):
 
 @njit(cache=True, inline="always")
 def tower_top_velocity(state, tower):
-    """Fore-aft and side-to-side velocities of the tower top [m/s] (downwind; towards −y), seen by the rotor."""
+    """The tower top's motion as the rotor sees it: ``(v_fa, v_ss, ω_y, ω_x)``.
+
+    The hub's fore-aft and side-to-side velocities [m/s] (downwind; towards −y): the top's
+    translation plus its rotation times the apex height ``z_h``; and the top's tilt and roll
+    rates [rad/s], which move each blade element by its distance from the hub.
+    """
     _, v_fa, _, v_ss = tower_top_motion(state, tower)
-    return v_fa, v_ss
+    _, w_y, _, w_x = tower_top_rotation(state, tower)
+    return v_fa + tower.shaft_height * w_y, v_ss + tower.shaft_height * w_x, w_y, w_x
 
 
 @njit(cache=True, inline="always")

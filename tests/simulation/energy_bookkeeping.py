@@ -43,6 +43,7 @@ from dlcrunner.structure.tower import (
     tower_dissipation_power,
     tower_energy,
     tower_top_motion,
+    tower_top_velocity,
 )
 
 THRUST, TILT, LATERAL, ROLL = range(4)
@@ -63,6 +64,8 @@ class Ledger:
     aero_tower: float  # aerodynamic thrust, tilt moment and lateral force on the tower modes
     aero_rotor_view: float  # Σ element force · element velocity as the rotor sees them, Σ P_n Δt
     aero_tower_rotation: float  # of aero_tower: the part through the tower-top slopes (rotation)
+    aero_rotor_view_rotation: float  # of aero_rotor_view: the hub's and elements' motion from the top's rotation
+    aero_rotor_view_roll: float  # of aero_rotor_view: the rotor's torque on the top's roll rate
     gravity_edges: float  # the weight on the edge modes
     gravity_rotor: float  # the edge-deflected blades' weight moment on the rotor speed
     generator: float  # generator torque on the generator speed (to electrical + generator loss)
@@ -252,9 +255,17 @@ def ledger(inputs, output, record) -> Ledger:
     v_fa, v_ss = motion[:, 1], motion[:, 3]
     rates = b.rates.copy()
     rates[..., EDGE] += d.q_c_rate[:, None]
+    seen = np.array([tower_top_velocity(s, tower) for s in r.tower])  # hub velocities, tilt and roll rates
+    hub_fa, hub_ss, tilt_rate, roll_rate = seen.T
+    translation_view = v_fa * rotor.cos_tilt * r.loads[:, LOAD_THRUST] - v_ss * r.loads[:, LOAD_LATERAL]
+    rotation_view = (
+        (hub_fa - v_fa) * rotor.cos_tilt * r.loads[:, LOAD_THRUST] - (hub_ss - v_ss) * r.loads[:, LOAD_LATERAL]
+        + tilt_rate * rotor.cos_tilt * rotor.cos_cone * r.loads[:, LOAD_TILT]
+    )  # fmt: skip
+    roll_view = roll_rate * rotor.cos_tilt * r.loads[:, LOAD_TORQUE]
     rotor_view = (
         r.loads[:, LOAD_TORQUE] * omega + np.sum(b.aero_forces * rates, axis=(1, 2))
-        + v_fa * rotor.cos_tilt * r.loads[:, LOAD_THRUST] - v_ss * r.loads[:, LOAD_LATERAL]
+        + translation_view + rotation_view + roll_view
     )  # fmt: skip
     coupling = blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth, (v_fa, v_ss), blades)
     potential = blade_gravity_potential(r.blades, d.q_c, r.azimuth, blades)
@@ -273,6 +284,8 @@ def ledger(inputs, output, record) -> Ledger:
         aero_tower=total(t.aero),
         aero_rotor_view=total(rotor_view) * dt,
         aero_tower_rotation=total(t.rotation),
+        aero_rotor_view_rotation=total(rotation_view) * dt,
+        aero_rotor_view_roll=total(roll_view) * dt,
         gravity_edges=total(d.edge_gravity) + float(b.gravity),
         gravity_rotor=total(d.rotor_gravity),
         generator=total(d.generator),

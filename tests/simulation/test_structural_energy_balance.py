@@ -15,8 +15,9 @@ Two statements, on a 100 s turbulent run of the NREL 5 MW at 11 m/s (Mann box, 1
   cross kinetic energy of blades and tower top included, up to (a) the error of the loads
   exchanged once per step and held over it, which vanishes with the step, and (b) three
   one-way couplings of the reduced model whose power is quantified here: the drivetrain does not
-  see the nacelle's roll rate, the rotor does not see the tower top's rotation, and the rotor
-  does not pay for the centrifugal stiffening of the blade modes.
+  see the nacelle's roll rate, the rotor sees the tower top's rotation at the hub and along each
+  element but not the apex's vertical motion, and the rotor does not pay for the centrifugal
+  stiffening of the blade modes.
 """
 
 import numpy as np
@@ -73,7 +74,8 @@ def test_every_room_balances_its_energy_to_rounding(gearbox, run_2dof):
         assert abs(book.residual(drop=(name,))) > 1e3 * tolerance, name
     # the structure really moved and dissipated; the rooms' damping power at the samples, integrated
     # by the trapezoid, is the integrators' exact dissipation to second order in the step
-    assert book.dissipation_tower > 1e4 and book.dissipation_blades > 1e4  # J over 100 s
+    # (J over 100 s; the tower's is smaller since the rotor sees the top's rotation: more aerodynamic damping)
+    assert book.dissipation_tower > 3e3 and book.dissipation_blades > 1e4
     for exact, sampled in zip((book.dissipation_tower, book.dissipation_blades), book.dissipation_sampled, strict=True):
         assert sampled == pytest.approx(exact, rel=3e-3)
 
@@ -85,8 +87,16 @@ def physical_residual(book):
 
 
 def one_way(book):
-    """The reduced model's one-way couplings [J]: missing tower-top rotation in the rotor − roll − centrifugal."""
-    return book.aero_tower_rotation - book.tower_from_roll - book.centrifugal
+    """The reduced model's one-way couplings [J].
+
+    What the tower's rotation receives from the rotor's loads beyond what the rotor sees of it (the
+    apex's vertical motion under the tilted thrust, the coned elements' tilt arm), the roll reaction's
+    work beyond the rotor's torque on the roll rate (the drivetrain does not see the nacelle's roll),
+    and the centrifugal stiffening the rotor does not pay for.
+    """
+    rotation = book.aero_tower_rotation - book.aero_rotor_view_rotation
+    roll = book.tower_from_roll - book.aero_rotor_view_roll
+    return rotation - roll - book.centrifugal
 
 
 @pytest.mark.slow
