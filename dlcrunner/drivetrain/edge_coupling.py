@@ -59,7 +59,8 @@ def couple_collective_edge(state_matrix, input_matrix, rotor_speed_index, edge: 
     Parameters
     ----------
     state_matrix, input_matrix : ndarray
-        ``A`` (n, n) and ``B`` (n, 2) of the uncoupled drivetrain [SI].
+        ``A`` (n, n) and ``B`` (n, k) of the uncoupled drivetrain [SI]; the first column of ``B``
+        is the aerodynamic torque on the rotor, the others any torques the model takes.
     rotor_speed_index : int
         Row of the rotor speed [-].
     edge : CollectiveEdge
@@ -68,13 +69,13 @@ def couple_collective_edge(state_matrix, input_matrix, rotor_speed_index, edge: 
     Returns
     -------
     state_matrix, input_matrix : ndarray
-        ``A'`` (n + 2, n + 2) and ``B'`` (n + 2, 3) [SI].
+        ``A'`` (n + 2, n + 2) and ``B'`` (n + 2, k + 1), ``Q_c`` the last input [SI].
     lss_row, lss_input_row : ndarray
-        LSS torque ``= lss_row · x' + lss_input_row · u'`` [N m per state unit], (n + 2,) and (3,).
+        LSS torque ``= lss_row · x' + lss_input_row · u'`` [N m per state unit], (n + 2,) and (k + 1,).
     """
     a = np.asarray(state_matrix, dtype=float)
     b = np.asarray(input_matrix, dtype=float)
-    n = a.shape[0]
+    n, k_inputs = a.shape[0], b.shape[1]
     rho = rotor_speed_index
     inertia = 1.0 / b[rho, 0]  # the aerodynamic torque enters the rotor row as 1/J
     m, c, k, s = edge.modal_mass, edge.damping, edge.stiffness, edge.participation
@@ -84,21 +85,21 @@ def couple_collective_edge(state_matrix, input_matrix, rotor_speed_index, edge: 
         raise ValueError(f"rotor inertia {inertia:g} kg m^2 is smaller than its blades' edge participation")
     tau_x, tau_u = inertia * a[rho], inertia * b[rho]
     a_new = np.zeros((n + 2, n + 2))
-    b_new = np.zeros((n + 2, 3))
+    b_new = np.zeros((n + 2, k_inputs + 1))
     a_new[:n, :n] = a
-    b_new[:n, :2] = b
+    b_new[:n, :k_inputs] = b
     q, rate = n, n + 1
     a_new[rho, :n] = m * tau_x / determinant
     a_new[rho, q] = coupling * k / determinant
     a_new[rho, rate] = coupling * c / determinant
-    b_new[rho, :2] = m * tau_u / determinant
-    b_new[rho, 2] = -coupling / determinant
+    b_new[rho, :k_inputs] = m * tau_u / determinant
+    b_new[rho, k_inputs] = -coupling / determinant
     a_new[q, rate] = 1.0
     a_new[rate, :n] = -s * tau_x / determinant
     a_new[rate, q] = -inertia * k / determinant
     a_new[rate, rate] = -inertia * c / determinant
-    b_new[rate, :2] = -s * tau_u / determinant
-    b_new[rate, 2] = inertia / determinant
+    b_new[rate, :k_inputs] = -s * tau_u / determinant
+    b_new[rate, k_inputs] = inertia / determinant
     for i in range(n):  # a speed tied to the rotor's (the rigid model's generator) stays tied with the edge
         ratio = b[i, 0] / b[rho, 0]
         if i != rho and ratio != 0.0 and np.allclose(a[i], ratio * a[rho]) and np.allclose(b[i], ratio * b[rho]):

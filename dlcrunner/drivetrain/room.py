@@ -30,7 +30,9 @@ from dlcrunner.drivetrain.parameters import DrivetrainParameters
 from dlcrunner.numerics import step_linear_inputs, zero_order_hold
 
 __all__ = [
+    "INPUT_NAMES",
     "angular_momentum_row",
+    "roll_acceleration_column",
     "DrivetrainModel",
     "collective_edge_of",
     "drivetrain_initial_state",
@@ -45,6 +47,11 @@ __all__ = [
     "write_drivetrain_channels",
 ]
 
+AERO_INPUT, GENERATOR_INPUT, EDGE_INPUT, ROLL_INPUT = range(4)
+INPUT_NAMES = ("rotor_torque", "generator_torque", "collective_edge_force", "nacelle_roll_acceleration")
+"""The kernel's drivetrain inputs ``u``: the rotor's torque about the shaft [N m], the generator torque [N m]
+(HSS), the collective edge modal force [N] and the nacelle's roll acceleration about the shaft [rad/s^2]."""
+
 OVERSPEED_FACTOR = 3.0
 """A rotor faster than this times its rated speed has diverged [-]."""
 REVERSE_FACTOR = 0.05
@@ -54,16 +61,19 @@ REVERSE_FACTOR = 0.05
 class DrivetrainModel(NamedTuple):
     """A linear torsional drivetrain discretised for one mechanical step."""
 
+    state_matrix: np.ndarray  # [1/s …] the continuous A, (n, n)
+    input_matrix: np.ndarray  # [state unit / (s input unit)] the continuous B, (n, 4)
     transition: np.ndarray  # [-] Φ, (n, n)
-    input_gain: np.ndarray  # [state unit / N m] Γ, (n, 3)
+    input_gain: np.ndarray  # [state unit / input unit] Γ, (n, 4): inputs u of INPUT_NAMES
     rotor_speed_index: int  # index of the rotor speed [rad/s] in the state
     generator_speed_index: int  # index of the generator speed [rad/s] in the state
     lss_torque_row: np.ndarray  # [N m / state unit] LSS torque = row · x + input_row · u, (n,)
-    lss_torque_input_row: np.ndarray  # [-] (3,)
+    lss_torque_input_row: np.ndarray  # [-] (4,)
     rated_rotor_speed: float  # [rad/s] for the divergence bounds
     gear_ratio: float  # [-] N
     momentum_rate_row: np.ndarray  # [N m per state unit] ḣ = row · x + input_row · u, h the angular momentum (n,)
-    momentum_rate_input_row: np.ndarray  # [-] (3,)
+    momentum_rate_input_row: np.ndarray  # [-] (4,), none from the roll acceleration
+    added_roll_inertia: float  # [kg m^2] the drivetrain's share of the nacelle's roll inertia (rigid gearing)
     n_mechanical: int  # [-] states of the drivetrain model proper (then q_c, q̇_c with flexible blades)
     edge_index: int  # [-] index of q_c (-1: rigid blades)
 
@@ -107,19 +117,33 @@ def drivetrain_model(turbine, case, time_step: float, edge=None) -> tuple[Drivet
     """
     model = build_drivetrain(case.gearbox, drivetrain_parameters(turbine))
     n = model.state_matrix.shape[0]
+    rho = model.rotor_speed_index
+    roll = roll_acceleration_column(model)
+    rotor_inertia = (1.0 - model.lss_torque_input_row[0]) / model.input_matrix[rho, 0]  # T_lss = T_a − J Ω̇ (rigid)
     if edge is None:
         state_matrix = model.state_matrix
-        input_matrix = np.column_stack([model.input_matrix, np.zeros(n)])
+        input_matrix = np.column_stack([model.input_matrix, np.zeros(n), roll])
         lss_row = model.lss_torque_row
-        lss_input_row = np.append(model.lss_torque_input_row, 0.0)
-    else:
-        state_matrix, input_matrix, lss_row, lss_input_row = couple_collective_edge(
-            model.state_matrix, model.input_matrix, model.rotor_speed_index, edge
+        lss_input_row = np.append(model.lss_torque_input_row, [0.0, -rotor_inertia * (roll[rho] + 1.0)])
+    else:  # the couple's inputs [aero, generator, roll, Q_c] reordered to the kernel's [aero, generator, Q_c, roll]
+        state_matrix, coupled, lss_row, lss_coupled = couple_collective_edge(
+            model.state_matrix, np.column_stack([model.input_matrix, roll]), rho, edge
         )
+        input_matrix = coupled[:, [0, 1, 3, 2]]
+        lss_input_row = lss_coupled[[0, 1, 3, 2]]
+        # the edge mode's own d'Alembert force −S α per blade, and the rotor's −J α in the LSS torque
+        input_matrix[:, ROLL_INPUT] -= edge.participation * input_matrix[:, EDGE_INPUT]
+        lss_input_row[ROLL_INPUT] -= edge.participation * lss_input_row[EDGE_INPUT] + rotor_inertia
     transition, input_gain = zero_order_hold(state_matrix, input_matrix, time_step)
     momentum = angular_momentum_row(model, state_matrix.shape[0], edge)
+    momentum_inputs = momentum @ input_matrix
+    # the nacelle's roll inertia that the drivetrain adds at once: Σ J_i less what turns with the roll
+    added_roll_inertia = sum(inertia.inertia for inertia in model.inertias) + momentum_inputs[ROLL_INPUT]
+    momentum_inputs[ROLL_INPUT] = 0.0  # that part is in the tower's mass matrix (nacelle_roll_moment)
     rated_generator_speed = turbine.control.rated_generator_speed * (math.pi / 30.0)  # rpm to rad/s
     record = DrivetrainModel(
+        state_matrix=np.ascontiguousarray(state_matrix, dtype=np.float64),
+        input_matrix=np.ascontiguousarray(input_matrix, dtype=np.float64),
         transition=np.ascontiguousarray(transition),
         input_gain=np.ascontiguousarray(input_gain),
         rotor_speed_index=int(model.rotor_speed_index),
@@ -129,7 +153,8 @@ def drivetrain_model(turbine, case, time_step: float, edge=None) -> tuple[Drivet
         rated_rotor_speed=rated_generator_speed / turbine.drivetrain.gear_ratio,
         gear_ratio=float(turbine.drivetrain.gear_ratio),
         momentum_rate_row=np.ascontiguousarray(momentum @ state_matrix),
-        momentum_rate_input_row=np.ascontiguousarray(momentum @ input_matrix),
+        momentum_rate_input_row=np.ascontiguousarray(momentum_inputs),
+        added_roll_inertia=float(max(added_roll_inertia, 0.0)),
         n_mechanical=n,
         edge_index=-1 if edge is None else n,
     )
@@ -178,6 +203,30 @@ def lss_torque(state, inputs, drive):
     return torque
 
 
+def roll_acceleration_column(model: LinearDrivetrain) -> np.ndarray:
+    """Input column of the nacelle's roll acceleration ``α`` for the model's relative states [per rad/s^2].
+
+    Notes
+    -----
+    The states are speeds relative to the nacelle; each body turns in space at its speed plus the
+    nacelle's roll rate, so a roll acceleration puts the d'Alembert torque ``−J_i α`` on each
+    body ``i`` (own shaft). On the rotor and the generator that is ``−J α`` times their torque
+    columns (the generator's is a braking torque: ``+J_g α``); an intermediate stage's speed row
+    takes torques only through its shafts, so its unit torque is ``e_i / J_i``. A rigid gearing
+    thus turns the drivetrain against the roll with ``(J_0 + N J_g)/(J_0 + N² J_g)``.
+    """
+    column = np.zeros(model.state_count)
+    last = len(model.inertias) - 1
+    for index, inertia in enumerate(model.inertias):
+        if index == 0:
+            column -= inertia.inertia * model.input_matrix[:, 0]
+        elif index == last:
+            column += inertia.inertia * model.input_matrix[:, 1]
+        else:
+            column[inertia.speed_index] -= 1.0
+    return column
+
+
 def angular_momentum_row(model: LinearDrivetrain, n_states: int, edge=None) -> np.ndarray:
     """Row ``L`` of the drivetrain's angular momentum about the shaft relative to the nacelle, ``h = L · x`` [N m s].
 
@@ -217,9 +266,10 @@ def nacelle_roll_moment(state, inputs, drive):
     ----------
     state : ndarray
         Drivetrain state [rad/s, rad, m, m/s].
-    inputs : ndarray, shape (3,)
-        The step's inputs: the rotor's torque about the shaft (aerodynamic plus the deflected
-        blades' weight) [N m], the generator torque [N m] (HSS), the collective edge force [N].
+    inputs : ndarray, shape (4,)
+        The step's inputs (:data:`INPUT_NAMES`): the rotor's torque about the shaft (aerodynamic
+        plus the deflected blades' weight) [N m], the generator torque [N m] (HSS), the collective
+        edge force [N], the nacelle's roll acceleration [rad/s^2].
 
     Notes
     -----
@@ -229,6 +279,10 @@ def nacelle_roll_moment(state, inputs, drive):
     bearings, the gearbox housing and the generator stator pass to the nacelle. In steady
     rotation it is ``N T_em`` (the generator torque's reaction); while the generator accelerates
     the geared inertias add ``N (N − 1) J_g ω̇_r`` and the like.
+    The nacelle's roll acceleration ``α`` turns the bodies in space; what it costs at once,
+    ``(Σ J_i + L b_α) α`` (``added_roll_inertia``: zero for a chain of shafts, the geared generator's
+    for ``rigid``), is left out here and carried by the tower's roll inertia instead, so the
+    exchange between the rooms stays explicit.
     """
     rate = 0.0
     for i in range(state.shape[0]):

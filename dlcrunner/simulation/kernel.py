@@ -16,7 +16,8 @@ at the start of the step, as in the study's co-simulation, Sec. II). For every t
 4. outputs of the turbulent instance at the start of the step, each room writing its channels;
 5. **drivetrain** (:mod:`dlcrunner.drivetrain.room`): exact zero-order-hold step with
    ``u = [aerodynamic torque + the edge-deflected blades' weight moment, generator torque,
-   collective edge force]``;
+   collective edge force, the nacelle's roll acceleration]`` (its speeds are relative to the
+   nacelle, which the tower top's roll turns in space);
 6. **tower** (:mod:`dlcrunner.structure.tower`): exact step of its fore-aft and side-to-side
    modes, with the rotor-nacelle assembly as a rigid body on top, under the rotor's thrust,
    tilt moment and lateral force, the weight and the drivetrain's roll reaction (the
@@ -93,7 +94,7 @@ no reassociation, no approximate functions (about 12 % faster for the per-blade 
 class Workspace(NamedTuple):
     """Work arrays of the time loop, allocated once per run."""
 
-    inputs: np.ndarray  # [N m], [N] drivetrain inputs of each instance, (n_instances, 3)
+    inputs: np.ndarray  # drivetrain inputs of each instance (drivetrain.room.INPUT_NAMES), (n_instances, 4)
     turbine_power: np.ndarray  # [W] electrical power of each instance at the step start
     drivetrain: np.ndarray  # scratch of the drivetrain state's size
     tower: np.ndarray  # scratch of the tower state's size
@@ -168,7 +169,7 @@ def _allocate(models, state, settings, channels, recording):
     n_tower_modes = state.tower.shape[1] // 2
     width = record_width(state.drivetrain.shape[1], state.tower.shape[1], state.blades.shape[1], models.rotor.n_loads)
     work = Workspace(
-        inputs=np.zeros((n_instances, 3)),
+        inputs=np.zeros((n_instances, 4)),
         turbine_power=np.zeros(n_instances),
         drivetrain=np.empty(state.drivetrain.shape[1]),
         tower=np.empty(state.tower.shape[1]),
@@ -267,9 +268,11 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             u[1] = step_generator(generator_state[k], demand, generator_speed, deviation, generator)
             u[2] = collective_edge_force(loads, azimuth, blades)
             roll_moment = nacelle_roll_moment(x, u, drivetrain)
-            hub_acceleration = tower_top_acceleration(
+            top_fa, top_ss, top_roll = tower_top_acceleration(
                 tower_state[k], thrust, tilt, lateral, roll_moment, tower, tower_forces
             )
+            hub_acceleration = (top_fa, top_ss)
+            u[3] = top_roll * tower.shaft_cos  # the nacelle's roll about the shaft turns the drivetrain in space
 
             if k == 0 and write:
                 row = output[sample]

@@ -20,7 +20,7 @@ __all__ = ["RecordLayout", "record_layout", "record_step", "record_width"]
 HUB_LOADS = 4  # thrust [N], tilt moment [N m], lateral force [N], roll moment [N m] on the tower
 HUB_ACCELERATION = 2  # tower-top fore-aft, side-to-side [m/s^2] the blades see
 ACCELERATIONS = 2  # rotor [rad/s^2] and collective edge [m/s^2] over the last step
-DRIVE_INPUTS = 3  # the drivetrain's inputs u: aerodynamic torque, generator torque [N m], edge force [N]
+DRIVE_INPUTS = 4  # the drivetrain's inputs u (drivetrain.room.INPUT_NAMES)
 
 
 class RecordLayout(NamedTuple):

@@ -79,7 +79,7 @@ def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
     drivetrain, linear_drivetrain = drivetrain_model(turbine, case, dt, edge)
     generator = generator_model(turbine, case, dt)
     grid = grid_model(turbine, case, dt)
-    tower = tower_model(turbine, case, dt)
+    tower = tower_model(turbine, case, dt, drivetrain.added_roll_inertia)
     generator_speed = point.rotor_speed * turbine.drivetrain.gear_ratio
     generator_state = generator_initial_state(generator, point.generator_torque, generator_speed)
     plant = plant_model(turbine, electrical_power(generator_state, generator_speed, generator))

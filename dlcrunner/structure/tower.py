@@ -179,8 +179,14 @@ def modal_state_space(mass_inverse, stiffness_matrix, damping):
     return state_matrix, input_matrix
 
 
-def tower_model(turbine, case, time_step: float, n_modes: int = N_MODES_PER_DIRECTION) -> TowerModel:
-    """The first ``n_modes`` fore-aft and side-to-side modes of ``turbine.tower`` for ``time_step`` [s]."""
+def tower_model(turbine, case, time_step: float, added_roll_inertia: float = 0.0,
+                n_modes: int = N_MODES_PER_DIRECTION) -> TowerModel:  # fmt: skip
+    """The first ``n_modes`` fore-aft and side-to-side modes of ``turbine.tower`` for ``time_step`` [s].
+
+    ``added_roll_inertia`` [kg m^2] is the drivetrain's share of the nacelle's roll inertia about the
+    shaft (:func:`dlcrunner.drivetrain.room.nacelle_roll_moment`; a rigid gearing's), added to the
+    rotor-nacelle assembly's roll inertia about the top's x axis.
+    """
     tower = turbine.tower
     modes, direction = [], []
     for code, stiffness in ((FORE_AFT, tower.fore_aft_stiffness), (SIDE_SIDE, tower.side_side_stiffness)):
@@ -193,6 +199,7 @@ def tower_model(turbine, case, time_step: float, n_modes: int = N_MODES_PER_DIRE
     body = rotor_nacelle_body(turbine)
     if turbine.blade.flexible and turbine.rotor.model == "bem":  # the flap modes carry the blades' own tilt inertia
         body = body._replace(tilt_inertia=body.tilt_inertia - body.blade_tilt_inertia)
+    body = body._replace(roll_inertia=body.roll_inertia + added_roll_inertia * math.cos(body.shaft_tilt) ** 2)
     slope = np.array([m.top_slope for m in modes])
     mass = np.array([m.modal_mass for m in modes])
     stiffness = np.array([m.modal_stiffness for m in modes])
@@ -323,17 +330,22 @@ def _modal_acceleration(j, forces, tower):
 
 @njit(cache=True, inline="always")
 def tower_top_acceleration(state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces):
-    """Tower-top fore-aft and side-to-side accelerations [m/s^2] under the hub loads; ``forces`` is scratch."""
+    """Tower-top accelerations under the hub loads: ``(a_fa, a_ss, α_x)`` [m/s^2, m/s^2, rad/s^2].
+
+    The fore-aft and side-to-side translations and the roll (about x, positive with the roll
+    moment); ``forces`` is scratch.
+    """
     generalised_forces(tower, thrust, tilt_moment, lateral_force, roll_moment, forces)
     _residual_forces(state, forces, tower)
-    fa = ss = 0.0
+    fa = ss = roll = 0.0
     for j in range(forces.shape[0]):
         modal = _modal_acceleration(j, forces, tower)
         if tower.direction[j] == FORE_AFT:
             fa += tower.top_shape[j] * modal
         else:
             ss += tower.top_shape[j] * modal
-    return fa, ss
+            roll += tower.top_slope[j] * modal
+    return fa, ss, roll
 
 
 @njit(cache=True, inline="always")
@@ -404,7 +416,7 @@ def write_tower_channels(row, channels, state, thrust, tilt_moment, lateral_forc
     ``forces`` is scratch of the number of modes.
     """
     x_fa, _, x_ss, _ = tower_top_motion(state, tower)
-    a_fa, a_ss = tower_top_acceleration(state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces)
+    a_fa, a_ss, _ = tower_top_acceleration(state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces)
     loads = tower_top_loads(state, thrust, tilt_moment, lateral_force, roll_moment, tower, forces)
     row[channels.tower_top_fa_displacement] = x_fa
     row[channels.tower_top_ss_displacement] = x_ss

@@ -25,7 +25,8 @@ from dlcrunner.aero.blade_rotor import (
     blade_load_index,
 )
 from dlcrunner.channels import CHANNEL_LAYOUT
-from dlcrunner.drivetrain.edge_coupling import collective_edge_energy, couple_collective_edge
+from dlcrunner.drivetrain.edge_coupling import collective_edge_energy
+from dlcrunner.drivetrain.room import ROLL_INPUT, angular_momentum_row
 from dlcrunner.simulation.recording import record_layout
 from dlcrunner.simulation.run import run_kernel_recording
 from dlcrunner.structure.blades import (
@@ -50,7 +51,7 @@ THRUST, TILT, LATERAL, ROLL = range(4)
 EDGE = 2
 STEPS = slice(1, -1)  # per-step arrays of the ZOH rooms: steps n = 1 … N − 2
 INTERNAL = ("gravity_edges", "gravity_rotor", "tower_from_blade_inertia", "blades_from_tower_motion",
-            "tower_from_roll", "centrifugal")  # fmt: skip
+            "tower_from_roll", "drivetrain_from_roll", "centrifugal")  # fmt: skip
 """The exchanges inside the turbine: each is work one room receives that no other room's loads account for."""
 
 
@@ -82,7 +83,9 @@ class Ledger:
     tower_from_blade_inertia: float  # the blades' modal inertia on the hub, on the tower modes
     blades_from_tower_motion: float  # the tower top's acceleration on the blade modes
     kinetic_coupling: float  # Δ cross kinetic energy blades × tower top
-    tower_from_roll: float  # the drivetrain's roll reaction N T_em on the tower modes
+    tower_from_roll: float  # the drivetrain's roll reaction on the tower modes
+    drivetrain_from_roll: float  # the nacelle's roll acceleration on the drivetrain (d'Alembert, relative speeds)
+    roll_kinetic_coupling: float  # Δ kinetic energy of the drivetrain in space beyond its relative one (the roll)
     centrifugal: float  # work of the blades' stiffness changing with the rotor speed
     room_residuals: tuple  # (drivetrain, tower, blades) ΔE − Σ works + D, each [J]
     transition_error: float  # largest |x_{n+1} − Φ x_n − Γ u_n| of drivetrain and tower [state units]
@@ -129,11 +132,10 @@ def _drivetrain_terms(inputs, r, dt):
     weight = np.zeros((x.shape[1], x.shape[1]))
     weight[:n_mech, :n_mech] = linear.dissipation_matrix
     zeros = np.zeros(x.shape[0])
-    if edge is None:
-        a, b = linear.state_matrix, np.column_stack([linear.input_matrix, np.zeros(n_mech)])
-    else:
-        a, b, _, _ = couple_collective_edge(linear.state_matrix, linear.input_matrix, rho, edge)
+    a, b = drive.state_matrix, drive.input_matrix  # the room's own continuous model (roll input included)
+    if edge is not None:
         weight[drive.edge_index + 1, drive.edge_index + 1] = edge.n_blades * edge.damping
+    momentum = angular_momentum_row(linear, x.shape[1], edge)
     integral, quadratic = zoh_step_integrals(a, b, dt, weight)
     z = np.concatenate([x, u], axis=1)
     x_integral = z @ integral.T
@@ -142,6 +144,9 @@ def _drivetrain_terms(inputs, r, dt):
         torque=loads[:, LOAD_TORQUE] * x_integral[:, rho],
         rotor_gravity=(u[:, 0] - loads[:, LOAD_TORQUE]) * x_integral[:, rho],  # the deflected edges' weight
         generator=u[:, 1] * x_integral[:, gen],
+        # the nacelle's roll turns every body in space: d'Alembert torques −J_i α (−S α on each edge mode)
+        roll=-u[:, ROLL_INPUT] * (x_integral @ momentum),
+        momentum=x @ momentum,
         dissipation=np.einsum("ni,ij,nj->n", z, quadratic, z),
         edge_aero=zeros,
         edge_gravity=zeros,
@@ -157,7 +162,7 @@ def _drivetrain_terms(inputs, r, dt):
         t.q_c, t.q_c_rate = x[:, drive.edge_index], x[:, drive.edge_index + 1]
         energy = energy + collective_edge_energy(t.q_c, t.q_c_rate, x[:, rho], edge)
     t.energy = energy
-    works = t.torque + t.rotor_gravity + t.edge_aero + t.edge_gravity - t.generator - t.dissipation
+    works = t.torque + t.rotor_gravity + t.edge_aero + t.edge_gravity + t.roll - t.generator - t.dissipation
     t.residual = (energy[-1] - energy[1]) - np.sum(works[STEPS])
     return t
 
@@ -267,6 +272,12 @@ def ledger(inputs, output, record) -> Ledger:
         r.loads[:, LOAD_TORQUE] * omega + np.sum(b.aero_forces * rates, axis=(1, 2))
         + translation_view + rotation_view + roll_view
     )  # fmt: skip
+    # the drivetrain's kinetic energy in space beyond its relative one: h ω + ½ (Σ J − added) ω², ω = ω_x cos τ
+    # (the rigid gearing's added roll inertia is in the tower's mass matrix already)
+    spin_inertia = sum(j.inertia for j in inputs.drivetrain_model.inertias)
+    spin_inertia -= inputs.models.drivetrain.added_roll_inertia
+    roll = roll_rate * tower.shaft_cos
+    roll_coupling = roll * d.momentum + 0.5 * spin_inertia * roll**2
     coupling = blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth, (v_fa, v_ss), blades)
     potential = blade_gravity_potential(r.blades, d.q_c, r.azimuth, blades)
     sampled = (
@@ -303,6 +314,8 @@ def ledger(inputs, output, record) -> Ledger:
         blades_from_tower_motion=float(b.base),
         kinetic_coupling=float(coupling[-1] - coupling[1]),
         tower_from_roll=total(t.roll),
+        drivetrain_from_roll=total(d.roll),
+        roll_kinetic_coupling=float(roll_coupling[-1] - roll_coupling[1]),
         centrifugal=float(b.centrifugal),
         room_residuals=(float(d.residual), float(t.residual), float(b.residual)),
         transition_error=float(max(d.transition_error, t.transition_error)),

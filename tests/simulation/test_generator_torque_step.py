@@ -70,9 +70,39 @@ def rigid_rna_frequencies(turbine):
     )
 
 
+def coupled_roll_frequencies(turbine):
+    """Frequencies [Hz] of the side-to-side tower modes coupled with the 2-DOF drivetrain through the nacelle's roll.
+
+    An independent linear model: Lagrange's equations of the tower's two modes (the room's M and K) and
+    the rotor and generator angles relative to the nacelle, whose bodies turn in space at their own speed
+    plus the roll rate ``cos τ Σ φ_j' q̇_j``; the generator free (the torque law is slow beside these modes).
+    """
+    tower = tower_model(turbine, None, turbine.solver.time_step)
+    chosen = tower.direction == SIDE_SIDE
+    block = np.ix_(chosen, chosen)
+    model = build_drivetrain("2dof", drivetrain_parameters(turbine))
+    rotor, generator = model.inertias
+    (shaft,) = model.springs
+    slope = tower.top_slope[chosen] * np.cos(np.radians(turbine.rotor.shaft_tilt))
+    spin = np.array([rotor.inertia, generator.inertia])
+    mass = np.zeros((4, 4))
+    mass[:2, :2] = tower.mass_matrix[block] + spin.sum() * np.outer(slope, slope)
+    mass[:2, 2:] = np.outer(slope, spin)
+    mass[2:, :2] = mass[:2, 2:].T
+    mass[2:, 2:] = np.diag(spin)
+    stiffness = np.zeros((4, 4))
+    stiffness[:2, :2] = tower.stiffness_matrix[block]
+    twist = np.array([shaft.upstream_factor, -shaft.downstream_factor])  # twist = a θ_r − b θ_g
+    stiffness[2:, 2:] = shaft.stiffness * np.outer(twist, twist)
+    values = scipy.linalg.eigh(stiffness, mass, eigvals_only=True)
+    return np.sqrt(np.clip(values, 0.0, None))[1:] / (2.0 * np.pi)  # the free rotation left out
+
+
 def test_the_tower_base_rings_at_the_side_to_side_modes_about_the_new_mean(torque_step):
     turbine, c, i = torque_step
     first, second = rigid_rna_frequencies(turbine)
+    coupled = coupled_roll_frequencies(turbine)
+    assert coupled[0] == pytest.approx(first, rel=2e-3)  # the 1st mode hardly rolls the nacelle
     t, base, top = c["time"], c["tower_base_ss_moment"], c["tower_top_side_moment"]
     after = t > EVENT_TIME + 0.5
     ringing = (base - top)[after]  # the base moment less the quasi-static top moment
@@ -80,9 +110,11 @@ def test_the_tower_base_rings_at_the_side_to_side_modes_about_the_new_mean(torqu
     n = 16 * ringing.size
     spectrum = np.abs(np.fft.rfft(ringing * np.hanning(ringing.size), n=n))
     frequency = np.fft.rfftfreq(n, t[1] - t[0])
-    for mode, (low, high) in ((first, (0.5, 1.5)), (second, (0.7, 1.3))):
+    # the 1st mode, the drivetrain's torsion rolling the nacelle, and the 2nd mode (stiffened by the shaft)
+    for mode, (low, high) in ((coupled[0], (0.5, 1.5)), (coupled[1], (0.9, 1.1)), (coupled[2], (0.9, 1.1))):
         band = (frequency > low * mode) & (frequency < high * mode)
         assert frequency[band][np.argmax(spectrum[band])] == pytest.approx(mode, rel=0.01)
+    assert coupled[2] > 1.02 * second  # without the roll feedback the 2nd mode rang at the uncoupled frequency
     window = (t > EVENT_TIME + 2.5) & (t < EVENT_TIME + 2.5 + 2.0 / first)  # two 1st-mode periods
     shift_base = base[window].mean() - base[i - 1]
     shift_top = top[window].mean() - top[i - 1]

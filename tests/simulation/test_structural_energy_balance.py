@@ -82,7 +82,8 @@ def test_every_room_balances_its_energy_to_rounding(gearbox, run_2dof):
 
 def physical_residual(book):
     """Air's work on the moving structure − (generator + dissipation + Δ(kinetic + strain + gravity)) [J]."""
-    stored = book.stored + book.kinetic_coupling + book.gravity_potential - book.gravity_tower
+    coupling = book.kinetic_coupling + book.roll_kinetic_coupling
+    stored = book.stored + coupling + book.gravity_potential - book.gravity_tower
     return book.aero_rotor_view - (book.generator + book.dissipation + stored)
 
 
@@ -95,7 +96,7 @@ def one_way(book):
     and the centrifugal stiffening the rotor does not pay for.
     """
     rotation = book.aero_tower_rotation - book.aero_rotor_view_rotation
-    roll = book.tower_from_roll - book.aero_rotor_view_roll
+    roll = book.tower_from_roll + book.drivetrain_from_roll + book.roll_kinetic_coupling - book.aero_rotor_view_roll
     return rotation - roll - book.centrifugal
 
 
