@@ -16,11 +16,14 @@ at the start of the step, as in the study's co-simulation, Sec. II). For every t
 4. outputs of the turbulent instance at the start of the step, each room writing its channels;
 5. **drivetrain** (:mod:`dlcrunner.drivetrain.room`): exact zero-order-hold step with
    ``u = [aerodynamic torque + the edge-deflected blades' weight moment, generator torque,
-   collective edge force]``;
+   collective edge force, the nacelle's roll acceleration]`` (its speeds are relative to the
+   nacelle, which the tower top's roll turns in space);
 6. **tower** (:mod:`dlcrunner.structure.tower`): exact step of its fore-aft and side-to-side
-   modes under the rotor's thrust, tilt moment and lateral force and the drivetrain's roll
-   moment; its top velocities enter the rotor's relative wind at the next step (aerodynamic
-   damping);
+   modes, with the rotor-nacelle assembly as a rigid body on top, under the rotor's thrust,
+   tilt moment and lateral force, the weight and the drivetrain's roll reaction (the
+   angular-momentum balance of everything turning relative to the nacelle,
+   :func:`dlcrunner.drivetrain.room.nacelle_roll_moment`); its top velocities enter the rotor's
+   relative wind at the next step (aerodynamic damping);
 7. **blades** (:mod:`dlcrunner.structure.blades`): their modes under the rotor's loads;
 8. the new pitch and azimuth take effect; the rooms' divergence checks.
 
@@ -59,7 +62,6 @@ from dlcrunner.drivetrain.room import (
 from dlcrunner.generator import (
     electrical_power,
     generator_status,
-    generator_torque_of,
     step_generator,
     write_generator_channels,
 )
@@ -92,7 +94,7 @@ no reassociation, no approximate functions (about 12 % faster for the per-blade 
 class Workspace(NamedTuple):
     """Work arrays of the time loop, allocated once per run."""
 
-    inputs: np.ndarray  # [N m], [N] drivetrain inputs of each instance, (n_instances, 3)
+    inputs: np.ndarray  # drivetrain inputs of each instance (drivetrain.room.INPUT_NAMES), (n_instances, 4)
     turbine_power: np.ndarray  # [W] electrical power of each instance at the step start
     drivetrain: np.ndarray  # scratch of the drivetrain state's size
     tower: np.ndarray  # scratch of the tower state's size
@@ -167,7 +169,7 @@ def _allocate(models, state, settings, channels, recording):
     n_tower_modes = state.tower.shape[1] // 2
     width = record_width(state.drivetrain.shape[1], state.tower.shape[1], state.blades.shape[1], models.rotor.n_loads)
     work = Workspace(
-        inputs=np.zeros((n_instances, 3)),
+        inputs=np.zeros((n_instances, 4)),
         turbine_power=np.zeros(n_instances),
         drivetrain=np.empty(state.drivetrain.shape[1]),
         tower=np.empty(state.tower.shape[1]),
@@ -260,16 +262,17 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                 control,
                 scratch_filter,
             )
-            torque = generator_torque_of(generator_state[k])
             turbine_power[k] = electrical_power(generator_state[k], generator_speed, generator)
             u = inputs[k]
             u[0] = loads[LOAD_TORQUE] + edge_gravity_torque(blade_state[k], edge_deflection, azimuth, blades)
             u[1] = step_generator(generator_state[k], demand, generator_speed, deviation, generator)
             u[2] = collective_edge_force(loads, azimuth, blades)
-            roll_moment = nacelle_roll_moment(u[1], drivetrain)
-            hub_acceleration = tower_top_acceleration(
+            roll_moment = nacelle_roll_moment(x, u, drivetrain)
+            top_fa, top_ss, top_roll = tower_top_acceleration(
                 tower_state[k], thrust, tilt, lateral, roll_moment, tower, tower_forces
             )
+            hub_acceleration = (top_fa, top_ss)
+            u[3] = top_roll * tower.shaft_cos  # the nacelle's roll about the shaft turns the drivetrain in space
 
             if k == 0 and write:
                 row = output[sample]
@@ -278,8 +281,8 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                 write_control_channels(row, channels, control_state[k], support_torque)
                 write_generator_channels(row, channels, generator_state[k], turbine_power[k])
                 write_drivetrain_channels(row, channels, x, u, drivetrain)
-                roll = nacelle_roll_moment(torque, drivetrain)
-                write_tower_channels(row, channels, tower_state[k], thrust, tilt, lateral, roll, tower, tower_forces)
+                write_tower_channels(row, channels, tower_state[k], thrust, tilt, lateral, roll_moment, tower,
+                                     tower_forces)  # fmt: skip
                 write_blade_channels(
                     row,
                     channels,

@@ -25,7 +25,8 @@ from dlcrunner.aero.blade_rotor import (
     blade_load_index,
 )
 from dlcrunner.channels import CHANNEL_LAYOUT
-from dlcrunner.drivetrain.edge_coupling import collective_edge_energy, couple_collective_edge
+from dlcrunner.drivetrain.edge_coupling import collective_edge_energy
+from dlcrunner.drivetrain.room import ROLL_INPUT, angular_momentum_row
 from dlcrunner.simulation.recording import record_layout
 from dlcrunner.simulation.run import run_kernel_recording
 from dlcrunner.structure.blades import (
@@ -43,13 +44,14 @@ from dlcrunner.structure.tower import (
     tower_dissipation_power,
     tower_energy,
     tower_top_motion,
+    tower_top_velocity,
 )
 
 THRUST, TILT, LATERAL, ROLL = range(4)
 EDGE = 2
 STEPS = slice(1, -1)  # per-step arrays of the ZOH rooms: steps n = 1 … N − 2
 INTERNAL = ("gravity_edges", "gravity_rotor", "tower_from_blade_inertia", "blades_from_tower_motion",
-            "tower_from_roll", "centrifugal")  # fmt: skip
+            "tower_from_roll", "drivetrain_from_roll", "centrifugal")  # fmt: skip
 """The exchanges inside the turbine: each is work one room receives that no other room's loads account for."""
 
 
@@ -63,6 +65,8 @@ class Ledger:
     aero_tower: float  # aerodynamic thrust, tilt moment and lateral force on the tower modes
     aero_rotor_view: float  # Σ element force · element velocity as the rotor sees them, Σ P_n Δt
     aero_tower_rotation: float  # of aero_tower: the part through the tower-top slopes (rotation)
+    aero_rotor_view_rotation: float  # of aero_rotor_view: the hub's and elements' motion from the top's rotation
+    aero_rotor_view_roll: float  # of aero_rotor_view: the rotor's torque on the top's roll rate
     gravity_edges: float  # the weight on the edge modes
     gravity_rotor: float  # the edge-deflected blades' weight moment on the rotor speed
     generator: float  # generator torque on the generator speed (to electrical + generator loss)
@@ -75,10 +79,13 @@ class Ledger:
     stored_tower: float
     stored_blades: float
     gravity_potential: float  # Δ of the edges' weight potential
+    gravity_tower: float  # the rotor-nacelle assembly's weight offset moment on the tower modes (conservative)
     tower_from_blade_inertia: float  # the blades' modal inertia on the hub, on the tower modes
     blades_from_tower_motion: float  # the tower top's acceleration on the blade modes
     kinetic_coupling: float  # Δ cross kinetic energy blades × tower top
-    tower_from_roll: float  # the drivetrain's roll reaction N T_em on the tower modes
+    tower_from_roll: float  # the drivetrain's roll reaction on the tower modes
+    drivetrain_from_roll: float  # the nacelle's roll acceleration on the drivetrain (d'Alembert, relative speeds)
+    roll_kinetic_coupling: float  # Δ kinetic energy of the drivetrain in space beyond its relative one (the roll)
     centrifugal: float  # work of the blades' stiffness changing with the rotor speed
     room_residuals: tuple  # (drivetrain, tower, blades) ΔE − Σ works + D, each [J]
     transition_error: float  # largest |x_{n+1} − Φ x_n − Γ u_n| of drivetrain and tower [state units]
@@ -99,7 +106,7 @@ class Ledger:
     def residual(self, drop=()) -> float:
         """``aero + internal exchanges − (generator + dissipation + ΔE)`` [J], the ``drop`` exchanges left out."""
         exchanges = sum(getattr(self, name) for name in INTERNAL if name not in drop)
-        return self.aero + exchanges - (self.generator + self.dissipation + self.stored)
+        return self.aero + self.gravity_tower + exchanges - (self.generator + self.dissipation + self.stored)
 
 
 def recorded_run(inputs):
@@ -125,11 +132,10 @@ def _drivetrain_terms(inputs, r, dt):
     weight = np.zeros((x.shape[1], x.shape[1]))
     weight[:n_mech, :n_mech] = linear.dissipation_matrix
     zeros = np.zeros(x.shape[0])
-    if edge is None:
-        a, b = linear.state_matrix, np.column_stack([linear.input_matrix, np.zeros(n_mech)])
-    else:
-        a, b, _, _ = couple_collective_edge(linear.state_matrix, linear.input_matrix, rho, edge)
+    a, b = drive.state_matrix, drive.input_matrix  # the room's own continuous model (roll input included)
+    if edge is not None:
         weight[drive.edge_index + 1, drive.edge_index + 1] = edge.n_blades * edge.damping
+    momentum = angular_momentum_row(linear, x.shape[1], edge)
     integral, quadratic = zoh_step_integrals(a, b, dt, weight)
     z = np.concatenate([x, u], axis=1)
     x_integral = z @ integral.T
@@ -138,6 +144,9 @@ def _drivetrain_terms(inputs, r, dt):
         torque=loads[:, LOAD_TORQUE] * x_integral[:, rho],
         rotor_gravity=(u[:, 0] - loads[:, LOAD_TORQUE]) * x_integral[:, rho],  # the deflected edges' weight
         generator=u[:, 1] * x_integral[:, gen],
+        # the nacelle's roll turns every body in space: d'Alembert torques −J_i α (−S α on each edge mode)
+        roll=-u[:, ROLL_INPUT] * (x_integral @ momentum),
+        momentum=x @ momentum,
         dissipation=np.einsum("ni,ij,nj->n", z, quadratic, z),
         edge_aero=zeros,
         edge_gravity=zeros,
@@ -153,7 +162,7 @@ def _drivetrain_terms(inputs, r, dt):
         t.q_c, t.q_c_rate = x[:, drive.edge_index], x[:, drive.edge_index + 1]
         energy = energy + collective_edge_energy(t.q_c, t.q_c_rate, x[:, rho], edge)
     t.energy = energy
-    works = t.torque + t.rotor_gravity + t.edge_aero + t.edge_gravity - t.generator - t.dissipation
+    works = t.torque + t.rotor_gravity + t.edge_aero + t.edge_gravity + t.roll - t.generator - t.dissipation
     t.residual = (energy[-1] - energy[1]) - np.sum(works[STEPS])
     return t
 
@@ -179,14 +188,16 @@ def _tower_terms(inputs, r, dt):
     z = np.concatenate([t, total], axis=1)
     step = np.zeros_like(t[:, 0::2])
     step[:-1] = t[1:, 0::2] - t[:-1, 0::2]
-    aero = _tower_forces(tower, loads[:, LOAD_THRUST], loads[:, LOAD_TILT], loads[:, LOAD_LATERAL], zero)
+    weight = _tower_forces(tower, zero, zero, zero, zero)  # the constant weight offset moment, in every call
+    aero = _tower_forces(tower, loads[:, LOAD_THRUST], loads[:, LOAD_TILT], loads[:, LOAD_LATERAL], zero) - weight
     fore_aft = tower.direction == FORE_AFT
-    translation = np.where(fore_aft, tower.top_shape * loads[:, LOAD_THRUST, None],
+    translation = np.where(fore_aft, tower.top_shape * tower.shaft_cos * loads[:, LOAD_THRUST, None],
                            -tower.top_shape * loads[:, LOAD_LATERAL, None])  # fmt: skip
     inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], zero,
-                            hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero)  # fmt: skip
-    roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL])
+                            hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero) - weight  # fmt: skip
+    roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL]) - weight
     s = SimpleNamespace(
+        weight=np.sum(weight * step, axis=1),
         aero=np.sum(aero * step, axis=1),
         rotation=np.sum((aero - translation) * step, axis=1),  # the slope terms: the top's rotation
         inertia=np.sum(inertia * step, axis=1),
@@ -195,7 +206,7 @@ def _tower_terms(inputs, r, dt):
         energy=tower_energy(t, tower),
         transition_error=np.max(np.abs(t[1:] - (t[:-1] @ tower.transition.T + total[:-1] @ tower.input_gain.T))),
     )
-    works = s.aero + s.inertia + s.roll - s.dissipation
+    works = s.aero + s.weight + s.inertia + s.roll - s.dissipation
     s.residual = (s.energy[-1] - s.energy[1]) - np.sum(works[STEPS])
     return s
 
@@ -249,10 +260,24 @@ def ledger(inputs, output, record) -> Ledger:
     v_fa, v_ss = motion[:, 1], motion[:, 3]
     rates = b.rates.copy()
     rates[..., EDGE] += d.q_c_rate[:, None]
+    seen = np.array([tower_top_velocity(s, tower) for s in r.tower])  # hub velocities, tilt and roll rates
+    hub_fa, hub_ss, tilt_rate, roll_rate = seen.T
+    translation_view = v_fa * rotor.cos_tilt * r.loads[:, LOAD_THRUST] - v_ss * r.loads[:, LOAD_LATERAL]
+    rotation_view = (
+        (hub_fa - v_fa) * rotor.cos_tilt * r.loads[:, LOAD_THRUST] - (hub_ss - v_ss) * r.loads[:, LOAD_LATERAL]
+        + tilt_rate * rotor.cos_tilt * rotor.cos_cone * r.loads[:, LOAD_TILT]
+    )  # fmt: skip
+    roll_view = roll_rate * rotor.cos_tilt * r.loads[:, LOAD_TORQUE]
     rotor_view = (
         r.loads[:, LOAD_TORQUE] * omega + np.sum(b.aero_forces * rates, axis=(1, 2))
-        + v_fa * rotor.cos_tilt * r.loads[:, LOAD_THRUST] - v_ss * r.loads[:, LOAD_LATERAL]
+        + translation_view + rotation_view + roll_view
     )  # fmt: skip
+    # the drivetrain's kinetic energy in space beyond its relative one: h ω + ½ (Σ J − added) ω², ω = ω_x cos τ
+    # (the rigid gearing's added roll inertia is in the tower's mass matrix already)
+    spin_inertia = sum(j.inertia for j in inputs.drivetrain_model.inertias)
+    spin_inertia -= inputs.models.drivetrain.added_roll_inertia
+    roll = roll_rate * tower.shaft_cos
+    roll_coupling = roll * d.momentum + 0.5 * spin_inertia * roll**2
     coupling = blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth, (v_fa, v_ss), blades)
     potential = blade_gravity_potential(r.blades, d.q_c, r.azimuth, blades)
     sampled = (
@@ -270,6 +295,8 @@ def ledger(inputs, output, record) -> Ledger:
         aero_tower=total(t.aero),
         aero_rotor_view=total(rotor_view) * dt,
         aero_tower_rotation=total(t.rotation),
+        aero_rotor_view_rotation=total(rotation_view) * dt,
+        aero_rotor_view_roll=total(roll_view) * dt,
         gravity_edges=total(d.edge_gravity) + float(b.gravity),
         gravity_rotor=total(d.rotor_gravity),
         generator=total(d.generator),
@@ -282,10 +309,13 @@ def ledger(inputs, output, record) -> Ledger:
         stored_tower=float(t.energy[-1] - t.energy[1]),
         stored_blades=float(b.energy[-1] - b.energy[1]),
         gravity_potential=float(potential[-1] - potential[1]),
+        gravity_tower=total(t.weight),
         tower_from_blade_inertia=total(t.inertia),
         blades_from_tower_motion=float(b.base),
         kinetic_coupling=float(coupling[-1] - coupling[1]),
         tower_from_roll=total(t.roll),
+        drivetrain_from_roll=total(d.roll),
+        roll_kinetic_coupling=float(roll_coupling[-1] - roll_coupling[1]),
         centrifugal=float(b.centrifugal),
         room_residuals=(float(d.residual), float(t.residual), float(b.residual)),
         transition_error=float(max(d.transition_error, t.transition_error)),
