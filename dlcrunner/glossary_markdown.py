@@ -35,7 +35,10 @@ NOTES = """
 Notes:
 
 - `gen_torque`: with `generator.model = dfig` it is the machine's `1.5 p (L_m/L_s) Im(λ_s* i_r)`.
-- `tower_top_side_moment`: `N T_em`, ElastoDyn's `YawBrMxp` without the rotor-nacelle inertia.
+- `tower_top_side_moment`, `tower_top_fa_moment`, `tower_top_*_force`: the rotor-nacelle assembly's
+  loads on the tower top from its equilibrium (rotor loads, drivetrain roll reaction, weight with its
+  offsets, inertia under the top's translation and rotation), as ElastoDyn's `YawBrMxp`, `YawBrMyp`,
+  `YawBrFxp`, `YawBrFyp`, `YawBrFzp` (in the frame that turns with the top).
 - `tower_base_fa_moment`, `tower_base_ss_moment`: as ElastoDyn's `TwrBsMyt`, `TwrBsMxt`.
 """
 
