@@ -13,7 +13,9 @@ A campaign folder holds
 * ``jobs/<job_id>.json`` (:data:`JOBS_FOLDER`, :func:`job_record_path`): the record of every job as it
   finishes, so an interrupted campaign resumes; an event job's record also carries ``kpi_series``, the
   :data:`KPI_SERIES_CHANNELS` over the event window at :data:`KPI_SERIES_STEP` as float32 base64
-  (:func:`dlcrunner.post.paired_kpi.compact_series`), about 8 kB for the default 50 s window;
+  (:func:`dlcrunner.post.paired_kpi.compact_series`), about 8 kB for the default 50 s window, and
+  ``load_series``, the :data:`PAIRED_LOAD_CHANNELS` over the same window at the output step (about 14 kB
+  a channel at 0.05 s);
 * ``representative/<job_id>.parquet`` (:data:`REPRESENTATIVE_FOLDER`, :func:`representative_path`):
   a window around the event of the first seed of each event variant, for the report;
 * ``timeseries/<name>_<job_id>.parquet`` (:data:`TIMESERIES_FOLDER`) with ``dlc run --timeseries``;
@@ -50,6 +52,10 @@ Columns of each kind ("channel unit": the unit of the row's channel):
   exponent ``m`` of a ``del`` row;
 * ``paired_kpi``: job_id, baseline_job_id, then :data:`PAIRED_KPI_UNITS`, one row per done support
   event job paired with its same-seed baseline job;
+* ``paired_loads``: :data:`PAIRED_LOAD_COLUMNS`, one row per done support event job paired with its
+  same-seed baseline job and load channel of :data:`PAIRED_LOAD_CHANNELS`: the largest support − baseline
+  over the event window [channel unit], its time after the event [s], the baseline's window mean
+  [channel unit] and the peak relative to it [-] (:mod:`dlcrunner.post.paired_loads`);
 * ``campbell``: gearbox, wind_speed [m/s], rotor_speed [rpm], mode, frequency [Hz]: the full-system modes
   of the campaign's turbine along its baseline operating curve, one row per gearbox model of the jobs,
   operating point and mode (``dlcrunner.campaign.aggregate.campbell_frame``);
@@ -89,6 +95,7 @@ RESULT_KINDS = (
     "comparison",
     *EVENT_WINDOW_KINDS,
     "paired_kpi",
+    "paired_loads",
     "campbell",
 )
 """The Parquet tables of a campaign folder, in the order ``dlc run`` writes them (``OUTDIR/<kind>.parquet``)."""
@@ -155,6 +162,31 @@ paired figures [MW, kW, rpm]."""
 KPI_SERIES_STEP = 0.1
 """Sample step of the compact series: the output decimated to 10 Hz [s]."""
 
+PAIRED_LOAD_CHANNELS = (
+    "lss_torque",
+    "gen_torque",
+    "tower_top_side_moment",
+    "tower_top_fa_moment",
+    "tower_base_ss_moment",
+    "tower_base_fa_moment",
+    "thrust",
+    "blade1_root_flap_moment",
+    "blade1_root_edge_moment",
+)
+"""Load channels of the event-window series each event job record carries at the output step
+(``load_series``) for the support's load pulse (``paired_loads``) [channel units]."""
+
+PAIRED_LOAD_COLUMNS = (
+    "job_id",
+    "baseline_job_id",
+    "channel",
+    "peak_increment",
+    "time_of_peak_increment",
+    "baseline_window_mean",
+    "relative_peak_increment",
+)
+"""Columns of ``paired_loads.parquet`` (:mod:`dlcrunner.post.paired_loads`)."""
+
 REDUCTION_COLUMNS = {
     "stats": ("job_id", "channel", "unit", "min", "max", "mean", "std"),
     "ldd": ("job_id", "channel", "level", "time_at_or_above"),
@@ -217,11 +249,68 @@ LIFETIME_FIGURE_COLUMNS = (
 """Columns of ``lifetime.parquet`` that hold figures: lifetime DEL [channel unit], N_eq [-], years
 [year], annual mean wind speed [m/s], summed wind-bin probability [-], done and failed jobs [-]."""
 
-COMPARISON_FIGURE_COLUMNS = ("metric", "m", "baseline", "value", "relative_change", "unit", "n_pairs")
+PAIRED_COLUMNS = (
+    "paired_mean_change",
+    "paired_ci_low",
+    "paired_ci_high",
+    "paired_mean_increment",
+    "paired_increment_ci_low",
+    "paired_increment_ci_high",
+    "share_above_threshold",
+)
+"""The columns of ``comparison.parquet`` over the seeds paired one by one
+(:func:`dlcrunner.post.paired_stats.paired_changes`), in order."""
+
+COMPARISON_FIGURE_COLUMNS = (
+    "metric",
+    "m",
+    "baseline",
+    "value",
+    "relative_change",
+    "absolute_change",
+    *PAIRED_COLUMNS,
+    "n_pairs",
+    "near_zero_floor",
+    "unit",
+)
 """Columns of ``comparison.parquet`` after the group and its ``window`` (:data:`WINDOWS`): the metric
 (:data:`COMPARISON_METRICS`), the Wöhler exponent of a ``del`` row (NaN for the others) [-], the
-baseline's and the variant's figure [channel unit], value / baseline − 1 [-], the unit and the pairs of
-jobs behind the row [-]."""
+baseline's and the variant's pooled figure [channel unit], value / baseline − 1 [-] (NaN below the
+near-zero floor) and value − baseline [channel unit]; over the seeds paired one by one
+(:mod:`dlcrunner.post.paired_stats`) the mean relative change with its 90 % Student-t interval [-] (NaN
+below the floor), the mean increment with its interval [channel unit] and the share of seeds whose change
+exceeds the threshold [-]; the pairs of jobs behind the row [-], the near-zero floor [channel unit] and
+the unit."""
+
+PAIRED_CONFIDENCE = 0.90
+"""Two-sided confidence level of the paired intervals of ``comparison.parquet`` [-]."""
+
+PAIRED_THRESHOLD = 0.05
+"""Relative change of one pair above which it counts in ``share_above_threshold`` [-]."""
+
+NEAR_ZERO_SHARE = 0.05
+"""A figure whose magnitude is below this share of its channel's scale (the largest magnitude of the same
+family of figures of the channel in the table: the extremes together, or the DELs of one exponent) is near
+zero: it gets no relative change, only the absolute one [-]."""
+
+_PAIRED_INTERVAL = f"two-sided {PAIRED_CONFIDENCE:.0%} Student-t confidence interval over the seeds (n_pairs − 1 dof)"
+COLUMN_DESCRIPTIONS = {
+    "relative_change": "value / baseline − 1 of the pooled figures; NaN where |baseline| < near_zero_floor",
+    "absolute_change": "value − baseline of the pooled figures",
+    "paired_mean_change": "mean over the seeds of (support / baseline − 1) of the same seed's figures; NaN "
+    "where a baseline figure is below near_zero_floor",
+    "paired_ci_low": f"lower bound of paired_mean_change, {_PAIRED_INTERVAL}",
+    "paired_ci_high": f"upper bound of paired_mean_change, {_PAIRED_INTERVAL}",
+    "paired_mean_increment": "mean over the seeds of support − baseline of the same seed's figures",
+    "paired_increment_ci_low": f"lower bound of paired_mean_increment, {_PAIRED_INTERVAL}",
+    "paired_increment_ci_high": f"upper bound of paired_mean_increment, {_PAIRED_INTERVAL}",
+    "share_above_threshold": f"share of the seeds whose change exceeds {PAIRED_THRESHOLD:.0%} (below the floor: "
+    f"whose increment exceeds {PAIRED_THRESHOLD:.0%} of near_zero_floor)",
+    "near_zero_floor": f"{NEAR_ZERO_SHARE:.0%} of the largest |figure| of the channel's extremes (or DELs of one m) "
+    "in the table: below it a figure is near zero and gets no relative change",
+}
+"""What a result column holds where its name and unit do not say it all (in the Parquet field metadata as
+``description``)."""
 
 JOB_COLUMNS = (
     "job_id",
@@ -244,7 +333,13 @@ kinds."""
 DEL_METRIC = "del"
 """Comparison metric of the pooled DEL; its Wöhler exponent is the row's ``m``."""
 
-COMPARISON_METRICS = ("max", "min", *EXTREME_METRICS, DEL_METRIC)
+LARGEST_MAX = "largest_max"
+"""Comparison metric of the largest maximum over the paired seeds (its paired columns: each seed's maximum)."""
+
+SMALLEST_MIN = "smallest_min"
+"""Comparison metric of the smallest minimum over the paired seeds."""
+
+COMPARISON_METRICS = (LARGEST_MAX, SMALLEST_MIN, *EXTREME_METRICS, DEL_METRIC)
 """Values of ``comparison.metric``: the largest seed maximum and smallest minimum, the design extremes and
 the pooled DEL."""
 
@@ -328,6 +423,7 @@ def required_columns(kind: str) -> tuple[str, ...]:
         "lifetime_lrd": ("channel", "unit", "speed_channel", *LIFETIME_LRD_FIGURE_COLUMNS),
         "comparison": ("channel", "window", *COMPARISON_FIGURE_COLUMNS),
         "paired_kpi": ("job_id", "baseline_job_id", *PAIRED_KPI_UNITS),
+        "paired_loads": PAIRED_LOAD_COLUMNS,
         "campbell": ("gearbox", "wind_speed", "rotor_speed", "mode", "frequency"),
     }.get(kind, ())
 
@@ -340,7 +436,9 @@ then also carries ``unit_key = channel``, and the file-level ``channel_units`` g
 _IN_CHANNEL_UNIT = (
     "min", "max", "mean", "std", "level", "del", "range_low", "range_high", "mean_low", "mean_high",
     "from_low", "from_high", "to_low", "to_high", "characteristic_max", "design_max", "largest_max",
-    "characteristic_min", "design_min", "smallest_min", "lifetime_del", "baseline", "value",
+    "characteristic_min", "design_min", "smallest_min", "lifetime_del", "baseline", "value", "absolute_change",
+    "paired_mean_increment", "paired_increment_ci_low", "paired_increment_ci_high", "near_zero_floor",
+    "peak_increment", "baseline_window_mean",
 )  # fmt: skip
 _DIMENSIONLESS = (
     "job_id", "name", "dlc", "description", "source", "seed", "seed_index", "ti", "simulated_ti", "controller",
@@ -348,7 +446,8 @@ _DIMENSIONLESS = (
     "status", "error", "channel", "unit", "m", "n_eq", "speed_channel", "revolutions", "cycles", "damage",
     "n_seeds", "rule", "max_job_id", "max_name", "min_job_id", "min_name", "lifetime_equivalent_cycles",
     "binned_wind_probability", "n_jobs", "n_failed_jobs", "lifetime_damage", "metric", "relative_change",
-    "n_pairs", "window", "baseline_job_id", "file", "kind", "key",
+    "n_pairs", "window", "baseline_job_id", "paired_mean_change", "paired_ci_low", "paired_ci_high",
+    "share_above_threshold", "relative_peak_increment", "file", "kind", "key",
 )  # fmt: skip
 COLUMN_UNITS = {
     **dict.fromkeys(_DIMENSIONLESS, "-"),
@@ -362,6 +461,7 @@ COLUMN_UNITS = {
     "window_start": "s",
     "window_end": "s",
     "wall_time": "s",
+    "time_of_peak_increment": "s",
     "time": "s",
     "extreme": "-",
     "mode": "-",

@@ -25,6 +25,7 @@ from dlcrunner.post.lifetime_spectra import lifetime_damage_table, lifetime_lrd_
 from dlcrunner.post.lifetime_table import lifetime_table
 from dlcrunner.post.markov import cell_edges
 from dlcrunner.post.paired_kpi import paired_kpi_table
+from dlcrunner.post.paired_loads import paired_load_table
 from dlcrunner.results import (
     EVENT_PREFIX,
     KPI_UNITS,
@@ -190,6 +191,8 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
     frames["lifetime_lrd"] = lifetime_lrd_table(job_table, frames["lrd"], **lifetime)
     series = {record["job_id"]: record["kpi_series"] for record in records if record.get("kpi_series")}
     frames["paired_kpi"] = paired_kpi_table(job_table, frames["kpi"], series)
+    loads = {record["job_id"]: record["load_series"] for record in records if record.get("load_series")}
+    frames["paired_loads"] = paired_load_table(job_table, loads)
     comparisons = [
         comparison_table(job_table, frames["stats"], frames["del"], frames["extremes"], window="run"),
         comparison_table(

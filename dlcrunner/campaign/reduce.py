@@ -21,7 +21,7 @@ from dlcrunner.post.markov import markov_cells
 from dlcrunner.post.paired_kpi import compact_series
 from dlcrunner.post.sn_curve import SNCurve, as_sn_curve, signal_damage
 from dlcrunner.post.stats import channel_statistics
-from dlcrunner.results import EVENT_PREFIX, LDD_LEVELS, LOAD_SPECTRUM_KINDS, MARKOV_BINS
+from dlcrunner.results import EVENT_PREFIX, LDD_LEVELS, LOAD_SPECTRUM_KINDS, MARKOV_BINS, PAIRED_LOAD_CHANNELS
 
 
 def analysed_channels(channels: dict[str, np.ndarray]) -> list[str]:
@@ -138,7 +138,9 @@ def reduce_simulation(
         the NTM of the template's class) and ``kpi`` (None without an event); for an event also
         ``event_stats``, ``event_ldd``, ``event_del`` of the window (DEL at n_eq = its length),
         ``event_window``, its absolute bounds [s], and ``kpi_series``, the compact series of
-        :func:`dlcrunner.post.paired_kpi.compact_series` for the pairing with the baseline.
+        :func:`dlcrunner.post.paired_kpi.compact_series` for the pairing with the baseline, and
+        ``load_series``, the load channels of :data:`dlcrunner.results.PAIRED_LOAD_CHANNELS` over the
+        window at the output step, for the support's load pulse (:mod:`dlcrunner.post.paired_loads`).
     """
     channels = result.channels
     keep = channels["time"] >= transient - 1e-9
@@ -163,6 +165,7 @@ def reduce_simulation(
         reduced.update({f"{EVENT_PREFIX}{kind}": rows for kind, rows in around.items()})
         reduced["event_window"] = list(bounds)
         reduced["kpi_series"] = compact_series(kept, bounds)
+        reduced["load_series"] = compact_series(kept, bounds, step=0.0, names=PAIRED_LOAD_CHANNELS)
     reduced["kpi"] = kpi
     reduced["extreme_events"] = concurrent_values(kept)
     reduced["extreme_event_channels"] = analysed_channels(kept)

@@ -24,7 +24,7 @@ from dlcrunner.io.job_records import (  # noqa: F401  (the job records' own modu
 )
 from dlcrunner.io.timeseries import METADATA_KEY, read_parquet_table, table_metadata, write_table_atomic
 from dlcrunner.post.envelope import campaign_envelope
-from dlcrunner.results import CHANNEL_UNIT, COLUMN_UNITS, required_columns, result_path
+from dlcrunner.results import CHANNEL_UNIT, COLUMN_DESCRIPTIONS, COLUMN_UNITS, required_columns, result_path
 
 ENVELOPE_REQUIRED_COLUMNS = ("kind", "channel", "key", "value")
 
@@ -103,14 +103,18 @@ def _template_key_units() -> dict[str, str]:
 
 def field_metadata(column: str) -> dict[bytes, bytes]:
     """Arrow field metadata of a result column: its ``unit`` (:data:`dlcrunner.results.COLUMN_UNITS`, a
-    template key's unit), with ``unit_key = channel`` for a figure in its row's channel unit; ``{}`` for a
-    column of unknown unit."""
+    template key's unit), with ``unit_key = channel`` for a figure in its row's channel unit and a
+    ``description`` where :data:`dlcrunner.results.COLUMN_DESCRIPTIONS` has one; ``{}`` for a column of
+    unknown unit."""
     unit = COLUMN_UNITS.get(column) or CHANNEL_UNITS.get(column) or _template_key_units().get(column)
     if unit is None:
         return {}
+    metadata = {b"unit": unit.encode()}
     if unit == CHANNEL_UNIT:
-        return {b"unit": unit.encode(), b"unit_key": b"channel"}
-    return {b"unit": unit.encode()}
+        metadata[b"unit_key"] = b"channel"
+    if column in COLUMN_DESCRIPTIONS:
+        metadata[b"description"] = COLUMN_DESCRIPTIONS[column].encode()
+    return metadata
 
 
 def with_field_units(table: pa.Table) -> pa.Table:

@@ -8,6 +8,7 @@ import pandas as pd
 from dlcrunner.channels import CHANNEL_UNITS
 from dlcrunner.post.extremes import characteristic_extremes_by
 from dlcrunner.post.lifetime import pooled_damage_equivalent_load
+from dlcrunner.post.paired_stats import CHANGE_THRESHOLD, PAIRED_COLUMNS, near_zero_floor, paired_changes
 from dlcrunner.post.variants import (
     BASELINE_CONTROLLER,
     COMPARISON_COLUMNS,
@@ -17,7 +18,7 @@ from dlcrunner.post.variants import (
     template_key_columns,
     variant_columns,
 )
-from dlcrunner.results import COMPARISON_FIGURE_COLUMNS, DEL_METRIC
+from dlcrunner.results import COMPARISON_FIGURE_COLUMNS, DEL_METRIC, LARGEST_MAX, SMALLEST_MIN
 
 WIND_AND_EVENT_COLUMNS = ("dlc", "gearbox", "event_size", "wind_speed", "seed", "ti", "event_time")
 """Columns a baseline and a variant job share when they see the identical wind and event (ti and
@@ -84,8 +85,9 @@ def comparison_table(
     extremes: pd.DataFrame | None = None,
     baseline_controller: str = BASELINE_CONTROLLER,
     window: str = "run",
+    threshold: float = CHANGE_THRESHOLD,
 ) -> pd.DataFrame:
-    """Each frequency-support controller against the baseline, on identical wind: relative changes.
+    """Each frequency-support controller against the baseline, on identical wind: paired and pooled changes.
 
     Parameters
     ----------
@@ -105,28 +107,37 @@ def comparison_table(
     window : str
         What ``stats`` and ``dels`` reduce, written to the ``window`` column: ``"run"`` (the whole
         analysed run) or ``"event"`` (the event window, ``event_stats`` and ``event_del``) [-].
+    threshold : float
+        Relative change of one pair above which it counts in ``share_above_threshold`` [-].
 
     Returns
     -------
     pandas.DataFrame
         Long format with columns channel, dlc, wind_speed, gearbox, event_size, controller, [the
-        variant's template keys], window, metric, m, baseline, value, relative_change, unit, n_pairs: one row
-        per wind speed, never pooled over wind speeds. ``metric`` is one of
+        variant's template keys], window, then :data:`dlcrunner.results.COMPARISON_FIGURE_COLUMNS`:
+        one row per wind speed, never pooled over wind speeds. ``metric`` is one of
 
-        * ``"max"`` / ``"min"``: largest maximum / smallest minimum over the paired jobs;
+        * ``"largest_max"`` / ``"smallest_min"``: largest maximum / smallest minimum over the paired
+          jobs of each side (the seeds' own maxima are what the paired columns compare);
         * ``"extreme_max"`` / ``"extreme_min"``: governing design maximum / minimum at the wind speed,
           the largest ``design_max`` / smallest ``design_min`` of ``characteristic_extremes`` over
-          the paired variants of that wind speed (ti, event times);
+          the paired variants of that wind speed (ti, event times); no paired columns (a design
+          extreme is a figure of all seeds together);
         * ``"del"`` with the Wöhler exponent in ``m``: pooled DEL of the paired jobs,
           ``(Σ_j n_eq,j DEL_j^m / Σ_j n_eq,j)^{1/m}``
           (:func:`dlcrunner.post.lifetime.pooled_damage_equivalent_load`), the DEL of the records
           taken together at their summed equivalent cycles (equal weights, not the lifetime weighting of
-          :func:`dlcrunner.post.lifetime_table.lifetime_table`);
+          :func:`dlcrunner.post.lifetime_table.lifetime_table`); the paired columns compare each
+          seed's own DEL.
 
-        ``baseline`` and ``value`` are the baseline's and the variant's figure [channel unit],
-        ``relative_change = value / baseline − 1`` [-] (inf or NaN for a zero baseline; for
-        negative figures a positive change means further from zero in the same sign, e.g. a deeper
-        torque reversal), ``n_pairs`` the number of paired jobs behind the row.
+        ``baseline`` and ``value`` are the baseline's and the variant's pooled figure [channel unit],
+        ``relative_change = value / baseline − 1`` [-] (NaN where ``|baseline|`` is below
+        ``near_zero_floor``; for negative figures a positive change means further from zero in the
+        same sign, e.g. a deeper torque reversal), ``absolute_change = value − baseline`` [channel
+        unit], the paired statistics of :func:`dlcrunner.post.paired_stats.paired_changes` (the mean
+        relative change of the seeds with its 90 % Student-t interval, the mean increment with its
+        interval [channel unit], the share of seeds above ``threshold``), ``n_pairs`` the number of
+        paired jobs behind the row and ``near_zero_floor`` [channel unit].
 
     Notes
     -----
@@ -146,22 +157,25 @@ def comparison_table(
         stats[load_columns].rename(columns={"job_id": "baseline_job_id", "min": "baseline_min", "max": "baseline_max"}),
         on=["baseline_job_id", "channel"],
     )
-    frames = []
+    rows = []
     if not paired_stats.empty:
         paired_stats["group"] = paired_stats.groupby(summary_keys, sort=True, dropna=False).ngroup()
-        by_group = paired_stats.groupby("group")
-        summary = by_group[summary_keys].first()
-        summary["n_pairs"] = by_group.size()
         baseline_extremes = _paired_extremes(paired_stats, "baseline_job_id", stats, done, jobs, extremes)
         variant_extremes = _paired_extremes(paired_stats, "job_id", stats, done, jobs, extremes)
-        figures = {
-            "max": (by_group["baseline_max"].max(), by_group["max"].max()),
-            "min": (by_group["baseline_min"].min(), by_group["min"].min()),
-            "extreme_max": (baseline_extremes["design_max"], variant_extremes["design_max"]),
-            "extreme_min": (baseline_extremes["design_min"], variant_extremes["design_min"]),
-        }
-        for metric, (baseline_figure, value) in figures.items():
-            frames.append(summary.assign(metric=metric, m=np.nan, baseline=baseline_figure, value=value))
+        for group_id, group in paired_stats.groupby("group", sort=True):
+            where = group[summary_keys].iloc[0].to_dict()
+            rows.append(_figure_row(where, LARGEST_MAX, group["baseline_max"], group["max"], np.max))
+            rows.append(_figure_row(where, SMALLEST_MIN, group["baseline_min"], group["min"], np.min))
+            for metric, side in (("extreme_max", "design_max"), ("extreme_min", "design_min")):
+                rows.append(
+                    {
+                        **where,
+                        "metric": metric,
+                        "baseline": baseline_extremes.at[group_id, side],
+                        "value": variant_extremes.at[group_id, side],
+                        "n_pairs": len(group),
+                    }
+                )
 
     baseline_dels = dels[["job_id", "channel", "m", "n_eq", "del"]].rename(
         columns={"job_id": "baseline_job_id", "n_eq": "baseline_n_eq", "del": "baseline_del"}
@@ -169,32 +183,65 @@ def comparison_table(
     paired_dels = pairs.merge(dels[["job_id", "channel", "m", "n_eq", "del"]], on="job_id").merge(
         baseline_dels, on=["baseline_job_id", "channel", "m"]
     )
-    rows = []
     for key, group in paired_dels.groupby(["m", *summary_keys], sort=True, dropna=False):
         where = key_dict(["m", *summary_keys], key)
         m = float(where.pop("m"))
-        rows.append(
-            {
-                **where,
-                "metric": DEL_METRIC,
-                "m": m,
-                "baseline": pooled_damage_equivalent_load(
-                    group["baseline_del"].to_numpy(float), group["baseline_n_eq"].to_numpy(float), m
-                ),
-                "value": pooled_damage_equivalent_load(group["del"].to_numpy(float), group["n_eq"].to_numpy(float), m),
-                "n_pairs": len(group),
-            }
+        row = _figure_row({**where, "m": m}, DEL_METRIC, group["baseline_del"], group["del"], None)
+        row["baseline"] = pooled_damage_equivalent_load(
+            group["baseline_del"].to_numpy(float), group["baseline_n_eq"].to_numpy(float), m
         )
-    frames.append(pd.DataFrame(rows, columns=[*summary_keys, "metric", "m", "baseline", "value", "n_pairs"]))
-    table = pd.concat([frame for frame in frames if not frame.empty] or [pd.DataFrame(columns=columns)])
-    with np.errstate(divide="ignore", invalid="ignore"):
-        table["relative_change"] = table["value"].to_numpy(float) / table["baseline"].to_numpy(float) - 1.0
+        row["value"] = pooled_damage_equivalent_load(group["del"].to_numpy(float), group["n_eq"].to_numpy(float), m)
+        rows.append(row)
+    if not rows:
+        return pd.DataFrame(columns=columns)
+    table = pd.DataFrame(rows)
+    table["m"] = table["m"].astype(float) if "m" in table else np.nan
+    _add_changes(table, threshold)
     table["unit"] = table["channel"].map(lambda channel: units.get(channel, ""))
     table["n_pairs"] = table["n_pairs"].astype(int)
     table["window"] = window
-    for column in ("m", "baseline", "value", "relative_change"):
-        table[column] = table[column].astype(float)
+    for column in COMPARISON_FIGURE_COLUMNS:
+        if column not in ("metric", "unit", "n_pairs"):
+            table[column] = table[column].astype(float)
     return table[columns].sort_values([*summary_keys, "metric", "m"], ignore_index=True, na_position="first")
+
+
+def _figure_row(where: dict, metric: str, baseline, value, pool) -> dict:
+    """One comparison row's pooled figures (``pool`` of each side; None: set by the caller) and its pairs."""
+    baseline, value = baseline.to_numpy(float), value.to_numpy(float)
+    row = {**where, "metric": metric, "n_pairs": len(baseline), "_pairs": (baseline, value)}
+    if pool is not None:
+        row["baseline"], row["value"] = float(pool(baseline)), float(pool(value))
+    return row
+
+
+def _add_changes(table: pd.DataFrame, threshold: float) -> None:
+    """The relative and absolute changes of the pooled figures and the paired statistics, in place.
+
+    The near-zero floor of a row is :func:`dlcrunner.post.paired_stats.near_zero_floor` of every
+    figure (pooled and per pair, both sides) of its channel and family: the extremes together, the
+    DELs of one Wöhler exponent.
+    """
+    pairs = table.pop("_pairs") if "_pairs" in table else pd.Series([None] * len(table), index=table.index)
+    family = np.where(table["metric"] == DEL_METRIC, "del" + table["m"].astype(str), "extreme")
+    floors = {}
+    for (channel, kind), index in table.groupby([table["channel"], family]).groups.items():
+        figures = [table.loc[index, "baseline"].to_numpy(float), table.loc[index, "value"].to_numpy(float)]
+        figures += [np.concatenate(pair) for pair in pairs.loc[index] if isinstance(pair, tuple)]
+        floors[(channel, kind)] = near_zero_floor(np.concatenate(figures))
+    floor = np.array([floors[(channel, kind)] for channel, kind in zip(table["channel"], family, strict=True)])
+    baseline, value = table["baseline"].to_numpy(float), table["value"].to_numpy(float)
+    meaningful = (np.abs(baseline) >= floor) & (baseline != 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        table["relative_change"] = np.where(meaningful, value / baseline - 1.0, np.nan)
+    table["absolute_change"] = value - baseline
+    table["near_zero_floor"] = floor
+    paired = [
+        paired_changes(*pair, floor=row_floor, threshold=threshold) if isinstance(pair, tuple) else {}
+        for pair, row_floor in zip(pairs, floor, strict=True)
+    ]
+    for column in PAIRED_COLUMNS:
+        table[column] = [figures.get(column, np.nan) for figures in paired]
 
 
 def _paired_extremes(

@@ -47,8 +47,13 @@ SERIES_FIGURES = ("extra_energy", "net_extra_energy", "rotor_speed_dip", "recove
 """The paired figures computed from the two compact series, not from the jobs' own KPIs."""
 
 
-def compact_series(channels: Mapping[str, np.ndarray], bounds: tuple[float, float], step: float = KPI_SERIES_STEP):
-    """The KPI channels over the event window, decimated to ``step``, as float32 base64 text (JSON-safe).
+def compact_series(
+    channels: Mapping[str, np.ndarray],
+    bounds: tuple[float, float],
+    step: float = KPI_SERIES_STEP,
+    names: tuple[str, ...] = KPI_SERIES_CHANNELS,
+):
+    """Channels over the event window, decimated to ``step``, as float32 base64 text (JSON-safe).
 
     Parameters
     ----------
@@ -57,13 +62,16 @@ def compact_series(channels: Mapping[str, np.ndarray], bounds: tuple[float, floa
     bounds : tuple of float
         Absolute bounds of the event window [s].
     step : float
-        Wanted sample step, rounded to a whole multiple of the output step (at least one) [s].
+        Wanted sample step, rounded to a whole multiple of the output step (at least one; 0 keeps every
+        output sample) [s].
+    names : tuple of str
+        The channels kept; those the run lacks are left out [-].
 
     Returns
     -------
     dict
         ``start`` (time of the first sample [s]), ``step`` [s], ``length`` [-] and ``channels``: name →
-        base64 of the little-endian float32 samples of :data:`dlcrunner.results.KPI_SERIES_CHANNELS`.
+        base64 of the little-endian float32 samples (by default :data:`dlcrunner.results.KPI_SERIES_CHANNELS`).
     """
     time = np.asarray(channels["time"], dtype=float)
     stride = max(1, round(step / float(time[1] - time[0])))
@@ -74,7 +82,8 @@ def compact_series(channels: Mapping[str, np.ndarray], bounds: tuple[float, floa
         "length": int(inside.size),
         "channels": {
             name: base64.b64encode(np.asarray(channels[name], dtype="<f4")[inside].tobytes()).decode("ascii")
-            for name in KPI_SERIES_CHANNELS
+            for name in names
+            if name in channels
         },
     }
 

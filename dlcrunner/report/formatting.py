@@ -107,6 +107,54 @@ def change_cell(value: Any, threshold: float) -> Cell:
     return Cell(format_change(value), css)
 
 
+def format_paired_change(row: dict | None) -> str:
+    """A comparison row's change as the report quotes it: the paired mean with its interval.
+
+    ``+3.2 % [−0.4, +6.8]`` (the mean of the seeds' relative changes with its 90 % Student-t interval)
+    where the row has one; below the near-zero floor the mean increment in the channel's unit,
+    ``+2.05 kNm [+1.1, +3.0]``, never a percentage; for a design extreme (one figure of all seeds) its
+    relative change, or its absolute change below the floor. "–" without a row.
+    """
+    if row is None:
+        return "–"
+    unit = str(row.get("unit") or "")
+    interval = ""
+    mean = clean_value(row.get("paired_mean_change"))
+    if mean is not None:
+        low, high = clean_value(row.get("paired_ci_low")), clean_value(row.get("paired_ci_high"))
+        if low is not None and high is not None:
+            interval = f" [{100.0 * low:+.1f}, {100.0 * high:+.1f}]"
+        return format_change(mean) + interval
+    increment = clean_value(row.get("paired_mean_increment"))
+    if increment is not None:
+        low, high = clean_value(row.get("paired_increment_ci_low")), clean_value(row.get("paired_increment_ci_high"))
+        if low is not None and high is not None:
+            interval = f" [{low:+.3g}, {high:+.3g}]"
+        return f"{increment:+.3g} {unit}{interval}"
+    relative = clean_value(row.get("relative_change"))
+    if relative is not None:
+        return format_change(relative)
+    absolute = clean_value(row.get("absolute_change"))
+    return "–" if absolute is None else f"{absolute:+.3g} {unit}"
+
+
+def paired_change(row: dict | None) -> float | None:
+    """The relative change a comparison row is judged by: the paired mean, else the pooled figures' change;
+    None below the near-zero floor or without a row [-]."""
+    if row is None:
+        return None
+    mean = clean_value(row.get("paired_mean_change"))
+    if mean is not None or clean_value(row.get("paired_mean_increment")) is not None:
+        return mean
+    return clean_value(row.get("relative_change"))
+
+
+def comparison_cell(row: dict | None, threshold: float) -> Cell:
+    """Cell of :func:`format_paired_change`, classed as :func:`change_cell` by :func:`paired_change`."""
+    css = change_cell(paired_change(row), threshold).css_class
+    return Cell(format_paired_change(row), css)
+
+
 def number_cell(value: Any, digits: int = 4) -> Cell:
     """Right-aligned cell of a number."""
     return Cell(format_number(value, digits), NUMBER)
@@ -124,7 +172,8 @@ def metric_label(metric: str, wohler_exponent: float | None = None) -> str:
         return f"DEL m={wohler_exponent:g}"
     if metric.startswith(DEL_METRIC_PREFIX):
         return f"DEL m={metric[len(DEL_METRIC_PREFIX) :]}"
-    return {"extreme_max": "design max", "extreme_min": "design min", "max": "max", "min": "min"}.get(metric, metric)
+    names = {"extreme_max": "design max", "extreme_min": "design min", "largest_max": "max", "smallest_min": "min"}
+    return names.get(metric, metric)
 
 
 def channel_sort_key(channel: str) -> tuple:

@@ -21,9 +21,17 @@ TRADE_OFF_ROWS = 40
 TRUNCATION_NOTE = "\n\n_… summary cut to fit a pull-request comment; the HTML report has everything._\n"
 
 
+def escape(text: str) -> str:
+    """Text safe in a GitHub Markdown table: HTML's ``&``, ``<``, ``>`` as entities (a ``<script>`` in a job
+    name or failure reason stays text, never markup) and ``|`` behind a backslash (it would end the cell)."""
+    text = str(text).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+    return text.replace("|", "\\|")
+
+
 def _cell_text(text: str, limit: int = CELL_LIMIT) -> str:
-    text = " ".join(str(text).split()).replace("|", "\\|")
-    return text if len(text) <= limit else text[: limit - 1] + "…"
+    text = " ".join(str(text).split())
+    text = text if len(text) <= limit else text[: limit - 1] + "…"
+    return escape(text)
 
 
 def markdown_table(table: Table, max_rows: int, what: str = "rows") -> str:
@@ -51,7 +59,7 @@ def markdown_table(table: Table, max_rows: int, what: str = "rows") -> str:
 
 
 def _render(summary: Summary, failed_rows: int, kpi_rows: int, trade_off_rows: int = TRADE_OFF_ROWS) -> str:
-    parts = [f"## {summary.title}", "", f"**Campaign:** {summary.campaign_line}", ""]
+    parts = [f"## {escape(summary.title)}", "", f"**Campaign:** {escape(summary.campaign_line)}", ""]
     parts.append("### Failed jobs")
     if summary.failed_jobs is None:
         parts.append("None.")
@@ -59,7 +67,7 @@ def _render(summary: Summary, failed_rows: int, kpi_rows: int, trade_off_rows: i
         parts.append(markdown_table(summary.failed_jobs, failed_rows, "failed jobs"))
     parts += ["", "### Worst changes versus the baseline controller"]
     if summary.worst_changes is None:
-        parts.append(summary.worst_changes_note or "No comparison with the baseline in this campaign.")
+        parts.append(escape(summary.worst_changes_note or "No comparison with the baseline in this campaign."))
     else:
         parts.append(markdown_table(summary.worst_changes, len(summary.worst_changes.rows)))
     parts += ["", "### Frequency support per controller"]
@@ -74,7 +82,7 @@ def _render(summary: Summary, failed_rows: int, kpi_rows: int, trade_off_rows: i
         parts += [f"_{_cell_text(summary.trade_off.caption, 1000)}_", ""]
         parts.append(markdown_table(summary.trade_off, trade_off_rows))
     if summary.envelope_verdict is not None:
-        parts += ["", "### Envelope check", f"**{summary.envelope_verdict}**"]
+        parts += ["", "### Envelope check", f"**{escape(summary.envelope_verdict)}**"]
         if summary.envelope_offenders is not None:
             parts += ["", markdown_table(summary.envelope_offenders, len(summary.envelope_offenders.rows), "figures")]
     return "\n".join(parts) + "\n"

@@ -20,7 +20,7 @@ def test_comparison_table_pairs_identical_wind():
         "channel", "dlc", "wind_speed", "gearbox", "event_size", "controller", "window", "metric", "m", "baseline",
         "value", "relative_change",
     ]  # fmt: skip
-    assert set(table["metric"]) == {"max", "min", "extreme_max", "extreme_min", "del"}
+    assert set(table["metric"]) == {"largest_max", "smallest_min", "extreme_max", "extreme_min", "del"}
     is_del = table["metric"] == "del"
     assert set(table.loc[is_del, "m"]) == {4.0} and table.loc[~is_del, "m"].isna().all()
     assert set(table["window"]) == {"run"}
@@ -32,10 +32,10 @@ def test_comparison_table_pairs_identical_wind():
 
     # one row per wind speed: 6 m/s pairs jobs 5, 6 with 1, 2; 10 m/s pairs 7, 8 with 3, 4
     assert set(table.loc[table["dlc"] == "1.2", "wind_speed"]) == {6.0, 10.0}
-    largest = figure("1.2", "max", 10.0)  # 210 (job 7) against 200 (job 3)
+    largest = figure("1.2", "largest_max", 10.0)  # 210 (job 7) against 200 (job 3)
     assert (largest["baseline"], largest["value"], largest["n_pairs"]) == (200.0, 210.0, 2)
     assert largest["relative_change"] == pytest.approx(0.05)
-    low = figure("1.2", "max", 6.0)  # 116 (job 6) against 110 (job 2)
+    low = figure("1.2", "largest_max", 6.0)  # 116 (job 6) against 110 (job 2)
     assert (low["baseline"], low["value"], low["n_pairs"]) == (110.0, 116.0, 2)
     # design maximum at 10 m/s: baseline (200 + 190)/2 · 1.25 = 243.75, inertial (210 + 198)/2 · 1.25 = 255
     extreme = figure("1.2", "extreme_max", 10.0)
@@ -49,12 +49,14 @@ def test_comparison_table_pairs_identical_wind():
     assert fatigue["value"] == pytest.approx(pooled([21, 24]))
     assert figure("1.2", "del_m4", 6.0)["relative_change"] == pytest.approx(pooled([11, 13]) / pooled([10, 12]) - 1)
     # event: job 12 failed, so only seed 201 is paired (job 11 with job 9)
-    event_max = figure("E1", "max", 6.0)
+    event_max = figure("E1", "largest_max", 6.0)
     assert (event_max["baseline"], event_max["value"], event_max["n_pairs"]) == (150.0, 180.0, 1)
     event_extreme = figure("E1", "extreme_max", 6.0)
     assert event_extreme["baseline"] == pytest.approx(150.0 * 1.35) and event_extreme["value"] == pytest.approx(243.0)
     event_min = figure("E1", "extreme_min", 6.0)
-    assert event_min["baseline"] == pytest.approx(-5.0 * 1.35) and event_min["relative_change"] == pytest.approx(3.0)
+    assert event_min["baseline"] == pytest.approx(-5.0 * 1.35)
+    # −6.75 kNm is below 5 % of the channel's largest extreme (243 kNm): no +300 %, the change in kNm instead
+    assert np.isnan(event_min["relative_change"]) and event_min["absolute_change"] == pytest.approx(-27.0 + 6.75)
     assert figure("E1", "del_m4", 6.0)["baseline"] == pytest.approx(30.0)
 
 
@@ -84,13 +86,13 @@ def test_wind_speeds_with_opposite_changes_are_never_pooled():
     # pooled over wind speeds, the maximum would be the 15 m/s value (200 → 190, −5 %) and hide the +10 % below rated
     jobs, stats, dels = opposite_sign_campaign()
     table = comparison_table(jobs, stats, dels)
-    for metric in ("max", "extreme_max", "min", "del"):
+    for metric in ("largest_max", "extreme_max", "smallest_min", "del"):
         rows = table[table["metric"] == metric].set_index("wind_speed")
         assert sorted(rows.index) == [7.5, 15.0], metric
         assert (rows["n_pairs"] == 1).all()
         assert rows.loc[7.5, "relative_change"] == pytest.approx(0.10), metric
         assert rows.loc[15.0, "relative_change"] == pytest.approx(-0.05), metric
-    assert row(table, metric="max", wind_speed=7.5)["baseline"] == 100.0
+    assert row(table, metric="largest_max", wind_speed=7.5)["baseline"] == 100.0
     assert row(table, metric="extreme_max", wind_speed=15.0)["value"] == pytest.approx(190.0 * 1.35)
 
 

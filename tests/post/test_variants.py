@@ -37,7 +37,7 @@ def test_a_template_key_makes_its_own_variant_everywhere():
     table = comparison_table(jobs, stats, dels)
     # the baseline does not set H_wt, so both inertial variants pair with jobs 1-4
     for h_wt, factor in ((np.nan, 1.0), (6.0, 1.1)):
-        selected = table[(table["dlc"] == "1.2") & (table["metric"] == "max") & (table["wind_speed"] == 10.0)]
+        selected = table[(table["dlc"] == "1.2") & (table["metric"] == "largest_max") & (table["wind_speed"] == 10.0)]
         selected = selected[selected[key].isna()] if np.isnan(h_wt) else selected[selected[key] == h_wt]
         assert len(selected) == 1
         assert selected.iloc[0]["baseline"] == 200.0 and selected.iloc[0]["value"] == pytest.approx(210.0 * factor)

@@ -74,7 +74,7 @@ def results(tmp_path_factory):
 
 def test_the_comparison_keeps_the_opposite_signs_of_the_two_wind_speeds(results):
     comparison = results.frames["comparison"]
-    rows = comparison[(comparison["channel"] == "lss_torque") & (comparison["metric"] == "max")]
+    rows = comparison[(comparison["channel"] == "lss_torque") & (comparison["metric"] == "largest_max")]
     event = rows[rows["window"] == "event"].set_index("wind_speed")["relative_change"]
     assert event.loc[7.5] == pytest.approx(100.0 / 1200.0, rel=1e-3)
     assert event.loc[15.0] == pytest.approx(-100.0 / 1200.0, rel=1e-3)

@@ -66,3 +66,16 @@ def test_summary_carries_the_cost_versus_benefit_table_per_wind_speed(smoke_repo
     rows = [line for line in section.splitlines() if line.startswith("| 7.5 ") or line.startswith("| 15 ")]
     assert {row.split("|")[1].strip() for row in rows} == {"7.5", "15"}
     assert all("inertial" in row for row in rows)
+
+
+def test_cells_and_notes_are_escaped():
+    # a job name or a failure reason is the user's text: it must stay text in a pull-request comment
+    failed = Table(
+        "Failed jobs", ("job", "reason"), ((Cell("<script>alert(1)</script>"), Cell("a | b & <c>")),), "x < y | z"
+    )
+    text = render_markdown(Summary("t <b>", "line | with pipe", failed_jobs=failed))
+    assert "<script>" not in text and "<b>" not in text and "<c>" not in text
+    assert "&lt;script&gt;alert(1)&lt;/script&gt;" in text
+    row = next(line for line in text.splitlines() if "alert" in line)
+    assert row.count("|") - row.count("\\|") == 3  # two cells: the | of the reason does not open a third
+    assert "a \\| b &amp; &lt;c&gt;" in row

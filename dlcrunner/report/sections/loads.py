@@ -16,14 +16,25 @@ from dlcrunner.report.formatting import (
     change_cell,
     channel_sort_key,
     clean_value,
+    comparison_cell,
     format_change,
     format_number,
+    format_paired_change,
     metric_label,
     number_cell,
+    paired_change,
     rank,
     sort_key,
 )
-from dlcrunner.results import DEL_METRIC, EXTREME_METRICS, del_metric, metric_key, result_file_name
+from dlcrunner.results import (
+    DEL_METRIC,
+    EXTREME_METRICS,
+    NEAR_ZERO_SHARE,
+    PAIRED_CONFIDENCE,
+    del_metric,
+    metric_key,
+    result_file_name,
+)
 
 LOAD_CHANNELS = ("aero_torque", "lss_torque", "gen_torque", "thrust", TOWER_TOP_SIDE_MOMENT)
 """Load channels of the extremes table besides every channel with a Wöhler exponent."""
@@ -46,15 +57,9 @@ def design_figures(context: ReportContext) -> pd.DataFrame:
     return comparison[is_design & comparison["channel"].isin(load_channels(context))]
 
 
-NEAR_ZERO_SHARE = 0.05
-"""A baseline below this share of the largest |baseline| of its channel's extremes (for a design
-max or min) or of its channel's DELs of the same m is near zero: its
-relative change (e.g. a torque reversal of −1.6 kNm on a 1000 kNm shaft becoming +1.2 kNm) says
-nothing about the load and is not ranked."""
-
-
 def design_changes(context: ReportContext) -> pd.DataFrame:
-    """:func:`design_figures` with a meaningful relative change, the largest |change| first.
+    """:func:`design_figures` with a meaningful relative change (column ``change``: the paired mean over the
+    seeds where the row has one, else the change of the pooled figures), the largest |change| first.
 
     Left out: an infinite change (zero baseline) and a near-zero baseline, below
     :data:`NEAR_ZERO_SHARE` of the largest |baseline| of the same channel's extremes (max and min
@@ -63,7 +68,8 @@ def design_changes(context: ReportContext) -> pd.DataFrame:
     design = design_figures(context)
     if design.empty:
         return design
-    change = design["relative_change"].to_numpy(float)
+    design = design.assign(change=[paired_change(row) for row in design.to_dict("records")])
+    change = design["change"].to_numpy(float)
     magnitude = design["baseline"].abs()
     # an extreme (max or min) is measured against the channel's extremes, a DEL against its DELs
     keys = [metric_key(metric, m) for metric, m in zip(design["metric"].astype(str), design["m"], strict=True)]
@@ -71,7 +77,7 @@ def design_changes(context: ReportContext) -> pd.DataFrame:
     scale = magnitude.groupby([design["channel"], family, design["window"]]).transform("max").to_numpy(float)
     meaningful = np.isfinite(change) & (magnitude.to_numpy(float) >= NEAR_ZERO_SHARE * scale)
     ranked = design[meaningful]
-    order = np.argsort(-np.abs(ranked["relative_change"].to_numpy(float)), kind="stable")
+    order = np.argsort(-np.abs(ranked["change"].to_numpy(float)), kind="stable")
     return ranked.iloc[order].reset_index(drop=True)
 
 
@@ -81,10 +87,10 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
     if design.empty:
         return None, "No support controller paired with the baseline in this campaign: no relative changes."
     not_finite = len(design_figures(context)) - len(design)
-    exceeding = int((design["relative_change"] > context.threshold).sum())
+    exceeding = int((design["change"] > context.threshold).sum())
     rows = []
     for row in design.head(limit).to_dict("records"):
-        change = float(row["relative_change"])
+        change = float(row["change"])
         flag = "▲" if change > context.threshold else ""
         rows.append(
             (
@@ -99,7 +105,8 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
                 Cell(context.support_label((row["controller"], context.settings_of(row)))),
                 number_cell(row["baseline"]),
                 number_cell(row["value"]),
-                change_cell(change, context.threshold),
+                change_cell(row["relative_change"], context.threshold),
+                comparison_cell(row, context.threshold),
             )
         )
     note = (
@@ -108,12 +115,12 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
         "the event window, over the jobs paired with the baseline on identical wind; every channel's changes are in "
         f"{result_file_name('comparison')}"
     )
-    increase = design.loc[design["relative_change"].idxmax()]
-    if increase["relative_change"] > 0:
+    increase = design.loc[design["change"].idxmax()]
+    if increase["change"] > 0:
         label = context.support_label((increase["controller"], context.settings_of(increase.to_dict())))
         note += (
             f"; the largest increase: {increase['channel']} {metric_label(str(increase['metric']), increase['m'])} "
-            f"{format_change(increase['relative_change'])} ({label}, {format_number(increase['wind_speed'])} m/s, "
+            f"{format_paired_change(increase.to_dict())} ({label}, {format_number(increase['wind_speed'])} m/s, "
             f"{increase['gearbox']}, {format_number(increase['event_size'])} pu)"
         )
     if not_finite:
@@ -134,11 +141,14 @@ def worst_changes_table(context: ReportContext, limit: int) -> tuple[Table | Non
         "controller",
         "baseline",
         "value",
-        "change",
+        "Δ of the pooled figures",
+        f"Δ paired mean [{PAIRED_CONFIDENCE:.0%} CI]",
     )
     caption = (
         f"The {min(limit, len(design))} largest relative changes versus the baseline controller, each at one wind "
-        "speed (never pooled over wind speeds)."
+        "speed (never pooled over wind speeds), ranked by the mean over the seeds of each seed's change against its "
+        f"baseline seed (DELs; its {PAIRED_CONFIDENCE:.0%} Student-t interval in brackets) or, for a design extreme "
+        "(one figure of all seeds with PSF), by the change of the pooled figures."
     )
     return Table(caption, header, tuple(rows), note), note
 
@@ -213,7 +223,7 @@ def design_extremes_table(context: ReportContext) -> Table | None:
             if is_baseline:
                 changes.append(Cell("ref.", NUMBER))
             else:
-                changes.append(change_cell(found["relative_change"] if found else None, context.threshold))
+                changes.append(comparison_cell(found, context.threshold))
         rows.append(
             (
                 Cell(f"{channel} [{at_max['unit']}]"),
@@ -290,9 +300,7 @@ def del_table(context: ReportContext) -> Table | None:
             (channel, del_metric(m), dlc, wind_speed, gearbox, event_size, controller, settings, "run")
         )
         change = (
-            Cell("ref.", NUMBER)
-            if controller == BASELINE_CONTROLLER
-            else change_cell(found["relative_change"] if found else None, context.threshold)
+            Cell("ref.", NUMBER) if controller == BASELINE_CONTROLLER else comparison_cell(found, context.threshold)
         )
         rows.append(
             (
@@ -325,8 +333,9 @@ def del_table(context: ReportContext) -> Table | None:
         "of each configuration and wind speed at their summed equivalent cycles."
     )
     note = (
-        f"Δ from {result_file_name('comparison')}: the pooled DELs of the jobs paired with the baseline on "
-        "identical wind."
+        f"Δ from {result_file_name('comparison')}: the mean over the seeds of each seed's DEL against its "
+        f"baseline seed's on identical wind, with its {PAIRED_CONFIDENCE:.0%} Student-t interval in brackets; "
+        "below the near-zero floor the mean change in the channel's unit."
     )
     return Table(caption, header, tuple(rows), note)
 
@@ -452,12 +461,12 @@ def loads_section(context: ReportContext) -> tuple[Section, Table | None, str]:
         reading = "No support controller paired with the baseline: extremes and DELs of the campaign as they are."
     else:
         top = design.iloc[0]
-        exceeding = int((design["relative_change"] > context.threshold).sum())
+        exceeding = int((design["change"] > context.threshold).sum())
         settings = context.settings_of(top.to_dict())
         reading = (
             f"{exceeding} of {len(design)} design load figures exceed {format_change(context.threshold)} against "
             f"the baseline; the largest change: {top['channel']} {metric_label(str(top['metric']), top['m'])} "
-            f"{format_change(top['relative_change'])} ({context.support_label((top['controller'], settings))}, "
+            f"{format_paired_change(top.to_dict())} ({context.support_label((top['controller'], settings))}, "
             f"{format_number(top['wind_speed'])} m/s, {top['gearbox']}, DLC {top['dlc']}, "
             f"{format_number(top['event_size'])} pu)."
         )

@@ -23,14 +23,16 @@ from dlcrunner.report.formatting import (
     change_cell,
     channel_label,
     clean_value,
-    format_change,
+    comparison_cell,
     format_number,
+    format_paired_change,
     format_signed,
     number_cell,
+    paired_change,
     sort_key,
 )
 from dlcrunner.report.sections.loads import has_normal_production
-from dlcrunner.results import del_metric
+from dlcrunner.results import LARGEST_MAX, PAIRED_CONFIDENCE, del_metric
 
 DELOADING_CONTROLLERS = tuple(name for name, c in CONTROLLERS.items() if c.action == ACTION_DELOAD)
 """Controllers that run below the baseline's power before the event (the reserve of de-loading)."""
@@ -63,7 +65,12 @@ class TradeOff:
         Mean over the pairs of each figure of ``paired_kpi.parquet`` [its unit].
     cost : dict
         Relative changes of the LSS torque against the baseline [-]: ``event_max``, ``run_max``,
-        ``event_del``, ``lifetime_del`` (None when the campaign has no such figure).
+        ``event_del`` (the paired means over the seeds of ``comparison.parquet``), ``lifetime_del``
+        (None when the campaign has no such figure); ``pulse``, the mean over the pairs of the LSS
+        torque's peak increment of ``paired_loads.parquet`` [channel unit].
+    cost_rows : dict
+        The ``comparison.parquet`` rows behind ``event_max``, ``run_max`` and ``event_del`` (None where
+        missing), for their intervals [-].
     """
 
     figure_group: tuple
@@ -72,6 +79,7 @@ class TradeOff:
     n_pairs: int
     benefit: dict
     cost: dict
+    cost_rows: dict
 
 
 def _cost_exponent(context: ReportContext) -> float | None:
@@ -111,27 +119,34 @@ def trade_offs(context: ReportContext) -> list[TradeOff]:
             grouped[(job.figure_group, float(context.wind_speed(job.case)), job.variant)].append(row)
     m = _cost_exponent(context)
     lifetime = _lifetime_changes(context, m)
+    loads = context.results.frames.get("paired_loads")
+    pulses = {}
+    if loads is not None and not loads.empty:
+        lss = loads[loads["channel"] == COST_CHANNEL]
+        pulses = dict(zip(lss["job_id"], lss["peak_increment"].astype(float), strict=True))
     result = []
     for (group, wind_speed, variant), rows in grouped.items():
         dlc, event_size = group
 
         def change(metric, window, variant=variant, dlc=dlc, wind_speed=wind_speed, event_size=event_size):
             key = (COST_CHANNEL, metric, dlc, wind_speed, variant.gearbox, event_size, variant.controller)
-            found = context.comparison_rows.get((*key, variant.settings, window))
-            return clean_value(found["relative_change"]) if found else None
+            return context.comparison_rows.get((*key, variant.settings, window))
 
         benefit = {
             column: float(np.nanmean([row[column] for row in rows])) if rows else None
             for column in paired.columns
             if column not in ("job_id", "baseline_job_id")
         }
-        cost = {
-            "event_max": change("max", "event"),
-            "run_max": change("max", "run"),
+        cost_rows = {
+            "event_max": change(LARGEST_MAX, "event"),
+            "run_max": change(LARGEST_MAX, "run"),
             "event_del": change(del_metric(m), "event") if m is not None else None,
-            "lifetime_del": lifetime.get((event_size, variant)),
         }
-        result.append(TradeOff(group, wind_speed, variant, len(rows), benefit, cost))
+        cost = {name: paired_change(row) for name, row in cost_rows.items()}
+        cost["lifetime_del"] = lifetime.get((event_size, variant))
+        increments = [pulses[row["job_id"]] for row in rows if row["job_id"] in pulses]
+        cost["pulse"] = float(np.mean(increments)) if increments else None
+        result.append(TradeOff(group, wind_speed, variant, len(rows), benefit, cost, cost_rows))
     result.sort(
         key=lambda t: (
             sort_key(t.figure_group[0]),
@@ -176,9 +191,10 @@ def trade_off_table(context: ReportContext, trades: list[TradeOff], caption_pref
         f"extra energy to nadir [{units('extra_energy')}]",
         f"net extra energy [{units('net_extra_energy')}]",
         f"rotor-speed dip vs baseline [{units('rotor_speed_dip')}]",
-        "Δ max LSS torque, event window",
-        "Δ max LSS torque, run",
-        "Δ DEL LSS torque, event window",
+        f"LSS torque pulse [{context.results.channel_unit(COST_CHANNEL)}]",
+        f"Δ max LSS torque, event window [{PAIRED_CONFIDENCE:.0%} CI]",
+        f"Δ max LSS torque, run [{PAIRED_CONFIDENCE:.0%} CI]",
+        f"Δ DEL LSS torque, event window [{PAIRED_CONFIDENCE:.0%} CI]",
         "Δ lifetime DEL LSS torque",
     )
     rows = []
@@ -196,9 +212,10 @@ def trade_off_table(context: ReportContext, trades: list[TradeOff], caption_pref
                 Cell(format_signed(benefit.get("extra_energy"), 3), NUMBER),
                 Cell(format_signed(benefit.get("net_extra_energy"), 3), NUMBER),
                 Cell(format_signed(benefit.get("rotor_speed_dip"), 3), NUMBER),
-                change_cell(trade.cost["event_max"], context.threshold),
-                change_cell(trade.cost["run_max"], context.threshold),
-                change_cell(trade.cost["event_del"], context.threshold),
+                Cell(format_signed(trade.cost.get("pulse"), 3), NUMBER),
+                comparison_cell(trade.cost_rows["event_max"], context.threshold),
+                comparison_cell(trade.cost_rows["run_max"], context.threshold),
+                comparison_cell(trade.cost_rows["event_del"], context.threshold),
                 change_cell(trade.cost["lifetime_del"], context.threshold),
             )
         )
@@ -206,7 +223,9 @@ def trade_off_table(context: ReportContext, trades: list[TradeOff], caption_pref
         f"{caption_prefix}Cost versus benefit per wind speed: each support setting against the baseline on the same "
         "seeds (mean over the pairs). Δ nadir > 0 lifts the nadir, Δ RoCoF > 0 slows the fall over 500 ms; extra "
         "energy is ∫(P_plant − P_plant,baseline) dt from the event to the nadir (net: to the window's end); the "
-        "load changes are of the LSS torque against the baseline at the same wind speed."
+        "LSS torque pulse is the largest (support − baseline) over the event window of the same seed (mean over the "
+        "pairs, paired_loads.parquet); the load changes are of the LSS torque against the baseline at the same wind "
+        f"speed, the mean over the seeds of each seed's change with its {PAIRED_CONFIDENCE:.0%} Student-t interval."
     )
     note = ""
     if not several_groups and trades:
@@ -239,7 +258,13 @@ def _reading(context: ReportContext, trades: list[TradeOff]) -> str:
             f"{MILLI * trade.benefit['delta_nadir']:.1f} mHz"
         )
         if trade.cost["event_max"] is not None:
-            text += f", for {format_change(trade.cost['event_max'])} event-window max LSS torque"
+            text += (
+                f", for {format_paired_change(trade.cost_rows['event_max'])} event-window max LSS torque "
+                "(paired mean over the seeds)"
+            )
+        if trade.cost.get("pulse") is not None:
+            unit = context.results.channel_unit(COST_CHANNEL)
+            text += f" and a torque pulse of {format_signed(trade.cost['pulse'], 3)} {unit}"
         parts.append(text)
     return ("Per wind speed: " + "; ".join(parts) + ".") if parts else "No support job paired with its baseline."
 
