@@ -256,6 +256,8 @@ PAIRED_COLUMNS = (
     "paired_mean_increment",
     "paired_increment_ci_low",
     "paired_increment_ci_high",
+    "paired_p90_change",
+    "paired_p90_increment",
     "share_above_threshold",
 )
 """The columns of ``comparison.parquet`` over the seeds paired one by one
@@ -304,6 +306,9 @@ COLUMN_DESCRIPTIONS = {
     "paired_mean_increment": "mean over the seeds of support − baseline of the same seed's figures",
     "paired_increment_ci_low": f"lower bound of paired_mean_increment, {_PAIRED_INTERVAL}",
     "paired_increment_ci_high": f"upper bound of paired_mean_increment, {_PAIRED_INTERVAL}",
+    "paired_p90_change": "90th percentile over the seeds of (support / baseline − 1) of the same seed's figures "
+    "(linear interpolation between order statistics); NaN where a baseline figure is below near_zero_floor",
+    "paired_p90_increment": "90th percentile over the seeds of support − baseline of the same seed's figures",
     "share_above_threshold": f"share of the seeds whose change exceeds {PAIRED_THRESHOLD:.0%} (below the floor: "
     f"whose increment exceeds {PAIRED_THRESHOLD:.0%} of near_zero_floor)",
     "near_zero_floor": f"{NEAR_ZERO_SHARE:.0%} of the largest |figure| of the channel's extremes (or DELs of one m) "
@@ -438,7 +443,7 @@ _IN_CHANNEL_UNIT = (
     "from_low", "from_high", "to_low", "to_high", "characteristic_max", "design_max", "largest_max",
     "characteristic_min", "design_min", "smallest_min", "lifetime_del", "baseline", "value", "absolute_change",
     "paired_mean_increment", "paired_increment_ci_low", "paired_increment_ci_high", "near_zero_floor",
-    "peak_increment", "baseline_window_mean",
+    "peak_increment", "baseline_window_mean", "paired_p90_increment",
 )  # fmt: skip
 _DIMENSIONLESS = (
     "job_id", "name", "dlc", "description", "source", "seed", "seed_index", "ti", "simulated_ti", "controller",
@@ -447,7 +452,7 @@ _DIMENSIONLESS = (
     "n_seeds", "rule", "max_job_id", "max_name", "min_job_id", "min_name", "lifetime_equivalent_cycles",
     "binned_wind_probability", "n_jobs", "n_failed_jobs", "lifetime_damage", "metric", "relative_change",
     "n_pairs", "window", "baseline_job_id", "paired_mean_change", "paired_ci_low", "paired_ci_high",
-    "share_above_threshold", "relative_peak_increment", "file", "kind", "key",
+    "share_above_threshold", "relative_peak_increment", "paired_p90_change", "file", "kind", "key",
 )  # fmt: skip
 COLUMN_UNITS = {
     **dict.fromkeys(_DIMENSIONLESS, "-"),

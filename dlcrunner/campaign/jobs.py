@@ -43,6 +43,7 @@ if TYPE_CHECKING:
 __all__ = [
     "JOB_ID_LENGTH",
     "MAX_JOBS",
+    "EventTimeSpread",
     "SEED_LIMIT",
     "Job",
     "LoadCaseRow",
@@ -98,6 +99,9 @@ class Job:
         Whether ``probability`` is a number of events per year [-].
     turbulence_class : str or None
         IEC class the ``ti`` was computed from, ``None`` when the row gave no class [-].
+    event_time_spread : str
+        The row's event-time spread (``"50..70"``, ``"50;60;70"``) this job's ``event_time`` was drawn
+        from, ``""`` for a fixed event time (:class:`EventTimeSpread`) [-].
     """
 
     job_id: str
@@ -114,6 +118,7 @@ class Job:
     probability: float
     events_per_year: bool
     turbulence_class: str | None
+    event_time_spread: str = ""
 
     def __hash__(self) -> int:
         return hash(self.job_id)
@@ -166,8 +171,10 @@ def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:
         Columns ``job_id, name, dlc, description, source, wind_speed`` [m/s], ``seed,
         seed_index, ti`` [-] (NaN: the template's class), ``event_size`` [pu], ``event_time`` [s],
         ``controller, gearbox, duration`` [s], ``transient`` [s], ``analysis, psf, probability,
-        events_per_year, turbulence_class``, then one column per template key used by any job,
-        sorted (NaN where a job does not set it).
+        events_per_year, turbulence_class``, then ``event_time_spread`` when a job drew its event
+        time from a spread (the spread's text, a fixed event time's value as text for the others:
+        the variant's event, :func:`dlcrunner.post.variants.variant_columns`), then one column per
+        template key used by any job, sorted (NaN where a job does not set it).
     """
     base_columns = [
         "job_id",
@@ -192,6 +199,8 @@ def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:
         "turbulence_class",
     ]
     template_keys = sorted({key for job in jobs for key, _ in job.overrides})
+    if any(job.event_time_spread for job in jobs):
+        base_columns.append("event_time_spread")
     records = []
     for job in jobs:
         case = job.case
@@ -216,6 +225,7 @@ def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:
             "probability": job.probability,
             "events_per_year": job.events_per_year,
             "turbulence_class": job.turbulence_class,
+            "event_time_spread": job.event_time_spread or _short_number(case["event_time"]),
         }
         overrides = dict(job.overrides)
         for key in template_keys:
@@ -226,6 +236,55 @@ def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:
     import pandas as pd
 
     return pd.DataFrame.from_records(records, columns=base_columns + template_keys)
+
+
+EVENT_TIME_RESOLUTION = 0.01
+"""A drawn event time is rounded to this step [s]."""
+
+EVENT_TIME_STREAM = 0x45564E54
+"""Second word of the seed sequence of an event-time draw ("EVNT"): a stream apart from the turbulence's."""
+
+
+@dataclass(frozen=True)
+class EventTimeSpread:
+    """The event times the seeds of a row draw from, so the event meets the turbulence at many phases.
+
+    Attributes
+    ----------
+    low, high : float
+        Bounds of the range ``low..high`` (uniform draw), or the smallest and largest of ``values`` [s].
+    values : tuple of float
+        The listed event times (``a;b;c``); empty for a range [s].
+
+    Notes
+    -----
+    A range gives seed ``k`` of a case the event time
+    ``round(U(low, high) / EVENT_TIME_RESOLUTION) · EVENT_TIME_RESOLUTION`` with ``U`` the first
+    uniform number of PCG64 seeded by ``SeedSequence([turbulence seed, EVENT_TIME_STREAM])``; a list
+    gives seed ``k`` its ``((k − 1) mod n)``-th item, so every listed time is used as evenly as the
+    seed count allows. Both depend on the case's turbulence seed (or seed index) only: the baseline and
+    every support variant of a seed meet the event at the same time and stay paired, and a case keeps
+    its event times when the table changes.
+    """
+
+    low: float
+    high: float
+    values: tuple[float, ...] = ()
+
+    @property
+    def text(self) -> str:
+        """``"50..70"`` or ``"50;60;70"``, as the jobs table writes it [-]."""
+        if self.values:
+            return ";".join(_short_number(value) for value in self.values)
+        return f"{_short_number(self.low)}..{_short_number(self.high)}"
+
+    def draw(self, seed: int, seed_index: int) -> float:
+        """The event time of one seed [s] (class notes)."""
+        if self.values:
+            return float(self.values[(seed_index - 1) % len(self.values)])
+        rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([int(seed), EVENT_TIME_STREAM])))
+        steps = round(float(rng.uniform(self.low, self.high)) / EVENT_TIME_RESOLUTION)
+        return float(min(max(steps * EVENT_TIME_RESOLUTION, self.low), self.high))
 
 
 @dataclass(frozen=True)
@@ -257,6 +316,8 @@ class LoadCaseRow:
     template_columns : list of (str, list)
         ``(dotted template key, its distinct values)`` of the row's non-empty template-key
         columns, in header order [-].
+    event_time_spread : EventTimeSpread or None
+        Event times the seeds draw from, replacing ``event_time``; None for the fixed ``event_time`` [s].
     """
 
     dlc: str
@@ -277,6 +338,7 @@ class LoadCaseRow:
     probability: float
     events_per_year: bool
     template_columns: list[tuple[str, list[Any]]]
+    event_time_spread: EventTimeSpread | None = None
 
 
 def row_job_count(row: LoadCaseRow) -> int:
@@ -327,12 +389,14 @@ def expand_row(row: LoadCaseRow) -> list[Job]:
         ti = ti_option
         if row.turbulence_class is not None:
             ti = normal_turbulence_sigma(wind_speed, row.turbulence_class) / wind_speed
+        seed = turbulence_seed(row.dlc, wind_speed, seed_index)
+        spread = row.event_time_spread
         case = {
             "wind_speed": wind_speed,
             "ti": ti,
-            "seed": turbulence_seed(row.dlc, wind_speed, seed_index),
+            "seed": seed,
             "duration": row.duration,
-            "event_time": row.event_time,
+            "event_time": spread.draw(seed, seed_index) if spread is not None else row.event_time,
             "event_size": event_size,
             "controller": controller,
             "gearbox": gearbox,
@@ -362,6 +426,7 @@ def expand_row(row: LoadCaseRow) -> list[Job]:
                 probability=row.probability,
                 events_per_year=row.events_per_year,
                 turbulence_class=row.turbulence_class,
+                event_time_spread=spread.text if spread is not None else "",
             )
         )
     return jobs

@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from dlcrunner.campaign.jobs import EventTimeSpread
 from dlcrunner.config.case import SimulationCase
 from dlcrunner.config.overrides import parse_value
 from dlcrunner.errors import InputError
@@ -126,6 +127,32 @@ def parse_number_list(cell: Cell, *, allow_range: bool) -> list[float]:
             values.append(parse_number(cell, item))
     check_distinct(cell, values)
     return values
+
+
+def parse_event_time_spread(cell: Cell):
+    """The event-time spread of an ``event_time`` cell: ``low..high`` or a list ``a;b;c``; None for one value.
+
+    Returns
+    -------
+    EventTimeSpread or None
+        The spread the row's seeds draw their event times from (:class:`dlcrunner.campaign.jobs.EventTimeSpread`) [s].
+    """
+    text = cell.text.strip()
+    if ".." in text:
+        if ";" in text:
+            raise cell.error("an event-time spread is one range low..high or a list a;b;c, not both")
+        parts = [part.strip() for part in text.split("..")]
+        if len(parts) != 2:
+            raise cell.error(f"{text!r}: an event-time range is low..high, e.g. 50..70")
+        low, high = (parse_number(cell, part) for part in parts)
+        if not low < high:
+            raise cell.error(f"{text!r}: the event-time range low..high needs low < high")
+        return EventTimeSpread(low, high)
+    if ";" in text:
+        values = [parse_number(cell, item) for item in split_items(cell)]
+        check_distinct(cell, values)
+        return EventTimeSpread(min(values), max(values), tuple(values))
+    return None
 
 
 def check_distinct(cell: Cell, values: Sequence[Any]) -> None:

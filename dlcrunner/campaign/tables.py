@@ -20,7 +20,10 @@ description        ``""``   free text, not part of the job identity
 turbulence_class   (none)   IEC 61400-1 NTM category ``A+``, ``A``, ``B`` or ``C``: ti = σ1(V)/V
 ti                 (none)   explicit turbulence intensities [-] (list); not with turbulence_class
 event_size         ``0``    generation lost [pu of the system base] (list)
-event_time         ``60``   time of the generation loss [s], < duration when the row has an event
+event_time         ``60``   time of the generation loss [s], < duration when the row has an event;
+                            a spread ``low..high`` (each seed draws its time, uniform) or a list
+                            ``a;b;c`` (seed k takes the k-th, cycling): not an axis, the event's
+                            phase against the turbulence (:class:`~dlcrunner.campaign.jobs.EventTimeSpread`)
 controller         baseline frequency-support controllers (list)
 gearbox            ``2dof`` drivetrain models (list)
 transient          ``0``    initial time discarded in post-processing [s], < duration and
@@ -76,6 +79,7 @@ from dlcrunner.campaign.table_cells import (
     Cell,
     check_case_bounds,
     check_distinct,
+    parse_event_time_spread,
     parse_integer,
     parse_name_list,
     parse_number,
@@ -470,16 +474,23 @@ def _parse_row(path: str, line: int, columns: list[str], cells: list[str]) -> Lo
     has_event = any(event_size != 0 for event_size in event_sizes)
 
     event_time_cell = cell("event_time")
-    event_time = (
-        parse_number(event_time_cell, single_value(event_time_cell)) if event_time_cell.text else DEFAULT_EVENT_TIME
-    )
-    check_case_bounds(event_time_cell, "event_time", event_time)
-    if has_event and event_time >= duration:  # a row without an event needs no event time
+    event_time_spread = parse_event_time_spread(event_time_cell) if event_time_cell.text else None
+    if event_time_spread is not None:
+        event_time = event_time_spread.low
+        latest = event_time_spread.high
+    else:
+        event_time = (
+            parse_number(event_time_cell, single_value(event_time_cell)) if event_time_cell.text else DEFAULT_EVENT_TIME
+        )
+        latest = event_time
+    for value in (event_time, latest):
+        check_case_bounds(event_time_cell, "event_time", value)
+    if has_event and latest >= duration:  # a row without an event needs no event time
         default_text = "" if event_time_cell.text else " (the default; give an event_time)"
         raise InputError(
             event_time_cell.where,
             "",
-            f"{event_time_cell.text or DEFAULT_EVENT_TIME!r}: event_time {event_time!r} s{default_text} "
+            f"{event_time_cell.text or DEFAULT_EVENT_TIME!r}: event_time {latest!r} s{default_text} "
             f"must be < duration {duration!r} s",
         )
 
@@ -536,4 +547,5 @@ def _parse_row(path: str, line: int, columns: list[str], cells: list[str]) -> Lo
         probability=probability,
         events_per_year=events_per_year,
         template_columns=template_columns,
+        event_time_spread=event_time_spread,
     )

@@ -81,7 +81,9 @@ def paired_changes(
     dict
         :data:`PAIRED_COLUMNS`: ``paired_mean_change`` with ``paired_ci_low`` / ``paired_ci_high`` [-]
         (NaN when any pair's baseline is below ``floor``), ``paired_mean_increment`` with its interval
-        [channel unit], ``share_above_threshold`` [-].
+        [channel unit], the 90th percentiles ``paired_p90_change`` [-] (NaN below the floor) and
+        ``paired_p90_increment`` [channel unit] (the spread of the seeds, e.g. over event times drawn
+        against the turbulence), ``share_above_threshold`` [-].
 
     Notes
     -----
@@ -98,14 +100,22 @@ def paired_changes(
     increment = value - baseline
     above = np.abs(baseline) >= floor
     if baseline.size and above.all() and (baseline != 0.0).all():
-        relative = t_interval(value / baseline - 1.0, confidence)
+        changes = value / baseline - 1.0
+        relative, p90 = t_interval(changes, confidence), percentile_90(changes)
     else:
-        relative = (np.nan, np.nan, np.nan)
+        relative, p90 = (np.nan, np.nan, np.nan), np.nan
     absolute = t_interval(increment, confidence)
     with np.errstate(divide="ignore", invalid="ignore"):
         normalised = np.where(above & (baseline != 0.0), increment / baseline, increment / max(floor, 1e-300))
     share = float(np.mean(normalised > threshold)) if baseline.size else np.nan
-    return dict(zip(PAIRED_COLUMNS, (*relative, *absolute, share), strict=True))
+    figures = (*relative, *absolute, p90, percentile_90(increment), share)
+    return dict(zip(PAIRED_COLUMNS, figures, strict=True))
+
+
+def percentile_90(values) -> float:
+    """90th percentile of a sample, linear between order statistics (numpy's default); NaN for none [unit]."""
+    values = np.asarray(values, dtype=float)
+    return float(np.percentile(values, 90.0)) if values.size else np.nan
 
 
 def near_zero_floor(magnitudes) -> float:

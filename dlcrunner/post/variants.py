@@ -40,6 +40,10 @@ COMPARISON_COLUMNS = ("dlc", "wind_speed", "gearbox", "event_size", "controller"
 """Columns of a row of ``comparison.parquet`` before the template keys: one wind speed each, so a
 comparison never pools wind speeds whose changes may have opposite signs."""
 
+EVENT_TIME_SPREAD = "event_time_spread"
+"""Column of ``jobs`` naming the event-time spread a job's event time was drawn from (text; a fixed
+event time's value for the other jobs); present only when some row draws its event times."""
+
 BASELINE_CONTROLLER = BASELINE
 """The reference controller every other controller is compared with (the registry's)."""
 
@@ -71,10 +75,13 @@ def variant_columns(jobs: pd.DataFrame) -> list[str]:
     Returns
     -------
     list of str
-        dlc, wind_speed, controller, gearbox, event_size, then ti and event_time when present, then
-        the template-key columns [-].
+        dlc, wind_speed, controller, gearbox, event_size, then ti and event_time when present
+        (``event_time_spread`` in its place when the jobs have it: the seeds of a row whose event
+        times are drawn from a spread are one variant), then the template-key columns [-].
     """
     optional = [column for column in OPTIONAL_CASE_COLUMNS if column in jobs.columns]
+    if EVENT_TIME_SPREAD in jobs.columns:  # seeds drawn over a spread of event times are one variant
+        optional = [EVENT_TIME_SPREAD if column == "event_time" else column for column in optional]
     return [*CASE_COLUMNS, *optional, *template_key_columns(jobs)]
 
 

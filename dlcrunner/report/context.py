@@ -15,7 +15,7 @@ from typing import Any
 
 from dlcrunner.config import CONTROLLER_NAMES, GEARBOX_NAMES
 from dlcrunner.post.comparison import pair_with_baseline
-from dlcrunner.post.variants import BASELINE_CONTROLLER, template_key_columns
+from dlcrunner.post.variants import BASELINE_CONTROLLER, EVENT_TIME_SPREAD, template_key_columns
 from dlcrunner.report import figures
 from dlcrunner.report.data import CampaignResults
 from dlcrunner.report.formatting import clean_value, format_number, rank, short_reason, sort_key
@@ -135,6 +135,8 @@ class ReportContext:
         jobs = results.jobs
         self.template_columns = template_key_columns(jobs)
         self.case_columns = [column for column in CASE_COLUMNS if column in jobs.columns]
+        if EVENT_TIME_SPREAD in jobs.columns:  # the seeds drawn over an event-time spread are one case
+            self.case_columns = [EVENT_TIME_SPREAD if c == "event_time" else c for c in self.case_columns]
         records = jobs.to_dict("records")
         self.jobs = [self._job_row(record) for record in records]
         self.job_by_id = {job.job_id: job for job in self.jobs}
@@ -264,6 +266,9 @@ class ReportContext:
             parts.append("TI NTM" if ti is None else f"TI {format_number(ti, 3)}")
         if "event_time" in self.varying_case_columns:
             parts.append(f"event at {format_number(values.get('event_time'), 4)} s")
+        spread = str(values.get(EVENT_TIME_SPREAD, ""))
+        if EVENT_TIME_SPREAD in self.varying_case_columns or ".." in spread or ";" in spread:
+            parts.append(f"event at {spread} s")
         return ", ".join(parts)
 
     def wind_speed(self, case: tuple) -> float | None:
