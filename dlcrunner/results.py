@@ -170,11 +170,12 @@ PAIRED_LOAD_CHANNELS = (
     "tower_base_ss_moment",
     "tower_base_fa_moment",
     "thrust",
-    "blade1_root_flap_moment",
-    "blade1_root_edge_moment",
 )
 """Load channels of the event-window series each event job record carries at the output step
-(``load_series``) for the support's load pulse (``paired_loads``) [channel units]."""
+(``load_series``) for the support's load pulse (``paired_loads``) [channel units]: the fixed-frame
+loads. No blade channel: once the support has slowed the rotor by a fraction of a per cent, the two
+runs' azimuths drift apart and a blade's gravity-driven edge moment (±900 kN·m on the WindPACT) gives
+a "pulse" of twice its amplitude that is phase, not load (1050 % of its window mean on the demo)."""
 
 PAIRED_LOAD_COLUMNS = (
     "job_id",

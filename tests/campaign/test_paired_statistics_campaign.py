@@ -17,10 +17,10 @@ T_95_2 = 2.919986  # Student t, 95th percentile, 2 degrees of freedom: the two-s
 
 @pytest.fixture(scope="module")
 def campaign(tmp_path_factory):
-    """The shipped study table cut to 7.5 m/s, 3 seeds and the rigid drivetrain (every other column as shipped)."""
+    """The shipped study table's first two rows (Figs. 9-11) cut to 7.5 m/s, 3 seeds and the rigid drivetrain."""
     folder = tmp_path_factory.mktemp("study")
     lines = [line for line in STUDY.read_text().splitlines() if not line.startswith("#")]
-    rows = list(csv.DictReader(lines))
+    rows = list(csv.DictReader(lines))[:2]
     for row in rows:
         row.update(wind_speed="7.5", seeds="3", gearbox="rigid")
     with (folder / "study.csv").open("w", newline="") as handle:
@@ -71,3 +71,13 @@ def test_every_inertial_job_at_7_5_m_s_adds_a_positive_lss_torque_pulse(campaign
     # the support's torque pulse, not the gusts: a few % of the mean torque in every seed, within seconds of the event
     assert (lss["relative_peak_increment"] > 0.03).all(), lss[["peak_increment", "relative_peak_increment"]]
     assert ((lss["time_of_peak_increment"] > 0.0) & (lss["time_of_peak_increment"] < 5.0)).all()
+
+
+def test_without_normal_production_the_report_gives_per_event_increments_not_a_lifetime(campaign, tmp_path):
+    html = tmp_path / "report.html"
+    result = CliRunner().invoke(main, ["report", str(campaign), "-o", str(html)])
+    assert result.exit_code == 0, result.output
+    text = html.read_text(encoding="utf-8")
+    assert "This campaign has no normal production: it shows no lifetime DEL" in text
+    assert "Per-event DEL increments" in text
+    assert "Lifetime damage-equivalent loads" not in text  # N events a year alone are no lifetime

@@ -26,6 +26,7 @@ from dlcrunner.report.formatting import (
     rank,
     sort_key,
 )
+from dlcrunner.report.sections.per_event import lifetime_composition, per_event_del_table
 from dlcrunner.results import (
     DEL_METRIC,
     EXTREME_METRICS,
@@ -345,12 +346,21 @@ def has_normal_production(row: dict) -> bool:
     return clean_value(row.get("binned_wind_probability")) is not None
 
 
+def is_lifetime_row(row: dict) -> bool:
+    """Whether a row of ``lifetime.parquet`` is a lifetime: normal production (weighted by the wind
+    distribution), alone or with N events a year; an event group without it is not."""
+    return clean_value(row.get("event_size")) in (None, 0.0) or has_normal_production(row)
+
+
 def lifetime_table(context: ReportContext) -> Table | None:
     """Lifetime DELs per channel, Wöhler exponent and configuration, with the change versus the baseline."""
     lifetime = context.results.frames["lifetime"]
     if lifetime.empty:
         return None
-    records = lifetime.to_dict("records")
+    # an event group without normal production is N events a year alone: no lifetime (per_event_del_table)
+    records = [row for row in lifetime.to_dict("records") if is_lifetime_row(row)]
+    if not records:
+        return None
     for row in records:
         row["_settings"] = context.settings_of(row)
     baselines = [row for row in records if row["controller"] == BASELINE_CONTROLLER]
@@ -456,7 +466,12 @@ def loads_section(context: ReportContext) -> tuple[Section, Table | None, str]:
     dels = del_table(context)
     blocks.append(dels if dels is not None else Note("No DELs in this campaign (no channel with a Wöhler exponent)."))
     lifetime = lifetime_table(context)
-    blocks.append(lifetime if lifetime is not None else Note("No fatigue jobs in this campaign: no lifetime DELs."))
+    blocks.append(Note(lifetime_composition(context)))
+    if lifetime is not None:
+        blocks.append(lifetime)
+    per_event = per_event_del_table(context, load_channels(context))
+    if per_event is not None:
+        blocks.append(per_event)
     if design.empty:
         reading = "No support controller paired with the baseline: extremes and DELs of the campaign as they are."
     else:

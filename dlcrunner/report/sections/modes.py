@@ -60,6 +60,18 @@ def closest_harmonic(frequency: np.ndarray, rotor_speed_rpm: np.ndarray, wind_sp
     return best
 
 
+LARGEST_MARGIN_SHOWN = 10.0
+"""Margins above this (1000 %) are shown as the ratio of the mode to its harmonic: a gearbox mode at
+1400 Hz is no 69 118 % "margin" to 6P, it is 692 × 6P [-]."""
+
+
+def margin_text(margin: float, label: str) -> str:
+    """A mode's margin to its closest harmonic in per cent, or far above it as ``f = 692 × 6P``."""
+    if margin <= LARGEST_MARGIN_SHOWN:
+        return f"{100.0 * margin:.1f}"
+    return f"f = {1.0 + margin:.0f} × {label}"
+
+
 def campbell_section(context: ReportContext) -> Section:
     """Section: the Campbell figure per gearbox model and each mode's margin to the rotor harmonics."""
     frame = context.results.frames.get("campbell")
@@ -90,26 +102,53 @@ def campbell_section(context: ReportContext) -> Section:
             label, margin, v, speed = closest_harmonic(modes[mode][finite], rpm[finite], wind[finite])
             flagged = margin < RESONANCE_MARGIN
             if flagged:
-                near.append(f"{mode} ({gearbox}) near {label}")
+                near.append((mode, label, gearbox))
             rows.append(
                 (
                     Cell(mode),
                     number_cell(float(np.nanmin(modes[mode]))),
                     number_cell(float(np.nanmax(modes[mode]))),
                     Cell(label),
-                    Cell(f"{100.0 * margin:.1f}", "number exceeds" if flagged else "number"),
+                    Cell(margin_text(margin, label), "number exceeds" if flagged else "number"),
                     number_cell(v),
                     number_cell(speed),
                 )
             )
         header = ("mode", "lowest [Hz]", "highest [Hz]", "closest harmonic", "margin [%]", "at wind speed [m/s]",
                   "at rotor speed [rpm]")  # fmt: skip
-        note = f"Margin |f − nP| / nP; highlighted below {100 * RESONANCE_MARGIN:.0f} % (0 where the mode crosses)."
+        note = (
+            f"Margin |f − nP| / nP; highlighted below {100 * RESONANCE_MARGIN:.0f} % (0 where the mode crosses); "
+            f"above {100 * LARGEST_MARGIN_SHOWN:.0f} % the mode's ratio to the harmonic instead."
+        )
         blocks.append(Table(f"Each mode's closest approach to 1P, 3P or 6P ({gearbox} drivetrain)", header,
                             tuple(rows), note=note))  # fmt: skip
     n_modes = frame["mode"].nunique()
-    reading = f"{n_modes} modes from cut-in to rated; " + (
-        f"within {100 * RESONANCE_MARGIN:.0f} % of a rotor harmonic: {', '.join(near)}." if near
-        else f"none within {100 * RESONANCE_MARGIN:.0f} % of 1P, 3P or 6P."
-    )  # fmt: skip
-    return Section(ANCHOR, TITLE, reading, tuple(blocks))
+    return Section(ANCHOR, TITLE, near_harmonics_reading(n_modes, near, frame["gearbox"].nunique()), tuple(blocks))
+
+
+def near_harmonics_reading(n_modes: int, near: list[tuple[str, str, str]], n_gearboxes: int) -> str:
+    """The section's headline: how many modes come near a harmonic, each once with its drivetrains.
+
+    Parameters
+    ----------
+    n_modes : int
+        Modes of the diagram [-].
+    near : list of (mode, harmonic, gearbox)
+        The modes within :data:`RESONANCE_MARGIN` of a harmonic [-].
+    n_gearboxes : int
+        Drivetrain models of the campaign [-].
+    """
+    margin = f"{100 * RESONANCE_MARGIN:.0f} %"
+    if not near:
+        return f"{n_modes} modes from cut-in to rated; none within {margin} of 1P, 3P or 6P."
+    by_mode: dict[tuple[str, str], list[str]] = {}
+    for mode, harmonic, gearbox in near:
+        by_mode.setdefault((mode, harmonic), []).append(gearbox)
+    items = []
+    for (mode, harmonic), gearboxes in by_mode.items():
+        where = "every drivetrain" if len(gearboxes) == n_gearboxes > 1 else ", ".join(gearboxes)
+        items.append(f"{mode} near {harmonic} ({where})")
+    return (
+        f"{n_modes} modes from cut-in to rated; {len(by_mode)} come within {margin} of a rotor harmonic "
+        f"(highlighted in the tables): " + "; ".join(items) + "."
+    )

@@ -31,7 +31,7 @@ from dlcrunner.report.formatting import (
     paired_change,
     sort_key,
 )
-from dlcrunner.report.sections.loads import has_normal_production
+from dlcrunner.report.sections.loads import has_normal_production, is_lifetime_row
 from dlcrunner.results import LARGEST_MAX, PAIRED_CONFIDENCE, del_metric
 
 DELOADING_CONTROLLERS = tuple(name for name, c in CONTROLLERS.items() if c.action == ACTION_DELOAD)
@@ -96,6 +96,8 @@ def _lifetime_changes(context: ReportContext, m: float | None) -> dict[tuple, fl
     # a lifetime with normal production compares only with one that has it too (and events alone with events alone)
     values: dict[tuple, dict[Variant, float]] = defaultdict(dict)
     for row in lifetime[(lifetime["channel"] == COST_CHANNEL) & (lifetime["m"] == m)].to_dict("records"):
+        if not is_lifetime_row(row):  # N events a year alone are no lifetime
+            continue
         value = clean_value(row["lifetime_del"])
         if value is not None:
             variant = Variant(str(row["controller"]), str(row["gearbox"]), context.settings_of(row))
@@ -231,8 +233,8 @@ def trade_off_table(context: ReportContext, trades: list[TradeOff], caption_pref
     if not several_groups and trades:
         note = f"All rows: {context.figure_group_label(trades[0].figure_group)}."
     note += (
-        " The lifetime DEL covers every wind speed of its configuration (N events a year, with the normal production "
-        "where the campaign has it for both this setting and the baseline; – where only one of them has it)."
+        " The lifetime DEL covers every wind speed of its configuration (N events a year with the normal production "
+        "of the same setting and of the baseline; – where either has none: events alone are no lifetime)."
     )
     return Table(caption, header, tuple(rows), note.strip())
 
@@ -284,13 +286,13 @@ def trade_off_section(context: ReportContext) -> tuple[Section, Table | None]:
     cost_label = channel_label(COST_CHANNEL, context.results.channel_unit(COST_CHANNEL)).rsplit(" [", 1)[0]
     blocks: list[Block] = []
     axes = (
-        ("delta_nadir", MILLI, nadir, "event_max", f"Δ max {cost_label}, event window [%]"),
+        ("delta_nadir", MILLI, nadir, "event_max", f"paired mean Δ max {cost_label}, event window [%]"),
         (
             "extra_energy",
             1.0,
             f"extra energy to the nadir vs baseline [{energy}]",
             "event_del",
-            f"Δ DEL {cost_label}, event window [%]",
+            f"paired mean Δ DEL {cost_label}, event window [%]",
         ),
     )
     for group, speeds in by_group.items():
