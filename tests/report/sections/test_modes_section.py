@@ -34,7 +34,9 @@ def test_one_figure_and_table_per_gearbox_and_the_reading_names_the_modes_near_a
     results.frames["campbell"] = frame
     section = campbell_section(ReportContext(results, 0.05))
     assert [type(b) for b in section.blocks] == [Figure, Table, Figure, Table]
-    assert "blade 1st flap (collective) (2dof) near 3P" in section.reading
+    # near 3P on both drivetrains: named once
+    assert section.reading.count("blade 1st flap (collective) near 3P") == 1
+    assert "blade 1st flap (collective) near 3P (every drivetrain)" in section.reading
     assert "tower 1st fore-aft" not in section.reading
     tower = next(row for row in section.blocks[1].rows if row[0].text == "tower 1st fore-aft")
     assert tower[3].text == "3P" and "exceeds" not in tower[4].css_class  # 0.31 vs 0.4 Hz: 22.5 %
