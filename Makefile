@@ -19,7 +19,7 @@ run: $(STAMP)
 	@echo "demo campaign results: $(OUT)/ (jobs, stats, ldd, del, kpi, paired_kpi, event_*, lifetime, extremes, comparison .parquet)"
 	@echo "report: $(OUT)/report.html (summary for CI: $(OUT)/summary.md)"
 
-study: $(STAMP)  # the study's Figs. 9-11 case: 144 jobs
+study: $(STAMP)  # the study's Figs. 9-11 case and its design levers: 240 jobs
 	$(BIN)/dlc run dlc_tables/study.csv -o results/study
 	$(BIN)/dlc report results/study -o results/study/report.html --markdown results/study/summary.md
 	@echo "study results: results/study/ (report: results/study/report.html)"

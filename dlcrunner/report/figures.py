@@ -192,8 +192,48 @@ def _legend_handle(label: str, colour: str, line_style, marker) -> Line2D:
     return Line2D([], [], color=colour, linestyle=line_style, marker=marker, markersize=3.5, linewidth=1.1, label=label)
 
 
+HIDDEN_SHARE = 0.005
+"""A curve lies under another when it differs from it by less than this share of the panel's y range at
+every sample [-]."""
+
+
+def hidden_lines(grid: Sequence[Sequence[Panel | None]]) -> dict[str, str]:
+    """Labels of the curves that lie under a curve drawn later (on top) in every panel they are in.
+
+    Returns
+    -------
+    dict
+        Hidden label → the label of the curve on top of it (the first such, in drawing order) [-].
+    """
+    hidden: dict[str, str] = {}
+    seen: set[str] = set()
+    for row in grid:
+        for panel in row:
+            if panel is None:
+                continue
+            values = [np.asarray(line.y, dtype=float) for line in panel.lines]
+            finite = np.concatenate([v[np.isfinite(v)] for v in values] or [np.zeros(1)])
+            span = float(np.ptp(finite)) if finite.size else 0.0
+            for index, line in enumerate(panel.lines):
+                over = None
+                for later in panel.lines[index + 1 :]:
+                    a, b = np.asarray(line.y, dtype=float), np.asarray(later.y, dtype=float)
+                    same_x = len(line.x) == len(later.x) and np.allclose(line.x, later.x)
+                    if same_x and a.shape == b.shape and np.nanmax(np.abs(a - b), initial=0.0) <= HIDDEN_SHARE * span:
+                        over = later.label
+                        break
+                if line.label not in seen:
+                    seen.add(line.label)
+                    if over is not None:
+                        hidden[line.label] = over
+                elif over is None:
+                    hidden.pop(line.label, None)
+    return hidden
+
+
 def _legend_handles(grid: Sequence[Sequence[Panel | None]]) -> list[Line2D]:
-    """One entry per variant, or, with many variants, one per controller, gearbox and template-key set."""
+    """One entry per variant, or, with many variants, one per controller, gearbox and template-key set; a
+    variant whose curve lies under another's everywhere says so (``2dof (under 4dof)``)."""
     lines = {}
     for row in grid:
         for panel in row:
@@ -201,7 +241,11 @@ def _legend_handles(grid: Sequence[Sequence[Panel | None]]) -> list[Line2D]:
                 lines.setdefault(line.label, line)
     factorable = all(line.controller and line.gearbox for line in lines.values())
     if len(lines) <= LEGEND_ENTRIES_PER_LINE_AT_MOST or not factorable:
-        return [_legend_handle(label, *_style_parts(line.style)) for label, line in lines.items()]
+        hidden = hidden_lines(grid)
+        return [
+            _legend_handle(f"{label} (under {hidden[label]})" if label in hidden else label, *_style_parts(line.style))
+            for label, line in lines.items()
+        ]
     controllers, gearboxes, settings = {}, {}, {}
     for line in lines.values():
         controllers.setdefault(line.controller, line.style.colour)
@@ -400,6 +444,12 @@ CAMPBELL_FAMILY_COLOURS = {"tower": "#555555", "drivetrain": "#d62728", "blade 1
 """Colour of each family of modes in the Campbell figure (by the start of the mode's name)."""
 
 
+CAMPBELL_HIGH_MODE_FACTOR = 10.0
+"""A mode whose highest frequency is above this multiple of the highest rotor harmonic drawn goes to the
+Campbell figure's second panel, on a log axis (a geared drivetrain's modes at hundreds of Hz would squash
+the tower and blade modes against the harmonics to the axis) [-]."""
+
+
 def campbell_figure(
     rotor_speed: Sequence[float],
     frequencies: dict[str, Sequence[float]],
@@ -423,25 +473,121 @@ def campbell_figure(
     -------
     str
         Base64 PNG (see :func:`figure_to_base64_png`).
+
+    Notes
+    -----
+    The modes up to :data:`CAMPBELL_HIGH_MODE_FACTOR` × the highest harmonic are drawn on a linear
+    axis with the harmonics; higher ones (gearbox stages) in a second panel on a log axis.
     """
-    figure = Figure(figsize=(FIGURE_WIDTH, 3 * PANEL_HEIGHT))
-    axes = figure.add_subplot(1, 1, 1)
     x = np.asarray(rotor_speed, dtype=float)
-    markers = iter(TEMPLATE_SETTING_MARKERS * 4)
-    for name, values in frequencies.items():
-        family = next((f for f in CAMPBELL_FAMILY_COLOURS if name.startswith(f)), None)
-        colour = CAMPBELL_FAMILY_COLOURS.get(family, NEUTRAL_COLOUR)
-        axes.plot(x, np.asarray(values, dtype=float), color=colour, marker=next(markers), markersize=3,
-                  linewidth=1.0, label=name)  # fmt: skip
-    for label, values in harmonics.items():
-        y = np.asarray(values, dtype=float)
-        axes.plot(x, y, color="#999999", linestyle=":", linewidth=0.8)
-        axes.annotate(label, (x[-1], y[-1]), fontsize=7, color="#777777", xytext=(2, 0), textcoords="offset points")
-    axes.set_xlabel("rotor speed [rpm]")
-    axes.set_ylabel("frequency [Hz]")
-    axes.grid(True, linewidth=0.3)
-    if title:
-        axes.set_title(title, fontsize=9)
-    axes.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)  # beside: no line hidden
+    highest_harmonic = max((float(np.nanmax(np.asarray(v, dtype=float))) for v in harmonics.values()), default=np.inf)
+    low = {
+        n: v
+        for n, v in frequencies.items()
+        if np.nanmax(np.asarray(v, float)) <= CAMPBELL_HIGH_MODE_FACTOR * highest_harmonic
+    }
+    high = {n: v for n, v in frequencies.items() if n not in low}
+    panels = [(low, False)] + ([(high, True)] if high else [])
+    figure = Figure(figsize=(FIGURE_WIDTH, 3 * PANEL_HEIGHT * (1 if not high else 1.6)))
+    markers = iter(TEMPLATE_SETTING_MARKERS * 8)
+    for index, (modes, logarithmic) in enumerate(panels):
+        axes = figure.add_subplot(len(panels), 1, index + 1)
+        for name, values in modes.items():
+            family = next((f for f in CAMPBELL_FAMILY_COLOURS if name.startswith(f)), None)
+            colour = CAMPBELL_FAMILY_COLOURS.get(family, NEUTRAL_COLOUR)
+            axes.plot(x, np.asarray(values, dtype=float), color=colour, marker=next(markers), markersize=3,
+                      linewidth=1.0, label=name)  # fmt: skip
+        if logarithmic:
+            axes.set_yscale("log")
+            axes.set_title("drivetrain modes above the harmonics (log axis)", fontsize=8)
+        else:
+            for label, values in harmonics.items():
+                y = np.asarray(values, dtype=float)
+                axes.plot(x, y, color="#999999", linestyle=":", linewidth=0.8)
+                axes.annotate(label, (x[-1], y[-1]), fontsize=7, color="#777777", xytext=(2, 0),
+                              textcoords="offset points")  # fmt: skip
+            if title:
+                axes.set_title(title, fontsize=9)
+        axes.set_xlabel("rotor speed [rpm]")
+        axes.set_ylabel("frequency [Hz]")
+        axes.grid(True, linewidth=0.3, which="both" if logarithmic else "major")
+        if modes:  # beside the axes: no line hidden under the legend
+            axes.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
     figure.tight_layout()
+    return figure_to_base64_png(figure)
+
+
+@dataclass(frozen=True)
+class LeverLine:
+    """One line of a lever figure: a figure of one gearbox model against the lever's values.
+
+    Parameters
+    ----------
+    label : str
+        Legend text [-].
+    colour : str
+        Matplotlib colour [-].
+    line_style : str or tuple
+        Matplotlib line style [-].
+    x, y : sequence of float
+        The lever's values [its unit] and the figure at each [the row's unit].
+    """
+
+    label: str
+    colour: str
+    line_style: str | tuple
+    x: Sequence[float]
+    y: Sequence[float]
+
+
+def lever_figure(
+    columns: Sequence[str], rows: Sequence[str], lines: dict[tuple[int, int], Sequence[LeverLine]], x_label: str
+) -> str:
+    """Figures along a design lever: one column of panels per wind speed, one row per figure.
+
+    Parameters
+    ----------
+    columns : sequence of str
+        Column titles (wind speeds) [-].
+    rows : sequence of str
+        Y-axis label of each row with its unit [-].
+    lines : dict
+        ``(row index, column index)`` → the lines of that panel [-].
+    x_label : str
+        The lever with its unit [-].
+
+    Returns
+    -------
+    str
+        Base64 PNG, the legend below the panels naming every line (none hidden under another: markers
+        and line styles differ per gearbox).
+    """
+    figure = Figure(figsize=(FIGURE_WIDTH, PANEL_HEIGHT * len(rows) + LEGEND_HEIGHT), layout="constrained")
+    grid = figure.subplots(len(rows), len(columns), squeeze=False, sharex=True)
+    handles: dict[str, Line2D] = {}
+    markers = TEMPLATE_SETTING_MARKERS
+    for (row, column), panel in lines.items():
+        axes = grid[row][column]
+        for index, line in enumerate(panel):
+            marker = markers[index % len(markers)]
+            axes.plot(line.x, line.y, color=line.colour, linestyle=line.line_style, marker=marker, markersize=4,
+                      linewidth=1.0, markerfacecolor="none" if index % 2 else line.colour)  # fmt: skip
+            handle = _legend_handle(line.label, line.colour, line.line_style, marker)
+            handle.set_markerfacecolor("none" if index % 2 else line.colour)
+            handles.setdefault(line.label, handle)
+    for row, label in enumerate(rows):
+        for column, title in enumerate(columns):
+            axes = grid[row][column]
+            axes.grid(True, linewidth=0.3, color="#cccccc")
+            axes.tick_params(labelsize=7)
+            axes.axhline(0.0, color="#999999", linewidth=0.6)
+            if row == 0:
+                axes.set_title(title, fontsize=8)
+            if column == 0:
+                axes.set_ylabel(label, fontsize=7)
+            if row == len(rows) - 1:
+                axes.set_xlabel(x_label, fontsize=7.5)
+    if handles:
+        figure.legend(handles=list(handles.values()), loc="outside lower center", ncols=min(4, len(handles)),
+                      fontsize=7, frameon=False)  # fmt: skip
     return figure_to_base64_png(figure)

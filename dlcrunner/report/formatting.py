@@ -15,6 +15,9 @@ from dlcrunner.results import DEL_METRIC, DEL_METRIC_PREFIX
 
 REASON_IN_FIGURE = 70  # [characters] of a failure reason written into a plot
 
+MILLI = 1000.0
+"""mHz per Hz (and mHz/s per Hz/s) for the report's frequency figures [-]."""
+
 
 def clean_value(value: Any) -> Any:
     """A scalar with every missing value (None, NaN, pd.NA) as None and numpy scalars as Python ones."""

@@ -27,12 +27,21 @@ def _table_html(table: Table, number: str) -> str:
         )
         body.append(f"<tr>{cells}</tr>")
     note = f'<p class="table-note">{escape(table.note)}</p>' if table.note else ""
-    opening = '<table class="compact">' if table.compact else "<table>"
+    label = f"table-{escape(number, quote=True)}"
+    classes = [name for name, wanted in (("compact", table.compact), ("wide", len(table.header) > WIDE_TABLE_COLUMNS))
+               if wanted]  # fmt: skip
+    css = f' class="{" ".join(classes)}"' if classes else ""
+    opening = f'<table{css} aria-labelledby="{label}">'
+    # the caption and the note outside the scrolled table: they wrap in the text column however wide the table is
     return (
+        f'<div class="table"><p class="table-caption" id="{label}">Table {number}. {escape(table.caption)}</p>'
         f'<div class="table-wrap">{opening}'
-        f"<caption>Table {number}. {escape(table.caption)}</caption>"
-        f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>{note}</div>"
+        f"<thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table></div>{note}</div>"
     )
+
+
+WIDE_TABLE_COLUMNS = 10
+"""A table of more columns is set smaller, its headers wrapping, so it fits the 180 mm column in print."""
 
 
 def _figure_html(figure: Figure, number: str) -> str:

@@ -57,9 +57,12 @@ def test_smoke_is_short():
 
 
 def test_study_table_is_the_studys_case():
-    # 2 wind speeds x 6 seeds x 3 gearboxes x (baseline + inertial at Eq. 11, 2 x and 3 x H_wt)
+    # 2 wind speeds x 6 seeds x (3 gearboxes x (baseline + inertial at Eq. 11, 2 x and 3 x H_wt)
+    # + on the 2-DOF drivetrain the levers: H_wt 1 and 1.5 x Eq. 11, five filter constants, their combination)
     jobs = read_table(TABLES / "study.csv")
-    assert len(jobs) == 2 * 6 * 3 * 4
+    assert len(jobs) == 2 * 6 * (3 * 4 + 2 + 5 + 1)
+    filters = {dict(job.overrides).get("control.inertial.T_filter") for job in jobs}
+    assert filters == {None, 0.05, 0.1, 0.2, 0.5, 1.0}
     assert {job.case["wind_speed"] for job in jobs} == {7.5, 15.0}
     assert {job.case["event_size"] for job in jobs} == {0.08}
     assert {job.case["ti"] for job in jobs} == {0.1}

@@ -84,5 +84,20 @@ def test_command_says_what_it_wrote(smoke_report):
 def test_the_cost_versus_benefit_section_has_its_figures_and_table(smoke_report):
     html = smoke_report["html"]
     section = html.split('<section id="cost-benefit">')[1].split("</section>")[0]
-    assert section.count("<img ") == 2 and "<table>" in section  # nadir and energy trade-offs, then the table
+    assert section.count("<img ") == 2 and "<table" in section  # nadir and energy trade-offs, then the table
     assert "7.5 m/s" in section and "15 m/s" in section
+
+
+def test_a_wide_table_keeps_its_caption_in_the_text_column():
+    from dlcrunner.report.document import Cell, Table
+    from dlcrunner.report.html import _table_html
+
+    header = tuple(f"column {i} with a long header" for i in range(14))
+    table = Table("A caption that must wrap in the 180 mm column", header, ((Cell("x"),) * 14,), "a note")
+    html = _table_html(table, "3.2")
+    # the caption and the note sit outside the horizontally scrolled wrapper, so they wrap in the column
+    caption_at, wrap_at, note_at = html.index("table-caption"), html.index("table-wrap"), html.index("table-note")
+    assert caption_at < wrap_at < html.index("</table></div>") < note_at
+    assert '<table class="wide" aria-labelledby="table-3.2">' in html and 'id="table-3.2"' in html
+    narrow = _table_html(Table("c", ("a", "b"), ((Cell("1"), Cell("2")),)), "1.1")
+    assert 'class="wide"' not in narrow

@@ -20,6 +20,7 @@ from dlcrunner.report import figures
 from dlcrunner.report.context import ReportContext, Variant
 from dlcrunner.report.document import NOWRAP, NUMBER, Block, Cell, Figure, Note, Section, Table
 from dlcrunner.report.formatting import (
+    MILLI,
     change_cell,
     channel_label,
     clean_value,
@@ -31,6 +32,7 @@ from dlcrunner.report.formatting import (
     paired_change,
     sort_key,
 )
+from dlcrunner.report.sections.levers import lever_blocks
 from dlcrunner.report.sections.loads import has_normal_production, is_lifetime_row
 from dlcrunner.results import LARGEST_MAX, PAIRED_CONFIDENCE, del_metric
 
@@ -39,9 +41,6 @@ DELOADING_CONTROLLERS = tuple(name for name, c in CONTROLLERS.items() if c.actio
 
 COST_CHANNEL = "lss_torque"
 """The load whose change is the cost of the support (the study's drivetrain load)."""
-
-MILLI = 1000.0
-"""mHz per Hz [-]."""
 
 TRADE_OFF_ROWS_IN_SUMMARY = 40
 """Rows of the trade-off table the Markdown summary lists at the most [-]."""
@@ -315,6 +314,7 @@ def trade_off_section(context: ReportContext) -> tuple[Section, Table | None]:
                     "be negative although it releases its reserve."
                 )
             blocks.append(Figure(image, caption))
+    blocks += lever_blocks(context, trades)
     table = trade_off_table(context, trades)
     blocks.append(table)
     if any(t.cost["event_del"] is None for t in trades):
