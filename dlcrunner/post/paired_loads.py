@@ -29,7 +29,7 @@ import numpy as np
 from dlcrunner.channels import CHANNEL_INDEX
 from dlcrunner.config.case import BASELINE as BASELINE_CONTROLLER
 from dlcrunner.post.paired_kpi import decode_series
-from dlcrunner.results import NEAR_ZERO_SHARE, PAIRED_LOAD_COLUMNS
+from dlcrunner.results import NEAR_ZERO_SHARE, PAIRED_LOAD_CHANNELS, PAIRED_LOAD_COLUMNS
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -94,8 +94,9 @@ def paired_load_table(
     Returns
     -------
     pandas.DataFrame
-        :data:`dlcrunner.results.PAIRED_LOAD_COLUMNS`, one row per pair and channel, in the order of
-        ``jobs`` and of each record's channels; pairs from
+        :data:`dlcrunner.results.PAIRED_LOAD_COLUMNS`, one row per pair and channel of
+        :data:`dlcrunner.results.PAIRED_LOAD_CHANNELS` the records carry, in the order of ``jobs`` and
+        of the glossary; pairs from
         :func:`dlcrunner.post.comparison.pair_with_baseline`.
     """
     import pandas as pd
@@ -117,6 +118,8 @@ def paired_load_table(
         if job_id not in series or baseline_id not in series:
             continue
         support, baseline = decode_series(series[job_id]), decode_series(series[baseline_id])
+        # only the schema's channels, whatever an older record carried (blade channels were dropped)
+        support = (support[0], {name: v for name, v in support[1].items() if name in PAIRED_LOAD_CHANNELS})
         pulse = load_pulse(support, baseline, float(event_times[job_id]))
         pair = {"job_id": job_id, "baseline_job_id": baseline_id}
         rows += [{**pair, "channel": name, **row} for name, row in pulse.items()]
