@@ -42,7 +42,7 @@ GEARBOX_LINE_STYLES = {"2dof": "-", "4dof": "--", "rigid": ":"}
 
 SPARE_LINE_STYLES = ("-.", (0, (5, 1, 1, 1)), (0, (1, 2)))
 
-TEMPLATE_SETTING_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
+TEMPLATE_SETTING_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*", "<", ">", "h", "p", "d", "8", "H")
 """Markers of the distinct sets of template keys (no marker for jobs that set none)."""
 
 MARKERS_PER_LINE = 8
@@ -364,6 +364,8 @@ class Point:
     rank : int
         Rank of the gearbox model: each further model is drawn a size larger, so that an open marker
         rings a filled one at the same place [-].
+    y_interval : tuple of float or None
+        Confidence interval of ``y``, drawn as a vertical bar (the paired interval over the seeds) [axis units].
     """
 
     label: str
@@ -373,6 +375,7 @@ class Point:
     x: float
     y: float
     rank: int = 0
+    y_interval: tuple[float, float] | None = None
 
 
 GEARBOX_FILL_STYLES = ("full", "none", "left", "bottom", "right", "top")
@@ -409,6 +412,8 @@ def scatter_grid_figure(
             axes.axhline(0.0, color="#999999", linewidth=0.6)
             axes.axvline(0.0, color="#999999", linewidth=0.6)
             for point in sorted(points, key=lambda p: -p.rank):
+                if point.y_interval is not None:
+                    axes.vlines(point.x, *point.y_interval, color=point.colour, linewidth=0.8, alpha=0.6)
                 axes.plot(
                     [point.x],
                     [point.y],

@@ -173,7 +173,11 @@ def _points(context: ReportContext, members: list[TradeOff], x: str, y: str, x_s
         rank = context.gearboxes.index(trade.variant.gearbox)
         fill = figures.GEARBOX_FILL_STYLES[rank % len(figures.GEARBOX_FILL_STYLES)]
         label = context.support_label(trade.variant.support)
-        points.append(figures.Point(label, colour, marker, fill, x_scale * benefit, 100.0 * cost, rank))
+        row = trade.cost_rows.get(y)
+        low = clean_value(row.get("paired_ci_low")) if row else None
+        high = clean_value(row.get("paired_ci_high")) if row else None
+        interval = (100.0 * low, 100.0 * high) if low is not None and high is not None else None
+        points.append(figures.Point(label, colour, marker, fill, x_scale * benefit, 100.0 * cost, rank, interval))
     return points
 
 
@@ -285,13 +289,13 @@ def trade_off_section(context: ReportContext) -> tuple[Section, Table | None]:
     cost_label = channel_label(COST_CHANNEL, context.results.channel_unit(COST_CHANNEL)).rsplit(" [", 1)[0]
     blocks: list[Block] = []
     axes = (
-        ("delta_nadir", MILLI, nadir, "event_max", f"paired mean Δ max {cost_label}, event window [%]"),
+        ("delta_nadir", MILLI, nadir, "event_max", f"paired Δ max {cost_label}, event [%]"),
         (
             "extra_energy",
             1.0,
             f"extra energy to the nadir vs baseline [{energy}]",
             "event_del",
-            f"paired mean Δ DEL {cost_label}, event window [%]",
+            f"paired Δ DEL {cost_label}, event [%]",
         ),
     )
     for group, speeds in by_group.items():
@@ -303,8 +307,9 @@ def trade_off_section(context: ReportContext) -> tuple[Section, Table | None]:
             image = figures.scatter_grid_figure(panels, x_label, y_label, context.gearboxes)
             caption = (
                 f"Cost versus benefit, {context.figure_group_label(group)}, one panel per wind speed: {x_label} "
-                f"against {y_label}, mean over the seeds paired with the baseline. Colour: controller; marker: "
-                "template keys; fill: gearbox model."
+                f"against {y_label}, mean over the seeds paired with the baseline (bar: its "
+                f"{PAIRED_CONFIDENCE:.0%} Student-t interval). Colour: controller; marker: template keys; fill: "
+                "gearbox model."
             )
             deloading = [name for name in context.controllers if name in DELOADING_CONTROLLERS]
             if x == "extra_energy" and deloading:
