@@ -42,6 +42,7 @@ nav:
       - Tuning a support law: tune.md
       - File formats: file-formats.md
       - The report: report.md
+      - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md
   - Reference:
       - Model: model.md

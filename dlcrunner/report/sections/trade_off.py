@@ -20,26 +20,27 @@ from dlcrunner.report import figures
 from dlcrunner.report.context import ReportContext, Variant
 from dlcrunner.report.document import NOWRAP, NUMBER, Block, Cell, Figure, Note, Section, Table
 from dlcrunner.report.formatting import (
+    MILLI,
     change_cell,
     channel_label,
     clean_value,
-    format_change,
+    comparison_cell,
     format_number,
+    format_paired_change,
     format_signed,
     number_cell,
+    paired_change,
     sort_key,
 )
-from dlcrunner.report.sections.loads import has_normal_production
-from dlcrunner.results import del_metric
+from dlcrunner.report.sections.levers import lever_blocks
+from dlcrunner.report.sections.loads import has_normal_production, is_lifetime_row
+from dlcrunner.results import LARGEST_MAX, PAIRED_CONFIDENCE, del_metric
 
 DELOADING_CONTROLLERS = tuple(name for name, c in CONTROLLERS.items() if c.action == ACTION_DELOAD)
 """Controllers that run below the baseline's power before the event (the reserve of de-loading)."""
 
 COST_CHANNEL = "lss_torque"
 """The load whose change is the cost of the support (the study's drivetrain load)."""
-
-MILLI = 1000.0
-"""mHz per Hz [-]."""
 
 TRADE_OFF_ROWS_IN_SUMMARY = 40
 """Rows of the trade-off table the Markdown summary lists at the most [-]."""
@@ -63,7 +64,12 @@ class TradeOff:
         Mean over the pairs of each figure of ``paired_kpi.parquet`` [its unit].
     cost : dict
         Relative changes of the LSS torque against the baseline [-]: ``event_max``, ``run_max``,
-        ``event_del``, ``lifetime_del`` (None when the campaign has no such figure).
+        ``event_del`` (the paired means over the seeds of ``comparison.parquet``), ``lifetime_del``
+        (None when the campaign has no such figure); ``pulse``, the mean over the pairs of the LSS
+        torque's peak increment of ``paired_loads.parquet`` [channel unit].
+    cost_rows : dict
+        The ``comparison.parquet`` rows behind ``event_max``, ``run_max`` and ``event_del`` (None where
+        missing), for their intervals [-].
     """
 
     figure_group: tuple
@@ -72,6 +78,7 @@ class TradeOff:
     n_pairs: int
     benefit: dict
     cost: dict
+    cost_rows: dict
 
 
 def _cost_exponent(context: ReportContext) -> float | None:
@@ -88,6 +95,8 @@ def _lifetime_changes(context: ReportContext, m: float | None) -> dict[tuple, fl
     # a lifetime with normal production compares only with one that has it too (and events alone with events alone)
     values: dict[tuple, dict[Variant, float]] = defaultdict(dict)
     for row in lifetime[(lifetime["channel"] == COST_CHANNEL) & (lifetime["m"] == m)].to_dict("records"):
+        if not is_lifetime_row(row):  # N events a year alone are no lifetime
+            continue
         value = clean_value(row["lifetime_del"])
         if value is not None:
             variant = Variant(str(row["controller"]), str(row["gearbox"]), context.settings_of(row))
@@ -111,27 +120,34 @@ def trade_offs(context: ReportContext) -> list[TradeOff]:
             grouped[(job.figure_group, float(context.wind_speed(job.case)), job.variant)].append(row)
     m = _cost_exponent(context)
     lifetime = _lifetime_changes(context, m)
+    loads = context.results.frames.get("paired_loads")
+    pulses = {}
+    if loads is not None and not loads.empty:
+        lss = loads[loads["channel"] == COST_CHANNEL]
+        pulses = dict(zip(lss["job_id"], lss["peak_increment"].astype(float), strict=True))
     result = []
     for (group, wind_speed, variant), rows in grouped.items():
         dlc, event_size = group
 
         def change(metric, window, variant=variant, dlc=dlc, wind_speed=wind_speed, event_size=event_size):
             key = (COST_CHANNEL, metric, dlc, wind_speed, variant.gearbox, event_size, variant.controller)
-            found = context.comparison_rows.get((*key, variant.settings, window))
-            return clean_value(found["relative_change"]) if found else None
+            return context.comparison_rows.get((*key, variant.settings, window))
 
         benefit = {
             column: float(np.nanmean([row[column] for row in rows])) if rows else None
             for column in paired.columns
             if column not in ("job_id", "baseline_job_id")
         }
-        cost = {
-            "event_max": change("max", "event"),
-            "run_max": change("max", "run"),
+        cost_rows = {
+            "event_max": change(LARGEST_MAX, "event"),
+            "run_max": change(LARGEST_MAX, "run"),
             "event_del": change(del_metric(m), "event") if m is not None else None,
-            "lifetime_del": lifetime.get((event_size, variant)),
         }
-        result.append(TradeOff(group, wind_speed, variant, len(rows), benefit, cost))
+        cost = {name: paired_change(row) for name, row in cost_rows.items()}
+        cost["lifetime_del"] = lifetime.get((event_size, variant))
+        increments = [pulses[row["job_id"]] for row in rows if row["job_id"] in pulses]
+        cost["pulse"] = float(np.mean(increments)) if increments else None
+        result.append(TradeOff(group, wind_speed, variant, len(rows), benefit, cost, cost_rows))
     result.sort(
         key=lambda t: (
             sort_key(t.figure_group[0]),
@@ -157,7 +173,11 @@ def _points(context: ReportContext, members: list[TradeOff], x: str, y: str, x_s
         rank = context.gearboxes.index(trade.variant.gearbox)
         fill = figures.GEARBOX_FILL_STYLES[rank % len(figures.GEARBOX_FILL_STYLES)]
         label = context.support_label(trade.variant.support)
-        points.append(figures.Point(label, colour, marker, fill, x_scale * benefit, 100.0 * cost, rank))
+        row = trade.cost_rows.get(y)
+        low = clean_value(row.get("paired_ci_low")) if row else None
+        high = clean_value(row.get("paired_ci_high")) if row else None
+        interval = (100.0 * low, 100.0 * high) if low is not None and high is not None else None
+        points.append(figures.Point(label, colour, marker, fill, x_scale * benefit, 100.0 * cost, rank, interval))
     return points
 
 
@@ -176,9 +196,10 @@ def trade_off_table(context: ReportContext, trades: list[TradeOff], caption_pref
         f"extra energy to nadir [{units('extra_energy')}]",
         f"net extra energy [{units('net_extra_energy')}]",
         f"rotor-speed dip vs baseline [{units('rotor_speed_dip')}]",
-        "Δ max LSS torque, event window",
-        "Δ max LSS torque, run",
-        "Δ DEL LSS torque, event window",
+        f"LSS torque pulse [{context.results.channel_unit(COST_CHANNEL)}]",
+        f"Δ max LSS torque, event window [{PAIRED_CONFIDENCE:.0%} CI]",
+        f"Δ max LSS torque, run [{PAIRED_CONFIDENCE:.0%} CI]",
+        f"Δ DEL LSS torque, event window [{PAIRED_CONFIDENCE:.0%} CI]",
         "Δ lifetime DEL LSS torque",
     )
     rows = []
@@ -196,9 +217,10 @@ def trade_off_table(context: ReportContext, trades: list[TradeOff], caption_pref
                 Cell(format_signed(benefit.get("extra_energy"), 3), NUMBER),
                 Cell(format_signed(benefit.get("net_extra_energy"), 3), NUMBER),
                 Cell(format_signed(benefit.get("rotor_speed_dip"), 3), NUMBER),
-                change_cell(trade.cost["event_max"], context.threshold),
-                change_cell(trade.cost["run_max"], context.threshold),
-                change_cell(trade.cost["event_del"], context.threshold),
+                Cell(format_signed(trade.cost.get("pulse"), 3), NUMBER),
+                comparison_cell(trade.cost_rows["event_max"], context.threshold),
+                comparison_cell(trade.cost_rows["run_max"], context.threshold),
+                comparison_cell(trade.cost_rows["event_del"], context.threshold),
                 change_cell(trade.cost["lifetime_del"], context.threshold),
             )
         )
@@ -206,14 +228,16 @@ def trade_off_table(context: ReportContext, trades: list[TradeOff], caption_pref
         f"{caption_prefix}Cost versus benefit per wind speed: each support setting against the baseline on the same "
         "seeds (mean over the pairs). Δ nadir > 0 lifts the nadir, Δ RoCoF > 0 slows the fall over 500 ms; extra "
         "energy is ∫(P_plant − P_plant,baseline) dt from the event to the nadir (net: to the window's end); the "
-        "load changes are of the LSS torque against the baseline at the same wind speed."
+        "LSS torque pulse is the largest (support − baseline) over the event window of the same seed (mean over the "
+        "pairs, paired_loads.parquet); the load changes are of the LSS torque against the baseline at the same wind "
+        f"speed, the mean over the seeds of each seed's change with its {PAIRED_CONFIDENCE:.0%} Student-t interval."
     )
     note = ""
     if not several_groups and trades:
         note = f"All rows: {context.figure_group_label(trades[0].figure_group)}."
     note += (
-        " The lifetime DEL covers every wind speed of its configuration (N events a year, with the normal production "
-        "where the campaign has it for both this setting and the baseline; – where only one of them has it)."
+        " The lifetime DEL covers every wind speed of its configuration (N events a year with the normal production "
+        "of the same setting and of the baseline; – where either has none: events alone are no lifetime)."
     )
     return Table(caption, header, tuple(rows), note.strip())
 
@@ -239,7 +263,13 @@ def _reading(context: ReportContext, trades: list[TradeOff]) -> str:
             f"{MILLI * trade.benefit['delta_nadir']:.1f} mHz"
         )
         if trade.cost["event_max"] is not None:
-            text += f", for {format_change(trade.cost['event_max'])} event-window max LSS torque"
+            text += (
+                f", for {format_paired_change(trade.cost_rows['event_max'])} event-window max LSS torque "
+                "(paired mean over the seeds)"
+            )
+        if trade.cost.get("pulse") is not None:
+            unit = context.results.channel_unit(COST_CHANNEL)
+            text += f" and a torque pulse of {format_signed(trade.cost['pulse'], 3)} {unit}"
         parts.append(text)
     return ("Per wind speed: " + "; ".join(parts) + ".") if parts else "No support job paired with its baseline."
 
@@ -259,13 +289,13 @@ def trade_off_section(context: ReportContext) -> tuple[Section, Table | None]:
     cost_label = channel_label(COST_CHANNEL, context.results.channel_unit(COST_CHANNEL)).rsplit(" [", 1)[0]
     blocks: list[Block] = []
     axes = (
-        ("delta_nadir", MILLI, nadir, "event_max", f"Δ max {cost_label}, event window [%]"),
+        ("delta_nadir", MILLI, nadir, "event_max", f"paired Δ max {cost_label}, event [%]"),
         (
             "extra_energy",
             1.0,
             f"extra energy to the nadir vs baseline [{energy}]",
             "event_del",
-            f"Δ DEL {cost_label}, event window [%]",
+            f"paired Δ DEL {cost_label}, event [%]",
         ),
     )
     for group, speeds in by_group.items():
@@ -277,8 +307,9 @@ def trade_off_section(context: ReportContext) -> tuple[Section, Table | None]:
             image = figures.scatter_grid_figure(panels, x_label, y_label, context.gearboxes)
             caption = (
                 f"Cost versus benefit, {context.figure_group_label(group)}, one panel per wind speed: {x_label} "
-                f"against {y_label}, mean over the seeds paired with the baseline. Colour: controller; marker: "
-                "template keys; fill: gearbox model."
+                f"against {y_label}, mean over the seeds paired with the baseline (bar: its "
+                f"{PAIRED_CONFIDENCE:.0%} Student-t interval). Colour: controller; marker: template keys; fill: "
+                "gearbox model."
             )
             deloading = [name for name in context.controllers if name in DELOADING_CONTROLLERS]
             if x == "extra_energy" and deloading:
@@ -288,6 +319,7 @@ def trade_off_section(context: ReportContext) -> tuple[Section, Table | None]:
                     "be negative although it releases its reserve."
                 )
             blocks.append(Figure(image, caption))
+    blocks += lever_blocks(context, trades)
     table = trade_off_table(context, trades)
     blocks.append(table)
     if any(t.cost["event_del"] is None for t in trades):

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from dlcrunner.post.pareto import non_dominated
-from dlcrunner.report import figures
+from dlcrunner.report import pareto_figure
 from dlcrunner.report.document import NUMBER, Cell, Figure, Note, Report, Section, Table
 from dlcrunner.report.formatting import format_number
 from dlcrunner.results import TUNE_BENEFITS, TUNE_COSTS, TUNE_PARAMS_PREFIX, TUNE_UNITS
@@ -96,10 +96,13 @@ def tune_section(trials: pd.DataFrame, pareto: pd.DataFrame, spec: Mapping[str, 
         plane = np.zeros(len(done), dtype=bool)
         plane[feasible] = non_dominated(benefit[feasible, None], cost[feasible, None])
         panels.append(
-            figures.FrontPanel(_label(x, units), _label(y, units), benefit, cost, done["pareto"].to_numpy(bool), plane)
+            pareto_figure.FrontPanel(
+                _label(x, units), _label(y, units), benefit, cost, done["pareto"].to_numpy(bool), plane
+            )
         )
-    png = figures.pareto_figure(panels, done[colour_column].to_numpy(float), _label(colour_column, units),
-                                done["trial"].tolist())  # fmt: skip
+    png = pareto_figure.pareto_figure(
+        panels, done[colour_column].to_numpy(float), _label(colour_column, units), done["trial"].tolist()
+    )
     header = ("trial", *(_label(c, units) for c in params), *(_label(f"benefit.{n}", units) for n in TUNE_BENEFITS))
     header += tuple(_label(f"cost.{n}", units) for n in TUNE_COSTS)
     columns = [*params, *(f"benefit.{n}" for n in TUNE_BENEFITS), *(f"cost.{n}" for n in TUNE_COSTS)]
