@@ -25,6 +25,7 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import ExitStack
 from typing import Any
 
+from dlcrunner.campaign.records import failed_record
 from dlcrunner.errors import InputError
 
 MISSING = "needs the optional package 'distributed': pip install 'dlcrunner[distributed]'"
@@ -173,17 +174,3 @@ def _turbine_data(data: dict[str, Any]) -> dict[str, Any]:
 
 def _execute_with_turbine(execute, payload: dict[str, Any], turbine: dict[str, Any]) -> dict[str, Any]:
     return execute({**payload, "turbine": turbine})
-
-
-def failed_record(payload: dict[str, Any], reason: str) -> dict[str, Any]:
-    """The record of a job that never came back from a worker."""
-    from dlcrunner.campaign.runner import RESULT_VERSION
-
-    return {
-        "version": RESULT_VERSION,
-        "job_id": payload["job_id"],
-        "fingerprint": payload["fingerprint"],
-        "status": "failed",
-        "error": reason,
-        "wall_time": float("nan"),
-    }

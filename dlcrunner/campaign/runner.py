@@ -15,17 +15,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from dlcrunner.campaign.records import RESULT_VERSION, SERIES_KEY, TEXT_KEY
 from dlcrunner.errors import DlcError, InputError
 
 if TYPE_CHECKING:  # annotations only: ``dlc sim``'s wind-speed check needs no table machinery
     from dlcrunner.campaign.tables import Job
 
-RESULT_VERSION = 5  # 2: event window; 3: rocof_500ms, compact KPI series; 4: LRD, Markov, damage; 5: campaign ids
-SERIES_KEY = "series"
-"""Key of a worker's record holding the series the client writes; never part of a job record on disk."""
-TEXT_KEY = "record_text"
-"""Key of a worker's record holding the record's JSON text (encoded in the worker, in parallel), which the
-client writes as it is; never part of a job record on disk."""
 REPRESENTATIVE_CHANNELS = (
     "time",
     "wind_speed",

@@ -1,0 +1,41 @@
+"""What a worker hands back for one job: the record's format version, its keys, and the record of a lost job.
+
+A leaf module (it imports nothing of the campaign), so every executor (:mod:`.executors`,
+:mod:`.dask_backend`) and the runner (:mod:`.runner`) can build records without importing one another.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+RESULT_VERSION = 5  # 2: event window; 3: rocof_500ms, compact KPI series; 4: LRD, Markov, damage; 5: campaign ids
+SERIES_KEY = "series"
+"""Key of a worker's record holding the series the client writes; never part of a job record on disk."""
+TEXT_KEY = "record_text"
+"""Key of a worker's record holding the record's JSON text (encoded in the worker, in parallel), which the
+client writes as it is; never part of a job record on disk."""
+
+
+def failed_record(payload: dict[str, Any], reason: str) -> dict[str, Any]:
+    """The record of a job that never came back from its worker (killed, lost with its cluster).
+
+    Parameters
+    ----------
+    payload : dict
+        The job's payload (:func:`dlcrunner.campaign.runner.job_payload`): ``job_id`` and ``fingerprint`` [-].
+    reason : str
+        Why the job has no results, for the failed-jobs list and ``jobs.parquet`` [-].
+
+    Returns
+    -------
+    dict
+        A record with status ``failed``, the reason as its ``error`` and an unknown (NaN) wall time [-].
+    """
+    return {
+        "version": RESULT_VERSION,
+        "job_id": payload["job_id"],
+        "fingerprint": payload["fingerprint"],
+        "status": "failed",
+        "error": reason,
+        "wall_time": float("nan"),
+    }
