@@ -339,11 +339,36 @@ def check_turbine(turbine, source: str) -> None:
         raise InputError(source, "control", f"the turbine cannot be controlled: {error}") from error
 
 
+def check_campaign(jobs: Sequence[Job], options: CampaignOptions, backend: str = "loky") -> dict[str, ResolvedTurbine]:
+    """Everything about a campaign that can be refused before its folder is touched.
+
+    Returns
+    -------
+    dict of ResolvedTurbine
+        :func:`validate_jobs`'s turbines, for :func:`run_campaign` [-].
+
+    Raises
+    ------
+    InputError
+        An unknown backend, ``dask`` without ``distributed``, or a job :func:`validate_jobs` refuses.
+    """
+    from dlcrunner.campaign import executors
+
+    if backend not in executors.BACKENDS:
+        raise InputError("--backend", backend, f"unknown backend; use one of {', '.join(executors.BACKENDS)}")
+    if backend == "dask":
+        from dlcrunner.campaign.dask_backend import require_distributed
+
+        require_distributed()
+    return validate_jobs(jobs, options)
+
+
 def run_campaign(
     jobs: Sequence[Job],
     outdir: Path,
     options: CampaignOptions,
     *,
+    turbines: dict[str, ResolvedTurbine] | None = None,
     n_workers: int | None = None,
     backend: str = "loky",
     scheduler: str | None = None,
@@ -362,6 +387,8 @@ def run_campaign(
         Campaign folder; job records go to ``outdir/jobs/`` [-].
     options : CampaignOptions
         Turbine and shared overrides [-].
+    turbines : dict of ResolvedTurbine, optional
+        :func:`check_campaign`'s result when the caller checked the campaign already [-].
     n_workers : int or None
         Worker count: -1 for all cores, None to choose from the jobs (:func:`executors.choose_workers`);
         with ``loky`` a count of 1 runs the jobs in this process [-].
@@ -387,7 +414,6 @@ def run_campaign(
         One record per job, in job-matrix order; the records of this run carry ``"skipped": False``,
         reused ones ``"skipped": True`` (not written to disk) [-].
     """
-    from dlcrunner.campaign import executors
     from dlcrunner.io.campaign import (
         check_writable_folders,
         job_record_path,
@@ -399,14 +425,9 @@ def run_campaign(
     from dlcrunner.io.wind_cache import BOX_FOLDER, STENCIL_FOLDER
     from dlcrunner.results import JOBS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER, WIND_CACHE_FOLDER
 
-    if backend not in executors.BACKENDS:
-        raise InputError("--backend", backend, f"unknown backend; use one of {', '.join(executors.BACKENDS)}")
-    if backend == "dask":
-        from dlcrunner.campaign.dask_backend import require_distributed
-
-        require_distributed()
     outdir = Path(outdir)
-    turbines = validate_jobs(jobs, options)
+    if turbines is None:
+        turbines = check_campaign(jobs, options, backend)
     for line in override_conflicts(jobs, options) if on_warning else ():
         on_warning(line)
     folders = [outdir, outdir / JOBS_FOLDER]

@@ -165,12 +165,20 @@ def _progress_printer(total_width: int = 30):
 @turbine_options
 @click.option("--timeseries", is_flag=True, help="Also keep every job's full time series under OUTDIR/timeseries/.")
 @click.option("--resume/--no-resume", default=True, show_default=True, help="Skip jobs already finished in OUTDIR.")
+@click.option(
+    "--wait",
+    is_flag=True,
+    help="When another dlc run is using OUTDIR, wait for it to end instead of refusing (exit 2).",
+)
 @max_jobs_option
 @reports_errors
-def run(tables, outdir, n_workers, backend, scheduler, dask_workers, turbine, overrides, timeseries, resume, max_jobs):
+def run(
+    tables, outdir, n_workers, backend, scheduler, dask_workers, turbine, overrides, timeseries, resume, wait, max_jobs
+):
     """Run load-case tables as a campaign and write the aggregated Parquet results to OUTDIR."""
     from dlcrunner.campaign.aggregate import campaign_frames, write_campaign
-    from dlcrunner.campaign.runner import CampaignOptions, run_campaign
+    from dlcrunner.campaign.runner import CampaignOptions, check_campaign, run_campaign
+    from dlcrunner.io.outdir_lock import outdir_lock
 
     jobs = _expand(tables, max_jobs)
     from dlcrunner.io.templates import load_turbine
@@ -193,12 +201,19 @@ def run(tables, outdir, n_workers, backend, scheduler, dask_workers, turbine, ov
                 "use tls:// with Dask's TLS settings across a network",
                 err=True,
             )
+    turbines = check_campaign(jobs, options, backend)  # bad input is refused before OUTDIR is touched
     start = time.perf_counter()
-    with stopping_on_signals():  # SIGTERM, SIGHUP: stop the workers, keep what finished (resumable)
+
+    def waiting(holder):
+        click.echo(f"waiting for the other `dlc run` on {outdir} ({holder})", err=True)
+
+    # SIGTERM, SIGHUP: stop the workers, keep what finished (resumable); one dlc run per OUTDIR, to the last file
+    with stopping_on_signals(), outdir_lock(outdir, wait=wait, on_wait=waiting):
         records = run_campaign(
             jobs,
             outdir,
             options,
+            turbines=turbines,
             n_workers=dask_workers if dask_workers is not None else n_workers,
             backend=backend,
             scheduler=scheduler,

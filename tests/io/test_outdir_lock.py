@@ -1,0 +1,91 @@
+"""One ``dlc run`` per campaign folder: a second is refused naming the holder, or waits; a kill frees the folder."""
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+
+import pytest
+from click.testing import CliRunner
+
+from dlcrunner.cli import main
+from dlcrunner.errors import InputError
+from dlcrunner.io.outdir_lock import LOCK_FILE, outdir_lock
+
+TABLE = (
+    "dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,probability\n"
+    "1.2,8,1,4,1,2,0,baseline,2dof,fatigue,1.0\n"
+)
+
+HOLD = """
+import sys, time
+from dlcrunner.io.outdir_lock import outdir_lock
+with outdir_lock(sys.argv[1]):
+    print("held", flush=True)
+    time.sleep(float(sys.argv[2]))
+"""
+
+
+def hold(outdir, seconds: float) -> subprocess.Popen:
+    """Another process holding ``outdir``'s lock for ``seconds``, once it says so."""
+    command = [sys.executable, "-c", HOLD, str(outdir), str(seconds)]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, text=True)
+    assert process.stdout.readline().strip() == "held"
+    return process
+
+
+def test_a_second_holder_is_refused_with_the_host_and_pid_of_the_first(tmp_path):
+    holder = hold(tmp_path / "out", 60)
+    try:
+        with pytest.raises(InputError) as raised, outdir_lock(tmp_path / "out"):
+            pass
+    finally:
+        holder.kill()
+        holder.wait()
+    assert f"host {socket.gethostname()} pid {holder.pid} since " in str(raised.value)
+    assert "--wait" in str(raised.value)
+
+
+def test_a_killed_holder_leaves_no_lock_behind(tmp_path):
+    holder = hold(tmp_path / "out", 60)
+    os.kill(holder.pid, signal.SIGKILL)
+    holder.wait()
+    assert (tmp_path / "out" / LOCK_FILE).is_file()  # the file stays; the kernel dropped its lock
+    with outdir_lock(tmp_path / "out") as path:
+        assert f"pid {os.getpid()} " in path.read_text()
+
+
+def test_a_dlc_run_on_a_folder_in_use_exits_2_naming_the_holder_and_runs_nothing(tmp_path):
+    (tmp_path / "t.csv").write_text(TABLE)
+    holder = hold(tmp_path / "out", 60)
+    try:
+        result = CliRunner().invoke(main, ["run", str(tmp_path / "t.csv"), "-o", str(tmp_path / "out"), "-j", "1"])
+    finally:
+        holder.kill()
+        holder.wait()
+    assert result.exit_code == 2, result.output
+    holder_line = (tmp_path / "out" / LOCK_FILE).read_text().strip()
+    assert result.output.strip().splitlines() == [
+        f"error: {tmp_path / 'out'}: another `dlc run` is using this folder ({holder_line}); "
+        "wait for it to end, or add --wait to start when it has"
+    ]
+    assert f"pid {holder.pid}" in result.output
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == [LOCK_FILE]  # no job ran, nothing written
+
+
+def test_dlc_run_wait_starts_when_the_holder_ends(tmp_path):
+    (tmp_path / "t.csv").write_text(TABLE)
+    holder = hold(tmp_path / "out", 2.0)
+    start = time.monotonic()
+    result = CliRunner().invoke(
+        main, ["run", str(tmp_path / "t.csv"), "-o", str(tmp_path / "out"), "-j", "1", "--wait"]
+    )
+    holder.wait()
+    assert result.exit_code == 0, result.output
+    assert f"waiting for the other `dlc run` on {tmp_path / 'out'} (host {socket.gethostname()} pid {holder.pid}" in (
+        result.output
+    )
+    assert time.monotonic() - start >= 1.0  # it did wait for the holder
+    assert (tmp_path / "out" / "stats.parquet").is_file()
