@@ -6,13 +6,15 @@ the runner alone writes them, so the result files do not depend on where a job r
 
 * ``in-process`` (``-j 1``, and campaigns too small to pay for worker start-up): the jobs run one
   after the other in the calling process;
-* ``loky`` (joblib's process pool): ``-j N`` worker processes, started once per campaign;
+* ``loky`` (the process pool vendored in joblib, used directly for its initializer and its broken-pool
+  errors): ``-j N`` worker processes, started once per campaign and again after a worker died;
 * ``dask`` (:mod:`dlcrunner.campaign.dask_backend`): a ``distributed`` scheduler by address, or a
   local cluster on the loopback interface.
 
 A loky worker whose parent (the ``dlc`` process) died, killed alone by ``kill -9``, notices that
-its parent changed within :data:`PARENT_POLL` and exits, so no worker or resource tracker is left
-behind computing for nobody.
+its parent changed within :data:`PARENT_POLL` and exits, from the moment it started (not its first
+job), so no worker or resource tracker is left behind computing for nobody. A job whose worker dies
+under it runs once more, alone, then is recorded failed (:func:`loky_records`).
 """
 
 from __future__ import annotations
@@ -20,7 +22,6 @@ from __future__ import annotations
 import math
 import os
 import threading
-import warnings
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Any
 
@@ -137,33 +138,119 @@ def in_process_records(execute: Callable[[dict], dict], payloads: Iterable[dict[
         yield execute(payload)
 
 
+WORKER_THREAD_VARIABLES = (
+    "OMP_NUM_THREADS",
+    "OPENBLAS_NUM_THREADS",
+    "MKL_NUM_THREADS",
+    "BLIS_NUM_THREADS",
+    "VECLIB_MAXIMUM_THREADS",
+    "NUMBA_NUM_THREADS",
+    "NUMEXPR_NUM_THREADS",
+)
+"""Thread-pool sizes set in each loky worker (as joblib's loky backend sets them): ``cores // workers``
+unless this process's environment sets them, so the workers do not oversubscribe the cores."""
+
+KILLED_WORKER_ATTEMPTS = 2
+"""Runs of a job whose worker process died under it (the out-of-memory killer, a crash) before the job
+is recorded as failed; the first death only reschedules it [-]."""
+
+
+def worker_environment(n_workers: int) -> dict[str, str]:
+    """The environment variables of :data:`WORKER_THREAD_VARIABLES` for ``n_workers`` workers."""
+    threads = str(max(usable_cores() // max(n_workers, 1), 1))
+    return {name: os.environ.get(name, threads) for name in WORKER_THREAD_VARIABLES}
+
+
 def loky_records(
     execute: Callable[[dict], dict], payloads: Sequence[dict[str, Any]], n_workers: int
 ) -> Iterator[dict[str, Any]]:
-    """Run the payloads on ``n_workers`` loky processes; records in completion order.
+    """Run the payloads on ``n_workers`` loky processes; records in completion order, one per payload.
 
-    The backend is named explicitly: loky is joblib's default, and the campaign's semantics
-    (process isolation, one thread per job) must not change with a caller's ``parallel_config``.
+    A worker process that dies under its job (``kill -9``, the out-of-memory killer, a crash in
+    compiled code) breaks the whole pool: every job then in flight is lost with it, and the pool
+    is started again. Each lost job is a suspect: it runs again *alone* (nothing else in flight),
+    so a second death is its own; a job lost :data:`KILLED_WORKER_ATTEMPTS` times comes back as a
+    failed record (:func:`dlcrunner.campaign.records.failed_record`) with the workers' exit codes,
+    and the campaign goes on. Only as many jobs as workers are in flight, so a death never takes
+    a job that had not started with it.
+
+    Each worker watches the ``dlc`` process from its start (:func:`watch_parent`, the pool's
+    initializer), not from its first job: a ``dlc`` killed while its workers still start leaves
+    none behind. Stopped early (the caller closes the generator: Ctrl-C, a stop signal, a full
+    disk), the workers are killed at once.
     """
-    from joblib import Parallel, delayed
+    from concurrent.futures import FIRST_COMPLETED, wait
 
-    parallel = Parallel(n_jobs=n_workers, backend="loky", return_as="generator_unordered", batch_size=1)
-    parent = os.getpid()
-    outputs = parallel(delayed(_in_worker)(execute, payload, parent) for payload in payloads)
+    from joblib.externals.loky import ProcessPoolExecutor
+    from joblib.externals.loky.process_executor import BrokenProcessPool
+
+    from dlcrunner.campaign.records import failed_record
+
+    def start():
+        return ProcessPoolExecutor(
+            max_workers=n_workers, initializer=_start_worker, initargs=(os.getpid(),), env=worker_environment(n_workers)
+        )
+
+    executor = start()
+    waiting, suspects = list(reversed(payloads)), []
+    in_flight: dict[Any, dict[str, Any]] = {}
+    deaths: dict[str, int] = {}
     try:
-        for record in outputs:  # noqa: UP028 (``yield from`` would close ``outputs`` before the filter below)
-            yield record
-    finally:
-        # closed early (the caller stopped: a full disk, Ctrl-C): joblib cancels the queued jobs and
-        # warns that they were cancelled, a traceback-like line beside the caller's own error message
-        with warnings.catch_warnings():
-            warnings.filterwarnings("ignore", message=r".*tasks .*(cancelled|not used)", category=UserWarning)
-            outputs.close()
+        while waiting or suspects or in_flight:
+            if suspects:
+                if not in_flight:
+                    payload = suspects.pop()
+                    in_flight[executor.submit(execute, payload)] = payload
+            else:
+                while waiting and len(in_flight) < n_workers:
+                    payload = waiting.pop()
+                    in_flight[executor.submit(execute, payload)] = payload
+            finished, _ = wait(in_flight, return_when=FIRST_COMPLETED)
+            broken = None
+            for future in finished:
+                try:
+                    record = future.result()
+                except BrokenProcessPool as error:
+                    broken = error
+                    continue
+                yield record
+                del in_flight[future]
+            if broken is None:
+                continue
+            executor.shutdown(wait=True, kill_workers=True)
+            lost = []
+            for future, payload in in_flight.items():
+                if future.done() and future.exception() is None:  # finished before the pool broke
+                    yield future.result()
+                else:
+                    lost.append(payload)
+            in_flight = {}
+            executor = start()
+            for payload in lost:
+                deaths[payload["job_id"]] = deaths.get(payload["job_id"], 0) + 1
+                if deaths[payload["job_id"]] < KILLED_WORKER_ATTEMPTS:
+                    suspects.insert(0, payload)
+                else:
+                    yield failed_record(payload, killed_reason(broken, deaths[payload["job_id"]]))
+    except BaseException:
+        executor.shutdown(wait=False, kill_workers=True)
+        raise
+    executor.shutdown(wait=True)
 
 
-def _in_worker(execute: Callable[[dict], dict], payload: dict[str, Any], parent: int) -> dict[str, Any]:
+def killed_reason(error: BaseException, deaths: int) -> str:
+    """Why a job whose worker died ``deaths`` times has no results, with the exit codes loky reports."""
+    marker = "exit codes of the workers are"
+    text = str(error)
+    how = f"exit codes {text.split(marker, 1)[1].strip(' .')}" if marker in text else type(error).__name__
+    return f"its worker process died {deaths} times running it ({how}): killed (out of memory, kill -9) or crashed"
+
+
+def _start_worker(parent: int) -> None:
+    """A loky worker's initializer: leave at once if the ``dlc`` process died while it started, else watch it."""
+    if os.getppid() != parent:
+        os._exit(3)
     watch_parent(parent)
-    return execute(payload)
 
 
 def watch_parent(parent: int, poll: float = PARENT_POLL) -> bool:

@@ -156,3 +156,55 @@ def test_a_stop_signal_to_dlc_run_stops_its_workers_and_leaves_a_resumable_folde
     resumed = subprocess.run(command, capture_output=True, text=True, timeout=600)
     assert resumed.returncode == 0, resumed.stderr
     assert f"{8 - len(finished)} done, 0 failed, {len(finished)} skipped" in resumed.stdout
+
+
+def command_line(pid: int) -> str:
+    try:
+        return (Path("/proc") / str(pid) / "cmdline").read_bytes().replace(b"\0", b" ").decode()
+    except OSError:
+        return ""
+
+
+def descendants(pids: set[int]) -> set[int]:
+    """``pids`` and every process below them (seen now)."""
+    found = set(pids)
+    while True:
+        more = {child for pid in found for child in children_of(pid)} - found
+        if not more:
+            return found
+        found |= more
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
+@pytest.mark.parametrize("delay", [0.0, 0.3, 0.8, 1.5])
+def test_killing_dlc_while_its_workers_start_leaves_no_process_behind(tmp_path, delay):
+    # the issue's case: kill -9 of dlc in its first seconds, as its workers start, before any job finished
+    rows = "".join(f"1.2,{v},1,200,5,10,0,baseline,2dof,fatigue,1.0\n" for v in range(4, 24))
+    (tmp_path / "t.csv").write_text(TABLE.splitlines()[0] + "\n" + rows)
+    command = [sys.executable, "-m", "dlcrunner.cli", "run", str(tmp_path / "t.csv"), "-o", str(tmp_path / "out")]
+    parent = subprocess.Popen([*command, "-j", "2"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    seen: set[int] = set()
+    deadline = time.monotonic() + 180.0
+    while time.monotonic() < deadline and not any("loky" in command_line(pid) for pid in seen):
+        seen = descendants({parent.pid}) - {parent.pid}
+        time.sleep(0.02)
+    end = time.monotonic() + delay
+    while time.monotonic() < end:
+        seen |= descendants({parent.pid} | seen) - {parent.pid}
+        time.sleep(0.02)
+    assert not list((tmp_path / "out" / "jobs").glob("*.json")), "the kill must land before any job finished"
+    os.kill(parent.pid, signal.SIGKILL)  # the parent only, not its process group
+    parent.wait()
+    end = time.monotonic() + 1.0  # a resource tracker a worker was starting as its parent died
+    while time.monotonic() < end:
+        seen |= descendants(seen)
+        time.sleep(0.02)
+    assert any("loky" in command_line(pid) for pid in seen) or not any(map(alive, seen)), seen
+    deadline = time.monotonic() + 30.0
+    while time.monotonic() < deadline and any(alive(pid) for pid in seen):
+        time.sleep(0.1)
+    left = {pid: command_line(pid)[:80] for pid in seen if alive(pid)}
+    for pid in left:
+        os.kill(pid, signal.SIGKILL)
+    assert not left, f"processes left running: {left}"
