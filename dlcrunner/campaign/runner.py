@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from dlcrunner.campaign.records import RESULT_VERSION, SERIES_KEY, TEXT_KEY
-from dlcrunner.errors import DlcError, InputError
+from dlcrunner.errors import DlcError, InputError, SimulationError
 
 if TYPE_CHECKING:  # annotations only: ``dlc sim``'s wind-speed check needs no table machinery
     from dlcrunner.campaign.tables import Job
@@ -213,6 +213,11 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
             event_window,
             sn_curves=dict(turbine.fatigue.sn_curves),
         )
+        from dlcrunner.io.job_records import record_content_problem
+
+        problem = record_content_problem(reduced)
+        if problem is not None:  # NaN or infinity from the run: no table may take it as a maximum
+            raise SimulationError(f"the reductions hold a value the result tables cannot use: {problem}")
         record.update(status="done", **reduced)
         if series:
             record[SERIES_KEY] = series

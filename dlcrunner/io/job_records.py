@@ -7,13 +7,22 @@ Plain ``json`` only (no pandas, no pyarrow): a worker encodes its own record
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
 from dlcrunner.io.atomic import replacing
+from dlcrunner.results import EVENT_PREFIX, LOAD_SPECTRUM_KINDS
 from dlcrunner.results import job_record_path as job_record_path  # where the runner looks for it
 
-__all__ = ["FINISHED_RECORD_REDUCTIONS", "job_record_path", "job_record_text", "read_job_record", "write_job_record"]
+__all__ = [
+    "FINISHED_RECORD_REDUCTIONS",
+    "job_record_path",
+    "job_record_text",
+    "read_job_record",
+    "record_content_problem",
+    "write_job_record",
+]
 
 
 def job_record_text(record: dict[str, Any]) -> str:
@@ -69,4 +78,86 @@ def read_job_record(path: Path) -> tuple[dict[str, Any] | None, str | None]:
         missing = [key for key in FINISHED_RECORD_REDUCTIONS if not isinstance(record.get(key), list)]
         if missing:
             return None, "a finished job record without its reductions " + ", ".join(map(repr, missing))
+        problem = record_content_problem(record)
+        if problem is not None:
+            return None, f"a finished job record the tables cannot use: {problem}"
     return record, None
+
+
+ROW_KINDS = (
+    *FINISHED_RECORD_REDUCTIONS,
+    *(EVENT_PREFIX + kind for kind in FINISHED_RECORD_REDUCTIONS),
+    *LOAD_SPECTRUM_KINDS,
+    "extreme_events",
+)
+"""Keys of a finished record holding a list of rows (one object per channel, or per channel and slope)."""
+
+TEXT_FIELDS = frozenset({"channel", "unit", "speed_channel", "extreme"})
+"""Fields of a row holding text; every other field of a row holds a finite number or a list of them."""
+
+
+def record_content_problem(record: dict[str, Any]) -> str | None:
+    """Where a finished job record holds a value the result tables cannot use, or None.
+
+    Every row of :data:`ROW_KINDS` must be an object whose :data:`TEXT_FIELDS` are strings and
+    whose other fields are finite numbers or lists of finite numbers; ``kpi`` an object of finite
+    numbers (or null: no event); ``event_window`` two finite numbers [s]. NaN or infinity in a statistic, a load level or a
+    KPI would pass into ``event_stats``, the envelope and ``dlc check`` as a maximum nobody can
+    compare against; a string in their place would stop the aggregation with a traceback.
+
+    Returns
+    -------
+    str or None
+        ``kind[row] (channel 'name') field: the value, what is allowed`` for the first bad value [-].
+    """
+    for kind in ROW_KINDS:
+        rows = record.get(kind, [])
+        if not isinstance(rows, list):
+            return f"{kind}: {_json_type(rows)}, expected an array of rows"
+        for index, row in enumerate(rows):
+            if not isinstance(row, dict):
+                return f"{kind}[{index}]: {_json_type(row)}, expected an object"
+            for field, value in row.items():
+                problem = _text_problem(value) if field in TEXT_FIELDS else _number_problem(value)
+                if problem is not None:
+                    channel = f" (channel {row['channel']!r})" if isinstance(row.get("channel"), str) else ""
+                    return f"{kind}[{index}]{channel} {field}: {problem}"
+    kpi = record.get("kpi") or {}  # null: a job without an event
+    if not isinstance(kpi, dict):
+        return f"kpi: {_json_type(kpi)}, expected an object"
+    for name, value in kpi.items():
+        problem = _number_problem(value, lists=False)
+        if problem is not None:
+            return f"kpi {name}: {problem}"
+    window = record.get("event_window", [0.0, 0.0])  # absent: a job without an event
+    if not isinstance(window, list) or len(window) != 2 or _number_problem(window) is not None:
+        return f"event_window: {window!r}, expected two finite numbers [s]"
+    return None
+
+
+def _json_type(value: Any) -> str:
+    return "an object" if isinstance(value, dict) else f"a JSON {_JSON_TYPES.get(type(value), 'value')}"
+
+
+def _text_problem(value: Any) -> str | None:
+    return None if isinstance(value, str) else f"{value!r} is {_json_type(value)}, expected a string"
+
+
+def _number_problem(value: Any, lists: bool = True) -> str | None:
+    """Why ``value`` is not a finite number (or, with ``lists``, a list of finite numbers), or None."""
+    if lists and isinstance(value, list):
+        try:  # at C speed for the usual list of floats; item by item to name a bad one
+            if set(map(type, value)) <= {float, int} and math.isfinite(math.fsum(value)):
+                return None
+        except OverflowError:  # finite values whose sum overflows
+            pass
+        for item in value:
+            problem = _number_problem(item, lists=True)
+            if problem is not None:
+                return problem
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return f"{value!r} is {_json_type(value)}, expected a number"
+    if not math.isfinite(value):
+        return f"{value!r}, expected a finite number"
+    return None

@@ -218,6 +218,68 @@ def test_resume_reruns_records_that_are_not_finished_job_records(serial_run, sha
     assert_same_results(serial_run, out)
 
 
+def test_resume_reruns_records_with_nan_or_wrongly_typed_values_and_no_nan_reaches_the_tables(
+    serial_run, shared_table, tmp_path
+):
+    import json
+    import shutil
+
+    out = tmp_path / "out"
+    shutil.copytree(serial_run, out)
+    paths = sorted((out / "jobs").glob("*.json"))
+    events = [p for p in paths if json.loads(p.read_text()).get("event_stats")][:2]
+    nan_maxima = json.loads(events[0].read_text())
+    for row in nan_maxima["stats"] + nan_maxima["event_stats"]:
+        row["max"] = float("nan")
+    events[0].write_text(json.dumps(nan_maxima))  # NaN, as json writes it
+    text_value = json.loads(events[1].read_text())
+    text_value["event_stats"][3]["min"] = "-1.5"
+    events[1].write_text(json.dumps(text_value))
+    result = CliRunner().invoke(main, ["run", str(shared_table), "-o", str(out), "-j", "1"])
+    assert result.exit_code == 0, result.output
+    warnings = [line for line in result.output.splitlines() if line.startswith("warning:")]
+    channel = text_value["event_stats"][3]["channel"]
+    assert sorted(warnings) == sorted(
+        [
+            f"warning: {events[0]}: a finished job record the tables cannot use: stats[0] (channel "
+            f"{nan_maxima['stats'][0]['channel']!r}) max: nan, expected a finite number; the job runs again",
+            f"warning: {events[1]}: a finished job record the tables cannot use: event_stats[3] "
+            f"(channel {channel!r}) min: '-1.5' is a JSON string, expected a number; the job runs again",
+        ]
+    )
+    assert f"skipped {len(paths) - 2}" in result.output
+    for kind in ("stats", "event_stats"):
+        assert not pd.read_parquet(out / f"{kind}.parquet")[["min", "max"]].isna().any().any(), kind
+    assert_same_results(serial_run, out)
+
+
+def test_a_job_whose_reductions_hold_nan_fails_with_the_reason_and_its_nan_reaches_no_table(tmp_path, monkeypatch):
+    from dlcrunner.campaign import reduce
+
+    original = reduce.reduce_simulation
+
+    def nan_maxima(result, *args, **kwargs):
+        reduced = original(result, *args, **kwargs)
+        if result.case["wind_speed"] == 8.0:
+            reduced["stats"][2]["max"] = float("nan")
+        return reduced
+
+    monkeypatch.setattr(reduce, "reduce_simulation", nan_maxima)
+    table = write_table(
+        tmp_path,
+        "dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,probability\n"
+        "1.2,8;9,1,10,2,5,0,baseline,2dof,fatigue,1.0\n",
+    )
+    result = CliRunner().invoke(main, ["run", str(table), "-o", str(tmp_path / "out"), "-j", "1"])
+    assert result.exit_code == 1, result.output
+    assert "1 done, 1 failed" in result.output
+    jobs = pd.read_parquet(tmp_path / "out" / "jobs.parquet")
+    (error,) = jobs.loc[jobs["status"] == "failed", "error"]
+    assert error.startswith("the reductions hold a value the result tables cannot use: stats[2] (channel ")
+    assert error.endswith("max: nan, expected a finite number")
+    assert not pd.read_parquet(tmp_path / "out" / "stats.parquet")[["min", "max"]].isna().any().any()
+
+
 def test_an_outdir_whose_jobs_folder_is_a_file_stops_before_any_job(tmp_path):
     table = write_table(tmp_path)
     out = tmp_path / "out"

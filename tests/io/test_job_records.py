@@ -1,0 +1,67 @@
+"""A finished job record is used on resume only when every value is of its type and finite."""
+
+import json
+
+import pytest
+
+from dlcrunner.io.job_records import read_job_record, record_content_problem
+
+GOOD = {
+    "status": "done",
+    "stats": [{"channel": "pitch", "unit": "deg", "min": 0.0, "max": 12.5, "mean": 3, "std": 1.0}],
+    "ldd": [{"channel": "pitch", "level": [0.0, 6.25, 12.5], "time_at_or_above": [30.0, 10.0, 0.0]}],
+    "del": [{"channel": "pitch", "m": 4.0, "n_eq": 25.0, "del": 2.0}],
+    "markov": [{"channel": "pitch", "cycles": [1.0, 2.0], "first": [0, 3], "second": [1, 1], "n_bins": 32}],
+    "extreme_events": [{"channel": "pitch", "extreme": "max", "time": 12.0, "values": [1e308, 1e308]}],
+    "kpi": {"frequency_nadir": 49.5},
+    "event_window": [10.0, 60.0],
+    "simulated_ti": float("nan"),  # no turbulence: NaN is its honest value, not a reduction
+}
+
+
+def changed(path, value):
+    record = json.loads(json.dumps(GOOD))
+    *keys, last = path
+    target = record
+    for key in keys:
+        target = target[key]
+    target[last] = value
+    return record
+
+
+def test_a_good_record_has_no_problem_even_with_sums_that_overflow():
+    assert record_content_problem(GOOD) is None
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "problem"),
+    [
+        (("stats", 0, "max"), float("nan"), "stats[0] (channel 'pitch') max: nan, expected a finite number"),
+        (("ldd", 0, "level", 1), float("inf"), "ldd[0] (channel 'pitch') level: inf, expected a finite number"),
+        (("del", 0, "del"), "2.0", "del[0] (channel 'pitch') del: '2.0' is a JSON string, expected a number"),
+        (("markov", 0, "first", 0), True, "markov[0] (channel 'pitch') first: True is a JSON true/false, expected"),
+        (("stats", 0, "channel"), 3, "stats[0] channel: 3 is a JSON number, expected a string"),
+        (("stats", 0), [1.0], "stats[0]: a JSON array, expected an object"),
+        (("kpi", "frequency_nadir"), None, "kpi frequency_nadir: None is a JSON null, expected a number"),
+        (("kpi", "frequency_nadir"), [49.5], "kpi frequency_nadir: [49.5] is a JSON array, expected a number"),
+        (("event_window",), [10.0, float("nan")], "event_window: [10.0, nan], expected two finite numbers [s]"),
+    ],
+)
+def test_the_first_bad_value_is_named_with_its_place_and_what_is_allowed(path, value, problem):
+    assert record_content_problem(changed(path, value)).startswith(problem)
+
+
+def test_json_numbers_too_large_for_a_float_are_refused_on_read(tmp_path):
+    path = tmp_path / "record.json"
+    path.write_text(json.dumps(GOOD).replace("12.5", "1e999"))  # json reads it as inf
+    record, problem = read_job_record(path)
+    assert record is None
+    assert problem == (
+        "a finished job record the tables cannot use: stats[0] (channel 'pitch') max: inf, expected a finite number"
+    )
+
+
+def test_a_failed_record_is_not_checked_it_runs_again_anyway(tmp_path):
+    path = tmp_path / "record.json"
+    path.write_text(json.dumps({"status": "failed", "error": "x", "wall_time": float("nan")}))
+    assert read_job_record(path)[1] is None
