@@ -10,12 +10,13 @@ A job that raises or diverges is recorded as failed with its reason; the others 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from dlcrunner.campaign.records import RESULT_VERSION, SERIES_KEY, TEXT_KEY
+from dlcrunner.campaign.records import RESULT_VERSION, SERIES_KEY, TEXT_KEY, WARNINGS_KEY
 from dlcrunner.errors import DlcError, InputError, SimulationError
 
 if TYPE_CHECKING:  # annotations only: ``dlc sim``'s wind-speed check needs no table machinery
@@ -188,8 +189,10 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
         case = SimulationCase.from_dict(payload["case"], source=payload["source"])
         from dlcrunner.wind.generate import box_cache  # boxes are generated once per case, not per variant
 
-        with box_cache(payload.get("wind_cache")):
+        with box_cache(payload.get("wind_cache")), reported_warnings() as lines:
             result = simulate(turbine, case)
+        if lines:
+            record[WARNINGS_KEY] = lines
         event_window = (turbine.analysis.event_window_start, turbine.analysis.event_window_end)
         series = {}
         if payload["keep_timeseries"]:
@@ -228,8 +231,32 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
     record["wall_time"] = time.perf_counter() - start
     from dlcrunner.io.job_records import job_record_text
 
-    record[TEXT_KEY] = job_record_text({key: value for key, value in record.items() if key != SERIES_KEY})
+    record[TEXT_KEY] = job_record_text(
+        {key: value for key, value in record.items() if key not in (SERIES_KEY, WARNINGS_KEY)}
+    )
     return record
+
+
+@contextmanager
+def reported_warnings() -> Iterator[list[str]]:
+    """Within the block, collect the :class:`dlcrunner.io.wind_cache.CacheEntryWarning` lines (for the
+    record, so the ``dlc`` process reports them wherever the job ran); other warnings go on as usual."""
+    import warnings
+
+    from dlcrunner.io.wind_cache import CacheEntryWarning
+
+    lines: list[str] = []
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", CacheEntryWarning)
+        try:
+            yield lines
+        finally:
+            for item in caught:
+                if issubclass(item.category, CacheEntryWarning):
+                    if str(item.message) not in lines:  # an entry is read twice: before and within its claim
+                        lines.append(str(item.message))
+                else:
+                    warnings.showwarning(item.message, item.category, item.filename, item.lineno)
 
 
 def overrides_key(job: Job) -> str:
@@ -479,6 +506,9 @@ def run_campaign(
         arriving = _records(payloads, backend, n_workers, scheduler, on_start)
         try:
             for record in arriving:
+                for line in record.pop(WARNINGS_KEY, None) or ():
+                    if on_warning:
+                        on_warning(f"job {record['job_id']}: {line}")
                 store_record(outdir, by_id[record["job_id"]], options, record)
                 records[record["job_id"]] = {**record, "skipped": False}
                 if record["status"] == "done":

@@ -5,6 +5,10 @@ Layout under the cache folder (``OUTDIR/wind_cache`` for a campaign)::
     boxes/<key>.npz      u, v, w (float32, time-ordered), the box's scalars and its key fields (JSON)
     stencils/<key>.npz   a Mann stencil (float32) and its scalars
 
+The JSON header of each file holds the SHA-256 of its arrays (:func:`arrays_checksum`), verified on
+every read: an entry whose values changed on disk is not used but made again, with a
+:class:`CacheEntryWarning` (the zip's own CRC only guards against a damaged file, not a rewritten one).
+
 Each file is written to a temporary name beside it and renamed when complete
 (:func:`dlcrunner.io.atomic.replacing`), so a concurrent reader sees a whole file or none, and two
 workers writing the same key write the same bytes. A file that cannot be read (missing, cut
@@ -20,11 +24,13 @@ left behind by a killed process is removed by the next waiter, and by the campai
 from __future__ import annotations
 
 import errno
+import hashlib
 import json
 import os
 import socket
 import tempfile
 import time
+import warnings
 import zipfile
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -37,6 +43,7 @@ from dlcrunner.io.atomic import TEMPORARY_SUFFIX, replacing
 __all__ = [
     "BOX_FOLDER",
     "CLAIM_WAIT",
+    "CacheEntryWarning",
     "STENCIL_FOLDER",
     "claim_entry",
     "read_box_entry",
@@ -192,33 +199,59 @@ def _alive(pid: int) -> bool:
     return True
 
 
-def _write(path: Path, arrays: dict) -> bool:
+class CacheEntryWarning(UserWarning):
+    """A cache entry whose arrays do not match the checksum written with them: it is made again."""
+
+
+def arrays_checksum(arrays: dict[str, np.ndarray]) -> str:
+    """SHA-256 of named arrays: each name, dtype, shape and bytes, in name order [-]."""
+    digest = hashlib.sha256()
+    for name in sorted(arrays):
+        array = np.ascontiguousarray(arrays[name])
+        digest.update(f"{name}:{array.dtype.str}:{array.shape};".encode())
+        digest.update(memoryview(array).cast("B"))
+    return digest.hexdigest()
+
+
+def _write(path: Path, arrays: dict[str, np.ndarray], header: dict) -> bool:
+    """Write ``arrays`` and ``header`` (JSON, with the arrays' :func:`arrays_checksum`) atomically."""
+    text = json.dumps({**header, "checksum": arrays_checksum(arrays)}, default=float)
     try:
         with replacing(path) as temporary, open(temporary, "wb") as handle:
-            np.savez(handle, **arrays)
+            np.savez(handle, **arrays, header=text)
     except OSError:
         return False
     return True
 
 
 def _read(path: Path, key: str, names: tuple[str, ...]) -> tuple[dict, list[np.ndarray]] | None:
-    """The JSON header and float32 arrays ``names`` of a cache file, or None when it is missing or unreadable."""
+    """The JSON header and float32 arrays ``names`` of a cache file, or None when it is missing or unreadable.
+
+    An entry whose arrays do not match the checksum written with them (changed on disk, or written
+    without one) is a miss too, with a :class:`CacheEntryWarning` naming the file: it is made again.
+    """
     if not path.is_file():
         return None
     try:
         with np.load(path, allow_pickle=False) as data:
             header = json.loads(str(data["header"]))
-            arrays = [np.ascontiguousarray(data[name], dtype=np.float32) for name in names]
+            stored = {name: data[name] for name in names}
     except _MISSES:
         return None
-    return (header, arrays) if isinstance(header, dict) and header.get("key") == key else None
+    if not isinstance(header, dict) or header.get("key") != key:
+        return None
+    if header.get("checksum") != arrays_checksum(stored):
+        why = "has no checksum (an older dlcrunner's)" if "checksum" not in header else "does not match its checksum"
+        warnings.warn(CacheEntryWarning(f"{path}: the cached wind {why}; it is made again"), stacklevel=3)
+        return None
+    return header, [np.ascontiguousarray(stored[name], dtype=np.float32) for name in names]
 
 
 def write_box_entry(folder: Path, key: str, box, fields: dict) -> bool:
     """Keep ``box`` (a :class:`dlcrunner.wind.box.TurbulenceBox`) under ``key``; False when it cannot."""
     scalars = {name: getattr(box, name) for name in ("time_step", "y0", "z0", "dy", "dz", "periodic")}
-    header = json.dumps({"key": key, "fields": fields, "scalars": scalars, "metadata": box.metadata}, default=float)
-    return _write(Path(folder) / BOX_FOLDER / f"{key}.npz", {"u": box.u, "v": box.v, "w": box.w, "header": header})
+    header = {"key": key, "fields": fields, "scalars": scalars, "metadata": box.metadata}
+    return _write(Path(folder) / BOX_FOLDER / f"{key}.npz", {"u": box.u, "v": box.v, "w": box.w}, header)
 
 
 def read_box_entry(folder: Path, key: str):
@@ -236,16 +269,14 @@ def read_box_entry(folder: Path, key: str):
 
 def write_stencil(folder: Path, key: str, stencil) -> bool:
     """Keep a Mann stencil under ``key``; False when it cannot."""
-    header = json.dumps(
-        {
-            "key": key,
-            "grid": stencil.grid._asdict(),
-            "parameters": stencil.parameters._asdict(),
-            "alpha_epsilon": stencil.alpha_epsilon,
-            "variance_ratios": list(stencil.variance_ratios),
-        }
-    )
-    return _write(Path(folder) / STENCIL_FOLDER / f"{key}.npz", {"matrix": stencil.matrix, "header": header})
+    header = {
+        "key": key,
+        "grid": stencil.grid._asdict(),
+        "parameters": stencil.parameters._asdict(),
+        "alpha_epsilon": stencil.alpha_epsilon,
+        "variance_ratios": list(stencil.variance_ratios),
+    }
+    return _write(Path(folder) / STENCIL_FOLDER / f"{key}.npz", {"matrix": stencil.matrix}, header)
 
 
 def read_stencil(folder: Path, key: str):
