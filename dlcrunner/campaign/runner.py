@@ -49,6 +49,8 @@ class CampaignOptions:
     turbine: str  # bundled template name or path
     overrides: tuple[tuple[str, Any], ...] = ()  # --set overrides, applied before each job's own
     keep_timeseries: bool = False  # write every job's full series under OUTDIR/timeseries/
+    wind_cache: str | None = None  # folder of the turbulence boxes (--wind-cache); None: OUTDIR/wind_cache
+    wind_cache_size: int | None = None  # [B] largest size of the kept boxes (LRU); 0 keeps none; None: no limit
 
 
 @dataclass(frozen=True)
@@ -113,6 +115,7 @@ def job_payload(
         "keep_timeseries": options.keep_timeseries,
         "representative": is_representative(job),
         "wind_cache": wind_cache,
+        "wind_cache_size": options.wind_cache_size,
     }
 
 
@@ -189,7 +192,7 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
         case = SimulationCase.from_dict(payload["case"], source=payload["source"])
         from dlcrunner.wind.generate import box_cache  # boxes are generated once per case, not per variant
 
-        with box_cache(payload.get("wind_cache")), reported_warnings() as lines:
+        with box_cache(payload.get("wind_cache"), payload.get("wind_cache_size")), reported_warnings() as lines:
             result = simulate(turbine, case)
         if lines:
             record[WARNINGS_KEY] = lines
@@ -454,8 +457,8 @@ def run_campaign(
         remove_stale_temporaries,
     )
     from dlcrunner.io.templates import template_digest
-    from dlcrunner.io.wind_cache import BOX_FOLDER, STENCIL_FOLDER
-    from dlcrunner.results import JOBS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER, WIND_CACHE_FOLDER
+    from dlcrunner.io.wind_cache import BOX_FOLDER, CLAIM_WAIT, STENCIL_FOLDER
+    from dlcrunner.results import JOBS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER
 
     outdir = Path(outdir)
     if turbines is None:
@@ -468,8 +471,13 @@ def run_campaign(
     if options.keep_timeseries:
         folders.append(outdir / TIMESERIES_FOLDER)
     check_writable_folders(folders)
-    wind_folders = [outdir / WIND_CACHE_FOLDER / BOX_FOLDER, outdir / WIND_CACHE_FOLDER / STENCIL_FOLDER]
-    remove_stale_temporaries(folders + wind_folders)
+    wind_cache = campaign_wind_cache(outdir, options)
+    wind_folders = [wind_cache / BOX_FOLDER, wind_cache / STENCIL_FOLDER] if wind_cache else []
+    shared = options.wind_cache is not None  # other campaigns may be writing there now: only old leftovers go
+    if shared and wind_cache:
+        check_writable_folders([wind_cache])
+    remove_stale_temporaries(folders + ([] if shared else wind_folders))
+    remove_stale_temporaries(wind_folders if shared else [], min_age=CLAIM_WAIT)
     recovered = recover_result_set(outdir)
     if recovered and on_warning:
         verb = "moved in" if recovered == "completed" else "discarded"
@@ -498,10 +506,9 @@ def run_campaign(
         on_progress(Progress(done, failed, skipped, len(jobs), 0.0))
     if pending:
         by_id = {job.job_id: job for job in pending}
-        wind_cache = str(Path(outdir) / WIND_CACHE_FOLDER)  # turbulence boxes shared by the variants of a case
+        folder = str(wind_cache) if wind_cache else None  # turbulence boxes shared by the variants of a case
         payloads = [
-            job_payload(job, options, fingerprints[job.job_id], turbines[overrides_key(job)], wind_cache)
-            for job in pending
+            job_payload(job, options, fingerprints[job.job_id], turbines[overrides_key(job)], folder) for job in pending
         ]
         arriving = _records(payloads, backend, n_workers, scheduler, on_start)
         try:
@@ -521,7 +528,8 @@ def run_campaign(
             close = getattr(arriving, "close", None)
             if close is not None:
                 close()
-            remove_stale_temporaries(folders + wind_folders)  # a worker stopped mid-write leaves its .tmp
+            # a worker stopped mid-write leaves its .tmp
+            remove_stale_temporaries(folders + ([] if shared else wind_folders))
     return [records[job.job_id] for job in jobs]
 
 
@@ -547,6 +555,16 @@ def _records(payloads, backend, n_workers, scheduler, on_start):
     if workers == 1:
         return executors.in_process_records(execute_job, payloads)
     return executors.loky_records(execute_job, executors.dispatch_order(payloads), workers)
+
+
+def campaign_wind_cache(outdir: Path, options: CampaignOptions) -> Path | None:
+    """The folder of a campaign's turbulence boxes: ``--wind-cache``, else ``OUTDIR/wind_cache``; None when
+    ``--wind-cache-size 0`` keeps none."""
+    from dlcrunner.results import WIND_CACHE_FOLDER
+
+    if options.wind_cache_size == 0:
+        return None
+    return Path(options.wind_cache) if options.wind_cache else Path(outdir) / WIND_CACHE_FOLDER
 
 
 def series_paths(outdir: Path, job: Job, options: CampaignOptions) -> dict[str, Path]:

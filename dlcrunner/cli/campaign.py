@@ -80,6 +80,24 @@ def expand(tables, output_format, output, max_jobs):
         click.echo(f"wrote {output} ({len(frame)} jobs)")
 
 
+SIZE_UNITS = {"": 1, "B": 1, "KB": 10**3, "MB": 10**6, "GB": 10**9, "TB": 10**12, "KIB": 2**10, "MIB": 2**20}
+SIZE_UNITS |= {"GIB": 2**30, "TIB": 2**40}
+"""Units of a size on the command line (SI: 1 GB = 10⁹ B; binary: 1 GiB = 2³⁰ B)."""
+
+
+def parse_size(text: str, option: str) -> int:
+    """A size such as ``2GB``, ``500 MB``, ``1.5GiB`` or ``1000000`` in bytes [B]; InputError naming ``option``."""
+    import re
+
+    match = re.fullmatch(r"\s*([0-9]+(?:\.[0-9]*)?)\s*([A-Za-z]*)\s*", text)
+    unit = match.group(2).upper() if match else None
+    if unit not in SIZE_UNITS:
+        raise InputError(
+            "command line", option, f"{text!r}: use a size such as 2GB, 500MB, 1.5GiB, or 0 (keep no boxes)"
+        )
+    return int(round(float(match.group(1)) * SIZE_UNITS[unit]))
+
+
 def _clock(seconds: float) -> str:
     if math.isnan(seconds):
         return "--:--"
@@ -166,6 +184,22 @@ def _progress_printer(total_width: int = 30):
 @click.option("--timeseries", is_flag=True, help="Also keep every job's full time series under OUTDIR/timeseries/.")
 @click.option("--resume/--no-resume", default=True, show_default=True, help="Skip jobs already finished in OUTDIR.")
 @click.option(
+    "--wind-cache",
+    "wind_cache",
+    type=click.Path(file_okay=False, path_type=Path),
+    default=None,
+    help="Folder of the turbulence boxes, shared by campaigns (boxes are keyed by their content). "
+    "Default: OUTDIR/wind_cache.",
+)
+@click.option(
+    "--wind-cache-size",
+    "wind_cache_size",
+    metavar="SIZE",
+    default=None,
+    help="Largest size of the kept turbulence boxes (2GB, 500MB, 1.5GiB; bytes without a unit); the least "
+    "recently used go first. 0 keeps no boxes (each variant makes its own). Default: no limit.",
+)
+@click.option(
     "--wait",
     is_flag=True,
     help="When another dlc run is using OUTDIR, wait for it to end instead of refusing (exit 2).",
@@ -173,7 +207,20 @@ def _progress_printer(total_width: int = 30):
 @max_jobs_option
 @reports_errors
 def run(
-    tables, outdir, n_workers, backend, scheduler, dask_workers, turbine, overrides, timeseries, resume, wait, max_jobs
+    tables,
+    outdir,
+    n_workers,
+    backend,
+    scheduler,
+    dask_workers,
+    turbine,
+    overrides,
+    timeseries,
+    resume,
+    wind_cache,
+    wind_cache_size,
+    wait,
+    max_jobs,
 ):
     """Run load-case tables as a campaign and write the aggregated Parquet results to OUTDIR."""
     from dlcrunner.campaign.aggregate import campaign_frames, write_campaign
@@ -185,7 +232,13 @@ def run(
 
     parsed = tuple(parse_override(text) for text in overrides)
     base = load_turbine(turbine, parsed)
-    options = CampaignOptions(turbine=turbine, overrides=parsed, keep_timeseries=timeseries)
+    options = CampaignOptions(
+        turbine=turbine,
+        overrides=parsed,
+        keep_timeseries=timeseries,
+        wind_cache=str(wind_cache) if wind_cache is not None else None,
+        wind_cache_size=None if wind_cache_size is None else parse_size(wind_cache_size, "--wind-cache-size"),
+    )
     if n_workers is not None and (n_workers == 0 or n_workers < -1):
         raise InputError("command line", "--jobs", f"{n_workers!r}: use a positive count or -1 for all cores")
     if dask_workers is not None and dask_workers < 1:

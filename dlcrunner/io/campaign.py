@@ -76,18 +76,35 @@ def stale_temporaries(folder: Path) -> list[Path]:
     )
 
 
-def remove_stale_temporaries(folders) -> list[Path]:
+def remove_stale_temporaries(folders, min_age: float | None = None) -> list[Path]:
     """Remove what :func:`stale_temporaries` finds in each folder (one ``dlc run`` per OUTDIR at a time).
+
+    Parameters
+    ----------
+    folders : iterable of Path
+        Folders to sweep [-].
+    min_age : float, optional
+        Remove only files not modified for this long: in a folder other campaigns may be writing
+        at the same time (a shared ``--wind-cache``) [s].
 
     Returns
     -------
     list of Path
         The files removed [-].
     """
+    import time
+
     removed = []
     for folder in folders:
         for path in stale_temporaries(folder):
-            path.unlink(missing_ok=True)
+            try:
+                if min_age is not None and time.time() - path.stat().st_mtime < min_age:
+                    continue
+                path.unlink()
+            except FileNotFoundError:
+                continue
+            except OSError:  # another user's, in a shared folder
+                continue
             removed.append(path)
     return removed
 

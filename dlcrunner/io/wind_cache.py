@@ -46,6 +46,8 @@ __all__ = [
     "CacheEntryWarning",
     "STENCIL_FOLDER",
     "claim_entry",
+    "entry_path",
+    "evict_entries",
     "read_box_entry",
     "read_stencil",
     "user_cache_folder",
@@ -244,7 +246,71 @@ def _read(path: Path, key: str, names: tuple[str, ...]) -> tuple[dict, list[np.n
         why = "has no checksum (an older dlcrunner's)" if "checksum" not in header else "does not match its checksum"
         warnings.warn(CacheEntryWarning(f"{path}: the cached wind {why}; it is made again"), stacklevel=3)
         return None
+    _touch(path)
     return header, [np.ascontiguousarray(stored[name], dtype=np.float32) for name in names]
+
+
+def _touch(path: Path) -> None:
+    """Mark an entry as just used: its modification time is its last use (atime is often not kept)."""
+    try:
+        os.utime(path)
+    except OSError:  # a read-only or another user's cache: it is still read, only its age is not renewed
+        pass
+
+
+def evict_entries(folder: Path, limit: int, keep: Path | None = None) -> list[Path]:
+    """Remove the least recently used entries of a cache folder until its entries hold at most ``limit`` bytes.
+
+    Parameters
+    ----------
+    folder : Path
+        The cache folder (its :data:`BOX_FOLDER` and :data:`STENCIL_FOLDER` entries count) [-].
+    limit : int
+        Largest total size of the entries [B].
+    keep : Path, optional
+        An entry never removed here (the one just written, in use), even if it alone exceeds ``limit`` [-].
+
+    Returns
+    -------
+    list of Path
+        The entries removed, least recently used first [-].
+
+    Notes
+    -----
+    The last use of an entry is its modification time, renewed on every read (:func:`_touch`); ties
+    go by name, so the order does not depend on the listing. Another process may be evicting too:
+    an entry already gone is counted as removed. A process that still reads a removed entry reads
+    it whole (an open file outlives its name); one that looks for it later makes it again.
+    """
+    entries = []
+    for kind in (BOX_FOLDER, STENCIL_FOLDER):
+        for path in (Path(folder) / kind).glob("*.npz"):
+            try:
+                status = path.stat()
+            except OSError:
+                continue
+            entries.append((status.st_mtime_ns, path.name, path, status.st_size))
+    total = sum(entry[3] for entry in entries)
+    removed = []
+    for _, _, path, size in sorted(entries):
+        if total <= limit:
+            break
+        if keep is not None and path == Path(keep):
+            continue
+        try:
+            path.unlink()
+        except FileNotFoundError:
+            pass
+        except OSError:  # not ours to remove
+            continue
+        total -= size
+        removed.append(path)
+    return removed
+
+
+def entry_path(folder: Path, kind: str, key: str) -> Path:
+    """The file of the entry ``key`` of ``kind`` (:data:`BOX_FOLDER`, :data:`STENCIL_FOLDER`)."""
+    return Path(folder) / kind / f"{key}.npz"
 
 
 def write_box_entry(folder: Path, key: str, box, fields: dict) -> bool:

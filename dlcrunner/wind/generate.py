@@ -34,18 +34,29 @@ BOX_VERSION = 1
 """Bumped whenever a generator's output for a key changes (so old cached boxes are not served)."""
 
 _CACHE_FOLDER: ContextVar[Path | None] = ContextVar("wind_box_cache", default=None)
+_CACHE_LIMIT: ContextVar[int | None] = ContextVar("wind_box_cache_limit", default=None)
 _STENCILS: OrderedDict[str, object] = OrderedDict()
 _STENCILS_KEPT = 2
 
 
 @contextmanager
-def box_cache(folder: str | Path | None) -> Iterator[None]:
-    """Within the block, boxes (and Mann stencils) are read from and written to ``folder``."""
-    token = _CACHE_FOLDER.set(Path(folder) if folder else None)
+def box_cache(folder: str | Path | None, size_limit: int | None = None) -> Iterator[None]:
+    """Within the block, boxes (and Mann stencils) are read from and written to ``folder``.
+
+    Parameters
+    ----------
+    folder : str or Path or None
+        The cache folder; None keeps no box (each is made where it is needed) [-].
+    size_limit : int, optional
+        Largest size of the folder's entries: after each write the least recently used entries are
+        removed down to it (:func:`dlcrunner.io.wind_cache.evict_entries`); None for no limit [B].
+    """
+    tokens = (_CACHE_FOLDER.set(Path(folder) if folder else None), _CACHE_LIMIT.set(size_limit))
     try:
         yield
     finally:
-        _CACHE_FOLDER.reset(token)
+        _CACHE_FOLDER.reset(tokens[0])
+        _CACHE_LIMIT.reset(tokens[1])
 
 
 def content_key(fields: dict) -> str:
@@ -174,5 +185,8 @@ def _read_or_make(folder: Path, kind: str, key: str, read, make, write):
         entry = read(folder, key)
         if entry is None:
             entry = make()
-            write(folder, key, entry)
+            if write(folder, key, entry) and _CACHE_LIMIT.get() is not None:
+                from dlcrunner.io.wind_cache import entry_path, evict_entries
+
+                evict_entries(folder, _CACHE_LIMIT.get(), keep=entry_path(folder, kind, key))
     return entry
