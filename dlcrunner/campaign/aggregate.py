@@ -157,7 +157,7 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
     jobs : sequence of Job
         Job matrix, in its order [-].
     records : sequence of dict
-        One record per job, same order (see ``runner.execute_job``) [-].
+        One record per job, same order (see ``worker.execute_job``) [-].
     turbine : Turbine
         The campaign's base turbine, for the fatigue assumptions and the Campbell diagram [-].
     """

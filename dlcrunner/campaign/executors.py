@@ -1,7 +1,7 @@
 """Where a campaign's jobs run: in the ``dlc`` process, on loky worker processes, or on Dask.
 
 Every executor takes the same plain job payloads (:func:`dlcrunner.campaign.runner.job_payload`)
-and yields the same records (:func:`dlcrunner.campaign.runner.execute_job`) in completion order;
+and yields the same records (:func:`dlcrunner.campaign.worker.execute_job`) in completion order;
 the runner alone writes them, so the result files do not depend on where a job ran.
 
 * ``in-process`` (``-j 1``, and campaigns too small to pay for worker start-up): the jobs run one

@@ -101,9 +101,10 @@ def record_content_problem(record: dict[str, Any]) -> str | None:
 
     Every row of :data:`ROW_KINDS` must be an object whose :data:`TEXT_FIELDS` are strings and
     whose other fields are finite numbers or lists of finite numbers; ``kpi`` an object of finite
-    numbers (or null: no event); ``event_window`` two finite numbers [s]. NaN or infinity in a statistic, a load level or a
-    KPI would pass into ``event_stats``, the envelope and ``dlc check`` as a maximum nobody can
-    compare against; a string in their place would stop the aggregation with a traceback.
+    numbers (or null: no event); ``event_window`` two finite numbers [s]. NaN or infinity in a
+    statistic, a load level or a KPI would pass into ``event_stats``, the envelope and ``dlc check``
+    as a maximum nobody can compare against; a string in their place would stop the aggregation
+    with a traceback.
 
     Returns
     -------

@@ -20,7 +20,7 @@ TABLE = (
 
 PROBE = """
 import json, sys
-from dlcrunner.campaign.runner import execute_job
+from dlcrunner.campaign.worker import execute_job
 record = execute_job(json.load(open(sys.argv[1])))
 print(json.dumps({"status": record["status"], "error": record["error"], "modules": sorted(sys.modules)}))
 """

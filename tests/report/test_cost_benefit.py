@@ -14,8 +14,8 @@ from report_test_helpers import sections_by_title
 
 from dlcrunner.campaign.aggregate import campaign_frames
 from dlcrunner.campaign.reduce import reduce_simulation
-from dlcrunner.campaign.runner import representative_window
 from dlcrunner.campaign.tables import read_table
+from dlcrunner.campaign.worker import representative_window
 from dlcrunner.channels import CHANNEL_NAMES, CHANNEL_UNITS
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.report import build_report, render_markdown
