@@ -195,43 +195,47 @@ def loky_records(
     waiting, suspects = list(reversed(payloads)), []
     in_flight: dict[Any, dict[str, Any]] = {}
     deaths: dict[str, int] = {}
+
+    def fill():  # as many jobs in flight as workers; a suspect alone
+        if suspects:
+            if not in_flight:
+                payload = suspects.pop()
+                in_flight[executor.submit(execute, payload)] = payload
+            return
+        while waiting and len(in_flight) < n_workers:
+            payload = waiting.pop()
+            in_flight[executor.submit(execute, payload)] = payload
+
     try:
-        while waiting or suspects or in_flight:
-            if suspects:
-                if not in_flight:
-                    payload = suspects.pop()
-                    in_flight[executor.submit(execute, payload)] = payload
-            else:
-                while waiting and len(in_flight) < n_workers:
-                    payload = waiting.pop()
-                    in_flight[executor.submit(execute, payload)] = payload
+        fill()
+        while in_flight:
             finished, _ = wait(in_flight, return_when=FIRST_COMPLETED)
-            broken = None
+            records, broken = [], None
             for future in finished:
-                try:
-                    record = future.result()
-                except BrokenProcessPool as error:
+                error = future.exception()
+                if isinstance(error, BrokenProcessPool):
                     broken = error
                     continue
-                yield record
-                del in_flight[future]
+                payload = in_flight.pop(future)
+                records.append(future.result() if error is None else failed_record(payload, f"{error!r}"))
             if broken is None:
+                fill()  # before handing the records over: the workers need not wait for their writing
+                yield from records
                 continue
             executor.shutdown(wait=True, kill_workers=True)
-            lost = []
             for future, payload in in_flight.items():
                 if future.done() and future.exception() is None:  # finished before the pool broke
-                    yield future.result()
-                else:
-                    lost.append(payload)
-            in_flight = {}
-            executor = start()
-            for payload in lost:
+                    records.append(future.result())
+                    continue
                 deaths[payload["job_id"]] = deaths.get(payload["job_id"], 0) + 1
                 if deaths[payload["job_id"]] < KILLED_WORKER_ATTEMPTS:
                     suspects.insert(0, payload)
                 else:
-                    yield failed_record(payload, killed_reason(broken, deaths[payload["job_id"]]))
+                    records.append(failed_record(payload, killed_reason(broken, deaths[payload["job_id"]])))
+            in_flight.clear()
+            executor = start()
+            fill()
+            yield from records
     except BaseException:
         executor.shutdown(wait=False, kill_workers=True)
         raise
