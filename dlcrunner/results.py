@@ -18,7 +18,10 @@ A campaign folder holds
   a window around the event of the first seed of each event variant, for the report;
 * ``timeseries/<name>_<job_id>.parquet`` (:data:`TIMESERIES_FOLDER`) with ``dlc run --timeseries``;
 * ``wind_cache/`` (:data:`WIND_CACHE_FOLDER`): the turbulence boxes the variants of a case share
-  (:mod:`dlcrunner.io.wind_cache`), when a job uses a 3-D wind model.
+  (:mod:`dlcrunner.io.wind_cache`), when a job uses a 3-D wind model, unless ``--wind-cache DIR``
+  puts them elsewhere or ``--wind-cache-size 0`` keeps none;
+* ``.dlcrunner.lock`` (:data:`LOCK_FILE`) while a ``dlc run`` uses the folder: its holder's host, pid
+  and start (:mod:`dlcrunner.io.outdir_lock`).
 
 Columns of each kind ("channel unit": the unit of the row's channel):
 
@@ -104,6 +107,8 @@ RESULT_SUFFIX = ".parquet"
 
 JOBS_FOLDER = "jobs"
 """Folder of the job records, ``OUTDIR/jobs/<job_id>.json``."""
+LOCK_FILE = ".dlcrunner.lock"
+"""File of ``OUTDIR`` that the running ``dlc run`` holds locked (removed as it ends)."""
 WIND_CACHE_FOLDER = "wind_cache"
 """Folder of the shared turbulence boxes, ``OUTDIR/wind_cache/``."""
 

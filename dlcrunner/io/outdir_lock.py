@@ -31,9 +31,9 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 from dlcrunner.errors import InputError
+from dlcrunner.results import LOCK_FILE
 
-LOCK_FILE = ".dlcrunner.lock"
-"""File of ``OUTDIR`` that the running ``dlc run`` holds locked."""
+__all__ = ["LOCK_FILE", "WAIT_POLL", "holder_text", "lock_path", "outdir_lock"]
 
 WAIT_POLL = 0.5
 """Interval at which a run started with ``--wait`` tries the lock again [s]."""
