@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= results/demo
 
-.PHONY: run study test bench lint clean clean-cache
+.PHONY: run study test bench bench-scale lint clean clean-cache
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -29,6 +29,9 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py
+
+bench-scale: $(STAMP)  # the dlc process per job at 10 000 and 100 000 jobs (hours): DLC_BENCH_SCALE_JOBS=1000 for less
+	$(BIN)/python benchmarks/run.py scale
 
 lint: $(STAMP)
 	$(BIN)/ruff check dlcrunner tests tools benchmarks

@@ -353,6 +353,13 @@ def room_breakdown():
     rooms.main()
 
 
+def campaign_scale():
+    """The `dlc` process's own cost per job for campaigns of many short jobs (``benchmarks/scale.py``)."""
+    import scale
+
+    scale.campaign_scale()
+
+
 SECTIONS = {
     "kernel": main,
     "levels": model_levels,
@@ -360,8 +367,12 @@ SECTIONS = {
     "wind": wind_boxes,
     "startup": start_up_section,
     "campaign": campaign_throughput,
+    "scale": campaign_scale,
 }
-"""``python benchmarks/run.py [SECTION …]``: the named sections only (default: all, in this order)."""
+"""``python benchmarks/run.py [SECTION …]``: the named sections only (default: all but ``scale``, in this order)."""
+
+DEFAULT_SECTIONS = tuple(name for name in SECTIONS if name != "scale")
+"""What ``make bench`` runs: ``scale`` (hours for 100 000 jobs) is ``make bench-scale``."""
 
 if __name__ == "__main__":
     import sys
@@ -371,5 +382,5 @@ if __name__ == "__main__":
         allowed = ", ".join(SECTIONS)
         print(f"error: benchmarks/run.py: unknown section {unknown[0]!r}; sections: {allowed}", file=sys.stderr)
         sys.exit(2)
-    for section in sys.argv[1:] or SECTIONS:
+    for section in sys.argv[1:] or DEFAULT_SECTIONS:
         SECTIONS[section]()
