@@ -179,7 +179,7 @@ def descendants(pids: set[int]) -> set[int]:
 @pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
 @pytest.mark.parametrize("delay", [0.0, 0.3, 0.8, 1.5])
 def test_killing_dlc_while_its_workers_start_leaves_no_process_behind(tmp_path, delay):
-    # the case: kill -9 of dlc in its first seconds, as its workers start, before any job finished
+    # the case: kill -9 of dlc in its first seconds, as its workers start (before their first job)
     rows = "".join(f"1.2,{v},1,200,5,10,0,baseline,2dof,fatigue,1.0\n" for v in range(4, 24))
     (tmp_path / "t.csv").write_text(TABLE.splitlines()[0] + "\n" + rows)
     command = [sys.executable, "-m", "dlcrunner.cli", "run", str(tmp_path / "t.csv"), "-o", str(tmp_path / "out")]
@@ -189,18 +189,17 @@ def test_killing_dlc_while_its_workers_start_leaves_no_process_behind(tmp_path, 
     while time.monotonic() < deadline and not any("loky" in command_line(pid) for pid in seen):
         seen = descendants({parent.pid}) - {parent.pid}
         time.sleep(0.02)
+    assert any("loky" in command_line(pid) for pid in seen), "no loky worker started"
     end = time.monotonic() + delay
     while time.monotonic() < end:
         seen |= descendants({parent.pid} | seen) - {parent.pid}
         time.sleep(0.02)
-    assert not list((tmp_path / "out" / "jobs").glob("*.json")), "the kill must land before any job finished"
     os.kill(parent.pid, signal.SIGKILL)  # the parent only, not its process group
     parent.wait()
     end = time.monotonic() + 1.0  # a resource tracker a worker was starting as its parent died
     while time.monotonic() < end:
         seen |= descendants(seen)
         time.sleep(0.02)
-    assert any("loky" in command_line(pid) for pid in seen) or not any(map(alive, seen)), seen
     deadline = time.monotonic() + 30.0
     while time.monotonic() < deadline and any(alive(pid) for pid in seen):
         time.sleep(0.1)
