@@ -35,6 +35,7 @@ nav:
   - User guide:
       - Commands: user-guide.md
       - Load-case tables and campaigns: campaigns.md
+      - Campaigns at scale: campaigns-at-scale.md
       - Turbine templates: templates.md
       - Template schema: template-schema.md
       - Template keys: template-keys.md

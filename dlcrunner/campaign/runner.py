@@ -15,35 +15,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from dlcrunner.errors import DlcError, InputError
+from dlcrunner.campaign.records import RESULT_VERSION, SERIES_KEY, TEXT_KEY, WARNINGS_KEY
+from dlcrunner.campaign.worker import execute_job
+from dlcrunner.errors import InputError
 
 if TYPE_CHECKING:  # annotations only: ``dlc sim``'s wind-speed check needs no table machinery
     from dlcrunner.campaign.tables import Job
-
-RESULT_VERSION = 5  # 2: event window; 3: rocof_500ms, compact KPI series; 4: LRD, Markov, damage; 5: campaign ids
-SERIES_KEY = "series"
-"""Key of a worker's record holding the series the client writes; never part of a job record on disk."""
-TEXT_KEY = "record_text"
-"""Key of a worker's record holding the record's JSON text (encoded in the worker, in parallel), which the
-client writes as it is; never part of a job record on disk."""
-REPRESENTATIVE_CHANNELS = (
-    "time",
-    "wind_speed",
-    "rotor_speed",
-    "generator_speed",
-    "pitch",
-    "aero_torque",
-    "lss_torque",
-    "gen_torque",
-    "support_torque",
-    "power_electric",
-    "thrust",
-    "tower_top_side_moment",
-    "tower_base_fa_moment",
-    "tower_base_ss_moment",
-    "grid_frequency",
-    "plant_power",
-)
 
 
 @dataclass(frozen=True)
@@ -53,6 +30,8 @@ class CampaignOptions:
     turbine: str  # bundled template name or path
     overrides: tuple[tuple[str, Any], ...] = ()  # --set overrides, applied before each job's own
     keep_timeseries: bool = False  # write every job's full series under OUTDIR/timeseries/
+    wind_cache: str | None = None  # folder of the turbulence boxes (--wind-cache); None: OUTDIR/wind_cache
+    wind_cache_size: int | None = None  # [B] largest size of the kept boxes (LRU); 0 keeps none; None: no limit
 
 
 @dataclass(frozen=True)
@@ -120,6 +99,7 @@ def job_payload(
         "keep_timeseries": options.keep_timeseries,
         "representative": is_representative(job),
         "wind_cache": wind_cache,
+        "wind_cache_size": options.wind_cache_size,
     }
 
 
@@ -139,100 +119,6 @@ def is_representative(job: Job) -> bool:
 def representative_path(outdir: Path, job_id: str) -> Path:
     """Where the representative series of ``job_id`` lives."""
     return Path(outdir) / "representative" / f"{job_id}.parquet"
-
-
-def representative_window(channels, event_time: float, event_window: tuple[float, float]):
-    """The report's series of a few channels over the event window (``[analysis]``, relative to the event) [s]."""
-    import numpy as np
-
-    time = np.asarray(channels["time"])
-    keep = (time >= event_time + event_window[0] - 1e-9) & (time <= event_time + event_window[1] + 1e-9)
-    return {name: np.asarray(channels[name])[keep] for name in REPRESENTATIVE_CHANNELS}
-
-
-_TURBINES: dict[str, Any] = {}
-"""A worker's turbines by :attr:`ResolvedTurbine.key`: each is validated once per process, not per job."""
-
-
-def payload_turbine(payload: dict[str, Any]):
-    """The turbine of a payload, built once per worker process from its plain data."""
-    from dlcrunner.config import Turbine
-
-    key = payload["turbine_key"]
-    if key not in _TURBINES:
-        if len(_TURBINES) >= 16:
-            _TURBINES.clear()
-        _TURBINES[key] = Turbine.from_dict(payload["turbine"], source=f"job {payload['job_id']}")
-    return _TURBINES[key]
-
-
-def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
-    """Worker entry point: rebuild the turbine and case, simulate, reduce. Never raises.
-
-    Returns
-    -------
-    dict
-        ``job_id``, ``status`` (``"done"`` or ``"failed"``), ``error`` (the reason or None),
-        ``wall_time`` [s] and, when done, the reductions of :func:`dlcrunner.campaign.reduce.reduce_simulation`
-        and, under :data:`SERIES_KEY`, the series the client writes (``representative``: the
-        window around the event; ``timeseries``: every channel with ``--timeseries``), each as
-        ``{"channels": {name: array}, "units": …, "metadata": …}``; under :data:`TEXT_KEY` the record
-        (without the series) as the JSON text of its file.
-    """
-    from dlcrunner.campaign.reduce import reduce_simulation
-    from dlcrunner.config import SimulationCase
-    from dlcrunner.simulation.run import simulate
-
-    start = time.perf_counter()
-    record: dict[str, Any] = {
-        "version": RESULT_VERSION,
-        "job_id": payload["job_id"],
-        "fingerprint": payload["fingerprint"],
-        "status": "failed",
-        "error": None,
-    }
-    try:
-        turbine = payload_turbine(payload)
-        case = SimulationCase.from_dict(payload["case"], source=payload["source"])
-        from dlcrunner.wind.generate import box_cache  # boxes are generated once per case, not per variant
-
-        with box_cache(payload.get("wind_cache")):
-            result = simulate(turbine, case)
-        event_window = (turbine.analysis.event_window_start, turbine.analysis.event_window_end)
-        series = {}
-        if payload["keep_timeseries"]:
-            series["timeseries"] = {"channels": result.channels, "units": result.units, "metadata": result.metadata()}
-        if payload["representative"]:
-            metadata = {
-                "units": result.units,
-                "case": case.to_dict(),
-                "job_id": payload["job_id"],
-                "name": payload["name"],
-            }
-            window = representative_window(result.channels, case.event_time, event_window)
-            series["representative"] = {"channels": window, "units": result.units, "metadata": metadata}
-        reduced = reduce_simulation(
-            result,
-            payload["transient"],
-            case.event_time,
-            case.event_size,
-            dict(turbine.fatigue.wohler_exponents),
-            turbine.grid.f0,
-            event_window,
-            sn_curves=dict(turbine.fatigue.sn_curves),
-        )
-        record.update(status="done", **reduced)
-        if series:
-            record[SERIES_KEY] = series
-    except DlcError as error:
-        record["error"] = str(error)
-    except Exception as error:  # a job must never stop the campaign: record why it failed
-        record["error"] = f"{type(error).__name__}: {error}"
-    record["wall_time"] = time.perf_counter() - start
-    from dlcrunner.io.job_records import job_record_text
-
-    record[TEXT_KEY] = job_record_text({key: value for key, value in record.items() if key != SERIES_KEY})
-    return record
 
 
 def overrides_key(job: Job) -> str:
@@ -353,11 +239,36 @@ def check_turbine(turbine, source: str) -> None:
         raise InputError(source, "control", f"the turbine cannot be controlled: {error}") from error
 
 
+def check_campaign(jobs: Sequence[Job], options: CampaignOptions, backend: str = "loky") -> dict[str, ResolvedTurbine]:
+    """Everything about a campaign that can be refused before its folder is touched.
+
+    Returns
+    -------
+    dict of ResolvedTurbine
+        :func:`validate_jobs`'s turbines, for :func:`run_campaign` [-].
+
+    Raises
+    ------
+    InputError
+        An unknown backend, ``dask`` without ``distributed``, or a job :func:`validate_jobs` refuses.
+    """
+    from dlcrunner.campaign import executors
+
+    if backend not in executors.BACKENDS:
+        raise InputError("--backend", backend, f"unknown backend; use one of {', '.join(executors.BACKENDS)}")
+    if backend == "dask":
+        from dlcrunner.campaign.dask_backend import require_distributed
+
+        require_distributed()
+    return validate_jobs(jobs, options)
+
+
 def run_campaign(
     jobs: Sequence[Job],
     outdir: Path,
     options: CampaignOptions,
     *,
+    turbines: dict[str, ResolvedTurbine] | None = None,
     n_workers: int | None = None,
     backend: str = "loky",
     scheduler: str | None = None,
@@ -376,6 +287,8 @@ def run_campaign(
         Campaign folder; job records go to ``outdir/jobs/`` [-].
     options : CampaignOptions
         Turbine and shared overrides [-].
+    turbines : dict of ResolvedTurbine, optional
+        :func:`check_campaign`'s result when the caller checked the campaign already [-].
     n_workers : int or None
         Worker count: -1 for all cores, None to choose from the jobs (:func:`executors.choose_workers`);
         with ``loky`` a count of 1 runs the jobs in this process [-].
@@ -401,7 +314,6 @@ def run_campaign(
         One record per job, in job-matrix order; the records of this run carry ``"skipped": False``,
         reused ones ``"skipped": True`` (not written to disk) [-].
     """
-    from dlcrunner.campaign import executors
     from dlcrunner.io.campaign import (
         check_writable_folders,
         job_record_path,
@@ -410,17 +322,12 @@ def run_campaign(
         remove_stale_temporaries,
     )
     from dlcrunner.io.templates import template_digest
-    from dlcrunner.io.wind_cache import BOX_FOLDER, STENCIL_FOLDER
-    from dlcrunner.results import JOBS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER, WIND_CACHE_FOLDER
+    from dlcrunner.io.wind_cache import BOX_FOLDER, CLAIM_WAIT, STENCIL_FOLDER
+    from dlcrunner.results import JOBS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER
 
-    if backend not in executors.BACKENDS:
-        raise InputError("--backend", backend, f"unknown backend; use one of {', '.join(executors.BACKENDS)}")
-    if backend == "dask":
-        from dlcrunner.campaign.dask_backend import require_distributed
-
-        require_distributed()
     outdir = Path(outdir)
-    turbines = validate_jobs(jobs, options)
+    if turbines is None:
+        turbines = check_campaign(jobs, options, backend)
     for line in override_conflicts(jobs, options) if on_warning else ():
         on_warning(line)
     folders = [outdir, outdir / JOBS_FOLDER]
@@ -429,8 +336,13 @@ def run_campaign(
     if options.keep_timeseries:
         folders.append(outdir / TIMESERIES_FOLDER)
     check_writable_folders(folders)
-    wind_folders = [outdir / WIND_CACHE_FOLDER / BOX_FOLDER, outdir / WIND_CACHE_FOLDER / STENCIL_FOLDER]
-    remove_stale_temporaries(folders + wind_folders)
+    wind_cache = campaign_wind_cache(outdir, options)
+    wind_folders = [wind_cache / BOX_FOLDER, wind_cache / STENCIL_FOLDER] if wind_cache else []
+    shared = options.wind_cache is not None  # other campaigns may be writing there now: only old leftovers go
+    if shared and wind_cache:
+        check_writable_folders([wind_cache])
+    remove_stale_temporaries(folders + ([] if shared else wind_folders))
+    remove_stale_temporaries(wind_folders if shared else [], min_age=CLAIM_WAIT)
     recovered = recover_result_set(outdir)
     if recovered and on_warning:
         verb = "moved in" if recovered == "completed" else "discarded"
@@ -461,14 +373,16 @@ def run_campaign(
         on_progress(Progress(done, failed, skipped, len(jobs), 0.0))
     if pending:
         by_id = {job.job_id: job for job in pending}
-        wind_cache = str(Path(outdir) / WIND_CACHE_FOLDER)  # turbulence boxes shared by the variants of a case
+        folder = str(wind_cache) if wind_cache else None  # turbulence boxes shared by the variants of a case
         payloads = [
-            job_payload(job, options, fingerprints[job.job_id], turbines[overrides_key(job)], wind_cache)
-            for job in pending
+            job_payload(job, options, fingerprints[job.job_id], turbines[overrides_key(job)], folder) for job in pending
         ]
         arriving = _records(payloads, backend, n_workers, scheduler, on_start)
         try:
             for record in arriving:
+                for line in record.pop(WARNINGS_KEY, None) or ():
+                    if on_warning:
+                        on_warning(f"job {record['job_id']}: {line}")
                 store_record(outdir, by_id[record["job_id"]], options, record)
                 records[record["job_id"]] = {**record, "skipped": False}
                 if record["status"] == "done":
@@ -481,7 +395,8 @@ def run_campaign(
             close = getattr(arriving, "close", None)
             if close is not None:
                 close()
-            remove_stale_temporaries(folders + wind_folders)  # a worker stopped mid-write leaves its .tmp
+            # a worker stopped mid-write leaves its .tmp
+            remove_stale_temporaries(folders + ([] if shared else wind_folders))
     return [records[job.job_id] for job in jobs]
 
 
@@ -528,6 +443,16 @@ def _records(payloads, backend, n_workers, scheduler, on_start):
     if workers == 1:
         return executors.in_process_records(execute_job, payloads)
     return executors.loky_records(execute_job, executors.dispatch_order(payloads), workers)
+
+
+def campaign_wind_cache(outdir: Path, options: CampaignOptions) -> Path | None:
+    """The folder of a campaign's turbulence boxes: ``--wind-cache``, else ``OUTDIR/wind_cache``; None when
+    ``--wind-cache-size 0`` keeps none."""
+    from dlcrunner.results import WIND_CACHE_FOLDER
+
+    if options.wind_cache_size == 0:
+        return None
+    return Path(options.wind_cache) if options.wind_cache else Path(outdir) / WIND_CACHE_FOLDER
 
 
 def series_paths(outdir: Path, job: Job, options: CampaignOptions) -> dict[str, Path]:
