@@ -14,6 +14,9 @@ mistyped or mis-assigned figure fails here before any model is compared with it:
   component along the 5° tilted shaft: ``−YawBrFzp = m_top g + RtAeroFxh sin 5°`` to within the
   rotor's in-plane aerodynamic forces on the tilted disc (a few kN). (``RotThrust`` would count the
   rotor weight twice: it is the shaft's axial force, weight component included);
+* above rated (pitch off its 0° limit) the baseline controller holds the mechanical power
+  ``VS_RtPwr`` = 5 296 610 W, so ServoDyn's electrical power is 94.4 % of it, 5000.0 kW, at every
+  point of the sweep around rated (``sweep_rated.csv``);
 * a statistic is ordered: ``min ≤ mean ≤ max`` and ``std ≥ 0``.
 
 References
@@ -32,18 +35,21 @@ from pathlib import Path
 
 import pytest
 
-DATA = Path(__file__).parents[1] / "data" / "openfast_reference" / "statistics.csv"
+FOLDER = Path(__file__).parents[1] / "data" / "openfast_reference"
+DATA = FOLDER / "statistics.csv"
+SWEEP = FOLDER / "sweep_rated.csv"
 STEADY = ("steady_8", "steady_11.4", "steady_13", "steady_13_no_tower_influence")
 GEAR_RATIO = 97.0  # [-] ElastoDyn GBRatio
 EFFICIENCY = 0.944  # [-] ServoDyn GenEff / 100
 TOWER_TOP_MASS = 349389.842  # [kg] .ED.sum "Tower-top Mass"
 GRAVITY = 9.80665  # [m/s^2] OpenFAST Gravity
 TILT = math.radians(5.0)  # [rad] ElastoDyn ShftTilt (magnitude)
+RATED_MECHANICAL_POWER = 5296610.0  # [W] DISCON VS_RtPwr
 
 
-def _rows() -> dict[tuple[str, str], dict[str, str]]:
-    with DATA.open(newline="") as handle:
-        return {(row["case"], row["channel"]): row for row in csv.DictReader(handle)}
+def _rows(path: Path = DATA, key: str = "case") -> dict[tuple[str, str], dict[str, str]]:
+    with path.open(newline="") as handle:
+        return {(row[key], row["channel"]): row for row in csv.DictReader(handle)}
 
 
 def _mean(rows, case: str, channel: str) -> float:
@@ -74,7 +80,17 @@ def test_tower_top_vertical_force_carries_the_weight_and_the_tilted_thrust(case)
     assert -_mean(rows, case, "YawBrFzp") == pytest.approx(expected, abs=10.0)
 
 
-def test_every_statistic_is_ordered():
-    for row in _rows().values():
+def test_electrical_power_above_rated_is_efficiency_times_the_rated_mechanical_power():
+    rows = _rows(SWEEP, "wind_speed")
+    above = [v for (v, channel), row in rows.items() if channel == "BldPitch1" and float(row["min"]) > 0.0]
+    assert len(above) >= 6
+    for v in above:
+        assert rows[(v, "GenPwr")]["unit"] == "kW"
+        assert float(rows[(v, "GenPwr")]["mean"]) == pytest.approx(EFFICIENCY * RATED_MECHANICAL_POWER / 1e3, rel=1e-4)
+
+
+@pytest.mark.parametrize("path", [DATA, SWEEP], ids=["statistics", "sweep"])
+def test_every_statistic_is_ordered(path):
+    for row in _rows(path, "case" if path == DATA else "wind_speed").values():
         low, mean, high, std = (float(row[k]) for k in ("min", "mean", "max", "std"))
         assert low <= mean <= high and std >= 0.0, row
