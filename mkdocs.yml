@@ -51,5 +51,7 @@ nav:
       - Architecture: architecture.md
       - Performance: performance.md
       - References: references.md
-  - Verification: verification.md
+  - Verification:
+      - What the tests show: verification.md
+      - Against OpenFAST: openfast-reference.md
   - Changelog: changelog.md
