@@ -25,7 +25,7 @@ Definitions (how each comparison is made like-for-like)
   revolutions of blade 1.
 * tower-base fore-aft moment: OpenFAST's TwrBsMyt contains the moment of the rotor–nacelle
   weight about the tower axis, ``W x_cm`` (``x_cm`` the tower-top mass centre, −0.41 m, upwind);
-  dlcrunner's ``tower_base_fa_moment`` does not, so ``W x_cm`` is added to ours. No published
+  so does dlcrunner's ``tower_base_fa_moment`` (the rotor-nacelle assembly's equilibrium). No published
   steady TwrBsMyt was found: the reference is the static balance of the published thrust along
   the tilted shaft at the rotor apex plus the weight on the deflected tower top,
   ``M = T (h cos θ − |x_apex| sin θ) + W (x_cm + δ_top)``, with OpenFAST's tower-top deflection
@@ -164,9 +164,7 @@ def fore_aft_reference(wind_speed: float) -> float:
 @pytest.mark.slow
 @pytest.mark.parametrize("wind_speed", WIND_SPEEDS)
 def test_tower_base_fore_aft_moment_matches_the_static_balance_of_the_published_thrust(ours, wind_speed):
-    g = REFERENCES["geometry"]
-    weight_moment = g["tower_top_mass"] * g["gravity"] * tower_top_mass_centre(g) / 1e3  # kN m, not in ours
-    value = ours[wind_speed]["tower_base_fa_moment"] + weight_moment
+    value = ours[wind_speed]["tower_base_fa_moment"]  # the weight's offset moment W x_cm included
     assert abs(relative_error(value, fore_aft_reference(wind_speed))) <= TOLERANCE
 
 
