@@ -2,6 +2,7 @@
 files, and the writer read back by this reader and, when installed, by openfast_io and weio."""
 
 import struct
+import tracemalloc
 from pathlib import Path
 
 import numpy as np
@@ -141,6 +142,26 @@ def test_truncated_and_foreign_files_are_bad_input(tmp_path):
     foreign.write_bytes(struct.pack("<h", 7) + good[2:])
     with pytest.raises(InputError, match="FileFmtID"):
         read_outb(foreign)
+
+
+@pytest.mark.parametrize("file_id", [1, 2, 3, 4])
+def test_a_header_claiming_more_steps_than_the_file_holds_is_refused_before_allocating(tmp_path, file_id):
+    # issue 23: 2**31 - 1 steps claimed allocated 16 GiB (the time) before the size check; here 10**7
+    # steps (80 MB of time) are claimed by a file of ~100 bytes, refused with at most 1 MB allocated
+    rows, time = [(1,), (2,)], (1.0, 0.0, (0, 1))
+    good = pack(file_id, ["Time", "GenPwr"], ["s", "kW"], rows, time=time, scl=(1,), off=(0,))
+    claimed = bytearray(good)
+    struct.pack_into("<i", claimed, 2 + 2 * (file_id == 4) + 4, 10**7)
+    path = tmp_path / "claims.outb"
+    path.write_bytes(bytes(claimed))
+    tracemalloc.start()
+    try:
+        with pytest.raises(InputError, match="10000000 steps need at least"):
+            read_outb(path)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 1_000_000, peak
 
 
 def test_openfast_io_reads_what_dlcrunner_writes(tmp_path):

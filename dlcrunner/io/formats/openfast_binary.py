@@ -93,6 +93,7 @@ def read_outb(path: Path) -> TimeSeries:
     n_channels, n_steps = (int(v) for v in cursor.take("<i4", 2))
     if n_channels < 0 or n_steps < 0 or name_length <= 0:
         raise InputError(source, "header", f"{n_channels} channels, {n_steps} steps: not a valid OpenFAST binary file")
+    _check_size(cursor, file_id, name_length, n_channels, n_steps)
     time_a, time_b = (float(v) for v in cursor.take("<f8", 2))
     if file_id != NO_COMPRESS_WITHOUT_TIME:
         slopes = cursor.take("<f4", n_channels).astype(np.float64)
@@ -116,6 +117,28 @@ def read_outb(path: Path) -> TimeSeries:
     names = unique_names(names)
     channels = {names[0]: time, **{name: values[:, i].copy() for i, name in enumerate(names[1:])}}
     return TimeSeries(channels, dict(zip(names, units, strict=True)), description)
+
+
+def _check_size(cursor: _Cursor, file_id: int, name_length: int, n_channels: int, n_steps: int) -> None:
+    """Refuse a header whose counts need more bytes than the file has, before anything is allocated.
+
+    The least size after the counts is the time fields (16), the scaling (8 per channel, not in
+    FileFmtID 3), the description length (4), the names and units (2 ``LenName`` (N + 1)), the
+    packed time (4 NT, FileFmtID 1) and the channels (NT N × 8 in 3, × 2 otherwise), in Python
+    integers (no overflow).
+    """
+    scaling = 0 if file_id == NO_COMPRESS_WITHOUT_TIME else 8 * n_channels
+    packed_time = 4 * n_steps if file_id == WITH_TIME else 0
+    value_size = 8 if file_id == NO_COMPRESS_WITHOUT_TIME else 2
+    needed = cursor.offset + 16 + scaling + 4 + 2 * name_length * (n_channels + 1)
+    needed += packed_time + value_size * n_steps * n_channels
+    if needed > len(cursor.data):
+        raise InputError(
+            cursor.source,
+            "header",
+            f"{n_channels} channels × {n_steps} steps need at least {needed} bytes, the file has {len(cursor.data)}: "
+            "truncated or not an OpenFAST binary file",
+        )
 
 
 def _full_names(names: list[str], description: str) -> tuple[list[str], str]:
