@@ -43,6 +43,12 @@ def sine_table(**columns):
         ("nullable", pd.DataFrame(sine_table(a=pd.array([1, None, *range(48)], dtype="Int64"))), ("a", "finite")),
         ("words", pd.DataFrame(sine_table(time=["noon"] * 50)), ("time", "text")),
         ("text_channel", pd.DataFrame(sine_table(a=["x"] * 50)), ("no numeric channel", "a")),
+        # issue 23: +-1e308 printed std inf and DEL NaN with exit 0; its ranges overflow float64
+        (
+            "overflowing_range",
+            pd.DataFrame(sine_table(a=np.tile([1e308, -1e308], 25))),
+            ("a", "1e+308", "rescale"),
+        ),
     ],
 )
 def test_stats_of_unusable_columns(tmp_path, name, frame, words):

@@ -201,7 +201,8 @@ def analysed_series(
     ------
     InputError
         No time column, an unknown channel, a negative transient, fewer than 3 samples left, a
-        time that does not increase in equal steps, or a channel with a NaN or an infinity.
+        time that does not increase in equal steps, a channel with a NaN or an infinity, or one whose
+        range ``max − min`` overflows float64.
     """
     time_name = find_time_column(series, source, time_column)
     numeric = [name for name in series.channels if name != time_name]
@@ -234,6 +235,13 @@ def analysed_series(
         if bad.size:
             raise InputError(
                 source, name, f"{kept[name][bad[0]]} at {time_name} = {kept_time[bad[0]]:g} s; channels must be finite"
+            )
+        low, high = float(kept[name].min()), float(kept[name].max())
+        if not np.isfinite(high - low):  # every range, rainflow and bin width would overflow
+            raise InputError(
+                source,
+                name,
+                f"spans {low:g}..{high:g}, a range beyond float64's {np.finfo(float).max:.4g}; rescale the channel",
             )
     units = {name: series.units.get(name, "") for name in chosen}
     return AnalysedSeries(kept, {"time": series.units.get(time_name, "s") or "s", **units}, time_name)
