@@ -261,11 +261,13 @@ def validate_jobs(jobs: Sequence[Job], options: CampaignOptions) -> dict[str, Re
     check_turbine(load_turbine(options.turbine, list(options.overrides)), "--set")
     resolved: dict[str, ResolvedTurbine] = {}
     ranges: dict[str, tuple[float, float]] = {}
+    turbines: dict[str, Any] = {}
     for job in jobs:
         SimulationCase.from_dict(dict(job.case), source=job.source)
         key = overrides_key(job)
         if key in resolved:
             check_wind_speed(ranges[key], job.case["wind_speed"], f"{job.source}:wind_speed")
+            check_sampling(job, turbines[key])
             continue
         try:
             turbine = load_turbine(options.turbine, [*options.overrides, *job.overrides])
@@ -274,10 +276,51 @@ def validate_jobs(jobs: Sequence[Job], options: CampaignOptions) -> dict[str, Re
             raise row_error(job, error) from error
         ranges[key] = (turbine.control.cut_in_wind_speed, turbine.control.cut_out_wind_speed)
         check_wind_speed(ranges[key], job.case["wind_speed"], f"{job.source}:wind_speed")
+        turbines[key] = turbine
+        check_sampling(job, turbine)
         data = turbine.to_dict()
         digest = hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
         resolved[key] = ResolvedTurbine(data, digest)
     return resolved
+
+
+def check_sampling(job: Job, turbine) -> None:
+    """Refuse a job whose written samples cannot carry its reductions, before any job runs.
+
+    The analysed run (the samples at or after the transient, at ``solver.output_step``) needs 3
+    samples; an event needs a sample in the 5 s before it and 3 at or after it
+    (:func:`dlcrunner.post.kpi.event_samples`) and 3 in its window
+    (:func:`dlcrunner.post.event_window.event_window_bounds`): the checks the job's reduction makes.
+
+    Raises
+    ------
+    InputError
+        Naming the row's ``event_time`` (or the row, without an event), the sampling and what is allowed.
+    """
+    from dlcrunner.post.event_window import event_window_bounds
+    from dlcrunner.post.kpi import MIN_SAMPLES_AFTER_EVENT, PRE_EVENT_WINDOW, event_samples
+    from dlcrunner.simulation.setup import output_times
+
+    duration, event_time = job.case["duration"], job.case["event_time"]
+    times = output_times(turbine, duration)
+    kept = times[times >= job.transient - 1e-9]
+    sampling = (
+        f"solver.output_step {turbine.solver.output_step:g} s, duration {duration:g} s, transient {job.transient:g} s"
+    )
+    if kept.size < 3:
+        raise InputError(job.source, "", f"{kept.size} samples are analysed ({sampling}); at least 3 are needed")
+    if job.case["event_size"] == 0:
+        return
+    try:
+        event_samples(kept, event_time)
+        event_window_bounds(kept, event_time, turbine.analysis.event_window_start, turbine.analysis.event_window_end)
+    except ValueError as error:
+        latest = kept[-MIN_SAMPLES_AFTER_EVENT]
+        if turbine.solver.output_step > PRE_EVENT_WINDOW or latest <= kept[0]:
+            allowed = f"no event_time fits: use a solver.output_step <= {PRE_EVENT_WINDOW:g} s or a longer duration"
+        else:
+            allowed = f"allowed: {kept[0]:g} s < event_time <= {latest:g} s"
+        raise InputError(f"{job.source}:event_time", "", f"{event_time!r} s: {error} ({sampling}); {allowed}") from None
 
 
 def row_error(job: Job, error: InputError) -> InputError:

@@ -117,8 +117,57 @@ def windowed_rocof(time, frequency, event_time, window=ROCOF_WINDOW) -> float:
     return float(rate[np.argmax(np.abs(rate))])
 
 
+MIN_SAMPLES_AFTER_EVENT = 3
+"""Samples at or after the event the figures need (a nadir, its neighbours, a final deviation) [-]."""
+
+PRE_EVENT_WINDOW = 5.0
+"""Length of the window before the event whose means are the pre-event powers [s]."""
+
+
+def event_samples(time, event_time: float, pre_event_window: float = PRE_EVENT_WINDOW) -> tuple[np.ndarray, np.ndarray]:
+    """The samples before the event (the pre-event means) and those at or after it.
+
+    Parameters
+    ----------
+    time : array_like
+        Sample times of the analysed run [s].
+    event_time : float
+        Time of the event [s].
+    pre_event_window : float
+        Length of the window before the event [s].
+
+    Returns
+    -------
+    before, after : numpy.ndarray of bool
+        ``t_ev − window ≤ t < t_ev`` and ``t ≥ t_ev`` [-].
+
+    Raises
+    ------
+    ValueError
+        No sample in the window before the event, or fewer than :data:`MIN_SAMPLES_AFTER_EVENT`
+        at or after it, saying how many there are.
+    """
+    time = np.asarray(time, dtype=float)
+    before = (time >= event_time - pre_event_window) & (time < event_time)
+    after = time >= event_time
+    if not before.any() or after.sum() < MIN_SAMPLES_AFTER_EVENT:
+        raise ValueError(
+            f"the event at {event_time:g} s leaves {int(before.sum())} samples in the {pre_event_window:g} s "
+            f"before it and {int(after.sum())} at or after it; the frequency figures need at least 1 and "
+            f"{MIN_SAMPLES_AFTER_EVENT}"
+        )
+    return before, after
+
+
 def support_figures(
-    time, frequency, plant_power, power_electric, rotor_speed, event_time, nominal_frequency, pre_event_window=5.0
+    time,
+    frequency,
+    plant_power,
+    power_electric,
+    rotor_speed,
+    event_time,
+    nominal_frequency,
+    pre_event_window=PRE_EVENT_WINDOW,
 ) -> dict:
     """Frequency-support figures of one run after the event at ``event_time``.
 
@@ -160,10 +209,7 @@ def support_figures(
     time = np.asarray(time, dtype=float)
     plant_power = np.asarray(plant_power, dtype=float)
     power_electric = np.asarray(power_electric, dtype=float)
-    before = (time >= event_time - pre_event_window) & (time < event_time)
-    after = time >= event_time
-    if not before.any() or after.sum() < 3:
-        raise ValueError("the event must leave samples before and after it")
+    before, after = event_samples(time, event_time, pre_event_window)
     response = frequency_response(time, frequency, event_time, nominal_frequency)
     plant_pre = plant_power[before].mean()
     turbine_pre = power_electric[before].mean()

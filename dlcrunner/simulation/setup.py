@@ -62,6 +62,27 @@ def initial_rotor_loads(rotor, rotor_state, wind, point, time_step) -> np.ndarra
     return loads
 
 
+def output_times(turbine: Turbine, duration: float) -> np.ndarray:
+    """Times of the samples the kernel writes for a run of ``duration``, as :func:`kernel_inputs` sets it up.
+
+    Parameters
+    ----------
+    turbine : Turbine
+        Its ``solver.time_step`` and ``solver.output_step`` [s].
+    duration : float
+        Simulated time [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``k · n_out · Δt`` for ``k = 0 … ⌊n / n_out⌋``, with ``n = round(duration/Δt)`` steps and
+        ``n_out = round(output_step/Δt)`` steps per sample [s].
+    """
+    dt = turbine.solver.time_step
+    every = int(round(turbine.solver.output_step / dt))
+    return np.arange(int(round(duration / dt)) // every + 1) * (every * dt)
+
+
 def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
     """Build every room of ``turbine`` for ``case`` and their steady initial states.
 

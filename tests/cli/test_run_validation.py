@@ -93,3 +93,34 @@ def test_a_disk_that_fills_up_mid_campaign_is_one_line_naming_the_file(tmp_path,
     assert "Traceback" not in text and "Warning" not in text
     assert [str(w.message) for w in caught if "cancelled" in str(w.message)] == []  # joblib's, when it stops
     assert not list((out / "jobs").glob(".*.tmp"))
+
+
+@pytest.mark.parametrize(
+    ("extra_header", "cells", "words"),
+    [
+        # issue 23: an event 0.01 s before the end left one sample after it; the job failed with a ValueError
+        ("", "1.2,8,1,0.1,20,19.99,0.05,baseline,2dof,fatigue", ("19.99 s", "1 at or after it", "<= 19.9 s")),
+        # issue 23: output_step 10 s left no sample in the 5 s before the event
+        (
+            ",solver.output_step",
+            "1.2,8,1,0.1,20,10,0.05,baseline,2dof,fatigue,10",
+            ("output_step 10 s", "no event_time fits"),
+        ),
+    ],
+)
+def test_an_event_the_written_samples_cannot_resolve_is_bad_input_before_any_job(tmp_path, extra_header, cells, words):
+    table = tmp_path / "t.csv"
+    table.write_text(SMOKE_ROW.format(extra_header=extra_header) + cells + "\n")
+    out = tmp_path / "out"
+    code, text = invoke("run", table, "-o", out, "-j", 1)
+    lines = list(dict.fromkeys(text.strip().splitlines()))  # invoke() may give stderr twice
+    assert code == 2 and len(lines) == 1 and lines[0].startswith(f"error: {table}:2:event_time"), text
+    assert all(word in lines[0] for word in words), text
+    assert not (out / "jobs").exists() or not any((out / "jobs").iterdir())
+
+
+def test_the_latest_event_time_allowed_runs(tmp_path):
+    table = tmp_path / "t.csv"
+    table.write_text(SMOKE_ROW.format(extra_header="") + "1.2,8,1,0.1,20,19.9,0.05,baseline,2dof,fatigue\n")
+    code, text = invoke("run", table, "-o", tmp_path / "out", "-j", 1)
+    assert code == 0 and "1 done, 0 failed" in text, text
