@@ -26,7 +26,8 @@ gearbox            ``2dof`` drivetrain models (list)
 transient          ``0``    initial time discarded in post-processing [s], < duration and
                             < event_time when the row has an event
 psf                ``1.0``  partial safety factor for loads [-], > 0
-probability        ``1.0``  share of the lifetime in (0, 1], or events per year ``n/year``
+probability        ``1.0``  share of the lifetime in (0, 1], or events per year ``n/year``,
+                            n × duration <= one year (365 d)
 section.key        (none)   any dotted template key (``control.inertial.H_wt``, ``grid.M``): sets
                             that parameter for the row's jobs, parsed like ``--set`` (list);
                             of ``fatigue.*`` only ``fatigue.wohler_exponents.*`` (the lifetime
@@ -89,6 +90,7 @@ from dlcrunner.config.case import CONTROLLER_NAMES, GEARBOX_NAMES, case_default
 from dlcrunner.config.fields import TABLE_OF, describe
 from dlcrunner.config.turbine import Turbine
 from dlcrunner.errors import InputError
+from dlcrunner.post.lifetime import SECONDS_PER_YEAR
 from dlcrunner.wind import TURBULENCE_CLASSES
 
 __all__ = [
@@ -505,6 +507,11 @@ def _parse_row(path: str, line: int, columns: list[str], cells: list[str]) -> Lo
         raise psf_cell.error(f"{psf!r}; the partial safety factor must be > 0")
 
     probability, events_per_year = parse_probability(cell("probability")) if cell("probability").text else (1.0, False)
+    if events_per_year and probability * duration > SECONDS_PER_YEAR:
+        raise cell("probability").error(
+            f"{probability:g} events per year of {duration:g} s each take {probability * duration:.4g} s, more than "
+            f"a year ({SECONDS_PER_YEAR:g} s); allowed: at most {SECONDS_PER_YEAR / duration:.6g}/year"
+        )
 
     keys = _template_keys()
     template_columns: list[tuple[str, list[Any]]] = []

@@ -75,6 +75,9 @@ def test_bad_cell_names_file_line_column_and_value(tmp_path, column, value, allo
         ("probability", "2/month", "n/year"),
         ("probability", "1.5", "(0, 1]"),
         ("probability", "0/year", "> 0"),
+        # issue 23: no upper bound; 1e300/year gave lifetime DELs of 1e100 kN. 52560 events of 600 s fill a year
+        ("probability", "1e300/year", "at most 52560/year"),
+        ("probability", "52561/year", "at most 52560/year"),
         ("turbulence_class", "D", "A+, A, B, C"),
         ("ti", "1.5", "<= 1"),
         ("grid.M", "fast", "number"),
