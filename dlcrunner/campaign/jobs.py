@@ -375,7 +375,10 @@ def _job_id(case: Mapping[str, Any], overrides: tuple[tuple[str, Any], ...], tra
 
 
 def _short_number(value: float) -> str:
-    """``0.08`` → ``"0.08"``, ``0.0`` → ``"0"``, ``6.0`` → ``"6"`` (up to 6 decimals)."""
+    """``0.08`` → ``"0.08"``, ``0.0`` → ``"0"``, ``6.0`` → ``"6"`` (up to 6 decimals); from 1e6 up and
+    below 1e-6, 6 significant digits with an exponent (``1e+300``, not 301 digits; ``2e-09``, not 0)."""
+    if abs(value) >= 1e6 or 0 < abs(value) < 1e-6:
+        return f"{value:.6g}"
     text = f"{value:.6f}".rstrip("0").rstrip(".")
     return "0" if text in ("-0", "") else text
 

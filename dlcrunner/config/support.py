@@ -18,8 +18,8 @@ class InertialControl:
     """Inertial response T = 2 H_wt dω_s/dt through a first-order filter."""
 
     H_wt: float | None = parameter(
-        "s", "inertia-constant gain (omit: the turbine's own, Eq. 11)", default=None, minimum=0
-    )
+        "s", "inertia-constant gain (omit: the turbine's own, Eq. 11)", default=None, minimum=0, maximum=100
+    )  # machines' own inertia constants are 2–10 s (Kundur 1994, Table 3.2): 100 s is ten times any of them
     T_filter: float = parameter(
         "s", "time constant of the first-order filter", default=0.5, minimum=0, exclusive_minimum=True
     )

@@ -138,6 +138,13 @@ def test_job_name_shows_template_keys(tmp_path):
     assert job.name.endswith("_control.inertial.H_wt=6")
 
 
+def test_job_name_writes_huge_and_tiny_values_with_an_exponent(tmp_path):
+    # issue 23: control.inertial.H_wt=1e300 put a 301-digit number in the job name; 2e-9 read 0
+    header = f"{HEADER},generator.apparent_power,control.max_torque_rate"
+    (job,) = jobs_of(tmp_path, f"{header}\n1.2,8,1,600,ultimate,1.5e12,2e-9\n")
+    assert job.name.endswith("_control.max_torque_rate=2e-09_generator.apparent_power=1.5e+12"), job.name
+
+
 def test_comment_and_blank_lines_are_ignored(tmp_path):
     text = (
         "# a campaign\n"

@@ -124,3 +124,17 @@ def test_the_latest_event_time_allowed_runs(tmp_path):
     table.write_text(SMOKE_ROW.format(extra_header="") + "1.2,8,1,0.1,20,19.9,0.05,baseline,2dof,fatigue\n")
     code, text = invoke("run", table, "-o", tmp_path / "out", "-j", 1)
     assert code == 0 and "1 done, 0 failed" in text, text
+
+
+@pytest.mark.parametrize("where", ["--set", "column"])
+def test_an_inertia_constant_beyond_any_machine_is_bad_input(tmp_path, where):
+    # issue 23: control.inertial.H_wt=1e300 was accepted (and a job name carried a 301-digit number)
+    table = tmp_path / "t.csv"
+    extra, cell, options = "", "", ["--set", "control.inertial.H_wt=1e300"]
+    if where == "column":
+        extra, cell, options = ",control.inertial.H_wt", ",1e300", []
+    table.write_text(SMOKE_ROW.format(extra_header=extra) + f"1.2,8,1,0.1,30,10,0,baseline,2dof,fatigue{cell}\n")
+    code, text = invoke("run", table, "-o", tmp_path / "out", *options)
+    lines = list(dict.fromkeys(text.strip().splitlines()))
+    assert code == 2 and len(lines) == 1 and "control.inertial.H_wt" in lines[0], text
+    assert "1e+300" in lines[0] and "<= 100 s" in lines[0], text
