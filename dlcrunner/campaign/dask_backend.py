@@ -43,6 +43,19 @@ IN_FLIGHT_PER_WORKER = 4
 WAIT_FOR_WORKERS = 120.0
 """How long ``--workers N`` with ``--scheduler`` waits for that many workers [s]."""
 
+HANDSHAKE_TIMEOUT = 20.0
+"""How long the check of ``--scheduler`` waits to connect and for the scheduler's first message [s]."""
+
+HANDSHAKE_MAX_BYTES = 1 << 20
+"""Largest first message accepted from a scheduler [B]; a Dask handshake is a few hundred bytes, and a
+length read from another protocol's reply (``HTTP/1.1`` as a length is 3.5 EiB) is far larger."""
+
+TLS_SETTINGS = (
+    "distributed.comm.tls.ca-file, distributed.comm.tls.client.cert and distributed.comm.tls.client.key "
+    "(a ~/.config/dask/*.yaml file or DASK_DISTRIBUTED__COMM__TLS__CA_FILE, ..._CLIENT__CERT, ..._CLIENT__KEY)"
+)
+"""The Dask configuration a ``tls://`` scheduler needs, named in the error when it is missing."""
+
 
 def require_distributed():
     """Import ``distributed``, or fail with one line saying how to install it."""
@@ -83,6 +96,82 @@ def is_loopback(address: str) -> bool:
     return host in ("localhost", "::1") or host.startswith("127.")
 
 
+def check_scheduler(address: str, timeout: float | None = None) -> None:
+    """Refuse a ``tcp://`` or ``tls://`` address that is not a Dask scheduler, before Dask connects.
+
+    A Dask scheduler sends its handshake first: an 8-byte little-endian length, then that many
+    bytes. ``distributed`` reads the length without a bound or a timeout, so another service on the
+    port either makes it allocate whatever length its reply spells, or waits for ever; here the
+    first message is read with ``timeout`` and a length over :data:`HANDSHAKE_MAX_BYTES` is refused.
+    A ``tls://`` address without Dask's TLS settings is refused naming them. Other schemes are left
+    to Dask.
+
+    Parameters
+    ----------
+    address : str
+        The ``--scheduler`` address [-].
+    timeout : float, optional
+        For the connection and for each read; default :data:`HANDSHAKE_TIMEOUT` [s].
+
+    Raises
+    ------
+    InputError
+        No TLS configuration, nothing listening, no handshake within ``timeout``, or a first
+        message that is not a Dask handshake.
+    """
+    import socket
+    import struct
+
+    from distributed.comm.addressing import parse_address, parse_host_port
+    from distributed.security import Security
+
+    timeout = HANDSHAKE_TIMEOUT if timeout is None else timeout
+    scheme, location = parse_address(address)
+    if scheme not in ("tcp", "tls"):
+        return
+    context = None
+    if scheme == "tls":
+        context = Security().get_connection_args("client").get("ssl_context")
+        if context is None:
+            raise InputError("--scheduler", address, f"tls:// needs Dask's TLS settings: set {TLS_SETTINGS}")
+    try:
+        host, port = parse_host_port(location)
+    except ValueError as error:
+        raise InputError("--scheduler", address, f"not host:port ({error}); use tcp://host:8786") from None
+
+    def fail(what: str):
+        return InputError(
+            "--scheduler", address, f"not a Dask scheduler: {what} (use the scheduler's address, port 8786 by default)"
+        )
+
+    try:
+        with socket.create_connection((host, port), timeout=timeout) as plain:
+            stream = context.wrap_socket(plain, server_hostname=host) if context else plain
+            with stream:
+                length = struct.unpack("<Q", _receive(stream, 8))[0]
+                if not 0 < length <= HANDSHAKE_MAX_BYTES:
+                    raise fail(f"its first message announces {length} bytes, a Dask handshake is under 1 MiB")
+                _receive(stream, length)
+    except TimeoutError:
+        raise fail(f"no Dask handshake within {timeout:g} s") from None
+    except EOFError:
+        raise fail("it closed the connection before a Dask handshake") from None
+    except OSError as error:
+        raise InputError("--scheduler", address, f"cannot reach the Dask scheduler: {error}") from None
+
+
+def _receive(stream, size: int) -> bytes:
+    """Exactly ``size`` bytes from a socket (EOFError if it closes first)."""
+    chunks, left = [], size
+    while left:
+        chunk = stream.recv(min(left, 1 << 16))
+        if not chunk:
+            raise EOFError
+        chunks.append(chunk)
+        left -= len(chunk)
+    return b"".join(chunks)
+
+
 def dask_records(
     execute: Callable[[dict], dict],
     payloads: Sequence[dict[str, Any]],
@@ -112,6 +201,7 @@ def dask_records(
             cluster = stack.enter_context(local_cluster(n_workers))
             client = stack.enter_context(distributed.Client(cluster))
         else:
+            check_scheduler(scheduler)
             try:
                 client = stack.enter_context(distributed.Client(scheduler, timeout="20s"))
             except (OSError, TimeoutError, ValueError) as error:

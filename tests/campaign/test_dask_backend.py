@@ -168,3 +168,73 @@ def test_workers_that_never_join_are_named(cluster, tmp_path, monkeypatch):
     )
     assert code == 2, output
     assert f"--workers: 5: only 2 workers joined {address} within 1 s" in output
+
+
+@pytest.fixture
+def not_dask():
+    """A TCP service on the loopback that is not Dask: ``answer`` is sent on connecting (None: nothing)."""
+    import socket
+
+    servers = []
+
+    def serve(answer: bytes | None) -> str:
+        listener = socket.create_server(("127.0.0.1", 0))
+        servers.append(listener)
+
+        def accept():
+            while True:
+                try:
+                    connection, _ = listener.accept()
+                except OSError:
+                    return
+                if answer is not None:
+                    connection.sendall(answer)
+                servers.append(connection)
+
+        threading.Thread(target=accept, daemon=True).start()
+        return f"tcp://127.0.0.1:{listener.getsockname()[1]}"
+
+    yield serve
+    for server in servers:
+        server.close()
+
+
+def assert_one_line(code, output, *words):
+    lines = [line for line in output.strip().splitlines() if not line.startswith("[")]  # the progress bar
+    assert code == 2 and len(lines) == 1 and "Traceback" not in output, output
+    assert all(word in lines[0] for word in words), output
+
+
+def test_an_http_service_on_the_scheduler_port_is_named_not_allocated(not_dask, tmp_path):
+    # issue 23: Dask read "HTTP/1." as a frame length and tried to allocate 3 EiB (a traceback)
+    address = not_dask(b"HTTP/1.1 400 Bad Request\r\nContent-Length: 0\r\n\r\n")
+    code, output = dlc("run", SMOKE, "-o", tmp_path / "out", "--backend", "dask", "--scheduler", address)
+    assert_one_line(code, output, address, "not a Dask scheduler", "announces")
+
+
+def test_a_silent_service_on_the_scheduler_port_is_named_not_waited_for(not_dask, tmp_path, monkeypatch):
+    # issue 23: Dask waits for the handshake without a timeout (for ever)
+    from dlcrunner.campaign import dask_backend
+
+    monkeypatch.setattr(dask_backend, "HANDSHAKE_TIMEOUT", 0.5)
+    address = not_dask(None)
+    code, output = dlc("run", SMOKE, "-o", tmp_path / "out", "--backend", "dask", "--scheduler", address)
+    assert_one_line(code, output, address, "no Dask handshake within 0.5 s")
+
+
+def test_tls_without_the_tls_settings_names_them(tmp_path, monkeypatch):
+    # issue 23: a TypeError traceback from distributed's TLS connector
+    import dask
+
+    monkeypatch.setattr(dask.config, "config", dask.config.config.copy())
+    dask.config.set({"distributed.comm.tls.ca-file": None, "distributed.comm.tls.client.cert": None})
+    code, output = dlc("run", SMOKE, "-o", tmp_path / "out", "--backend", "dask", "--scheduler", "tls://127.0.0.1:9")
+    assert_one_line(
+        code, output, "tls://127.0.0.1:9", "distributed.comm.tls.ca-file", "distributed.comm.tls.client.cert"
+    )
+
+
+def test_the_check_of_the_scheduler_passes_a_real_scheduler(cluster):
+    from dlcrunner.campaign.dask_backend import check_scheduler
+
+    check_scheduler(cluster[0].scheduler_address)  # a Dask handshake: no error
