@@ -415,7 +415,24 @@ def _parse_row(path: str, line: int, columns: list[str], cells: list[str]) -> Lo
                 f"the row has {len(cells)} cells but the header has {len(columns)} columns; "
                 f"extra cells: {', '.join(repr(cell) for cell in extra if cell)}",
             )
-    values = dict(zip(columns, cells + [""] * (len(columns) - len(cells)), strict=False))
+    if len(cells) < len(columns):
+        missing = columns[len(cells) :]
+        raise InputError(
+            source,
+            "",
+            f"the row has {len(cells)} cells but the header has {len(columns)} columns (no cell for "
+            f"{', '.join(missing)}); write an empty cell as two commas",
+        )
+    for column, text in zip(columns, cells, strict=False):
+        control = next((char for char in text if ord(char) < 32 or ord(char) == 127), None)
+        if control is not None:
+            raise InputError(
+                f"{source}:{column}",
+                "",
+                f"{text!r}: the cell holds the control character {control!r} (U+{ord(control):04X}); "
+                "cells are printable text",
+            )
+    values = dict(zip(columns, cells, strict=False))  # empty cells past the header's end are dropped
 
     def cell(column: str) -> Cell:
         return Cell(path, line, column, values.get(column, ""))

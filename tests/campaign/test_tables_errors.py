@@ -167,6 +167,21 @@ def test_row_with_more_cells_than_columns_is_an_error(tmp_path):
     assert f"{path}:4" in message and "'extra'" in message
 
 
+def test_row_with_fewer_cells_than_columns_is_an_error(tmp_path):
+    # issue 23: a short row was accepted, its missing cells taken as the defaults
+    header = "dlc,wind_speed,seeds,duration,analysis,event_size,event_time"
+    path, message = table_error(tmp_path, header, "1.2,8,1,600,ultimate,0.08")
+    assert f"{path}:4" in message and "6 cells" in message and "7 columns" in message and "event_time" in message
+
+
+@pytest.mark.parametrize("control", ["\x00", "\x1b", "\t"])
+def test_a_control_character_in_a_cell_is_an_error(tmp_path, control):
+    # issue 23: NUL bytes in cells were accepted (and carried into the description and the job name)
+    header = "dlc,wind_speed,seeds,duration,analysis,description"
+    path, message = table_error(tmp_path, header, f"1.2,8,1,600,ultimate,gust{control}front")
+    assert f"{path}:4:description" in message and repr(control) in message
+
+
 def test_semicolon_separated_file_gets_a_hint(tmp_path):
     path = tmp_path / "bad.csv"
     path.write_text("dlc;wind_speed;seeds;duration;analysis\n1.2;8;1;600;fatigue\n")
