@@ -21,6 +21,7 @@ turbulence_class   (none)   IEC 61400-1 NTM category ``A+``, ``A``, ``B`` or ``C
 ti                 (none)   explicit turbulence intensities [-] (list); not with turbulence_class
 event_size         ``0``    generation lost [pu of the system base] (list)
 event_time         ``60``   time of the generation loss [s], < duration when the row has an event
+                            or gives it
 controller         baseline frequency-support controllers (list)
 gearbox            ``2dof`` drivetrain models (list)
 transient          ``0``    initial time discarded in post-processing [s], < duration and
@@ -493,7 +494,7 @@ def _parse_row(path: str, line: int, columns: list[str], cells: list[str]) -> Lo
         parse_number(event_time_cell, single_value(event_time_cell)) if event_time_cell.text else DEFAULT_EVENT_TIME
     )
     check_case_bounds(event_time_cell, "event_time", event_time)
-    if has_event and event_time >= duration:  # a row without an event needs no event time
+    if (has_event or event_time_cell.text) and event_time >= duration:  # the default needs no event
         default_text = "" if event_time_cell.text else " (the default; give an event_time)"
         raise InputError(
             event_time_cell.where,

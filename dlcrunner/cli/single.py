@@ -86,7 +86,8 @@ def sim(turbine, overrides, output, names, outb_format, **options):
         raise InputError(str(output), "extension", f"{output.suffix or '(none)'!r}: allowed {allowed}")
     model = load_model(turbine, overrides)
     case = SimulationCase.from_dict(options, source="command line")  # the options are the case's keys
-    if case.event_size != 0.0 and case.event_time >= case.duration:
+    given = click.get_current_context().get_parameter_source("event_time") is not click.core.ParameterSource.DEFAULT
+    if (case.event_size != 0.0 or given) and case.event_time >= case.duration:  # the default needs no event
         at, end = options["event_time"], options["duration"]
         raise InputError(
             "command line", "--event-time", f"{at!r} s must be < --duration ({end!r} s): the event would not happen"

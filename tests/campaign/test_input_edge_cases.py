@@ -75,9 +75,10 @@ def test_sim_of_20_s_without_an_event_time_runs_without_an_event(tmp_path):
     assert "nadir" not in output and (tmp_path / "x.parquet").is_file()
 
 
-@pytest.mark.parametrize("event_time", [20, 25])
-def test_sim_refuses_an_event_at_or_after_the_end_of_the_run(tmp_path, event_time):
-    args = ("--wind-speed", 8, "--duration", 20, "--event-size", 0.05, "--event-time", event_time)
+@pytest.mark.parametrize(("event_time", "event_size"), [(20, 0.05), (25, 0.05), (25, 0.0)])
+def test_sim_refuses_an_event_at_or_after_the_end_of_the_run(tmp_path, event_time, event_size):
+    # issue 23: an --event-time given past the end without --event-size ran without a word
+    args = ("--wind-speed", 8, "--duration", 20, "--event-size", event_size, "--event-time", event_time)
     code, output = dlc("sim", *args, "-o", tmp_path / "x.parquet")
     assert code == 2, output
     assert "--event-time" in output and "must be < --duration" in output

@@ -107,14 +107,29 @@ def test_default_event_time_after_the_end_of_a_row_with_an_event_is_an_error(tmp
 
 
 @pytest.mark.parametrize(
-    ("columns", "cells"),
-    [("", ""), (",event_size", ",0"), (",event_size,event_time", ",0,45"), (",event_size,event_time", ",,45")],
-)  # no event column, a zero event, an event time past the end of a row without an event
+    ("columns", "cells"), [("", ""), (",event_size", ",0"), (",event_size,event_time", ",0,")]
+)  # no event column, a zero event, an empty event time: the default 60 s past the end is not used
 def test_a_row_without_an_event_needs_no_event_time_before_its_end(tmp_path, columns, cells):
     path = tmp_path / "short.csv"
     path.write_text(f"dlc,wind_speed,seeds,duration,analysis{columns}\n1.2,8,1,30,fatigue{cells}\n")
     (job,) = read_table(path)
     assert job.case["duration"] == 30.0 and job.case["event_size"] == 0.0
+
+
+@pytest.mark.parametrize("event_size", ["0", ""])
+def test_an_event_time_given_past_the_end_of_a_row_without_an_event_is_an_error(tmp_path, event_size):
+    # issue 23: a 70 s event time in a 60 s row without an event ran without a word
+    path = tmp_path / "short.csv"
+    path.write_text(
+        f"dlc,wind_speed,seeds,duration,analysis,event_size,event_time\n1.2,8,1,60,fatigue,{event_size},70\n"
+    )
+    with pytest.raises(InputError) as error:
+        read_table(path)
+    assert (
+        f"{path}:2:event_time" in str(error.value)
+        and "'70'" in str(error.value)
+        and "< duration 60.0" in str(error.value)
+    )
 
 
 def test_unknown_column_lists_the_allowed_ones(tmp_path):
