@@ -91,6 +91,7 @@ from dlcrunner.config.case import CONTROLLER_NAMES, GEARBOX_NAMES, case_default
 from dlcrunner.config.fields import TABLE_OF, describe
 from dlcrunner.config.turbine import Turbine
 from dlcrunner.errors import InputError
+from dlcrunner.io.paths import path_text as text_of_path
 from dlcrunner.post.lifetime import SECONDS_PER_YEAR
 from dlcrunner.wind import TURBULENCE_CLASSES
 
@@ -192,7 +193,7 @@ def expand_tables(paths: Iterable[str | PathLike[str]], *, max_jobs: int = MAX_J
 
 def _table_rows(path: str | PathLike[str]) -> list[LoadCaseRow]:
     """The validated rows of one table, not yet expanded."""
-    path_text = str(path)
+    path_text = text_of_path(path)
     try:
         data = Path(path).read_bytes()
     except OSError as error:

@@ -207,6 +207,10 @@ COMMAND_MODULES = {
 loaded only when that command runs or is listed (``dlc --help``, shell completion)."""
 
 
+UTF8 = ("utf-8", "utf8")
+"""Encodings of an output stream whose error handler ``dlc`` sets to ``surrogateescape``."""
+
+
 class OneLineErrors(click.Group):
     """The ``dlc`` group: a usage error (unknown option, bad choice, missing file) is one line, exit 2.
 
@@ -224,6 +228,11 @@ class OneLineErrors(click.Group):
 
     def main(self, *args, **kwargs):
         standalone = kwargs.pop("standalone_mode", True)
+        for stream in (sys.stdout, sys.stderr):
+            # a file name that is not UTF-8 reaches every message as lone surrogates: print its own
+            # bytes again (as Python does in the C locale) instead of a UnicodeEncodeError traceback
+            if callable(getattr(stream, "reconfigure", None)) and getattr(stream, "encoding", "").lower() in UTF8:
+                stream.reconfigure(errors="surrogateescape")
         try:
             result = super().main(*args, standalone_mode=False, **kwargs)
         except _NO_ARGS_IS_HELP as error:  # plain ``dlc``: the help, as asked

@@ -208,7 +208,10 @@ def run(tables, outdir, n_workers, backend, scheduler, dask_workers, turbine, ov
             on_start=lambda where: click.echo(f"running {len(jobs)} jobs: {where}", err=True),
         )
         frames = campaign_frames(jobs, records, base)
-        context = {"tables": [str(t) for t in tables], "turbine": turbine, "overrides": [list(o) for o in parsed]}
+        from dlcrunner.io.paths import path_text
+
+        context = {"tables": [path_text(t) for t in tables], "turbine": path_text(turbine)}
+        context["overrides"] = [list(o) for o in parsed]
         write_campaign(outdir, frames, context, records)
     failed = [(job, record) for job, record in zip(jobs, records, strict=True) if record["status"] != "done"]
     skipped = sum(1 for record in records if record.get("skipped"))

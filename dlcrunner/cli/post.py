@@ -72,7 +72,7 @@ def stats(files, channels, exponents, time_column, transient, n_eq, names, outdi
 
     from dlcrunner.campaign.aggregate import record_frames
     from dlcrunner.campaign.reduce import analysis_duration, reduce_channels
-    from dlcrunner.io.formats import expand_paths, read_series
+    from dlcrunner.io.formats import expand_paths, path_text, read_series
     from dlcrunner.io.formats.names import renamed
     from dlcrunner.io.formats.series import analysed_series
 
@@ -97,10 +97,10 @@ def stats(files, channels, exponents, time_column, transient, n_eq, names, outdi
         chosen = [c for c in values if c != "time"]
         n_cycles = analysis_duration(values["time"]) if n_eq is None else n_eq
         reduced = reduce_channels(values, units, {c: m_values for c in chosen}, n_cycles)
-        frames = record_frames([{"job_id": file.stem, "status": "done", **reduced}])
+        frames = record_frames([{"job_id": path_text(file.stem), "status": "done", **reduced}])
         for kind in kinds:
-            tables[kind].append(frames[kind].assign(file=str(file))[["file", *frames[kind].columns]])
-        file_units[str(file)] = {c: units.get(c, "") for c in chosen}
+            tables[kind].append(frames[kind].assign(file=path_text(file))[["file", *frames[kind].columns]])
+        file_units[path_text(file)] = {c: units.get(c, "") for c in chosen}
     tables = {kind: pd.concat(parts, ignore_index=True) for kind, parts in tables.items()}
     if outdir is None:
         shown = {k: t if len(file_units) > 1 else t.drop(columns="file") for k, t in tables.items()}
@@ -276,6 +276,7 @@ def check(outdir, baseline, rtol, floor, atol, junit, show, show_all, output_for
 def report(outdir, output, markdown, baseline, threshold, rtol, floor, atol):
     """Write a self-contained HTML report of a campaign (plots embedded, no network) and a Markdown summary."""
     from dlcrunner.io.campaign import read_campaign_envelope, read_envelope
+    from dlcrunner.io.paths import path_text
     from dlcrunner.io.report import read_campaign_results, read_report_template, write_text_atomic
     from dlcrunner.post.envelope import check_failed, compare_envelopes
     from dlcrunner.report import build_report, render_html, render_markdown
@@ -293,7 +294,7 @@ def report(outdir, output, markdown, baseline, threshold, rtol, floor, atol):
         threshold=threshold,
         envelope_check=envelope_check,
         rtol=rtol,
-        baseline_name=str(baseline) if baseline is not None else None,
+        baseline_name=path_text(baseline) if baseline is not None else None,
     )
     output = output if output is not None else outdir / "report.html"
     write_text_atomic(output, render_html(document, read_report_template()))

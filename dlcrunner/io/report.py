@@ -84,9 +84,10 @@ def write_text_atomic(path: Path, text: str) -> Path:
     path : Path
         File to write; its folder is created when missing [-].
     text : str
-        Content [-].
+        Content; a lone surrogate left in it (a file name that is not UTF-8) is written as its
+        ``\\udcff`` escape instead of failing [-].
     """
     path = Path(path)
     with replacing(path) as temporary:
-        temporary.write_text(text, encoding="utf-8")
+        temporary.write_text(text, encoding="utf-8", errors="backslashreplace")
     return path

@@ -36,8 +36,9 @@ def timeseries_table(channels: dict[str, np.ndarray], units: dict[str, str], met
 def write_table_atomic(table: pa.Table, path: Path) -> Path:
     """Write ``table`` to ``path`` through a temporary file in the same folder, then rename."""
     path = Path(path)
-    with replacing(path) as temporary:
-        pq.write_table(table, str(temporary), compression="zstd")
+    with replacing(path) as temporary, open(temporary, "wb") as stream:
+        # a Python file, not the path: Arrow cannot encode a file name that is not UTF-8 (surrogates)
+        pq.write_table(table, stream, compression="zstd")
     return path
 
 
@@ -55,7 +56,8 @@ def read_parquet_table(path: Path) -> pa.Table:
         The file cannot be opened or is not Parquet.
     """
     try:
-        return pq.read_table(path)
+        with open(path, "rb") as stream:  # a Python file: Arrow cannot encode a file name that is not UTF-8
+            return pq.read_table(stream)
     except (OSError, ValueError) as error:  # pyarrow's ArrowInvalid is a ValueError
         raise InputError(str(path), "", f"not a readable Parquet file: {error}") from error
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from dlcrunner.io.paths import path_text
 from dlcrunner.report.context import ReportContext
 from dlcrunner.report.data import CampaignResults
 from dlcrunner.report.document import Report, Summary
@@ -72,7 +73,7 @@ def build_report(
     turbine = metadata.get("turbine", "unknown turbine")
     tables = ", ".join(metadata.get("tables") or []) or "unknown tables"
     title = f"dlc report: {turbine}, {tables}"
-    subtitle = f"Campaign folder {results.outdir} · dlcrunner {metadata.get('dlcrunner_version', 'unknown')}"
+    subtitle = f"Campaign folder {path_text(results.outdir)} · dlcrunner {metadata.get('dlcrunner_version', 'unknown')}"
     summary = Summary(
         title=title,
         campaign_line=campaign_line(context),

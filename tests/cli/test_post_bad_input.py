@@ -136,3 +136,13 @@ def test_an_envelope_of_nothing_and_a_report_without_jobs_are_refused(campaign, 
     table = pq.read_table(broken / "jobs.parquet")
     pq.write_table(table.slice(0, 0), broken / "jobs.parquet")
     assert_one_line_error(*dlc("report", broken), "jobs.parquet", "no job")
+
+
+def test_stats_of_a_directory_and_of_a_symlink_loop_say_what_they_are(tmp_path):
+    # issue 23: both said "no such file"
+    folder = tmp_path / "x.csv"
+    folder.mkdir()
+    assert_one_line_error(*dlc("stats", folder), str(folder), "a directory, not a file")
+    (tmp_path / "a.csv").symlink_to(tmp_path / "b.csv")
+    (tmp_path / "b.csv").symlink_to(tmp_path / "a.csv")
+    assert_one_line_error(*dlc("stats", tmp_path / "a.csv"), "a.csv", "symbolic links")

@@ -31,6 +31,7 @@ from dlcrunner.io.formats.hawc2 import read_hawc2, write_hawc2
 from dlcrunner.io.formats.openfast_binary import read_outb, write_outb
 from dlcrunner.io.formats.openfast_text import read_out, write_out
 from dlcrunner.io.formats.series import TimeSeries, split_unit
+from dlcrunner.io.paths import path_text
 
 
 class Format(NamedTuple):
@@ -201,12 +202,36 @@ def expand_paths(patterns: list[str]) -> list[Path]:
                 raise InputError(pattern, "", "no file matches this pattern")
         else:
             matches = [Path(pattern)]
-            if not matches[0].is_file():
-                raise InputError(pattern, "", "no such file")
+            _check_file(matches[0], pattern)
         for path in matches:
             key = path.with_suffix(".sel") if path.suffix.lower() in (".sel", ".dat") else path
             found.setdefault(key, path)
     return list(found.values())
 
 
-__all__ = ["FORMATS", "READ_SUFFIXES", "WRITE_SUFFIXES", "TimeSeries", "expand_paths", "read_series", "write_series"]
+def _check_file(path: Path, pattern: str) -> None:
+    """Refuse a path that is not a readable regular file, saying what it is instead."""
+    import stat
+
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        raise InputError(pattern, "", "no such file") from None
+    except OSError as error:  # a symlink loop, a permission refused on the way
+        raise InputError(pattern, "", f"cannot read the file: {error.strerror or error}") from None
+    if stat.S_ISDIR(mode):
+        raise InputError(pattern, "", "a directory, not a file: name its files, or a glob such as DIR/*.parquet")
+    if not stat.S_ISREG(mode):
+        raise InputError(pattern, "", "not a regular file (a device, socket or pipe)")
+
+
+__all__ = [
+    "FORMATS",
+    "READ_SUFFIXES",
+    "WRITE_SUFFIXES",
+    "TimeSeries",
+    "expand_paths",
+    "path_text",
+    "read_series",
+    "write_series",
+]

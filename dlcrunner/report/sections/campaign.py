@@ -6,6 +6,7 @@ from collections.abc import Iterable
 from typing import Any
 
 from dlcrunner import __version__
+from dlcrunner.io.paths import path_text
 from dlcrunner.report.context import ReportContext
 from dlcrunner.report.document import FAILED, Block, Cell, Note, Section, Table
 from dlcrunner.report.formatting import clean_value, format_duration, format_number, number_cell, sort_key
@@ -58,7 +59,7 @@ def campaign_section(context: ReportContext) -> Section:
     overrides_text = ", ".join(f"{key}={value}" for key, value in overrides) if overrides else "none"
     version = metadata.get("dlcrunner_version", "unknown")
     items = [
-        ("campaign folder", context.results.outdir),
+        ("campaign folder", path_text(context.results.outdir)),
         ("turbine", str(metadata.get("turbine", "unknown"))),
         ("load-case tables", ", ".join(metadata.get("tables") or []) or "unknown"),
         ("--set overrides", overrides_text),
