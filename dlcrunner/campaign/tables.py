@@ -123,6 +123,10 @@ OPTIONAL_COLUMNS = (
 )
 """Columns with a default; any dotted template key is allowed as well."""
 
+MAX_TABLE_BYTES = 64 * 2**20
+"""Largest table file read [B]: far above any table of :data:`MAX_JOBS` rows, far below a file that
+would take minutes to split (a 2 GB file of zeros gave no answer in 120 s)."""
+
 CAMPAIGN_WIDE_SECTION = "fatigue"
 """Template section of the lifetime assumptions: one per campaign (``--set``), not a table column."""
 
@@ -195,9 +199,22 @@ def _table_rows(path: str | PathLike[str]) -> list[LoadCaseRow]:
     """The validated rows of one table, not yet expanded."""
     path_text = text_of_path(path)
     try:
+        size = Path(path).stat().st_size
+        if size > MAX_TABLE_BYTES:
+            raise InputError(
+                path_text,
+                "",
+                f"{size} bytes: a load-case table is at most {MAX_TABLE_BYTES} bytes "
+                f"({MAX_TABLE_BYTES // 2**20} MiB, {MAX_JOBS} rows of 600 characters); is this a table?",
+            )
         data = Path(path).read_bytes()
     except OSError as error:
         raise InputError(path_text, "", f"cannot read the table: {error.strerror or error}") from error
+    nul = data.find(b"\x00")
+    if nul >= 0:
+        line = data.count(b"\n", 0, nul) + 1
+        column = nul - (data.rfind(b"\n", 0, nul) + 1) + 1
+        raise InputError(f"{path_text}:{line}", "", f"a NUL byte at character {column}: a binary file, not a CSV table")
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as error:

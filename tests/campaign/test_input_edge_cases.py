@@ -129,3 +129,30 @@ def test_a_resumed_campaign_counts_finished_jobs_as_skipped_not_done(tmp_path):
     code, output = dlc("run", path, "-o", tmp_path / "out", "-j", 1)
     assert code == 0
     assert "2 jobs: 1 done, 0 failed, 1 skipped" in output
+
+
+def test_a_table_larger_than_any_table_is_refused_before_it_is_read(tmp_path):
+    # issue 23: a 2 GB sparse file gave no answer in 120 s; one byte over the limit is refused from its size
+    from dlcrunner.campaign.tables import MAX_TABLE_BYTES
+
+    path = tmp_path / "sparse.csv"
+    with open(path, "wb") as stream:
+        stream.truncate(MAX_TABLE_BYTES + 1)  # sparse: no disk used
+    message = error_of(path)
+    assert f"{MAX_TABLE_BYTES + 1} bytes" in message and "at most" in message
+
+
+def test_a_nul_byte_in_a_table_names_its_line_and_character(tmp_path):
+    path = tmp_path / "t.csv"
+    path.write_bytes(f"{HEADER}\n{ROW}\n1.2,8,\x00\x00,30,10,fatigue,\n".encode())
+    assert error_of(path) == f"{path}:3: a NUL byte at character 7: a binary file, not a CSV table"
+
+
+@pytest.mark.parametrize("suffix", [".csv", ".out"])
+def test_stats_of_a_binary_file_named_as_text_is_refused_at_once(tmp_path, suffix):
+    # issue 23: a sparse CSV was split into lines and its 100 MB of zeros named as a column
+    path = tmp_path / f"sparse{suffix}"
+    with open(path, "wb") as stream:
+        stream.truncate(2**20)
+    code, output = dlc("stats", path)
+    assert code == 2 and len(output) < 200 and "a NUL byte at byte 0: binary data" in output, output[:300]

@@ -15,7 +15,14 @@ from pathlib import Path
 import numpy as np
 
 from dlcrunner.errors import InputError
-from dlcrunner.io.formats.series import TimeSeries, split_unit, strip_unit_brackets, unique_names, write_bytes_atomic
+from dlcrunner.io.formats.series import (
+    TimeSeries,
+    refuse_binary,
+    split_unit,
+    strip_unit_brackets,
+    unique_names,
+    write_bytes_atomic,
+)
 
 VALUE_FORMAT = "%.17g"
 """Format of every written value: enough digits for any float64 to come back exact."""
@@ -56,6 +63,7 @@ def read_delimited(path: Path) -> TimeSeries:
         An empty file, a header with an empty name, or no numeric column.
     """
     source = str(path)
+    refuse_binary(path, "a delimited (CSV)")
     text = Path(path).read_text(encoding="utf-8-sig")
     lines = [line for line in text.splitlines() if line.strip() and not line.lstrip().startswith("#")]
     if not lines:

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from dlcrunner.errors import InputError
-from dlcrunner.io.formats.series import TimeSeries, strip_unit_brackets, unique_names, write_bytes_atomic
+from dlcrunner.io.formats.series import TimeSeries, refuse_binary, strip_unit_brackets, unique_names, write_bytes_atomic
 
 _UNIT = re.compile(r"^\(.*\)$")
 VALUE_FORMAT = "%.16E"
@@ -61,6 +61,7 @@ def read_out(path: Path) -> TimeSeries:
         No names row with a units row below it, or a value that is not a number.
     """
     source = str(path)
+    refuse_binary(path, "an OpenFAST .out")
     text = Path(path).read_text(encoding="latin-1")
     lines = text.splitlines()
     row = _header_row(lines[:200])

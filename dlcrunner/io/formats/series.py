@@ -174,6 +174,28 @@ def select_channels(available: list[str], text: str | None, source: str) -> list
     return chosen
 
 
+BINARY_PROBE_BYTES = 1 << 16
+"""Bytes at the start of a text file looked at for a NUL, the mark of binary data [B]."""
+
+
+def refuse_binary(path: Path, kind: str) -> None:
+    """Refuse a file whose first :data:`BINARY_PROBE_BYTES` bytes hold a NUL: binary, not ``kind`` text
+    (``kind`` with its article: ``"a delimited (CSV)"``).
+
+    Checked before the whole file is read, so a large binary or sparse file is refused at once
+    instead of being split into lines (and named in full as a column).
+
+    Raises
+    ------
+    InputError
+        Naming the file, the NUL's byte offset and the kind of text expected.
+    """
+    with open(path, "rb") as stream:
+        nul = stream.read(BINARY_PROBE_BYTES).find(b"\x00")
+    if nul >= 0:
+        raise InputError(str(path), "", f"a NUL byte at byte {nul}: binary data, not {kind} text file")
+
+
 def analysed_series(
     series: TimeSeries,
     source: str,
