@@ -341,6 +341,14 @@ def _check_header(path: str, line: int, header: list[str]) -> list[str]:
             f"the header is one cell with tabs in it ({names}, …): the table is tab-separated, "
             "but it must be comma-separated (save it as CSV)",
         )
+    if len(header) == 1 and ";" in header[0]:
+        names = ", ".join(header[0].split(";")[:3])
+        raise InputError(
+            f"{path}:{line}",
+            "",
+            f"the header is one cell with semicolons in it ({names}, …): the table is semicolon-separated, "
+            "but it must be comma-separated (';' separates the values of a list cell; save it as CSV with commas)",
+        )
     keys = _template_keys()
     seen: set[str] = set()
     for position, column in enumerate(header, start=1):
@@ -365,8 +373,6 @@ def _check_header(path: str, line: int, header: list[str]) -> list[str]:
                 )
             continue
         hint = ""
-        if ";" in column and len(header) == 1:
-            hint = " (the table must be comma-separated; ';' separates the values of a list cell)"
         suggestions = difflib.get_close_matches(column, REQUIRED_COLUMNS + OPTIONAL_COLUMNS, n=1)
         if suggestions:
             hint += f" (did you mean {suggestions[0]!r}?)"

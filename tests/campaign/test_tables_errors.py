@@ -189,19 +189,24 @@ def test_row_with_fewer_cells_than_columns_is_an_error(tmp_path):
     assert f"{path}:4" in message and "6 cells" in message and "7 columns" in message and "event_time" in message
 
 
-@pytest.mark.parametrize("control", ["\x00", "\x1b", "\t"])
+@pytest.mark.parametrize("control", ["\x1b", "\t", "\x7f"])
 def test_a_control_character_in_a_cell_is_an_error(tmp_path, control):
-    # issue 23: NUL bytes in cells were accepted (and carried into the description and the job name)
+    # issue 23: NUL bytes in cells were accepted (and carried into the description and the job name); a
+    # NUL is refused from the bytes (test_input_edge_cases), the other control characters from the cell
     header = "dlc,wind_speed,seeds,duration,analysis,description"
     path, message = table_error(tmp_path, header, f"1.2,8,1,600,ultimate,gust{control}front")
     assert f"{path}:4:description" in message and repr(control) in message
 
 
-def test_semicolon_separated_file_gets_a_hint(tmp_path):
+@pytest.mark.parametrize("extra", ["", ";description;control.inertial.H_wt"])
+def test_semicolon_separated_file_gets_a_hint(tmp_path, extra):
+    # issue 23: with a dotted key in the header the message was "unknown template key 'dlc;description;…'"
     path = tmp_path / "bad.csv"
-    path.write_text("dlc;wind_speed;seeds;duration;analysis\n1.2;8;1;600;fatigue\n")
-    with pytest.raises(InputError, match="comma-separated"):
+    path.write_text(f"dlc;wind_speed;seeds;duration;analysis{extra}\n1.2;8;1;600;fatigue{';;' if extra else ''}\n")
+    with pytest.raises(InputError) as error:
         read_table(path)
+    assert f"{path}:1" in str(error.value) and "semicolon-separated" in str(error.value)
+    assert "comma-separated" in str(error.value) and "template key" not in str(error.value)
 
 
 def test_missing_file_is_an_input_error(tmp_path):
