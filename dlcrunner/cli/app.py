@@ -182,7 +182,7 @@ def format_frame(frame, output_format: str, units: dict[str, str]) -> str:
         return json.dumps(json_frame(frame, units), indent=1) + "\n"
     labelled = frame.rename(columns=lambda c: f"{c} [{units.get(c, '-')}]")
     if output_format == "csv":
-        return labelled.to_csv(index=False, float_format="%.6g")
+        return labelled.to_csv(index=False)  # full precision: the shortest text of each float64 that reads back exact
     return labelled.to_string(index=False, float_format=lambda v: f"{v:.4g}") + "\n"
 
 

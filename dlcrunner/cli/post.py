@@ -35,9 +35,9 @@ def file_channel_names(series, channels: str | None, names: str, file) -> str | 
 @click.argument("files", nargs=-1, required=True)
 @click.option(
     "--channels",
-    default=None,
+    multiple=True,
     help="Comma-separated channels, by the file's names or those of --names (default: every numeric column but "
-    "the time).",
+    "the time); repeatable, the lists joined.",
 )
 @click.option(
     "--m", "exponents", default="3,4,10", show_default=True, help="Comma-separated Wöhler exponents for the DEL [-]."
@@ -86,6 +86,7 @@ def stats(files, channels, exponents, time_column, transient, n_eq, names, outdi
         raise InputError("command line", "--m", f"{exponents!r}: each exponent once (one DEL per exponent)")
     if n_eq is not None and not (math.isfinite(n_eq) and n_eq > 0):
         raise InputError("command line", "--n-eq", f"{n_eq!r} must be a number > 0")
+    channels = ",".join(channels) if channels else None  # --channels a --channels b: both
     kinds = ("stats", "ldd", "del", "lrd", "markov")
     tables, file_units = {kind: [] for kind in kinds}, {}
     for file in expand_paths(list(files)):
@@ -111,8 +112,12 @@ def stats(files, channels, exponents, time_column, transient, n_eq, names, outdi
 
             data = {kind: json_frame(shown[kind], units) for kind in ("stats", "del")}
             click.echo(json.dumps({**data, "channel_units": file_units}, indent=1))
-        elif output_format == "csv":
-            click.echo(format_frame(shown["stats"], "csv", units) + "\n" + format_frame(shown["del"], "csv", units))
+        elif output_format == "csv":  # one table, as pandas reads a stream: a `table` column tells the rows apart
+            keys = [c for c in ("file", "job_id", "channel") if c in shown["del"].columns]
+            dels = shown["del"].merge(shown["stats"][[*keys, "unit"]], on=keys, how="left")  # each row its unit
+            both = pd.concat([shown["stats"].assign(table="stats"), dels.assign(table="del")], ignore_index=True)
+            both = both[["table", *(c for c in both.columns if c != "table")]]
+            click.echo(format_frame(both, "csv", units), nl=False)
         else:
             click.echo(shown["stats"].to_string(index=False, float_format=lambda v: f"{v:.5g}") + "\n")
             click.echo(shown["del"].to_string(index=False, float_format=lambda v: f"{v:.5g}"))

@@ -169,3 +169,22 @@ def test_channels_may_be_named_as_the_output_names(runs):
     by_file = dlc("stats", runs / "of.csv", "--names", "dlcrunner", "--channels", "GenTq", "--m", "4")
     assert by_glossary[0] == by_file[0] == 0, by_glossary[1]
     assert by_glossary[1] == by_file[1] and "gen_torque" in by_glossary[1]
+
+
+def test_stats_csv_is_one_table_at_full_precision_that_pandas_reads_back(tmp_path):
+    # issue 23: two tables in one stream with 6 significant digits, misread by pandas
+    import io
+
+    time = np.arange(200) * 0.05
+    path = tmp_path / "x.parquet"
+    pd.DataFrame({"time": time, "a": np.pi * np.sin(time) + 1 / 3, "b": np.cos(3 * time) * 1e-7}).to_parquet(path)
+    code, output = dlc("stats", path, "--channels", "a", "--channels", "b", "--format", "csv")
+    assert code == 0, output
+    table = pd.read_csv(io.StringIO(output))
+    exact = stats_tables(path, outdir=tmp_path / "out")
+    stats = table[table["table [-]"] == "stats"]
+    dels = table[table["table [-]"] == "del"]
+    assert stats["channel [-]"].tolist() == ["a", "b"]  # both --channels, not the last one only
+    assert stats["std [channel unit]"].tolist() == exact["stats"]["std"].tolist()  # bit for bit
+    assert dels["del [channel unit]"].tolist() == exact["del"]["del"].tolist()
+    assert len(dels) == len(exact["del"]) == 6
