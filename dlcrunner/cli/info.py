@@ -18,12 +18,20 @@ def keys(turbine, overrides, output_format):
     from dlcrunner.config import Turbine
     from dlcrunner.config.fields import field_rows
 
-    rows = field_rows(Turbine, load_model(turbine, overrides))
+    model = load_model(turbine, overrides)
     if output_format == "table":
-        click.echo(keys_text(rows), nl=False)
+        click.echo(keys_text(field_rows(Turbine, model)), nl=False)
         return
-    frame = pd.DataFrame(rows)
-    units = {column: "-" for column in frame.columns}
+    import json
+
+    rows = field_rows(Turbine, model, full=True)  # every value whole: [17 values] is for reading only
+    units = {column: "-" for column in rows[0]}
+    if output_format == "json":
+        click.echo(json.dumps({"units": units, "rows": rows}, indent=1, default=str))
+        return
+    as_text = {key: [json.dumps(row[key], default=str) if not isinstance(row[key], str) else row[key] for row in rows]
+               for key in ("value", "default")}  # fmt: skip
+    frame = pd.DataFrame(rows).assign(**as_text)  # a list or table as its JSON text in one cell
     click.echo(format_frame(frame, output_format, units), nl=False)
 
 

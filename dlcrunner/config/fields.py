@@ -271,7 +271,7 @@ def describe(cls: type) -> list[tuple[str, str, str, str]]:
     return rows
 
 
-def field_rows(cls: type, instance: Any = None, prefix: str = "") -> list[dict[str, Any]]:
+def field_rows(cls: type, instance: Any = None, prefix: str = "", full: bool = False) -> list[dict[str, Any]]:
     """Every field of ``cls``, recursively, as rows for ``dlc keys``.
 
     Parameters
@@ -282,6 +282,9 @@ def field_rows(cls: type, instance: Any = None, prefix: str = "") -> list[dict[s
         A validated instance whose values fill the ``value`` column [-].
     prefix : str
         Dotted key of ``cls`` inside the whole template [-].
+    full : bool
+        ``value`` and ``default`` as the whole plain data (:func:`to_dict`: lists, tables, None)
+        for JSON and CSV, instead of a few characters for reading (``[17 values]``) [-].
 
     Returns
     -------
@@ -296,7 +299,7 @@ def field_rows(cls: type, instance: Any = None, prefix: str = "") -> list[dict[s
         key = f"{prefix}{field.name}"
         value = getattr(instance, field.name) if instance is not None else None
         if dataclasses.is_dataclass(tp):
-            rows.extend(field_rows(tp, value, prefix=f"{key}."))
+            rows.extend(field_rows(tp, value, prefix=f"{key}.", full=full))
             continue
         meta = field.metadata
         entry = typing.get_args(tp)[1] if typing.get_origin(tp) is dict else None
@@ -306,19 +309,20 @@ def field_rows(cls: type, instance: Any = None, prefix: str = "") -> list[dict[s
             default = field.default_factory()
         else:
             default = "required"
+        shown = to_dict if full else _short
         rows.append(
             {
                 "key": key,
                 "type": _type_name(tp),
                 "unit": meta.get("unit", ""),
-                "value": _short(value) if instance is not None else "",
-                "default": _short(default),
+                "value": shown(value) if instance is not None else "",
+                "default": shown(default),
                 "allowed": _allowed(meta),
                 "description": meta.get("description", ""),
             }
         )
         if entry is not None and dataclasses.is_dataclass(entry):  # a table of tables, e.g. one per channel
-            rows.extend(field_rows(entry, None, prefix=f"{key}.<channel>."))
+            rows.extend(field_rows(entry, None, prefix=f"{key}.<channel>.", full=full))
     return rows
 
 

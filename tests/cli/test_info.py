@@ -58,3 +58,22 @@ def test_keys_text_fits_100_columns_and_lists_every_key():
     assert max(map(len, lines)) <= 100
     starts = {line.split()[0] for line in lines if not line.startswith(" ")}
     assert starts == {row["key"] for row in field_rows(Turbine)}
+
+
+def test_keys_json_and_csv_carry_every_value_whole():
+    # issue 23: values were cut for reading ("…3-blad...", "[17 values]") in the machine formats too
+    import json
+
+    from dlcrunner.config.fields import to_dict
+    from dlcrunner.io.templates import load_turbine
+
+    turbine = load_turbine("windpact_1.5mw")
+    span = to_dict(turbine)["blade"]["span"]
+    assert len(span) > 4 and len(turbine.meta.description) > 40  # both were cut
+    result = CliRunner().invoke(main, ["keys", "--format", "json"])
+    assert result.exit_code == 0, result.output
+    values = {row["key"]: row["value"] for row in json.loads(result.output)["rows"]}
+    assert values["meta.description"] == turbine.meta.description and values["blade.span"] == span
+    frame = keys_frame().set_index("key")
+    assert frame.loc["meta.description", "value"] == turbine.meta.description
+    assert json.loads(frame.loc["blade.span", "value"]) == span
