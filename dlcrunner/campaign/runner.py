@@ -427,7 +427,8 @@ def run_campaign(
         Called with one line per job record that cannot be used (not a JSON object, a finished
         record without its reductions, …); that job runs again and its record is rewritten [-].
     on_start : callable, optional
-        Called once with where the jobs run (``"in-process"``, ``"loky, 2 workers"``, a scheduler) [-].
+        Called once with where the jobs run (``"in-process"``, ``"loky, 2 workers"``, a scheduler),
+        before the first ``on_progress`` when jobs run [-].
 
     Returns
     -------
@@ -489,7 +490,14 @@ def run_campaign(
     start = time.perf_counter()
     done = failed = 0
     skipped = len(jobs) - len(pending)
-    if on_progress:
+
+    def started(where: str) -> None:  # the banner first, then the bar: on a terminal the bar is rewritten in place
+        if on_start:
+            on_start(where)
+        if on_progress:
+            on_progress(Progress(done, failed, skipped, len(jobs), 0.0))
+
+    if on_progress and not pending:
         on_progress(Progress(done, failed, skipped, len(jobs), 0.0))
     if pending:
         by_id = {job.job_id: job for job in pending}
@@ -498,7 +506,7 @@ def run_campaign(
             job_payload(job, options, fingerprints[job.job_id], turbines[overrides_key(job)], wind_cache)
             for job in pending
         ]
-        arriving = _records(payloads, backend, n_workers, scheduler, on_start)
+        arriving = _records(payloads, backend, n_workers, scheduler, started)
         try:
             for record in arriving:
                 store_record(outdir, by_id[record["job_id"]], options, record)

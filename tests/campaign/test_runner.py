@@ -298,3 +298,14 @@ def test_extreme_events_carry_the_time_series_at_the_extreme(shared_table, tmp_p
         ]
         extreme = max(s.max() for s in analysed) if row["extreme"] == "max" else min(s.min() for s in analysed)
         assert row[own] == extreme
+
+
+def test_the_running_banner_comes_before_the_progress_bar(tmp_path):
+    # issue 23: "running N jobs" was printed after the first bar, and on a terminal glued to it
+    table = write_table(tmp_path, "dlc,wind_speed,seeds,duration,analysis\n1.2,8,1,5,fatigue\n")
+    code, output = dlc("run", table, "-o", tmp_path / "out", "-j", 1)
+    assert code == 0, output
+    lines = output.splitlines()
+    banner = next(i for i, line in enumerate(lines) if line.startswith("running 1 jobs: in-process"))
+    bar = next(i for i, line in enumerate(lines) if line.startswith("["))
+    assert banner < bar, output
