@@ -378,13 +378,10 @@ def override_conflicts(jobs: Sequence[Job], options: CampaignOptions) -> list[st
 
 
 def check_turbine(turbine, source: str) -> None:
-    """Refuse, as bad input naming ``source``, a turbine no controller can be designed for."""
-    from dlcrunner.simulation.setup import check_controllable
+    """Refuse a turbine no controller can be designed for (:func:`dlcrunner.simulation.setup.check_turbine`)."""
+    from dlcrunner.simulation.setup import check_turbine as check
 
-    try:
-        check_controllable(turbine)
-    except ValueError as error:
-        raise InputError(source, "control", f"the turbine cannot be controlled: {error}") from error
+    check(turbine, source)
 
 
 def run_campaign(

@@ -85,6 +85,9 @@ def sim(turbine, overrides, output, names, outb_format, **options):
         allowed = ", ".join(WRITE_SUFFIXES)
         raise InputError(str(output), "extension", f"{output.suffix or '(none)'!r}: allowed {allowed}")
     model = load_model(turbine, overrides)
+    from dlcrunner.simulation.setup import check_turbine
+
+    check_turbine(model, "--set" if overrides else "--turbine")  # bad input, exit 2, as dlc run says it
     case = SimulationCase.from_dict(options, source="command line")  # the options are the case's keys
     given = click.get_current_context().get_parameter_source("event_time") is not click.core.ParameterSource.DEFAULT
     if (case.event_size != 0.0 or given) and case.event_time >= case.duration:  # the default needs no event

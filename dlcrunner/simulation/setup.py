@@ -19,6 +19,7 @@ from dlcrunner.control.operating_curve import OperatingPoint, steady_point
 from dlcrunner.control.room import control_initial_state, control_model, support_state_size
 from dlcrunner.drivetrain import LinearDrivetrain
 from dlcrunner.drivetrain.room import drivetrain_initial_state, drivetrain_model
+from dlcrunner.errors import InputError
 from dlcrunner.generator import electrical_power, generator_initial_state, generator_model
 from dlcrunner.grid.power_system import grid_initial_state, grid_model, plant_model
 from dlcrunner.simulation.state import KernelState, LoopSettings, Subsystems, stack_instances
@@ -26,7 +27,7 @@ from dlcrunner.structure.blades import blade_initial_state, blade_model, collect
 from dlcrunner.structure.tower import tower_initial_state, tower_model
 from dlcrunner.wind.inflow import wind_model
 
-__all__ = ["KernelInputs", "check_controllable", "kernel_inputs"]
+__all__ = ["KernelInputs", "check_controllable", "check_turbine", "kernel_inputs", "output_times"]
 
 
 @dataclass(frozen=True)
@@ -51,6 +52,20 @@ def check_controllable(turbine: Turbine) -> None:
     it as bad input before any job runs.
     """
     control_model(turbine, SimulationCase(wind_speed=turbine.control.cut_out_wind_speed), turbine.solver.time_step)
+
+
+def check_turbine(turbine: Turbine, source: str) -> None:
+    """Refuse, as bad input naming ``source``, a turbine no controller can be designed for (:func:`check_controllable`).
+
+    Raises
+    ------
+    InputError
+        Under the key ``control``, with the reason.
+    """
+    try:
+        check_controllable(turbine)
+    except ValueError as error:
+        raise InputError(source, "control", f"the turbine cannot be controlled: {error}") from error
 
 
 def initial_rotor_loads(rotor, rotor_state, wind, point, time_step) -> np.ndarray:

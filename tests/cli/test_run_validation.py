@@ -138,3 +138,13 @@ def test_an_inertia_constant_beyond_any_machine_is_bad_input(tmp_path, where):
     lines = list(dict.fromkeys(text.strip().splitlines()))
     assert code == 2 and len(lines) == 1 and "control.inertial.H_wt" in lines[0], text
     assert "1e+300" in lines[0] and "<= 100 s" in lines[0], text
+
+
+def test_sim_refuses_an_uncontrollable_turbine_as_bad_input_as_run_does(tmp_path):
+    # issue 23: dlc sim exited 1 "simulation failed" where dlc run refuses the same input with exit 2
+    output = tmp_path / "x.parquet"
+    code, text = invoke("sim", "--wind-speed", 8, "--duration", 2, "--set", "control.region2_gain=1000", "-o", output)
+    lines = list(dict.fromkeys(text.strip().splitlines()))
+    assert code == 2 and len(lines) == 1 and "Traceback" not in text, text
+    assert lines[0].startswith("error: --set: control: the turbine cannot be controlled") and "region-3" in lines[0]
+    assert not output.exists()
