@@ -61,6 +61,21 @@ def test_stall_tables_recover_the_static_polar(tables):
     assert tables.separation.max() == 1.0 and tables.separation.min() == 0.0
 
 
+def test_stall_tables_return_the_separation_a_polar_was_built_from():
+    # Øye: f_st = (2 sqrt(c_l/c_l,inv) - 1)^2, so c_l = c_l,inv ((1 + sqrt f)/2)^2 for a prescribed f(α):
+    # attached (f = 1) within 6° of zero lift, a cosine fall to f = 0 at 30°, on c_l,inv = 2π α. Issue 23:
+    # the square dropped from f_st survived, since the static polar is recovered by construction.
+    alpha = np.radians(np.arange(-180.0, 180.0 + 1e-9, 0.25))
+    ramp = np.clip((np.abs(np.degrees(alpha)) - 6.0) / 24.0, 0.0, 1.0)
+    prescribed = 0.5 * (1.0 + np.cos(np.pi * ramp))
+    lift = 2.0 * np.pi * alpha * ((1.0 + np.sqrt(prescribed)) / 2.0) ** 2
+    built = stall_tables(alpha, lift[None, :], np.full((1, alpha.size), 0.01))
+    grid = built.alpha_start + built.alpha_step * np.arange(alpha.size)
+    inside = (np.abs(grid) < np.radians(40.0)) & (np.abs(grid) > 1e-9)  # at zero lift c_l/c_l,inv is 0/0
+    np.testing.assert_allclose(built.separation[0][inside], prescribed[inside], atol=1e-9)
+    assert built.separation[0][np.abs(np.degrees(grid) - 18.0) < 1e-6] == pytest.approx(0.5, abs=1e-9)
+
+
 def test_a_fast_pitch_up_overshoots_the_static_maximum_lift_and_a_slow_one_does_not(tables):
     def peak_lift(duration):
         chord, speed, dt = 1.5, 60.0, 0.001
