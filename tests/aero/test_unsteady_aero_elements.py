@@ -110,3 +110,15 @@ def test_tower_shadow_is_potential_flow_about_the_tower():
     assert tower_shadow_factor(geometry, 4.0, -40.0, 0.0) == pytest.approx(1.0, rel=1e-12)
     # above the tower top: no shadow
     assert tower_shadow_factor(geometry, 0.0, 10.0, 0.0) == 1.0
+
+
+def test_tower_shadow_uses_the_template_tower_radii_half_their_diameters():
+    # issue 23: the top diameter used as the radius was found only by an unrelated tolerance
+    turbine = load_turbine("nrel_5mw")
+    geometry = blade_rotor(turbine)._replace(cos_tilt=1.0, sin_tilt=0.0)
+    tower, x = turbine.tower, -geometry.overhang
+    for fraction in (0.999999, 0.5):
+        z_plane = fraction * tower.height - turbine.rotor.hub_height
+        diameter = tower.base_diameter + fraction * (tower.top_diameter - tower.base_diameter)
+        expected = 1.0 - (diameter / 2.0) ** 2 / x**2  # centre line, y = 0: u/U = 1 - R^2/x^2
+        assert tower_shadow_factor(geometry, 0.0, z_plane, 0.0) == pytest.approx(expected, rel=1e-9)
