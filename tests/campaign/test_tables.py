@@ -178,6 +178,15 @@ def test_turbulence_seed_follows_the_documented_hash():
     assert turbulence_seed("1.2", 7.5, 3) == ((int.from_bytes(digest[:8], "big") >> 1) + 3) % 2**63
 
 
+def test_seed_indices_run_from_1_to_seeds_and_give_the_documented_seeds(tmp_path):
+    # issue 23: indices starting at 0 were found only by an unrelated tolerance
+    jobs = jobs_of(tmp_path, f"{HEADER}\n1.2,7.5,3,600,fatigue\n")
+    assert [job.seed_index for job in jobs] == [1, 2, 3]
+    assert [job.name.split("_")[2] for job in jobs] == ["s01", "s02", "s03"]
+    base = int.from_bytes(hashlib.sha256(b"1.2|7.500000").digest()[:8], "big") >> 1
+    assert [job.case["seed"] for job in jobs] == [(base + index) % 2**63 for index in (1, 2, 3)]
+
+
 def test_the_seeds_of_one_case_never_collide():
     # a 31-bit hash per seed index made some of 100 000 seeds of a case always collide
     seeds = [turbulence_seed("1.2", 8.0, index) for index in range(1, 100_001)]
