@@ -47,3 +47,16 @@ def test_rate_limit_bounds_the_change_per_step(law_5mw):
     limited = limit_torque(40000.0, 30000.0, 0.01, law_5mw)
     assert limited == pytest.approx(30000.0 + 15000.0 * 0.01)
     assert np.isclose(limit_torque(-5.0, 0.0, 0.01, law_5mw), 0.0)
+
+
+def test_region3_is_forced_one_degree_above_the_minimum_pitch(law_5mw):
+    # DISCON (Jonkman et al. 2009): VS_Rgn3MP = 0.01745329 rad = 1 deg above the minimum pitch (0 deg for the
+    # 5 MW). Issue 23: written as radians(min) + 1 (1 rad), the torque below rated fell by 28 % unnoticed
+    control = load_turbine("nrel_5mw").control
+    assert law_5mw.region3_min_pitch == pytest.approx(math.radians(control.min_pitch) + 0.01745329, abs=1e-8)
+    w = 0.999 * law_5mw.rated_speed  # just below rated: on the region-2½ line unless the pitch forces region 3
+    line = law_5mw.region25_slope * (w - law_5mw.synchronous_speed)
+    below = math.radians(control.min_pitch + 0.5)
+    above = math.radians(control.min_pitch + 1.5)
+    assert torque_demand(w, below, law_5mw) == pytest.approx(line, rel=1e-12)
+    assert torque_demand(w, above, law_5mw) == pytest.approx(law_5mw.rated_power / w, rel=1e-12)
