@@ -72,6 +72,17 @@ def test_periodic_box_wraps_and_points_beyond_the_grid_take_its_edge(turbine):
     assert beyond == pytest.approx(2 * expected_u(5.0, 80.0, 0.0), abs=4e-5)
 
 
+def test_periodic_box_interpolates_from_its_last_plane_back_to_its_first(turbine):
+    # issue 23: the last interval holding the last plane instead of wrapping towards plane 0 survived
+    box = linear_box(nt=40)  # planes every 0.5 s, period 20 s
+    wind = model(turbine, box, duration=30.0, time_step=0.05)
+    j, k = 4, 5  # the grid node y = 0, z = 0
+    step = 395  # t = (n_t - 1/2) Δt_box = 19.75 s: half-way between plane 39 and plane 0
+    expected = 0.5 * (float(box.v[39, j, k]) + float(box.v[0, j, k]))
+    assert sample(wind, step, 0, 0.0, 0.0)[1] == pytest.approx(expected, abs=1e-6)
+    assert abs(float(box.v[39, j, k]) - float(box.v[0, j, k])) > 1.0  # the two planes differ
+
+
 def test_rotor_effective_speed_is_the_disk_average_of_the_box(turbine):
     wind = model(turbine, linear_box())
     # the disk average of a field linear in y, z and y z is its value at the centre
