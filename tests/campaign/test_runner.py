@@ -129,7 +129,10 @@ def test_bad_table_stops_before_any_job_with_its_location(tmp_path):
 
 def test_bad_template_value_in_a_table_column_stops_before_any_job(tmp_path):
     table = write_table(
-        tmp_path, TABLE.replace("probability\n", "probability,grid.M\n", 1).replace(",1/year\n", ",1/year,-3\n")
+        tmp_path,
+        TABLE.replace("probability\n", "probability,grid.M\n", 1)
+        .replace(",1/year\n", ",1/year,-3\n")
+        .replace(",1.0\n", ",1.0,\n"),  # every row has a cell per column (issue 23)
     )
     code, output = dlc("run", table, "-o", tmp_path / "out")
     assert code == 2, output
