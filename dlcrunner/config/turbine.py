@@ -495,6 +495,7 @@ class Turbine:
                     f"blade.airfoil[{index}]",
                     (f"{name!r} is not an [airfoils] table; available: {', '.join(sorted(self.airfoils))}"),
                 )
+        yield from self._check_synchronous_speed()
         plant_rating = self.plant.n_turbines * self.generator.apparent_power / 1e6  # MW
         if plant_rating > MAX_PLANT_SHARE * self.grid.S_base:
             yield (
@@ -502,6 +503,28 @@ class Turbine:
                 f"{self.plant.n_turbines!r} turbines of {self.generator.apparent_power / 1e6:g} MVA are "
                 f"{plant_rating:g} MW, more than {MAX_PLANT_SHARE:.0%} of the system base grid.S_base "
                 f"{self.grid.S_base:g} MW: the lumped grid model cannot carry it",
+            )
+
+    def _check_synchronous_speed(self):
+        """The grid frequency and the pole pairs must put rated speed within the generator's slip range.
+
+        ``ω_sm = 2π f0 / p`` is the synchronous speed of the generator, the base of the support
+        torque (``T_b = S/ω_sm``) and the speed of the turbine's own inertia constant (study Eq. 11,
+        ``H = J ω_sm² / 2S``); the rated slip ``1 − ω_rated/ω_sm`` must stay within
+        ``generator.max_slip``, as a real machine's on its grid. ``grid.f0 = 1000`` with 2 pole pairs
+        put 1800 rpm at slip 0.94 and changed the support 20-fold.
+        """
+        rated = self.control.rated_generator_speed * math.pi / 30.0  # [rad/s]
+        slip = 1.0 - rated / self.synchronous_generator_speed
+        limit, p = self.generator.max_slip, self.generator.pole_pairs
+        if abs(slip) > limit:
+            low, high = (p * rated / (2.0 * math.pi * (1.0 + k)) for k in (limit, -limit))
+            yield (
+                "grid.f0",
+                f"{self.grid.f0!r} Hz with generator.pole_pairs {p} is a synchronous speed of "
+                f"{self.synchronous_generator_speed * 30.0 / math.pi:.6g} rpm: the rated generator speed "
+                f"{self.control.rated_generator_speed:g} rpm would run at slip {slip:.3g}, beyond generator.max_slip "
+                f"{limit:g}; allowed: f0 from {low:.4g} to {high:.4g} Hz, or pole pairs to match f0",
             )
 
     @classmethod
