@@ -77,16 +77,9 @@ def test_default_grid_reaches_its_nadir_after_2_to_10_s(runner):
 def test_the_coupled_grid_is_per_unit_the_relative_nadir_is_the_same_at_50_and_60_hz(runner):
     # issue 23 (grid.f0): without support, f0 enters nothing but the frequency base; the support laws' f0
     # dependence is the generator's synchronous speed 2π f0/p (docs/input-limits.md)
+    case = {"wind_speed": 8.0, "ti": 0.0, "duration": 15.0, "event_time": 2.0, "event_size": 0.05}
     nadirs = []
     for f0 in (50.0, 60.0):
-        result = runner(
-            overrides=[("grid.f0", f0), ("rotor.model", "table")],
-            wind_speed=8.0,
-            ti=0.0,
-            duration=15.0,
-            event_time=2.0,
-            event_size=0.05,
-            controller="baseline",
-        )
+        result = runner(overrides=[("grid.f0", f0), ("rotor.model", "table")], controller="baseline", **case)
         nadirs.append(result.channels["grid_frequency"].min() / f0 - 1.0)
     assert nadirs[0] == pytest.approx(nadirs[1], rel=1e-12) and nadirs[0] < -0.005
