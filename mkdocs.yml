@@ -42,6 +42,7 @@ nav:
       - Turbine import: turbine-import.md
       - Tuning a support law: tune.md
       - File formats: file-formats.md
+      - Input limits: input-limits.md
       - The report: report.md
       - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md

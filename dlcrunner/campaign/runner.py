@@ -150,11 +150,13 @@ def validate_jobs(jobs: Sequence[Job], options: CampaignOptions) -> dict[str, Re
     check_turbine(load_turbine(options.turbine, list(options.overrides)), "--set")
     resolved: dict[str, ResolvedTurbine] = {}
     ranges: dict[str, tuple[float, float]] = {}
+    turbines: dict[str, Any] = {}
     for job in jobs:
         SimulationCase.from_dict(dict(job.case), source=job.source)
         key = overrides_key(job)
         if key in resolved:
             check_wind_speed(ranges[key], job.case["wind_speed"], f"{job.source}:wind_speed")
+            check_sampling(job, turbines[key])
             continue
         try:
             turbine = load_turbine(options.turbine, [*options.overrides, *job.overrides])
@@ -163,6 +165,8 @@ def validate_jobs(jobs: Sequence[Job], options: CampaignOptions) -> dict[str, Re
             raise row_error(job, error) from error
         ranges[key] = (turbine.control.cut_in_wind_speed, turbine.control.cut_out_wind_speed)
         check_wind_speed(ranges[key], job.case["wind_speed"], f"{job.source}:wind_speed")
+        turbines[key] = turbine
+        check_sampling(job, turbine)
         data = turbine.to_dict()
         digest = hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
         resolved[key] = ResolvedTurbine(data, digest)
@@ -173,6 +177,45 @@ def _trace_points(turbine: ResolvedTurbine):
     """The points of the turbine's imposed frequency trace, or None (they enter the job's fingerprint)."""
     event = turbine.data.get("event", {})
     return [event.get("trace_time"), event.get("trace_frequency")] if event.get("trace_time") else None
+
+
+def check_sampling(job: Job, turbine) -> None:
+    """Refuse a job whose written samples cannot carry its reductions, before any job runs.
+
+    The analysed run (the samples at or after the transient, at ``solver.output_step``) needs 3
+    samples; an event needs a sample in the 5 s before it and 3 at or after it
+    (:func:`dlcrunner.post.kpi.event_samples`) and 3 in its window
+    (:func:`dlcrunner.post.event_window.event_window_bounds`): the checks the job's reduction makes.
+
+    Raises
+    ------
+    InputError
+        Naming the row's ``event_time`` (or the row, without an event), the sampling and what is allowed.
+    """
+    from dlcrunner.post.event_window import event_window_bounds
+    from dlcrunner.post.kpi import MIN_SAMPLES_AFTER_EVENT, PRE_EVENT_WINDOW, event_samples
+    from dlcrunner.simulation.setup import output_times
+
+    duration, event_time = job.case["duration"], job.case["event_time"]
+    times = output_times(turbine, duration)
+    kept = times[times >= job.transient - 1e-9]
+    sampling = (
+        f"solver.output_step {turbine.solver.output_step:g} s, duration {duration:g} s, transient {job.transient:g} s"
+    )
+    if kept.size < 3:
+        raise InputError(job.source, "", f"{kept.size} samples are analysed ({sampling}); at least 3 are needed")
+    if job.case["event_size"] == 0:
+        return
+    try:
+        event_samples(kept, event_time)
+        event_window_bounds(kept, event_time, turbine.analysis.event_window_start, turbine.analysis.event_window_end)
+    except ValueError as error:
+        latest = kept[-MIN_SAMPLES_AFTER_EVENT]
+        if turbine.solver.output_step > PRE_EVENT_WINDOW or latest <= kept[0]:
+            allowed = f"no event_time fits: use a solver.output_step <= {PRE_EVENT_WINDOW:g} s or a longer duration"
+        else:
+            allowed = f"allowed: {kept[0]:g} s < event_time <= {latest:g} s"
+        raise InputError(f"{job.source}:event_time", "", f"{event_time!r} s: {error} ({sampling}); {allowed}") from None
 
 
 def row_error(job: Job, error: InputError) -> InputError:
@@ -230,13 +273,10 @@ def override_conflicts(jobs: Sequence[Job], options: CampaignOptions) -> list[st
 
 
 def check_turbine(turbine, source: str) -> None:
-    """Refuse, as bad input naming ``source``, a turbine no controller can be designed for."""
-    from dlcrunner.simulation.setup import check_controllable
+    """Refuse a turbine no controller can be designed for (:func:`dlcrunner.simulation.setup.check_turbine`)."""
+    from dlcrunner.simulation.setup import check_turbine as check
 
-    try:
-        check_controllable(turbine)
-    except ValueError as error:
-        raise InputError(source, "control", f"the turbine cannot be controlled: {error}") from error
+    check(turbine, source)
 
 
 def check_campaign(jobs: Sequence[Job], options: CampaignOptions, backend: str = "loky") -> dict[str, ResolvedTurbine]:
@@ -306,7 +346,8 @@ def run_campaign(
         Called with one line per job record that cannot be used (not a JSON object, a finished
         record without its reductions, …); that job runs again and its record is rewritten [-].
     on_start : callable, optional
-        Called once with where the jobs run (``"in-process"``, ``"loky, 2 workers"``, a scheduler) [-].
+        Called once with where the jobs run (``"in-process"``, ``"loky, 2 workers"``, a scheduler),
+        before the first ``on_progress`` when jobs run [-].
 
     Returns
     -------
@@ -369,7 +410,14 @@ def run_campaign(
     start = time.perf_counter()
     done = failed = 0
     skipped = len(jobs) - len(pending)
-    if on_progress:
+
+    def started(where: str) -> None:  # the banner first, then the bar: on a terminal the bar is rewritten in place
+        if on_start:
+            on_start(where)
+        if on_progress:
+            on_progress(Progress(done, failed, skipped, len(jobs), 0.0))
+
+    if on_progress and not pending:
         on_progress(Progress(done, failed, skipped, len(jobs), 0.0))
     if pending:
         by_id = {job.job_id: job for job in pending}
@@ -377,7 +425,7 @@ def run_campaign(
         payloads = [
             job_payload(job, options, fingerprints[job.job_id], turbines[overrides_key(job)], folder) for job in pending
         ]
-        arriving = _records(payloads, backend, n_workers, scheduler, on_start)
+        arriving = _records(payloads, backend, n_workers, scheduler, started)
         try:
             for record in arriving:
                 for line in record.pop(WARNINGS_KEY, None) or ():

@@ -20,16 +20,18 @@ description        ``""``   free text, not part of the job identity
 turbulence_class   (none)   IEC 61400-1 NTM category ``A+``, ``A``, ``B`` or ``C``: ti = σ1(V)/V
 ti                 (none)   explicit turbulence intensities [-] (list); not with turbulence_class
 event_size         ``0``    generation lost [pu of the system base] (list)
-event_time         ``60``   time of the generation loss [s], < duration when the row has an event;
-                            a spread ``low..high`` (each seed draws its time, uniform) or a list
-                            ``a;b;c`` (seed k takes the k-th, cycling): not an axis, the event's
-                            phase against the turbulence (:class:`~dlcrunner.campaign.jobs.EventTimeSpread`)
+event_time         ``60``   time of the generation loss [s], < duration when the row has an event
+                            or gives it; a spread ``low..high`` (each seed draws its time, uniform)
+                            or a list ``a;b;c`` (seed k takes the k-th, cycling): not an axis, the
+                            event's phase against the turbulence
+                            (:class:`~dlcrunner.campaign.jobs.EventTimeSpread`)
 controller         baseline frequency-support controllers (list)
 gearbox            ``2dof`` drivetrain models (list)
 transient          ``0``    initial time discarded in post-processing [s], < duration and
                             < event_time when the row has an event
 psf                ``1.0``  partial safety factor for loads [-], > 0
-probability        ``1.0``  share of the lifetime in (0, 1], or events per year ``n/year``
+probability        ``1.0``  share of the lifetime in (0, 1], or events per year ``n/year``,
+                            n × duration <= one year (365 d)
 section.key        (none)   any dotted template key (``control.inertial.H_wt``, ``grid.M``): sets
                             that parameter for the row's jobs, parsed like ``--set`` (list);
                             of ``fatigue.*`` only ``fatigue.wohler_exponents.*`` (the lifetime
@@ -93,6 +95,8 @@ from dlcrunner.config.case import CONTROLLER_NAMES, GEARBOX_NAMES, case_default
 from dlcrunner.config.fields import TABLE_OF, describe
 from dlcrunner.config.turbine import Turbine
 from dlcrunner.errors import InputError
+from dlcrunner.io.paths import path_text as text_of_path
+from dlcrunner.post.lifetime import SECONDS_PER_YEAR
 from dlcrunner.wind import TURBULENCE_CLASSES
 
 __all__ = [
@@ -122,6 +126,10 @@ OPTIONAL_COLUMNS = (
     "probability",
 )
 """Columns with a default; any dotted template key is allowed as well."""
+
+MAX_TABLE_BYTES = 64 * 2**20
+"""Largest table file read [B]: far above any table of :data:`MAX_JOBS` rows, far below a file that
+would take minutes to split (a 2 GB file of zeros gave no answer in 120 s)."""
 
 CAMPAIGN_WIDE_SECTION = "fatigue"
 """Template section of the lifetime assumptions: one per campaign (``--set``), not a table column."""
@@ -193,11 +201,24 @@ def expand_tables(paths: Iterable[str | PathLike[str]], *, max_jobs: int = MAX_J
 
 def _table_rows(path: str | PathLike[str]) -> list[LoadCaseRow]:
     """The validated rows of one table, not yet expanded."""
-    path_text = str(path)
+    path_text = text_of_path(path)
     try:
+        size = Path(path).stat().st_size
+        if size > MAX_TABLE_BYTES:
+            raise InputError(
+                path_text,
+                "",
+                f"{size} bytes: a load-case table is at most {MAX_TABLE_BYTES} bytes "
+                f"({MAX_TABLE_BYTES // 2**20} MiB, {MAX_JOBS} rows of 600 characters); is this a table?",
+            )
         data = Path(path).read_bytes()
     except OSError as error:
         raise InputError(path_text, "", f"cannot read the table: {error.strerror or error}") from error
+    nul = data.find(b"\x00")
+    if nul >= 0:
+        line = data.count(b"\n", 0, nul) + 1
+        column = nul - (data.rfind(b"\n", 0, nul) + 1) + 1
+        raise InputError(f"{path_text}:{line}", "", f"a NUL byte at character {column}: a binary file, not a CSV table")
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError as error:
@@ -324,6 +345,14 @@ def _check_header(path: str, line: int, header: list[str]) -> list[str]:
             f"the header is one cell with tabs in it ({names}, …): the table is tab-separated, "
             "but it must be comma-separated (save it as CSV)",
         )
+    if len(header) == 1 and ";" in header[0]:
+        names = ", ".join(header[0].split(";")[:3])
+        raise InputError(
+            f"{path}:{line}",
+            "",
+            f"the header is one cell with semicolons in it ({names}, …): the table is semicolon-separated, "
+            "but it must be comma-separated (';' separates the values of a list cell; save it as CSV with commas)",
+        )
     keys = _template_keys()
     seen: set[str] = set()
     for position, column in enumerate(header, start=1):
@@ -348,8 +377,6 @@ def _check_header(path: str, line: int, header: list[str]) -> list[str]:
                 )
             continue
         hint = ""
-        if ";" in column and len(header) == 1:
-            hint = " (the table must be comma-separated; ';' separates the values of a list cell)"
         suggestions = difflib.get_close_matches(column, REQUIRED_COLUMNS + OPTIONAL_COLUMNS, n=1)
         if suggestions:
             hint += f" (did you mean {suggestions[0]!r}?)"
@@ -417,7 +444,24 @@ def _parse_row(path: str, line: int, columns: list[str], cells: list[str]) -> Lo
                 f"the row has {len(cells)} cells but the header has {len(columns)} columns; "
                 f"extra cells: {', '.join(repr(cell) for cell in extra if cell)}",
             )
-    values = dict(zip(columns, cells + [""] * (len(columns) - len(cells)), strict=False))
+    if len(cells) < len(columns):
+        missing = columns[len(cells) :]
+        raise InputError(
+            source,
+            "",
+            f"the row has {len(cells)} cells but the header has {len(columns)} columns (no cell for "
+            f"{', '.join(missing)}); write an empty cell as two commas",
+        )
+    for column, text in zip(columns, cells, strict=False):
+        control = next((char for char in text if ord(char) < 32 or ord(char) == 127), None)
+        if control is not None:
+            raise InputError(
+                f"{source}:{column}",
+                "",
+                f"{text!r}: the cell holds the control character {control!r} (U+{ord(control):04X}); "
+                "cells are printable text",
+            )
+    values = dict(zip(columns, cells, strict=False))  # empty cells past the header's end are dropped
 
     def cell(column: str) -> Cell:
         return Cell(path, line, column, values.get(column, ""))
@@ -485,7 +529,7 @@ def _parse_row(path: str, line: int, columns: list[str], cells: list[str]) -> Lo
         latest = event_time
     for value in (event_time, latest):
         check_case_bounds(event_time_cell, "event_time", value)
-    if has_event and latest >= duration:  # a row without an event needs no event time
+    if (has_event or event_time_cell.text) and latest >= duration:  # the default needs no event
         default_text = "" if event_time_cell.text else " (the default; give an event_time)"
         raise InputError(
             event_time_cell.where,
@@ -516,6 +560,11 @@ def _parse_row(path: str, line: int, columns: list[str], cells: list[str]) -> Lo
         raise psf_cell.error(f"{psf!r}; the partial safety factor must be > 0")
 
     probability, events_per_year = parse_probability(cell("probability")) if cell("probability").text else (1.0, False)
+    if events_per_year and probability * duration > SECONDS_PER_YEAR:
+        raise cell("probability").error(
+            f"{probability:g} events per year of {duration:g} s each take {probability * duration:.4g} s, more than "
+            f"a year ({SECONDS_PER_YEAR:g} s); allowed: at most {SECONDS_PER_YEAR / duration:.6g}/year"
+        )
 
     keys = _template_keys()
     template_columns: list[tuple[str, list[Any]]] = []

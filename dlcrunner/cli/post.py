@@ -35,9 +35,9 @@ def file_channel_names(series, channels: str | None, names: str, file) -> str | 
 @click.argument("files", nargs=-1, required=True)
 @click.option(
     "--channels",
-    default=None,
+    multiple=True,
     help="Comma-separated channels, by the file's names or those of --names (default: every numeric column but "
-    "the time).",
+    "the time); repeatable, the lists joined.",
 )
 @click.option(
     "--m", "exponents", default="3,4,10", show_default=True, help="Comma-separated Wöhler exponents for the DEL [-]."
@@ -72,7 +72,7 @@ def stats(files, channels, exponents, time_column, transient, n_eq, names, outdi
 
     from dlcrunner.campaign.aggregate import record_frames
     from dlcrunner.campaign.reduce import analysis_duration, reduce_channels
-    from dlcrunner.io.formats import expand_paths, read_series
+    from dlcrunner.io.formats import expand_paths, path_text, read_series
     from dlcrunner.io.formats.names import renamed
     from dlcrunner.io.formats.series import analysed_series
 
@@ -86,6 +86,7 @@ def stats(files, channels, exponents, time_column, transient, n_eq, names, outdi
         raise InputError("command line", "--m", f"{exponents!r}: each exponent once (one DEL per exponent)")
     if n_eq is not None and not (math.isfinite(n_eq) and n_eq > 0):
         raise InputError("command line", "--n-eq", f"{n_eq!r} must be a number > 0")
+    channels = ",".join(channels) if channels else None  # --channels a --channels b: both
     kinds = ("stats", "ldd", "del", "lrd", "markov")
     tables, file_units = {kind: [] for kind in kinds}, {}
     for file in expand_paths(list(files)):
@@ -97,10 +98,10 @@ def stats(files, channels, exponents, time_column, transient, n_eq, names, outdi
         chosen = [c for c in values if c != "time"]
         n_cycles = analysis_duration(values["time"]) if n_eq is None else n_eq
         reduced = reduce_channels(values, units, {c: m_values for c in chosen}, n_cycles)
-        frames = record_frames([{"job_id": file.stem, "status": "done", **reduced}])
+        frames = record_frames([{"job_id": path_text(file.stem), "status": "done", **reduced}])
         for kind in kinds:
-            tables[kind].append(frames[kind].assign(file=str(file))[["file", *frames[kind].columns]])
-        file_units[str(file)] = {c: units.get(c, "") for c in chosen}
+            tables[kind].append(frames[kind].assign(file=path_text(file))[["file", *frames[kind].columns]])
+        file_units[path_text(file)] = {c: units.get(c, "") for c in chosen}
     tables = {kind: pd.concat(parts, ignore_index=True) for kind, parts in tables.items()}
     if outdir is None:
         shown = {k: t if len(file_units) > 1 else t.drop(columns="file") for k, t in tables.items()}
@@ -111,8 +112,12 @@ def stats(files, channels, exponents, time_column, transient, n_eq, names, outdi
 
             data = {kind: json_frame(shown[kind], units) for kind in ("stats", "del")}
             click.echo(json.dumps({**data, "channel_units": file_units}, indent=1))
-        elif output_format == "csv":
-            click.echo(format_frame(shown["stats"], "csv", units) + "\n" + format_frame(shown["del"], "csv", units))
+        elif output_format == "csv":  # one table, as pandas reads a stream: a `table` column tells the rows apart
+            keys = [c for c in ("file", "job_id", "channel") if c in shown["del"].columns]
+            dels = shown["del"].merge(shown["stats"][[*keys, "unit"]], on=keys, how="left")  # each row its unit
+            both = pd.concat([shown["stats"].assign(table="stats"), dels.assign(table="del")], ignore_index=True)
+            both = both[["table", *(c for c in both.columns if c != "table")]]
+            click.echo(format_frame(both, "csv", units), nl=False)
         else:
             click.echo(shown["stats"].to_string(index=False, float_format=lambda v: f"{v:.5g}") + "\n")
             click.echo(shown["del"].to_string(index=False, float_format=lambda v: f"{v:.5g}"))
@@ -276,6 +281,7 @@ def check(outdir, baseline, rtol, floor, atol, junit, show, show_all, output_for
 def report(outdir, output, markdown, baseline, threshold, rtol, floor, atol):
     """Write a self-contained HTML report of a campaign (plots embedded, no network) and a Markdown summary."""
     from dlcrunner.io.campaign import read_campaign_envelope, read_envelope
+    from dlcrunner.io.paths import path_text
     from dlcrunner.io.report import read_campaign_results, read_report_template, write_text_atomic
     from dlcrunner.post.envelope import check_failed, compare_envelopes
     from dlcrunner.report import build_report, render_html, render_markdown
@@ -293,7 +299,7 @@ def report(outdir, output, markdown, baseline, threshold, rtol, floor, atol):
         threshold=threshold,
         envelope_check=envelope_check,
         rtol=rtol,
-        baseline_name=str(baseline) if baseline is not None else None,
+        baseline_name=path_text(baseline) if baseline is not None else None,
     )
     output = output if output is not None else outdir / "report.html"
     write_text_atomic(output, render_html(document, read_report_template()))

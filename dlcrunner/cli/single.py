@@ -91,8 +91,12 @@ def sim(turbine, overrides, output, names, outb_format, **options):
         allowed = ", ".join(WRITE_SUFFIXES)
         raise InputError(str(output), "extension", f"{output.suffix or '(none)'!r}: allowed {allowed}")
     model = load_model(turbine, overrides)
+    from dlcrunner.simulation.setup import check_turbine
+
+    check_turbine(model, "--set" if overrides else "--turbine")  # bad input, exit 2, as dlc run says it
     case = SimulationCase.from_dict(options, source="command line")  # the options are the case's keys
-    if case.event_size != 0.0 and case.event_time >= case.duration:
+    given = click.get_current_context().get_parameter_source("event_time") is not click.core.ParameterSource.DEFAULT
+    if (case.event_size != 0.0 or given) and case.event_time >= case.duration:  # the default needs no event
         at, end = options["event_time"], options["duration"]
         raise InputError(
             "command line", "--event-time", f"{at!r} s must be < --duration ({end!r} s): the event would not happen"

@@ -19,6 +19,7 @@ from dlcrunner.control.operating_curve import OperatingPoint, steady_point
 from dlcrunner.control.room import control_initial_state, control_model, support_state_size
 from dlcrunner.drivetrain import LinearDrivetrain
 from dlcrunner.drivetrain.room import drivetrain_initial_state, drivetrain_model
+from dlcrunner.errors import InputError
 from dlcrunner.generator import electrical_power, generator_initial_state, generator_model
 from dlcrunner.grid.power_system import grid_initial_state, grid_model, plant_model
 from dlcrunner.simulation.state import KernelState, LoopSettings, Subsystems, stack_instances
@@ -26,7 +27,7 @@ from dlcrunner.structure.blades import blade_initial_state, blade_model, collect
 from dlcrunner.structure.tower import tower_initial_state, tower_model
 from dlcrunner.wind.inflow import wind_model
 
-__all__ = ["KernelInputs", "check_controllable", "kernel_inputs"]
+__all__ = ["KernelInputs", "check_controllable", "check_turbine", "kernel_inputs", "output_times"]
 
 
 @dataclass(frozen=True)
@@ -53,6 +54,20 @@ def check_controllable(turbine: Turbine) -> None:
     control_model(turbine, SimulationCase(wind_speed=turbine.control.cut_out_wind_speed), turbine.solver.time_step)
 
 
+def check_turbine(turbine: Turbine, source: str) -> None:
+    """Refuse, as bad input naming ``source``, a turbine no controller can be designed for (:func:`check_controllable`).
+
+    Raises
+    ------
+    InputError
+        Under the key ``control``, with the reason.
+    """
+    try:
+        check_controllable(turbine)
+    except ValueError as error:
+        raise InputError(source, "control", f"the turbine cannot be controlled: {error}") from error
+
+
 def initial_rotor_loads(rotor, rotor_state, wind, point, time_step) -> np.ndarray:
     """The rotor's loads at the operating ``point`` in the mean wind, rigid and at rest (for the static start) [SI]."""
     loads = np.zeros(rotor.n_loads)
@@ -60,6 +75,27 @@ def initial_rotor_loads(rotor, rotor_state, wind, point, time_step) -> np.ndarra
     step_aero(rotor, rotor_state.copy(), wind, 0, 1, point.rotor_speed, point.pitch, (0.0, 0.0, 0.0, 0.0), rates, loads,
               time_step, np.zeros(aero_scratch_shape(rotor)))  # fmt: skip
     return loads
+
+
+def output_times(turbine: Turbine, duration: float) -> np.ndarray:
+    """Times of the samples the kernel writes for a run of ``duration``, as :func:`kernel_inputs` sets it up.
+
+    Parameters
+    ----------
+    turbine : Turbine
+        Its ``solver.time_step`` and ``solver.output_step`` [s].
+    duration : float
+        Simulated time [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``k · n_out · Δt`` for ``k = 0 … ⌊n / n_out⌋``, with ``n = round(duration/Δt)`` steps and
+        ``n_out = round(output_step/Δt)`` steps per sample [s].
+    """
+    dt = turbine.solver.time_step
+    every = int(round(turbine.solver.output_step / dt))
+    return np.arange(int(round(duration / dt)) // every + 1) * (every * dt)
 
 
 def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:

@@ -75,9 +75,10 @@ def test_sim_of_20_s_without_an_event_time_runs_without_an_event(tmp_path):
     assert "nadir" not in output and (tmp_path / "x.parquet").is_file()
 
 
-@pytest.mark.parametrize("event_time", [20, 25])
-def test_sim_refuses_an_event_at_or_after_the_end_of_the_run(tmp_path, event_time):
-    args = ("--wind-speed", 8, "--duration", 20, "--event-size", 0.05, "--event-time", event_time)
+@pytest.mark.parametrize(("event_time", "event_size"), [(20, 0.05), (25, 0.05), (25, 0.0)])
+def test_sim_refuses_an_event_at_or_after_the_end_of_the_run(tmp_path, event_time, event_size):
+    # issue 23: an --event-time given past the end without --event-size ran without a word
+    args = ("--wind-speed", 8, "--duration", 20, "--event-size", event_size, "--event-time", event_time)
     code, output = dlc("sim", *args, "-o", tmp_path / "x.parquet")
     assert code == 2, output
     assert "--event-time" in output and "must be < --duration" in output
@@ -128,3 +129,30 @@ def test_a_resumed_campaign_counts_finished_jobs_as_skipped_not_done(tmp_path):
     code, output = dlc("run", path, "-o", tmp_path / "out", "-j", 1)
     assert code == 0
     assert "2 jobs: 1 done, 0 failed, 1 skipped" in output
+
+
+def test_a_table_larger_than_any_table_is_refused_before_it_is_read(tmp_path):
+    # issue 23: a 2 GB sparse file gave no answer in 120 s; one byte over the limit is refused from its size
+    from dlcrunner.campaign.tables import MAX_TABLE_BYTES
+
+    path = tmp_path / "sparse.csv"
+    with open(path, "wb") as stream:
+        stream.truncate(MAX_TABLE_BYTES + 1)  # sparse: no disk used
+    message = error_of(path)
+    assert f"{MAX_TABLE_BYTES + 1} bytes" in message and "at most" in message
+
+
+def test_a_nul_byte_in_a_table_names_its_line_and_character(tmp_path):
+    path = tmp_path / "t.csv"
+    path.write_bytes(f"{HEADER}\n{ROW}\n1.2,8,\x00\x00,30,10,fatigue,\n".encode())
+    assert error_of(path) == f"{path}:3: a NUL byte at character 7: a binary file, not a CSV table"
+
+
+@pytest.mark.parametrize("suffix", [".csv", ".out"])
+def test_stats_of_a_binary_file_named_as_text_is_refused_at_once(tmp_path, suffix):
+    # issue 23: a sparse CSV was split into lines and its 100 MB of zeros named as a column
+    path = tmp_path / f"sparse{suffix}"
+    with open(path, "wb") as stream:
+        stream.truncate(2**20)
+    code, output = dlc("stats", path)
+    assert code == 2 and len(output) < 200 and "a NUL byte at byte 0: binary data" in output, output[:300]

@@ -129,7 +129,10 @@ def test_bad_table_stops_before_any_job_with_its_location(tmp_path):
 
 def test_bad_template_value_in_a_table_column_stops_before_any_job(tmp_path):
     table = write_table(
-        tmp_path, TABLE.replace("probability\n", "probability,grid.M\n", 1).replace(",1/year\n", ",1/year,-3\n")
+        tmp_path,
+        TABLE.replace("probability\n", "probability,grid.M\n", 1)
+        .replace(",1/year\n", ",1/year,-3\n")
+        .replace(",1.0\n", ",1.0,\n"),  # every row has a cell per column (issue 23)
     )
     code, output = dlc("run", table, "-o", tmp_path / "out")
     assert code == 2, output
@@ -360,3 +363,14 @@ def test_extreme_events_carry_the_time_series_at_the_extreme(shared_table, tmp_p
         ]
         extreme = max(s.max() for s in analysed) if row["extreme"] == "max" else min(s.min() for s in analysed)
         assert row[own] == extreme
+
+
+def test_the_running_banner_comes_before_the_progress_bar(tmp_path):
+    # issue 23: "running N jobs" was printed after the first bar, and on a terminal glued to it
+    table = write_table(tmp_path, "dlc,wind_speed,seeds,duration,analysis\n1.2,8,1,5,fatigue\n")
+    code, output = dlc("run", table, "-o", tmp_path / "out", "-j", 1)
+    assert code == 0, output
+    lines = output.splitlines()
+    banner = next(i for i, line in enumerate(lines) if line.startswith("running 1 jobs: in-process"))
+    bar = next(i for i, line in enumerate(lines) if line.startswith("["))
+    assert banner < bar, output

@@ -138,6 +138,13 @@ def test_job_name_shows_template_keys(tmp_path):
     assert job.name.endswith("_control.inertial.H_wt=6")
 
 
+def test_job_name_writes_huge_and_tiny_values_with_an_exponent(tmp_path):
+    # issue 23: control.inertial.H_wt=1e300 put a 301-digit number in the job name; 2e-9 read 0
+    header = f"{HEADER},generator.apparent_power,control.max_torque_rate"
+    (job,) = jobs_of(tmp_path, f"{header}\n1.2,8,1,600,ultimate,1.5e12,2e-9\n")
+    assert job.name.endswith("_control.max_torque_rate=2e-09_generator.apparent_power=1.5e+12"), job.name
+
+
 def test_comment_and_blank_lines_are_ignored(tmp_path):
     text = (
         "# a campaign\n"
@@ -169,6 +176,15 @@ def test_quoted_description_may_hold_commas(tmp_path):
 def test_turbulence_seed_follows_the_documented_hash():
     digest = hashlib.sha256(b"1.2|7.500000").digest()
     assert turbulence_seed("1.2", 7.5, 3) == ((int.from_bytes(digest[:8], "big") >> 1) + 3) % 2**63
+
+
+def test_seed_indices_run_from_1_to_seeds_and_give_the_documented_seeds(tmp_path):
+    # issue 23: indices starting at 0 were found only by an unrelated tolerance
+    jobs = jobs_of(tmp_path, f"{HEADER}\n1.2,7.5,3,600,fatigue\n")
+    assert [job.seed_index for job in jobs] == [1, 2, 3]
+    assert [job.name.split("_")[2] for job in jobs] == ["s01", "s02", "s03"]
+    base = int.from_bytes(hashlib.sha256(b"1.2|7.500000").digest()[:8], "big") >> 1
+    assert [job.case["seed"] for job in jobs] == [(base + index) % 2**63 for index in (1, 2, 3)]
 
 
 def test_the_seeds_of_one_case_never_collide():

@@ -75,6 +75,9 @@ def test_bad_cell_names_file_line_column_and_value(tmp_path, column, value, allo
         ("probability", "2/month", "n/year"),
         ("probability", "1.5", "(0, 1]"),
         ("probability", "0/year", "> 0"),
+        # issue 23: no upper bound; 1e300/year gave lifetime DELs of 1e100 kN. 52560 events of 600 s fill a year
+        ("probability", "1e300/year", "at most 52560/year"),
+        ("probability", "52561/year", "at most 52560/year"),
         ("turbulence_class", "D", "A+, A, B, C"),
         ("ti", "1.5", "<= 1"),
         ("grid.M", "fast", "number"),
@@ -104,14 +107,29 @@ def test_default_event_time_after_the_end_of_a_row_with_an_event_is_an_error(tmp
 
 
 @pytest.mark.parametrize(
-    ("columns", "cells"),
-    [("", ""), (",event_size", ",0"), (",event_size,event_time", ",0,45"), (",event_size,event_time", ",,45")],
-)  # no event column, a zero event, an event time past the end of a row without an event
+    ("columns", "cells"), [("", ""), (",event_size", ",0"), (",event_size,event_time", ",0,")]
+)  # no event column, a zero event, an empty event time: the default 60 s past the end is not used
 def test_a_row_without_an_event_needs_no_event_time_before_its_end(tmp_path, columns, cells):
     path = tmp_path / "short.csv"
     path.write_text(f"dlc,wind_speed,seeds,duration,analysis{columns}\n1.2,8,1,30,fatigue{cells}\n")
     (job,) = read_table(path)
     assert job.case["duration"] == 30.0 and job.case["event_size"] == 0.0
+
+
+@pytest.mark.parametrize("event_size", ["0", ""])
+def test_an_event_time_given_past_the_end_of_a_row_without_an_event_is_an_error(tmp_path, event_size):
+    # issue 23: a 70 s event time in a 60 s row without an event ran without a word
+    path = tmp_path / "short.csv"
+    path.write_text(
+        f"dlc,wind_speed,seeds,duration,analysis,event_size,event_time\n1.2,8,1,60,fatigue,{event_size},70\n"
+    )
+    with pytest.raises(InputError) as error:
+        read_table(path)
+    assert (
+        f"{path}:2:event_time" in str(error.value)
+        and "'70'" in str(error.value)
+        and "< duration 60.0" in str(error.value)
+    )
 
 
 def test_unknown_column_lists_the_allowed_ones(tmp_path):
@@ -164,11 +182,31 @@ def test_row_with_more_cells_than_columns_is_an_error(tmp_path):
     assert f"{path}:4" in message and "'extra'" in message
 
 
-def test_semicolon_separated_file_gets_a_hint(tmp_path):
+def test_row_with_fewer_cells_than_columns_is_an_error(tmp_path):
+    # issue 23: a short row was accepted, its missing cells taken as the defaults
+    header = "dlc,wind_speed,seeds,duration,analysis,event_size,event_time"
+    path, message = table_error(tmp_path, header, "1.2,8,1,600,ultimate,0.08")
+    assert f"{path}:4" in message and "6 cells" in message and "7 columns" in message and "event_time" in message
+
+
+@pytest.mark.parametrize("control", ["\x1b", "\t", "\x7f"])
+def test_a_control_character_in_a_cell_is_an_error(tmp_path, control):
+    # issue 23: NUL bytes in cells were accepted (and carried into the description and the job name); a
+    # NUL is refused from the bytes (test_input_edge_cases), the other control characters from the cell
+    header = "dlc,wind_speed,seeds,duration,analysis,description"
+    path, message = table_error(tmp_path, header, f"1.2,8,1,600,ultimate,gust{control}front")
+    assert f"{path}:4:description" in message and repr(control) in message
+
+
+@pytest.mark.parametrize("extra", ["", ";description;control.inertial.H_wt"])
+def test_semicolon_separated_file_gets_a_hint(tmp_path, extra):
+    # issue 23: with a dotted key in the header the message was "unknown template key 'dlc;description;…'"
     path = tmp_path / "bad.csv"
-    path.write_text("dlc;wind_speed;seeds;duration;analysis\n1.2;8;1;600;fatigue\n")
-    with pytest.raises(InputError, match="comma-separated"):
+    path.write_text(f"dlc;wind_speed;seeds;duration;analysis{extra}\n1.2;8;1;600;fatigue{';;' if extra else ''}\n")
+    with pytest.raises(InputError) as error:
         read_table(path)
+    assert f"{path}:1" in str(error.value) and "semicolon-separated" in str(error.value)
+    assert "comma-separated" in str(error.value) and "template key" not in str(error.value)
 
 
 def test_missing_file_is_an_input_error(tmp_path):

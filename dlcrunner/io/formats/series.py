@@ -174,6 +174,28 @@ def select_channels(available: list[str], text: str | None, source: str) -> list
     return chosen
 
 
+BINARY_PROBE_BYTES = 1 << 16
+"""Bytes at the start of a text file looked at for a NUL, the mark of binary data [B]."""
+
+
+def refuse_binary(path: Path, kind: str) -> None:
+    """Refuse a file whose first :data:`BINARY_PROBE_BYTES` bytes hold a NUL: binary, not ``kind`` text
+    (``kind`` with its article: ``"a delimited (CSV)"``).
+
+    Checked before the whole file is read, so a large binary or sparse file is refused at once
+    instead of being split into lines (and named in full as a column).
+
+    Raises
+    ------
+    InputError
+        Naming the file, the NUL's byte offset and the kind of text expected.
+    """
+    with open(path, "rb") as stream:
+        nul = stream.read(BINARY_PROBE_BYTES).find(b"\x00")
+    if nul >= 0:
+        raise InputError(str(path), "", f"a NUL byte at byte {nul}: binary data, not {kind} text file")
+
+
 def analysed_series(
     series: TimeSeries,
     source: str,
@@ -201,7 +223,8 @@ def analysed_series(
     ------
     InputError
         No time column, an unknown channel, a negative transient, fewer than 3 samples left, a
-        time that does not increase in equal steps, or a channel with a NaN or an infinity.
+        time that does not increase in equal steps, a channel with a NaN or an infinity, or one whose
+        range ``max − min`` overflows float64.
     """
     time_name = find_time_column(series, source, time_column)
     numeric = [name for name in series.channels if name != time_name]
@@ -234,6 +257,13 @@ def analysed_series(
         if bad.size:
             raise InputError(
                 source, name, f"{kept[name][bad[0]]} at {time_name} = {kept_time[bad[0]]:g} s; channels must be finite"
+            )
+        low, high = float(kept[name].min()), float(kept[name].max())
+        if not np.isfinite(high - low):  # every range, rainflow and bin width would overflow
+            raise InputError(
+                source,
+                name,
+                f"spans {low:g}..{high:g}, a range beyond float64's {np.finfo(float).max:.4g}; rescale the channel",
             )
     units = {name: series.units.get(name, "") for name in chosen}
     return AnalysedSeries(kept, {"time": series.units.get(time_name, "s") or "s", **units}, time_name)
