@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from dlcrunner._kernel_cache import cached_arrays, digest_of
+from dlcrunner.aero.coefficients import pitch_sensitivity
 from dlcrunner.aero.rotor import rotor_coefficients_at, rotor_loads, rotor_model
 from dlcrunner.control.controllers import BASELINE, controller
 from dlcrunner.control.torque import torque_demand, torque_law_from_control
@@ -157,11 +158,33 @@ def operating_point(
     )
 
 
-def power_pitch_sensitivity(point: OperatingPoint, rotor, step: float = math.radians(0.1)) -> float:
-    """∂P/∂θ at constant wind and rotor speed [W/rad] (central difference on the tables)."""
-    high, _, _ = rotor_loads(point.wind_speed, point.rotor_speed, point.pitch + step, rotor)
-    low, _, _ = rotor_loads(point.wind_speed, point.rotor_speed, point.pitch - step, rotor)
-    return (high - low) * point.rotor_speed / (2.0 * step)
+def power_pitch_sensitivity(point: OperatingPoint, blade, air_density: float) -> float:
+    """∂P/∂θ at constant wind and rotor speed with the wake frozen [W/rad].
+
+    Parameters
+    ----------
+    point : OperatingPoint
+        Steady operating point (wind speed, tip-speed ratio, pitch) [SI].
+    blade : BladeAerodynamics
+        The rotor's steady BEM blade (:func:`dlcrunner.aero.blade_rotor.turbine_blade_aerodynamics`) [-].
+    air_density : float
+        Air density [kg/m^3].
+
+    Notes
+    -----
+    ``∂P/∂θ = ½ ρ π R² V³ ∂C_P/∂θ`` with the induction factors of the operating point held
+    (:func:`dlcrunner.aero.pitch_sensitivity`, ``frozen_wake=True``): the response of the rotor
+    faster than its wake, which is what a speed loop of about 0.1 Hz sees through the dynamic
+    inflow's lag of several seconds. FAST's linearisation, from which Jonkman et al. (2009,
+    NREL/TP-500-38060, §7.4, Table 7-2) designed the NREL 5 MW gains, freezes the wake the same
+    way. The equilibrium derivative of the steady tables is much smaller near rated (about
+    −2.6 MW/rad against −22 MW/rad at 0° for the 5 MW: at rated the rotor is near its optimal
+    pitch), so gains scheduled on it are several times too high there and the loop
+    limit-cycles against the wake.
+    """
+    radius = blade.tip_radius
+    power_derivative, _ = pitch_sensitivity(blade, point.tip_speed_ratio, point.pitch)
+    return 0.5 * air_density * math.pi * radius**2 * point.wind_speed**3 * power_derivative
 
 
 _POINT_FIELDS = tuple(f.name for f in dataclasses.fields(OperatingPoint))

@@ -1,7 +1,9 @@
 """The turbine's gain-scheduled pitch controller, designed from its own steady operating curve.
 
-The PI gains follow :func:`dlcrunner.control.pitch.design_pitch_gains` with the sensitivities
-∂P/∂θ of the BEM tables along the region-3 operating curve (:mod:`.operating_curve`). The design
+The PI gains follow :func:`dlcrunner.control.pitch.design_pitch_gains` with the frozen-wake
+sensitivities ∂P/∂θ of the steady BEM along the region-3 operating curve
+(:func:`.operating_curve.power_pitch_sensitivity`, as Jonkman et al. 2009 §7.4 from FAST's
+linearisation). The design
 (46 steady points, about 0.5–1 s) is a function of the turbine alone, so it is cached per process
 and on disk (:func:`dlcrunner._kernel_cache.cached_arrays`, keyed by the turbine's content and the
 kernel's source): a fresh ``dlc`` process or campaign worker reads it instead of designing again.
@@ -17,7 +19,7 @@ import math
 import numpy as np
 
 from dlcrunner._kernel_cache import cached_arrays, digest_of
-from dlcrunner.aero.rotor import rotor_model
+from dlcrunner.aero.blade_rotor import turbine_blade_aerodynamics
 from dlcrunner.config import Turbine
 from dlcrunner.control.operating_curve import power_pitch_sensitivity, solve_steady_point
 from dlcrunner.control.pitch import PitchController, PitchGainDesign, design_pitch_gains
@@ -42,7 +44,6 @@ def _pitch_design_cached(turbine_json: str) -> PitchGainDesign:
 
 def _pitch_design(turbine: Turbine) -> PitchGainDesign:
     c = turbine.control
-    rotor = rotor_model(turbine)
     points = []
     for v in np.arange(math.ceil(c.cut_in_wind_speed), c.cut_out_wind_speed + 1e-9, 0.5):
         try:
@@ -53,7 +54,8 @@ def _pitch_design(turbine: Turbine) -> PitchGainDesign:
             points.append(point)
     if len(points) < 3:
         raise ValueError("fewer than 3 region-3 operating points: cannot design the pitch gains")
-    sensitivities = [power_pitch_sensitivity(p, rotor) for p in points]
+    blade = turbine_blade_aerodynamics(turbine)
+    sensitivities = [power_pitch_sensitivity(p, blade, turbine.wind.air_density) for p in points]
     return design_pitch_gains(
         [p.wind_speed for p in points],
         [p.pitch for p in points],

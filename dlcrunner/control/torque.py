@@ -49,13 +49,19 @@ def torque_law_from_control(control, pitch_reference_speed: float | None = None)
     Notes
     -----
     Region 2½ (Jonkman 2009, DISCON): synchronous speed ``ω_sync = ω_rated/(1 + slip/100)``,
-    slope ``T_rated/(ω_rated − ω_sync)``; its start is the lower intersection of
+    slope ``T_3(ω_rated)/(ω_rated − ω_sync)`` with ``T_3(ω_rated)`` the region-3 torque at rated
+    speed, ``P_rated/ω_rated`` for constant power (DISCON's ``VS_RtPwr/VS_RtGnSp``) or
+    ``T_rated``: the line meets region 3 without a step, so a speed crossing rated does not
+    switch the torque by the ratio of the pitch reference to the rated speed (1 % for the
+    5 MW). Its start is the lower intersection of
     ``k ω²`` with the line, ``ω_tr = (s − sqrt(s (s − 4 k ω_sync)))/(2k)``, or the region-2
     start when they do not intersect.
     """
     rated_speed = control.rated_generator_speed * RPM
+    rated_power = control.rated_generator_torque * (pitch_reference_speed or rated_speed)
+    region3_torque = rated_power / rated_speed if control.constant_power_region3 else control.rated_generator_torque
     synchronous_speed = rated_speed / (1.0 + 0.01 * control.region25_slip)
-    slope = control.rated_generator_torque / (rated_speed - synchronous_speed)
+    slope = region3_torque / (rated_speed - synchronous_speed)
     k = control.region2_gain
     discriminant = slope * (slope - 4.0 * k * synchronous_speed)
     region2_speed = control.region2_generator_speed * RPM
@@ -72,7 +78,7 @@ def torque_law_from_control(control, pitch_reference_speed: float | None = None)
         region25_slope=slope,
         rated_speed=rated_speed,
         rated_torque=control.rated_generator_torque,
-        rated_power=control.rated_generator_torque * (pitch_reference_speed or rated_speed),
+        rated_power=rated_power,
         gain=k,
         max_torque=control.max_generator_torque,
         max_torque_rate=control.max_torque_rate,

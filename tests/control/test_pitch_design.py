@@ -1,9 +1,11 @@
-"""Pitch gains designed from the BEM sensitivities regulate the rotor speed in region 3.
+"""Pitch gains designed from the frozen-wake BEM sensitivities regulate the rotor speed in region 3.
 
-Note: Jonkman et al. (2009) give ∂P/∂θ(0) = −25.52e6 W/rad for the 5 MW from FAST linearised
-with a frozen wake; our equilibrium-wake BEM gives smaller magnitudes (about 0.5–0.7 times), so
-the designed gains are larger than the published ones by design, matched to our rotor model.
+Reference: Jonkman et al. (2009), NREL/TP-500-38060, §7.4: the NREL 5 MW gains from FAST
+linearised with a frozen wake, PC_KP = 0.01882681 s and PC_KI = 0.008068634 at 0° pitch,
+scheduled by 1/(1 + θ/θ_K) with θ_K = 6.302336° (DISCON PC_KK = 0.1099965 rad).
 """
+
+import math
 
 import numpy as np
 import pytest
@@ -25,6 +27,18 @@ def test_gain_numerators_follow_the_second_order_design():
 def test_positive_sensitivity_is_rejected():
     with pytest.raises(ValueError, match="not negative"):
         design_pitch_gains([12.0, 14.0], [0.05, 0.15], [1e6, -4e7], 4.0e7, 1.26, 97.0, 0.6, 0.7)
+
+
+@pytest.mark.parametrize("pitch_deg", [2.0, 4.0, 8.0, 15.0, 20.0])
+def test_5mw_gains_follow_jonkmans_schedule(pitch_deg):
+    # the frozen-wake design reproduces the published gains (seen: −14 … +3 %); the equilibrium
+    # sensitivity of the steady tables gave 2.6× the published K_P at 2° and a limit cycle near rated
+    design = pitch_design(load_turbine("nrel_5mw"))
+    pitch = math.radians(pitch_deg)
+    sensitivity = np.interp(pitch, design.pitch, design.sensitivity)
+    schedule = 1.0 / (1.0 + pitch / math.radians(6.302336))
+    assert design.proportional_numerator / -sensitivity == pytest.approx(0.01882681 * schedule, rel=0.2)
+    assert design.integral_numerator / -sensitivity == pytest.approx(0.008068634 * schedule, rel=0.2)
 
 
 @pytest.mark.parametrize("turbine", ["nrel_5mw", "windpact_1.5mw"])

@@ -11,26 +11,37 @@ from dlcrunner.io.templates import load_turbine
 
 @pytest.fixture(scope="module")
 def law_5mw():
-    return torque_law_from_control(load_turbine("nrel_5mw").control)
+    turbine = load_turbine("nrel_5mw")
+    return torque_law_from_control(turbine.control, turbine.pitch_reference_speed)
 
 
 def test_law_is_continuous_across_regions(law_5mw):
     law = law_5mw
-    for boundary in (law.region15_speed, law.region2_speed, law.transition_speed):
+    for boundary in (law.region15_speed, law.region2_speed, law.transition_speed, law.rated_speed):
         below = torque_demand(boundary * (1 - 1e-9), 0.0, law)
         above = torque_demand(boundary * (1 + 1e-9), 0.0, law)
         assert above == pytest.approx(below, rel=1e-6, abs=1e-6 * law.rated_torque)
 
 
-def test_region25_line_reaches_rated_torque_at_rated_speed(law_5mw):
+def test_region25_line_reaches_region3_power_at_rated_speed(law_5mw):
+    # DISCON: the line ends at VS_RtPwr/VS_RtGnSp = 5296610 W / 121.6805 rad/s, not at the rated
+    # torque VS_RtPwr/PC_RefSpd (that step of 1 % at rated speed was a relay in the speed loop)
     law = law_5mw
-    assert torque_demand(law.rated_speed * (1 - 1e-12), 0.0, law) == pytest.approx(law.rated_torque, rel=1e-6)
+    assert torque_demand(law.rated_speed * (1 - 1e-12), 0.0, law) == pytest.approx(5296610.0 / 121.6805, rel=1e-5)
+
+
+def test_constant_torque_region3_line_ends_at_rated_torque():
+    control = load_turbine("windpact_1.5mw").control
+    law = torque_law_from_control(control, 1.01 * control.rated_generator_speed * math.pi / 30.0)
+    assert torque_demand(law.rated_speed * (1 - 1e-12), 0.0, law) == pytest.approx(law.rated_torque, rel=1e-9)
+    assert torque_demand(law.rated_speed * (1 + 1e-12), 0.0, law) == pytest.approx(law.rated_torque, rel=1e-9)
 
 
 def test_jonkman_5mw_region25_constants(law_5mw):
     # Jonkman et al. 2009 (DISCON): VS_SySp = VS_RtGnSp/(1 + 0.01 VS_SlPc) = 121.6805/1.1 rad/s
     assert law_5mw.synchronous_speed == pytest.approx(121.6805 / 1.1, rel=1e-5)
-    assert law_5mw.region25_slope == pytest.approx(43093.55 / (121.6805 - 121.6805 / 1.1), rel=1e-4)
+    # VS_Slope25 = (VS_RtPwr/VS_RtGnSp)/(VS_RtGnSp − VS_SySp)
+    assert law_5mw.region25_slope == pytest.approx((5296610.0 / 121.6805) / (121.6805 - 121.6805 / 1.1), rel=1e-5)
 
 
 def test_region2_is_k_omega_squared(law_5mw):
