@@ -63,7 +63,7 @@ CHANNELS: tuple[Channel, ...] = (
     Channel(
         "power_electric",
         "kW",
-        "electrical power the turbine delivers to the grid (DFIG: stator plus rotor power)",
+        "electrical power the turbine delivers to the grid (DFIG: stator plus rotor power less other losses)",
         1e-3,
         "GenPwr",
         "kW",

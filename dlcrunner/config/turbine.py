@@ -218,7 +218,11 @@ class Generator:
     rated_power: float = parameter("W", "rated electrical power", minimum=0, exclusive_minimum=True)
     apparent_power: float = parameter("VA", "generator apparent-power base S_base", minimum=0, exclusive_minimum=True)
     efficiency: float = parameter(
-        "-", "generator efficiency (torque_lag: P = efficiency T ω)", minimum=0, maximum=1, exclusive_minimum=True
+        "-",
+        "generator efficiency, shaft to grid: P = efficiency T ω (dfig: its copper losses and the rest together)",
+        minimum=0,
+        maximum=1,
+        exclusive_minimum=True,
     )
     pole_pairs: int = parameter("-", "number of pole pairs", minimum=1)
     rated_voltage: float = parameter("V", "rated stator line-line rms voltage", minimum=0, exclusive_minimum=True)

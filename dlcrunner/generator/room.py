@@ -93,7 +93,8 @@ def generator_torque_of(state):
 def electrical_power(state, generator_speed, generator):
     """Electrical power [W] the turbine delivers to the grid at the start of the step.
 
-    Torque lag: ``η T ω_g``. DFIG: stator plus rotor power, the rotor's through the ideal converter.
+    Torque lag: ``η T ω_g``. DFIG: stator plus rotor power, the rotor's through the ideal converter,
+    less the losses other than copper (:func:`other_losses`).
 
     Parameters
     ----------
@@ -105,8 +106,36 @@ def electrical_power(state, generator_speed, generator):
         Parameters [SI].
     """
     if generator.kind == DFIG:
-        return state[STATOR_POWER] + state[ROTOR_POWER]
+        return state[STATOR_POWER] + state[ROTOR_POWER] - other_losses(state, generator_speed, generator)
     return torque_lag_power(state[GENERATOR_TORQUE], generator_speed, generator)
+
+
+@njit(cache=True, inline="always")
+def other_losses(state, generator_speed, generator):
+    """The DFIG's losses besides its copper losses [W]: iron, friction and converter, lumped.
+
+    Parameters
+    ----------
+    state : numpy.ndarray
+        Generator state (torque and copper losses) [SI].
+    generator_speed : float
+        Generator speed [rad/s].
+    generator : GeneratorModel
+        Parameters (``efficiency`` η) [SI].
+
+    Notes
+    -----
+    ``P_o = max((1 − η) T_em ω_g − P_cu, 0)``: the template's efficiency η is the whole
+    generator's, shaft to grid, as the torque lag applies it (``P = η T ω_g``); the machine model
+    resolves its copper losses ``P_cu`` itself and ``P_o`` is the rest. In steady state
+    ``P_s + P_r = T_em ω_g − P_cu`` (ideal converter), so the delivered ``P_s + P_r − P_o`` is
+    ``η T_em ω_g``, the torque lag's power, wherever the copper losses stay below the total
+    (everywhere above a few per cent of rated power). OpenFAST's ServoDyn applies ``GenEff`` the
+    same way, to the generator's mechanical power, which is where the template's 94.4 % of the
+    NREL 5 MW comes from (Jonkman et al. 2009, NREL/TP-500-38060, Table 1-1: 5 MW electrical
+    for 5.297 MW mechanical).
+    """
+    return max((1.0 - generator.efficiency) * state[GENERATOR_TORQUE] * generator_speed - state[COPPER_LOSS], 0.0)
 
 
 @njit(cache=True, inline="always")

@@ -28,10 +28,17 @@ def run():
     return turbine, simulate(turbine, case)
 
 
-def test_power_to_the_grid_is_stator_plus_rotor_power(run):
-    _, result = run
+def other_losses(turbine, c):
+    """The losses besides copper [kW]: (1 − η) T ω_g − P_cu, not below zero (generator.room.other_losses)."""
+    mechanical = c["gen_torque"] * c["generator_speed"] * np.pi / 30.0  # [kW]
+    return np.maximum((1.0 - turbine.generator.efficiency) * mechanical - c["copper_loss"], 0.0)
+
+
+def test_power_to_the_grid_is_stator_plus_rotor_power_less_the_other_losses(run):
+    turbine, result = run
     c = result.channels
-    np.testing.assert_allclose(c["power_electric"], c["stator_power"] + c["rotor_power"], rtol=1e-12)
+    expected = c["stator_power"] + c["rotor_power"] - other_losses(turbine, c)
+    np.testing.assert_allclose(c["power_electric"], expected, rtol=1e-12)
     # the rotor delivers about −s P_s: it takes power below synchronous speed, gives it above
     slip = c["slip"]
     assert slip.min() < 0 < slip.max()  # 9 m/s in turbulence crosses synchronous speed
@@ -46,8 +53,8 @@ def test_slip_follows_generator_speed_and_grid_frequency(run):
     np.testing.assert_allclose(c["slip"], 1.0 - c["generator_speed"] / synchronous, rtol=1e-9, atol=1e-12)
 
 
-def test_energy_balance_closes_with_the_copper_losses(run):
-    """Aero work = electrical energy + copper losses + shaft damping + Δ(kinetic + strain) energy."""
+def test_energy_balance_closes_with_the_copper_and_other_losses(run):
+    """Aero work = electrical energy + copper and other losses + shaft damping + Δ(kinetic + strain) energy."""
     turbine, result = run
     c = result.channels
     model = build_drivetrain("2dof", drivetrain_parameters(turbine))
@@ -56,10 +63,11 @@ def test_energy_balance_closes_with_the_copper_losses(run):
     aero_work = np.trapezoid(c["aero_power"] * 1e3, t)
     electrical = np.trapezoid(c["power_electric"] * 1e3, t)
     copper = np.trapezoid(c["copper_loss"] * 1e3, t)
+    other = np.trapezoid(other_losses(turbine, c) * 1e3, t)
     dissipation = np.trapezoid(np.einsum("ni,ij,nj->n", x, model.dissipation_matrix, x), t)
     stored = model.total_energy(x[-1]) - model.total_energy(x[0])
-    residual = aero_work - (electrical + copper + dissipation + stored)
-    assert copper > 5e-3 * aero_work  # the losses are really in the balance
+    residual = aero_work - (electrical + copper + other + dissipation + stored)
+    assert copper > 5e-3 * aero_work and other > 5e-3 * aero_work  # the losses are really in the balance
     assert abs(residual) < 2e-4 * aero_work, residual / aero_work
 
 

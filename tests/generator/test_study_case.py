@@ -3,9 +3,9 @@
 7.5 m/s, 10 % turbulence, an 8 % generation loss at 60 s, baseline against inertial response, each
 drivetrain model, on identical wind (``dlc_tables/study.csv``, one seed). With the default
 converter (current loops at the torque lag's 1/τ_c) the two generator models give the same loads;
-the frequency support differs by the generators' marginal efficiency (the lag's constant η
-against the DFIG's copper losses), and where the rotor current limit binds the DFIG clips the
-support torque, which the lag cannot.
+the DFIG's copper and other losses add up to the lag's efficiency η (``generator.room.other_losses``),
+so its marginal efficiency is η too and the frequency support is the same; where the rotor
+current limit binds the DFIG clips the support torque, which the lag cannot.
 """
 
 import math
@@ -57,7 +57,8 @@ def test_dfig_matches_the_torque_lag_and_the_support_scales_with_marginal_effici
     speed = point["rotor_speed_rpm"] * math.pi / 30 * turbine.drivetrain.gear_ratio
     torque = inertial_dfig["gen_torque"][0] * 1e3
     ratio = marginal_efficiency(turbine, torque, speed) / turbine.generator.efficiency
-    assert 1.01 < ratio < 1.05  # the DFIG's copper losses are below the lag's lumped 5 %
+    # copper and other losses together are the lag's (1 − η) (before: 1.01–1.05, copper alone)
+    assert ratio == pytest.approx(1.0, abs=1e-3)
     assert lift_dfig / lift_lag == pytest.approx(ratio, abs=0.01)
 
 
