@@ -12,7 +12,7 @@ up, rotating about the downwind shaft axis): the wind room's field at the elemen
 potential-flow tower shadow (:mod:`.tower_shadow`), shaft tilt and precone, the tower top's
 fore-aft and side-to-side velocities and the blade's own modal velocities (so aerodynamic
 damping arises by itself), then the induced velocities carried as states
-(:mod:`.unsteady_bem`) and Øye's dynamic stall (:mod:`.dynamic_stall`, selectable).
+(:mod:`.unsteady_bem`, ``aero.dynamic_inflow``) and Øye's dynamic stall (:mod:`.dynamic_stall`, both selectable).
 
 Frames and signs: the shaft axis ``n_s`` points downwind, tilted nose-up by ``−shaft_tilt``; a
 blade's tangential unit vector ``t_b`` points in the direction of rotation. Normal force ``p_n``
@@ -97,9 +97,11 @@ ELEMENT_STATE_SIZE = 7
 # rows of the step's work array (rotor_scratch_shape), one column per blade element (blade-major):
 # the inflow and load quantities handed from one pass over the elements to the next
 (S_NORMAL, S_WIND_NORMAL, S_VN, S_VT, S_SIN, S_COS, S_SPEED_SQUARED, S_SPEED, S_POSITION, S_LIFT, S_PN,
- S_PT, S_QS_A, S_QS_T, S_BLADE_SIN, S_BLADE_COS) = range(16)  # fmt: skip
+ S_PT, S_QS_A, S_QS_T, S_BLADE_SIN, S_BLADE_COS, S_LOSS) = range(17)  # fmt: skip
 # (S_BLADE_SIN and S_BLADE_COS hold sin ψ_b, cos ψ_b of each blade in the first n_blades columns)
-SCRATCH_ROWS = 16
+SCRATCH_ROWS = 17
+QUASI_STEADY_RELAXATION = 0.5
+"""``aero.dynamic_inflow = none``: the share of ``F (W_qs − W)`` taken per step [-] (see :func:`_induction_pass`)."""
 # columns of the polar table
 POLAR_LIFT, POLAR_DRAG, POLAR_INVISCID, POLAR_SEPARATED, POLAR_SEPARATION = range(5)
 
@@ -119,6 +121,7 @@ class BladeRotor(NamedTuple):
     alpha_step: float  # [rad]
     polar: np.ndarray  # [-] (n_element, n_alpha, 5): POLAR_LIFT, _DRAG, _INVISCID, _SEPARATED, _SEPARATION
     dynamic_stall: bool  # [-] Øye's separation lag on (else static polars)
+    dynamic_inflow: bool  # [-] Øye's dynamic inflow on (else the quasi-steady induction of each step)
     hub_radius: float  # [m]
     tip_radius: float  # [m]
     air_density: float  # [kg/m^3]
@@ -198,6 +201,7 @@ def blade_rotor(turbine, flap_shape=None, edge_shape=None) -> BladeRotor:
             np.stack([tables.lift, tables.drag, tables.inviscid, tables.separated, tables.separation], axis=-1)
         ),
         dynamic_stall=turbine.aero.dynamic_stall == "oye",
+        dynamic_inflow=turbine.aero.dynamic_inflow == "oye",
         hub_radius=float(rotor.hub_radius),
         tip_radius=float(rotor.tip_radius),
         air_density=float(turbine.wind.air_density),
@@ -468,11 +472,23 @@ def _quasi_steady_pass(rotor, state, scratch):
             active = rotor.active[i]
             scratch[S_QS_A, e] = qs_a * active
             scratch[S_QS_T, e] = qs_t * active
+            scratch[S_LOSS, e] = loss
 
 
 @njit(cache=True, inline="always")
 def _induction_pass(rotor, state, wind, dt, scratch):
-    """Øye's filter of every element's induced velocities over ``dt``; the rotor-mean induction."""
+    """Øye's filter of every element's induced velocities over ``dt``; the rotor-mean induction.
+
+    Notes
+    -----
+    With ``aero.dynamic_inflow = none`` the filter is replaced by one relaxed fixed-point step
+    of the BEM per time step, ``W ← W + r F (W_qs − W)`` with ``r`` = :data:`QUASI_STEADY_RELAXATION`
+    and Prandtl's factor F: its fixed point is the quasi-steady induction (the steady BEM's, the
+    same as Øye's), reached within a few steps where F ≈ 1. The plain iteration ``W ← W_qs``
+    diverges in an alternating cycle at the tip, where ``∂W_qs/∂W ∝ 1/F``; the factor F keeps
+    the step stable there (the tip element, which carries almost no load, then follows in about
+    ``Δt/(r F)``).
+    """
     n = rotor.radius.shape[0]
     tau1 = inflow_time_constant(rotor.tip_radius, wind.mean_speed, state[MEAN_INDUCTION])
     decay1 = decay(dt / tau1)
@@ -484,13 +500,21 @@ def _induction_pass(rotor, state, wind, dt, scratch):
             e = b * n + i
             k = _element_index(rotor, b, i)
             qs_a, qs_t = scratch[S_QS_A, e], scratch[S_QS_T, e]
-            decay2 = decay(step_over_tau1 * rotor.inverse_tau_ratio[i])
-            induced_a, state[k + WIA] = dynamic_inflow_step_of(
-                state[k + WA], state[k + WIA], state[k + QSA], qs_a, rate_weight, decay1, decay2
-            )
-            state[k + WT], state[k + WIT] = dynamic_inflow_step_of(
-                state[k + WT], state[k + WIT], state[k + QST], qs_t, rate_weight, decay1, decay2
-            )
+            if rotor.dynamic_inflow:
+                decay2 = decay(step_over_tau1 * rotor.inverse_tau_ratio[i])
+                induced_a, state[k + WIA] = dynamic_inflow_step_of(
+                    state[k + WA], state[k + WIA], state[k + QSA], qs_a, rate_weight, decay1, decay2
+                )
+                state[k + WT], state[k + WIT] = dynamic_inflow_step_of(
+                    state[k + WT], state[k + WIT], state[k + QST], qs_t, rate_weight, decay1, decay2
+                )
+            else:
+                # quasi-steady: one relaxed fixed-point step of F W = F W_qs (stable where F -> 0 at the tip)
+                relaxation = QUASI_STEADY_RELAXATION * scratch[S_LOSS, e]
+                induced_a = state[k + WA] + relaxation * (qs_a - state[k + WA])
+                state[k + WT] += relaxation * (qs_t - state[k + WT])
+                state[k + WIA] = induced_a
+                state[k + WIT] = state[k + WT]
             state[k + WA] = induced_a
             state[k + QSA] = qs_a
             state[k + QST] = qs_t

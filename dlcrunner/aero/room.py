@@ -46,6 +46,7 @@ __all__ = [
     "AeroModel",
     "aero_scratch_shape",
     "aero_initial_state",
+    "aim_azimuth",
     "aero_model",
     "azimuth_of",
     "step_aero",
@@ -65,6 +66,7 @@ class AeroModel(NamedTuple):
     table: RotorModel  # quasi-steady tables (also used by the controller design)
     blades: BladeRotor  # per-blade elements
     n_loads: int  # [-] length of the loads array
+    initial_azimuth: float  # [rad] azimuth of blade 1 at t = 0 (rotor.initial_azimuth)
 
 
 def aero_model(turbine, case=None, time_step=None, flap_shape=None, edge_shape=None) -> AeroModel:
@@ -87,14 +89,45 @@ def aero_model(turbine, case=None, time_step=None, flap_shape=None, edge_shape=N
         table=rotor_model(turbine),
         blades=blades,
         n_loads=rotor_load_size(blades.n_blades),
+        initial_azimuth=math.radians(turbine.rotor.initial_azimuth) % (2.0 * math.pi),
     )
 
 
-def aero_initial_state(aero: AeroModel, turbine, wind_speed: float, rotor_speed: float, pitch: float) -> np.ndarray:
-    """Initial rotor state: azimuth 0 (blade 1 up) and the steady induction at the operating point [SI]."""
+def aero_initial_state(
+    aero: AeroModel, turbine, wind_speed: float, rotor_speed: float, pitch: float, settle_time: float = 0.0
+) -> np.ndarray:
+    """Initial rotor state: the azimuth and the steady induction at the operating point [SI].
+
+    Parameters
+    ----------
+    aero : AeroModel
+        The rotor room [-].
+    turbine : Turbine
+        Validated turbine [-].
+    wind_speed, rotor_speed, pitch : float
+        Operating point [m/s], [rad/s], [rad].
+    settle_time : float
+        Settling before ``t = 0`` [s]: the azimuth starts ``Ω T_settle`` behind
+        ``aero.initial_azimuth`` so that the settling ends close to it (:func:`aim_azimuth`
+        corrects it halfway for the settling's speed changes).
+    """
     if aero.model == ROTOR_TABLE:
-        return np.zeros(blade_rotor_state_size(aero.blades))
-    return blade_rotor_initial_state(aero.blades, turbine, wind_speed, rotor_speed, pitch)
+        state = np.zeros(blade_rotor_state_size(aero.blades))
+    else:
+        state = blade_rotor_initial_state(aero.blades, turbine, wind_speed, rotor_speed, pitch)
+    state[AZIMUTH] = (aero.initial_azimuth - rotor_speed * settle_time) % (2.0 * math.pi)
+    return state
+
+
+@njit(cache=True, inline="always")
+def aim_azimuth(state, aero, rotor_speed, remaining):
+    """Set the azimuth so that ``remaining`` [s] at ``rotor_speed`` [rad/s] end at the initial azimuth.
+
+    Called halfway through the settling: the jump (the settling's speed change so far, a degree or
+    less) has the second half to die out, and ``t = 0`` finds blade 1 at ``aero.initial_azimuth``
+    to within the speed change of that half (seen: below 0.05°).
+    """
+    state[AZIMUTH] = (aero.initial_azimuth - rotor_speed * remaining) % (2.0 * math.pi)
 
 
 def aero_scratch_shape(aero: AeroModel) -> tuple[int, int]:

@@ -72,6 +72,10 @@ class Rotor:
         "m", "hub centre upwind of the tower axis (ElastoDyn -OverHang; omit: no tower shadow)", default=None,
         minimum=0, exclusive_minimum=True,
     )  # fmt: skip
+    initial_azimuth: float = parameter(
+        "deg", "azimuth of blade 1 at t = 0, in the direction of rotation from up (the settling ends there)",
+        default=0.0, minimum=0, maximum=360,
+    )  # fmt: skip
 
     def validate(self):
         if self.hub_radius >= self.tip_radius:
@@ -465,6 +469,10 @@ class Aero:
     dynamic_stall: str = parameter(
         "-", "dynamic stall model: oye (separation lag) or none (static polars)", default="oye",
         choices=("oye", "none"),
+    )  # fmt: skip
+    dynamic_inflow: str = parameter(
+        "-", "dynamic inflow model: oye (Øye's two time constants) or none (quasi-steady BEM induction)",
+        default="oye", choices=("oye", "none"),
     )  # fmt: skip
     tower_shadow: bool = parameter(
         "-", "potential-flow tower shadow upwind of the tower (needs rotor.overhang and the tower diameters)",

@@ -45,7 +45,7 @@ from numba import njit
 
 from dlcrunner import status
 from dlcrunner.aero.blade_rotor import LOAD_LATERAL, LOAD_THRUST, LOAD_TILT, LOAD_TORQUE, SCRATCH_ROWS
-from dlcrunner.aero.room import azimuth_of, step_aero, step_azimuth, write_aero_channels
+from dlcrunner.aero.room import aim_azimuth, azimuth_of, step_aero, step_azimuth, write_aero_channels
 from dlcrunner.control.room import advance_control, control_status, pitch_of, step_control, write_control_channels
 from dlcrunner.drivetrain.room import (
     collective_edge_of,
@@ -225,6 +225,8 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
         for k in range(n_instances):
             x = drivetrain_state[k]
             rotor_speed = rotor_speed_of(x, drivetrain)
+            if n == 0 and settings.settle_steps > 0:  # the settling ends at the initial azimuth
+                aim_azimuth(rotor_state[k], rotor, rotor_speed, 0.0)
             generator_speed = generator_speed_of(x, drivetrain)
             pitch = pitch_of(control_state[k])
             azimuth = azimuth_of(rotor_state[k])

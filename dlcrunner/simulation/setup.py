@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from dlcrunner.aero.blade_rotor import LOAD_LATERAL, LOAD_THRUST, LOAD_TILT
-from dlcrunner.aero.room import ROTOR_BEM, aero_initial_state, aero_model, aero_scratch_shape, step_aero
+from dlcrunner.aero.room import ROTOR_BEM, aero_initial_state, aero_model, aero_scratch_shape, azimuth_of, step_aero
 from dlcrunner.config import SimulationCase, Turbine
 from dlcrunner.control.frequency_support import inertia_constant
 from dlcrunner.control.operating_curve import OperatingPoint, steady_point
@@ -97,11 +97,14 @@ def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
         plant=plant,
     )
 
-    rotor_state = aero_initial_state(rotor, turbine, case.wind_speed, point.rotor_speed, point.pitch)
+    settle = turbine.solver.settle_time if rotor.model == ROTOR_BEM else 0.0  # the table rotor starts in equilibrium
+    rotor_state = aero_initial_state(rotor, turbine, case.wind_speed, point.rotor_speed, point.pitch, settle)
     loads = initial_rotor_loads(rotor, rotor_state, wind, point, dt)
     thrust = loads[LOAD_THRUST] if rotor.model == ROTOR_BEM else point.thrust
-    blade_state = blade_initial_state(blades, loads, 0.0, point.rotor_speed)
-    edge_deflection = 0.0 if edge is None else collective_edge_force(loads, 0.0, blades) / edge.stiffness
+    blade_state = blade_initial_state(blades, loads, azimuth_of(rotor_state), point.rotor_speed)
+    edge_deflection = (
+        0.0 if edge is None else collective_edge_force(loads, azimuth_of(rotor_state), blades) / edge.stiffness
+    )
     x0 = drivetrain_initial_state(linear_drivetrain, point.rotor_speed, point.aero_torque, drivetrain, edge_deflection)
     instances = plant.n_instances
     roll = turbine.drivetrain.gear_ratio * point.generator_torque
@@ -117,7 +120,6 @@ def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
         grid=grid_initial_state(grid),
         blades=stack_instances(blade_state, instances),
     )
-    settle = turbine.solver.settle_time if rotor.model == ROTOR_BEM else 0.0  # the table rotor starts in equilibrium
     settings = LoopSettings(
         time_step=dt,
         n_steps=n_steps,
