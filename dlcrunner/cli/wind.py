@@ -59,7 +59,10 @@ def wind(turbine, overrides, wind_speed, ti, seed, model, duration, grid_text, f
         grid = box_grid(rotor.tip_radius, case.duration, case.wind_speed, nx=counts[0], ny=counts[1], nz=counts[2])
         sigma = turbulence_sigma(model_turbine, case)
         start = time.perf_counter()
-        box = generate_box(model, grid, case.wind_speed, sigma, case.seed, rotor.hub_height, user_cache_folder())
+        box = generate_box(
+            model, grid, case.wind_speed, sigma, case.seed, rotor.hub_height, user_cache_folder(),
+            kaimal_scaling=model_turbine.wind.kaimal_scaling,
+        )  # fmt: skip
         elapsed = time.perf_counter() - start
     except ValueError as error:
         raise InputError("command line", "--grid", str(error)) from error

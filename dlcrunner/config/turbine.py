@@ -26,6 +26,7 @@ from dlcrunner.config.support import (
 from dlcrunner.generator.names import DEFAULT_GENERATOR, GENERATOR_NAMES
 from dlcrunner.grid.presets import CUSTOM, GRID_PRESETS, PRIME_MOVERS
 from dlcrunner.wind.inflow import WIND_MODEL_SUMMARIES
+from dlcrunner.wind.kaimal_box import KAIMAL_SCALINGS
 
 __all__ = [  # the sections of the template, wherever their records live
     "DEFAULT_WOHLER_EXPONENTS", "WIND_CLASS_NAMES", "Aero", "AirfoilTable", "Analysis", "Blade", "Control",
@@ -376,6 +377,11 @@ class Wind:
     box: str | None = parameter(
         "-", "turbulence box file to replay instead (HAWC2 .bin set: its box.json or folder; TurbSim .bts)",
         default=None,
+    )  # fmt: skip
+    kaimal_scaling: str = parameter(
+        "-", "Kaimal box amplitudes: spectrum (IEC's spectrum at every frequency above 1/T, as TurbSim) or variance "
+        "(the bins normalised to σ², which folds in the variance below 1/T)", default=KAIMAL_SCALINGS[0],
+        choices=KAIMAL_SCALINGS,
     )  # fmt: skip
 
 

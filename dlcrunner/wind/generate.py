@@ -65,10 +65,13 @@ def _model_parameters(model: str, hub_height: float):
     raise ValueError(f"unknown box model {model!r}; allowed: 'mann', 'kaimal'")
 
 
-def box_key_fields(model: str, grid: BoxGrid, wind_speed: float, sigma: float, seed: int, hub_height: float) -> dict:
-    """Everything a box depends on."""
+def box_key_fields(
+    model: str, grid: BoxGrid, wind_speed: float, sigma: float, seed: int, hub_height: float,
+    kaimal_scaling: str = "spectrum",
+) -> dict:  # fmt: skip
+    """Everything a box depends on (a Kaimal box's scaling too; Mann keys are unchanged by it)."""
     parameters = _model_parameters(model, hub_height)
-    return {
+    fields = {
         "model": model,
         "version": BOX_VERSION,
         "grid": grid._asdict(),
@@ -77,6 +80,9 @@ def box_key_fields(model: str, grid: BoxGrid, wind_speed: float, sigma: float, s
         "seed": int(seed),
         "parameters": parameters._asdict(),
     }
+    if model == "kaimal":
+        fields["kaimal_scaling"] = kaimal_scaling
+    return fields
 
 
 def box_key(fields: dict) -> str:
@@ -112,6 +118,7 @@ def generate_box(
     seed: int,
     hub_height: float,
     stencil_folder: Path | None = None,
+    kaimal_scaling: str = "spectrum",
 ) -> TurbulenceBox:
     """Generate the box of a key (no box cache; the Mann stencil is cached).
 
@@ -129,6 +136,8 @@ def generate_box(
         Sets Λ1 and so the model's length scales [m].
     stencil_folder : Path, optional
         Where Mann stencils are kept on disk [-].
+    kaimal_scaling : str
+        A Kaimal box's amplitudes, ``wind.kaimal_scaling`` (:func:`dlcrunner.wind.kaimal_box.kaimal_box`) [-].
     """
     parameters = _model_parameters(model, hub_height)
     if model == "mann":
@@ -137,7 +146,7 @@ def generate_box(
         return mann_box(cached_stencil(parameters, grid, stencil_folder), sigma, seed, wind_speed)
     from dlcrunner.wind.kaimal_box import kaimal_box
 
-    return kaimal_box(grid, parameters, wind_speed, sigma, seed)
+    return kaimal_box(grid, parameters, wind_speed, sigma, seed, kaimal_scaling)
 
 
 def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None) -> TurbulenceBox:
@@ -148,12 +157,15 @@ def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None
     grid = box_grid(turbine.rotor.tip_radius, case.duration, case.wind_speed)
     sigma = turbulence_sigma(turbine, case)
     hub_height = turbine.rotor.hub_height
-    fields = box_key_fields(model, grid, case.wind_speed, sigma, case.seed, hub_height)
+    scaling = turbine.wind.kaimal_scaling
+    fields = box_key_fields(model, grid, case.wind_speed, sigma, case.seed, hub_height, scaling)
     key = box_key(fields)
     folder = Path(cache_dir) if cache_dir else _CACHE_FOLDER.get()
+    make = functools.partial(
+        generate_box, model, grid, case.wind_speed, sigma, case.seed, hub_height, folder, kaimal_scaling=scaling
+    )
     if folder is None:
-        return generate_box(model, grid, case.wind_speed, sigma, case.seed, hub_height)
-    make = functools.partial(generate_box, model, grid, case.wind_speed, sigma, case.seed, hub_height, folder)
+        return make()
     keep = functools.partial(write_box_entry, fields=fields)
     return _read_or_make(folder, BOX_FOLDER, key, read_box_entry, make, keep)
 

@@ -16,9 +16,13 @@ L_c = 8.1 Λ1 (Eq. (C.4)). The standard gives it for u; the same coherence is us
 Veers method: for each frequency f_m = m/T (m = 1 .. n_x/2 − 1; T the box period) the coherence
 matrix of the n_y n_z grid points is factored, Coh = H Hᵀ (Cholesky), and the point amplitudes
 are X(f_m) = A_k(f_m) H e^{iφ} with independent uniform phases φ per point and the deterministic
-amplitude A_k = σ_k √(2 S_k Δf / Σ S_k Δf) (the bin variances normalised to σ_k², as
-:func:`dlcrunner.wind.turbulence.hub_point_wind_speed`); ``irfft`` along time gives the
-time-ordered box (plane i at t = i T/n_x). The mean (f = 0) and Nyquist bins are zero.
+amplitude A_k = σ_k √(2 S_k(f_m) Δf), Δf = 1/T (``scaling = "spectrum"``, the default, TurbSim's
+choice: the box's spectrum is IEC's at every frequency it holds, and its variance is the part of
+σ_k² above 1/T), or A_k = σ_k √(2 S_k Δf / Σ S_k Δf) (``"variance"``: the bin variances
+normalised to σ_k², as :func:`dlcrunner.wind.turbulence.hub_point_wind_speed`, which folds the
+variance below 1/T into the box's bins, about 1.2 × IEC in every band for a 600 s box at 10 m/s);
+``irfft`` along time gives the time-ordered box (plane i at t = i T/n_x). The mean (f = 0) and
+Nyquist bins are zero.
 Cost: one n_p × n_p Cholesky per frequency (n_p = n_y n_z), about 20 s for 2048 × 32 × 32 on
 one core; Mann boxes (FFT, stencil reused) take a fraction of a second.
 
@@ -43,7 +47,17 @@ from dlcrunner.wind.turbulence import (
     turbulence_length_scale,
 )
 
-__all__ = ["KaimalParameters", "iec_coherence", "kaimal_box", "kaimal_component_spectrum", "kaimal_parameters"]
+__all__ = [
+    "KAIMAL_SCALINGS",
+    "KaimalParameters",
+    "iec_coherence",
+    "kaimal_box",
+    "kaimal_component_spectrum",
+    "kaimal_parameters",
+]
+
+KAIMAL_SCALINGS = ("spectrum", "variance")
+"""How a Kaimal box's bin amplitudes are scaled (``wind.kaimal_scaling``; module notes) [-]."""
 
 SIGMA_RATIOS = (1.0, 0.8, 0.5)
 """σ_k / σ_1 of u, v, w, IEC 61400-1:2019 Table C.1 [-]."""
@@ -96,7 +110,7 @@ def iec_coherence(distance, frequency, wind_speed: float, coherence_scale: float
 
 
 def kaimal_box(
-    grid: BoxGrid, parameters: KaimalParameters, wind_speed: float, sigma: float, seed: int
+    grid: BoxGrid, parameters: KaimalParameters, wind_speed: float, sigma: float, seed: int, scaling: str = "spectrum"
 ) -> TurbulenceBox:
     """One seeded IEC Kaimal box on ``grid`` (module notes).
 
@@ -112,7 +126,11 @@ def kaimal_box(
         σ_1 [m/s].
     seed : int
         Seed of the phases, ``numpy.random.PCG64(seed)`` (point, then component, per frequency) [-].
+    scaling : str
+        ``"spectrum"`` (IEC's S_k(f) Δf in every bin) or ``"variance"`` (bins normalised to σ_k²) [-].
     """
+    if scaling not in KAIMAL_SCALINGS:
+        raise ValueError(f"unknown Kaimal scaling {scaling!r}; allowed: {', '.join(map(repr, KAIMAL_SCALINGS))}")
     check_memory(grid)
     n_time = grid.nx
     time_step = grid.dx / wind_speed
@@ -125,8 +143,9 @@ def kaimal_box(
 
     amplitudes = []
     for ratio, length_scale in zip(SIGMA_RATIOS, parameters.length_scales, strict=True):
-        variance = kaimal_component_spectrum(frequency, wind_speed, 1.0, length_scale)
-        variance /= variance.sum()
+        variance = kaimal_component_spectrum(frequency, wind_speed, 1.0, length_scale) / period  # S Δf [1]
+        if scaling == "variance":
+            variance /= variance.sum()
         amplitudes.append(ratio * sigma * np.sqrt(2.0 * variance))
     amplitudes = np.array(amplitudes)  # (3, n_frequencies)
 
@@ -153,6 +172,7 @@ def kaimal_box(
             "length_scales": list(parameters.length_scales),
             "coherence_scale": parameters.coherence_scale,
             "sigma_u": sigma,
+            "scaling": scaling,
             "seed": seed,
             "mean_wind_speed": wind_speed,
             "grid": grid._asdict(),

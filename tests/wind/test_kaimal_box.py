@@ -51,13 +51,13 @@ def statistics():
     def banded(values):
         return np.array([values[band].mean() for band in bands])
 
-    kaimal = kaimal_spectrum(frequency, SPEED, SIGMA, HUB)
-    kaimal *= SIGMA**2 / (kaimal.sum() * frequency[0])  # the box's normalisation: bins sum to σ²
+    kaimal = kaimal_spectrum(frequency, SPEED, SIGMA, HUB)  # the box's target in every bin (TurbSim's scaling)
     n = len(SEEDS)
     return {
         "centres": np.sqrt(edges[1:] * edges[:-1]),
         "parameters": parameters,
         "hub": np.array(hub),
+        "held_sigma": math.sqrt(kaimal.sum() * frequency[0]),  # σ of the spectrum above 1/T [m/s]
         "variances": variances / n,
         "point": banded(point / n),
         "kaimal": banded(kaimal),
@@ -72,8 +72,26 @@ def statistics():
     }
 
 
-def test_hub_sigma_over_seeds_meets_the_target(statistics):
-    assert np.mean(statistics["hub"]) == pytest.approx(SIGMA, rel=0.05)
+def test_hub_sigma_over_seeds_is_the_spectrums_above_one_over_t(statistics):
+    # 0.93 σ for 600 s at 10 m/s: the IEC spectrum below 1/T (and above Nyquist) is not in the box
+    assert statistics["held_sigma"] == pytest.approx(0.93, abs=0.01)
+    assert np.mean(statistics["hub"]) == pytest.approx(statistics["held_sigma"], rel=0.05)
+
+
+def test_variance_scaling_meets_sigma_and_lifts_every_band_by_the_same_factor():
+    """``wind.kaimal_scaling = variance``: bins normalised to σ² (the only scaling before)."""
+    parameters = kaimal_parameters(HUB)
+    spectrum = kaimal_box(GRID, parameters, SPEED, SIGMA, 1, "spectrum")
+    variance = kaimal_box(GRID, parameters, SPEED, SIGMA, 1, "variance")
+    # the same phases, every bin scaled by σ² / Σ S Δf: the whole box by one factor
+    factor = np.std(variance.u) / np.std(spectrum.u)
+    step = GRID.dx / SPEED
+    frequency = np.fft.rfftfreq(GRID.nx, step)[1 : GRID.nx // 2]
+    held = kaimal_spectrum(frequency, SPEED, SIGMA, HUB).sum() * frequency[0]
+    assert factor == pytest.approx(SIGMA / math.sqrt(held), rel=1e-4)
+    np.testing.assert_allclose(variance.u, factor * spectrum.u, rtol=1e-3, atol=1e-5)
+    with pytest.raises(ValueError, match="allowed: 'spectrum', 'variance'"):
+        kaimal_box(GRID, parameters, SPEED, SIGMA, 1, "other")
 
 
 def test_component_sigmas_follow_iec_table_c1(statistics):
