@@ -44,6 +44,7 @@ nav:
       - File formats: file-formats.md
       - Input limits: input-limits.md
       - The report: report.md
+      - Control and aero switches: control-and-aero-switches.md
       - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md
   - Reference:

@@ -27,6 +27,7 @@ from dlcrunner.generator.names import DEFAULT_GENERATOR, GENERATOR_NAMES
 from dlcrunner.grid.events import EVENT_KINDS, FREQUENCY_TRACE, STEP
 from dlcrunner.grid.presets import CUSTOM, GRID_PRESETS, PRIME_MOVERS
 from dlcrunner.wind.inflow import WIND_MODEL_SUMMARIES
+from dlcrunner.wind.kaimal_box import KAIMAL_SCALINGS
 
 __all__ = [  # the sections of the template, wherever their records live
     "DEFAULT_WOHLER_EXPONENTS", "WIND_CLASS_NAMES", "Aero", "AirfoilTable", "Analysis", "Blade", "Control",
@@ -72,6 +73,10 @@ class Rotor:
     overhang: float | None = parameter(
         "m", "hub centre upwind of the tower axis (ElastoDyn -OverHang; omit: no tower shadow)", default=None,
         minimum=0, exclusive_minimum=True,
+    )  # fmt: skip
+    initial_azimuth: float = parameter(
+        "deg", "azimuth of blade 1 at t = 0, in the direction of rotation from up (the settling ends there)",
+        default=0.0, minimum=0, maximum=360,
     )  # fmt: skip
 
     def validate(self):
@@ -219,7 +224,11 @@ class Generator:
     rated_power: float = parameter("W", "rated electrical power", minimum=0, exclusive_minimum=True)
     apparent_power: float = parameter("VA", "generator apparent-power base S_base", minimum=0, exclusive_minimum=True)
     efficiency: float = parameter(
-        "-", "generator efficiency (torque_lag: P = efficiency T ω)", minimum=0, maximum=1, exclusive_minimum=True
+        "-",
+        "generator efficiency, shaft to grid: P = efficiency T ω (dfig: its copper losses and the rest together)",
+        minimum=0,
+        maximum=1,
+        exclusive_minimum=True,
     )
     pole_pairs: int = parameter("-", "number of pole pairs", minimum=1)
     rated_voltage: float = parameter("V", "rated stator line-line rms voltage", minimum=0, exclusive_minimum=True)
@@ -370,6 +379,11 @@ class Wind:
         "-", "turbulence box file to replay instead (HAWC2 .bin set: its box.json or folder; TurbSim .bts)",
         default=None,
     )  # fmt: skip
+    kaimal_scaling: str = parameter(
+        "-", "Kaimal box amplitudes: spectrum (IEC's spectrum at every frequency above 1/T, as TurbSim) or variance "
+        "(the bins normalised to σ², which folds in the variance below 1/T)", default=KAIMAL_SCALINGS[0],
+        choices=KAIMAL_SCALINGS,
+    )  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -493,6 +507,10 @@ class Aero:
     dynamic_stall: str = parameter(
         "-", "dynamic stall model: oye (separation lag) or none (static polars)", default="oye",
         choices=("oye", "none"),
+    )  # fmt: skip
+    dynamic_inflow: str = parameter(
+        "-", "dynamic inflow model: oye (Øye's two time constants) or none (quasi-steady BEM induction)",
+        default="oye", choices=("oye", "none"),
     )  # fmt: skip
     tower_shadow: bool = parameter(
         "-", "potential-flow tower shadow upwind of the tower (needs rotor.overhang and the tower diameters)",
