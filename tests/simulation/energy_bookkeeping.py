@@ -51,7 +51,7 @@ THRUST, TILT, LATERAL, ROLL = range(4)
 EDGE = 2
 STEPS = slice(1, -1)  # per-step arrays of the ZOH rooms: steps n = 1 … N − 2
 INTERNAL = ("gravity_edges", "gravity_rotor", "tower_from_blade_inertia", "blades_from_tower_motion",
-            "tower_from_roll", "drivetrain_from_roll", "centrifugal")  # fmt: skip
+            "tower_from_roll", "centrifugal")  # fmt: skip
 """The exchanges inside the turbine: each is work one room receives that no other room's loads account for."""
 
 
@@ -85,6 +85,7 @@ class Ledger:
     kinetic_coupling: float  # Δ cross kinetic energy blades × tower top
     tower_from_roll: float  # the drivetrain's roll reaction on the tower modes
     drivetrain_from_roll: float  # the nacelle's roll acceleration on the drivetrain (d'Alembert, relative speeds)
+    drivetrain_from_roll_gross: float  # Σ |its work per step|: it oscillates, so its net over a run can be small
     roll_kinetic_coupling: float  # Δ kinetic energy of the drivetrain in space beyond its relative one (the roll)
     centrifugal: float  # work of the blades' stiffness changing with the rotor speed
     room_residuals: tuple  # (drivetrain, tower, blades) ΔE − Σ works + D, each [J]
@@ -106,7 +107,8 @@ class Ledger:
     def residual(self, drop=()) -> float:
         """``aero + internal exchanges − (generator + dissipation + ΔE)`` [J], the ``drop`` exchanges left out."""
         exchanges = sum(getattr(self, name) for name in INTERNAL if name not in drop)
-        return self.aero + self.gravity_tower + exchanges - (self.generator + self.dissipation + self.stored)
+        roll = self.drivetrain_from_roll  # always in: its net over a run is small (test: its gross work)
+        return self.aero + self.gravity_tower + roll + exchanges - (self.generator + self.dissipation + self.stored)
 
 
 def recorded_run(inputs):
@@ -315,6 +317,7 @@ def ledger(inputs, output, record) -> Ledger:
         kinetic_coupling=float(coupling[-1] - coupling[1]),
         tower_from_roll=total(t.roll),
         drivetrain_from_roll=total(d.roll),
+        drivetrain_from_roll_gross=total(np.abs(d.roll)),
         roll_kinetic_coupling=float(roll_coupling[-1] - roll_coupling[1]),
         centrifugal=float(b.centrifugal),
         room_residuals=(float(d.residual), float(t.residual), float(b.residual)),

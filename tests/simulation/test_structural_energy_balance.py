@@ -72,6 +72,7 @@ def test_every_room_balances_its_energy_to_rounding(gearbox, run_2dof):
     # the run exercised every exchange: each is far above the rounding, so dropping one fails
     for name in INTERNAL:
         assert abs(book.residual(drop=(name,))) > 1e3 * tolerance, name
+    assert book.drivetrain_from_roll_gross > 1e3 * tolerance  # the nacelle's roll turned the drivetrain
     # the structure really moved and dissipated; the rooms' damping power at the samples, integrated
     # by the trapezoid, is the integrators' exact dissipation to second order in the step
     # (J over 100 s; the tower's is smaller since the rotor sees the top's rotation: more aerodynamic damping)
