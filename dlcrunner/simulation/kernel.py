@@ -292,7 +292,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                     loads,
                     azimuth,
                     (edge_deflection, accelerations[k, 1]),
-                    accelerations[k, 0],
+                    (rotor_speed, accelerations[k, 0]),
                     hub_acceleration,
                     blades,
                 )

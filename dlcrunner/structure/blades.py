@@ -93,6 +93,9 @@ class BladeModel(NamedTuple):
     first_moment: float  # [kg m] S_b = ∫ μ x dx about the root
     axis_moment: float  # [kg m^2] I_xr = ∫ μ x r dx
     gravity_factor: float  # [m/s^2] g cos τ
+    shaft_gravity: float  # [m/s^2] −g sin τ: the weight along the shaft, downwind positive (upwind end up)
+    cone_sin: float  # [-] sin β of the precone β (negative: coned upwind)
+    cone_cos: float  # [-] cos β
     length: float  # [m] blade length, for the deflection bound
 
 
@@ -116,6 +119,9 @@ def _rigid(turbine) -> BladeModel:
         first_moment=float(np.trapezoid(mu * x, x)),
         axis_moment=float(np.trapezoid(mu * x * r, x)),
         gravity_factor=GRAVITY * math.cos(math.radians(-turbine.rotor.shaft_tilt)),
+        shaft_gravity=-GRAVITY * math.sin(math.radians(turbine.rotor.shaft_tilt)),
+        cone_sin=math.sin(math.radians(turbine.rotor.precone)),
+        cone_cos=math.cos(math.radians(turbine.rotor.precone)),
         length=float(length),
     )
 
@@ -324,27 +330,46 @@ def blade_status(state, collective_deflection, blades):
 
 
 @njit(cache=True, inline="always")
-def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor_acceleration, hub_acceleration,
+def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor_motion, hub_acceleration,
                          blades):  # fmt: skip
     """Write the blade root moments [N m] and blade 1's tip deflections [m] into one output ``row``.
 
-    ``collective`` = (q_c [m], q̈_c [m/s^2]) of the drivetrain, ``rotor_acceleration`` [rad/s^2],
-    ``hub_acceleration`` as in :func:`step_blades`.
+    ``collective`` = (q_c [m], q̈_c [m/s^2]) of the drivetrain, ``rotor_motion`` = (Ω [rad/s],
+    Ω̇ [rad/s^2]), ``hub_acceleration`` as in :func:`step_blades`.
+
+    Notes
+    -----
+    The out-of-plane moment at the root (ElastoDyn's ``RootMyc``, coned frame) is the aerodynamic
+    moment less the modal and the hub's d'Alembert terms, plus what the rotation and the weight
+    give a coned blade on a tilted shaft (precone β, tilt τ, flap direction ``n = cos β x_shaft −
+    sin β e_r``):
+
+    * centrifugal ``−Ω² cos β (sin β ∫ μ x r dx + cos β Σ_j q_j ∫ μ r φ_j dx)``: the precone's
+      (positive for a blade coned upwind) and the deflected blade's, which pulls it back;
+    * weight ``∫ μ x dx · g (−sin τ cos β + cos τ sin β cos ψ)``: along the tilted shaft (downwind
+      for an upwind end up) and, through the cone, once per revolution.
     """
     q_c, collective_acceleration = collective
+    rotor_speed, rotor_acceleration = rotor_motion
     fa_acceleration, ss_acceleration = hub_acceleration
     n = blades.n_blades
+    spin = rotor_speed * rotor_speed * blades.cone_cos
     for b in range(3):
         flap = 0.0
         edge = 0.0
         if b < n and blades.root_loads:
             psi = _blade_azimuth(azimuth, b, blades)
             edge_acceleration = state[_index(b, EDGE, ACCELERATION)] + collective_acceleration
+            deflection = (blades.axis_participation[0] * state[_index(b, 0, DISPLACEMENT)]
+                          + blades.axis_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
             flap = (
                 loads[blade_load_index(b, BLADE_FLAP)]
                 - blades.root_participation[0] * state[_index(b, 0, ACCELERATION)]
                 - blades.root_participation[1] * state[_index(b, 1, ACCELERATION)]
                 - blades.first_moment * fa_acceleration
+                - spin * (blades.cone_sin * blades.axis_moment + blades.cone_cos * deflection)
+                + blades.first_moment * (blades.shaft_gravity * blades.cone_cos
+                                         + blades.gravity_factor * blades.cone_sin * math.cos(psi))  # fmt: skip
             )
             edge = (
                 loads[blade_load_index(b, BLADE_EDGE)]

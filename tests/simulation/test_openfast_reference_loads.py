@@ -4,8 +4,7 @@ Steady 8 and 13 m/s, no shear, tower influence (potential flow) on, the mean ove
 120 s run against OpenFAST's statistics over whole revolutions of its settled run. What this model
 gets within the issue's 3 % is held here at 3 %; the tower-top displacement within its 5 % target
 plus the margin measured today (the tower is about 6 % softer than ElastoDyn's fitted modes,
-tests/data/openfast_reference/README.md). Not yet within target, and not asserted: RootMyc1
-(−7.4 %, the precone's centrifugal and the tilted weight's moments are missing), TwrBsMxt
+tests/data/openfast_reference/README.md). Not yet within target, and not asserted: TwrBsMxt
 (+5 … +10 %, the rotor's lateral force is −2.1 kN against OpenFAST's −0.4 kN at 8 m/s) and the
 13 m/s TwrBsMyt std (2.8× OpenFAST's, 7.6× before the tower-top rotation reached the rotor).
 """
@@ -20,6 +19,7 @@ REFERENCE = pathlib.Path(__file__).parents[1] / "data" / "openfast_reference" / 
 CHANNELS = {
     "thrust": ("RtAeroFxh", 1e-3),  # aerodynamic thrust: AeroDyn's, not ElastoDyn's RotThrust (+ rotor weight)
     "lss_torque": ("RotTorq", 1.0),
+    "blade1_root_flap_moment": ("RootMyc1", 1.0),  # −7.4 % before the precone's, the weight's, the deflection's terms
     "tower_base_fa_moment": ("TwrBsMyt", 1.0),
     "tower_top_side_moment": ("YawBrMxp", 1.0),
     "tower_top_fa_force": ("YawBrFxp", 1.0),

@@ -92,8 +92,17 @@ def test_flexible_and_rigid_blades_give_the_same_mean_loads_and_the_tip_deflects
     base = [("rotor.model", "bem"), ("plant.n_turbines", 0)]
     rigid = runner("nrel_5mw", base + [("blade.flexible", False)], **case).channels
     flexible = runner("nrel_5mw", base + [("blade.flexible", True)], **case).channels
-    for name in ("aero_power", "thrust", "blade1_root_flap_moment"):
+    for name in ("aero_power", "thrust"):
         assert flexible[name].mean() == pytest.approx(rigid[name].mean(), rel=0.03), name
+    # the root moment differs by what the centrifugal force does on the deflected blade, −Ω² ∫ μ r w dx
+    # (cos²β ≈ 1): with the tip's deflection w = q φ, −Ω² q ∫ μ r φ dx (the flap-1 shape; flap 2 is small)
+    turbine = load_turbine("nrel_5mw")
+    modes = blade_modes_of(turbine)
+    omega = flexible["rotor_speed"].mean() * np.pi / 30.0
+    pull = -(omega**2) * flexible["blade1_tip_flap_deflection"].mean() * modes.moment_participation[0] / 1e3  # kN m
+    difference = flexible["blade1_root_flap_moment"].mean() - rigid["blade1_root_flap_moment"].mean()
+    assert pull < -0.02 * rigid["blade1_root_flap_moment"].mean()  # several per cent
+    assert difference == pytest.approx(pull, rel=0.25)  # the aerodynamic moments differ by the flap motion too
     # the steady tip deflection is its flap force over the stiffness: metres for a 61.5 m blade at 8 m/s
     assert 2.0 < flexible["blade1_tip_flap_deflection"].mean() < 5.0
     assert np.all(rigid["blade1_tip_flap_deflection"] == 0.0)
