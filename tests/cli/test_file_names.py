@@ -26,7 +26,8 @@ def test_sim_and_stats_of_a_file_whose_name_is_not_utf8(tmp_path, suffix):
     series = tmp_path / f"{BYTE}{suffix}"
     code, output = dlc("sim", "--wind-speed", 8, "--duration", 2, "-o", series)
     assert code == 0, output
-    code, output = dlc("stats", series, "--channels", "rotor_speed", "-o", tmp_path / "out")
+    channel = "RotSpeed" if suffix == ".outb" else "rotor_speed"  # .outb carries OpenFAST's names by default
+    code, output = dlc("stats", series, "--channels", channel, "-o", tmp_path / "out")
     assert code == 0, output
     assert pd.read_parquet(tmp_path / "out" / "stats.parquet")["file"].tolist() == [path_text(series)]
 

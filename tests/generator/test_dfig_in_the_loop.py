@@ -68,7 +68,9 @@ def test_energy_balance_closes_with_the_copper_and_other_losses(run):
     stored = model.total_energy(x[-1]) - model.total_energy(x[0])
     residual = aero_work - (electrical + copper + other + dissipation + stored)
     assert copper > 5e-3 * aero_work and other > 5e-3 * aero_work  # the losses are really in the balance
-    assert abs(residual) < 2e-4 * aero_work, residual / aero_work
+    # the nacelle's roll work on the drivetrain (its exchange with the tower, about 1e-4 of the aero work
+    # here) is not in this drivetrain-only balance; the whole turbine's closes in test_structural_energy_balance
+    assert abs(residual) < 4e-4 * aero_work, residual / aero_work
 
 
 def test_torque_lag_writes_its_power_as_stator_power_and_no_machine():

@@ -76,8 +76,10 @@ def test_rosco_torque_law_agrees_from_region_2():
     """
     winds = np.arange(8.0, 25.01, 1.0)
     deck, bundled = curve(imported(), winds), curve(load_turbine("nrel_5mw"), winds)
+    knee = winds == 11.0  # region 2½: ROSCO's own transition against Jonkman's, ending at DISCON's torque
     for column in (0, 2, 3):
-        np.testing.assert_allclose(deck[:, column], bundled[:, column], rtol=0.01)
+        np.testing.assert_allclose(deck[~knee, column], bundled[~knee, column], rtol=0.01)
+        np.testing.assert_allclose(deck[knee, column], bundled[knee, column], rtol=0.015)
     low = curve(imported(), [4.0])[0, 0]
     assert low == pytest.approx(7.5 * 4.0 / 63.0, rel=0.05)  # TSR tracking down to 4 m/s, not 6.9 rpm
     assert low < 6.0 * RPM
