@@ -17,7 +17,7 @@ README_MAX_LINES = 200  # the issue's "under ~200 lines": what it is, install, t
 def test_readme_is_a_landing_page_with_the_sections_a_newcomer_needs():
     assert len(README.splitlines()) < README_MAX_LINES
     headings = re.findall(r"^## (.+)$", README, flags=re.M)
-    assert headings == ["Installation", "Two commands", "Quick start", "Where to go next"]
+    assert headings == ["Installation", "Two commands", "Quick start", "The study's case", "Where to go next"]
     assert "make run" in README and "make test" in README and "dlc examples -o" in README
 
 

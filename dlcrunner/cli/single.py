@@ -93,7 +93,6 @@ def sim(turbine, overrides, output, names, outb_format, **options):
     model = load_model(turbine, overrides)
     from dlcrunner.simulation.setup import check_turbine
 
-    check_turbine(model, "--set" if overrides else "--turbine")  # bad input, exit 2, as dlc run says it
     case = SimulationCase.from_dict(options, source="command line")  # the options are the case's keys
     given = click.get_current_context().get_parameter_source("event_time") is not click.core.ParameterSource.DEFAULT
     if (case.event_size != 0.0 or given) and case.event_time >= case.duration:  # the default needs no event
@@ -105,7 +104,8 @@ def sim(turbine, overrides, output, names, outb_format, **options):
 
     check_wind_speed(model, case.wind_speed, "command line: --wind-speed")
     start = time.perf_counter()
-    with explaining_compiles():
+    with explaining_compiles():  # first: designing the controller compiles too
+        check_turbine(model, "--set" if overrides else "--turbine")  # bad input, exit 2, as dlc run says it
         result = simulate(model, case)
     wall = time.perf_counter() - start
     if names is None:
