@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
 
@@ -30,9 +31,15 @@ def _constraints(texts):
         if name not in TUNE_CONSTRAINTS:
             raise InputError("--constraint", name, f"unknown constraint; allowed: {', '.join(TUNE_CONSTRAINTS)}")
         try:
-            limits.append((name, float(value)))
+            limit = float(value)
         except ValueError:
             raise InputError("--constraint", name, f"{value!r} is not a number [{TUNE_CONSTRAINTS[name]}]") from None
+        if not math.isfinite(limit) or limit < 0.0:
+            unit = TUNE_CONSTRAINTS[name]
+            raise InputError("--constraint", name, f"{value!r}: a limit is a finite number >= 0 [{unit}]")
+        if name in dict(limits):
+            raise InputError("--constraint", name, f"{value!r}: given twice; give each constraint once")
+        limits.append((name, limit))
     return tuple(limits)
 
 

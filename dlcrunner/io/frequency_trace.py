@@ -45,6 +45,10 @@ def read_frequency_trace(path: str | Path) -> tuple[tuple[float, ...], tuple[flo
         text = path.read_text(encoding="utf-8-sig")
     except OSError as error:
         raise InputError(str(path), "event.trace", f"cannot read the frequency trace: {error.strerror}") from error
+    except UnicodeDecodeError as error:
+        where = f"byte 0x{error.object[error.start]:02x} at offset {error.start}"
+        text = f"not UTF-8 text ({where}): expected a CSV 'time,frequency'"
+        raise InputError(str(path), "event.trace", text) from None
     lines = [(number, line) for number, line in enumerate(text.splitlines(), 1) if line.strip()]
     lines = [(number, line) for number, line in lines if not line.lstrip().startswith("#")]
     if not lines:

@@ -67,6 +67,9 @@ def read_template(path: Path | Traversable) -> dict[str, Any]:
             return tomllib.load(stream)
     except tomllib.TOMLDecodeError as error:
         raise InputError(str(path), "", f"not valid TOML: {error}") from error
+    except UnicodeDecodeError as error:  # tomllib decodes the bytes itself: a binary file, another encoding
+        where = f"byte 0x{error.object[error.start]:02x} at offset {error.start}"
+        raise InputError(str(path), "", f"not UTF-8 text ({where}): a template is a UTF-8 TOML file") from None
     except OSError as error:
         raise InputError(str(path), "", f"cannot read: {error.strerror}") from error
 

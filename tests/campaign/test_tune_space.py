@@ -52,3 +52,26 @@ def test_every_default_is_a_numeric_template_key_and_in_the_docs():
             assert rows, p.key
             bounds = f"{p.low:g} … {p.high:g} {UNITS[p.key]}".rstrip()
             assert all(bounds in row and ("log" if p.log else "linear") in row for row in rows), (p.key, bounds)
+
+
+@pytest.mark.parametrize(
+    "constraints, message",
+    [
+        (["max_torque=100", "max_torque=50"], "given twice"),
+        (["max_torque=nan"], "finite number >= 0"),
+        (["min_rotor_speed=inf"], "finite number >= 0"),
+        (["max_torque=-5"], "finite number >= 0"),
+    ],
+)
+def test_a_constraint_given_twice_or_not_a_finite_limit_is_refused_before_any_trial(tmp_path, constraints, message):
+    from click.testing import CliRunner
+
+    from dlcrunner.cli import main
+
+    args = ["tune", "--controller", "inertial", "--wind-speed", "7.5", "--trials", "1", "-o", str(tmp_path / "t")]
+    for constraint in constraints:
+        args += ["--constraint", constraint]
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 2, result.output
+    assert message in result.output and "Traceback" not in result.output
+    assert not (tmp_path / "t").exists()  # nothing written: the study would keep the bad settings

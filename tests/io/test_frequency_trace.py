@@ -91,3 +91,13 @@ def test_a_table_column_sets_the_trace_and_a_bad_one_names_the_row_and_the_file(
     with pytest.raises(InputError) as caught:
         validate_jobs(read_table(table), CampaignOptions("windpact_1.5mw"))
     assert str(caught.value) == f"{table}:3:event.trace: {bad}:3: frequency: 'x' is not a number"
+
+
+def test_a_trace_that_is_not_utf8_text_is_one_line_naming_the_byte(tmp_path):
+    from dlcrunner.errors import InputError
+    from dlcrunner.io.frequency_trace import read_frequency_trace
+
+    path = tmp_path / "trace.csv"
+    path.write_bytes(b"time,frequency\n0,50\n\xff\xfe,49\n")
+    with pytest.raises(InputError, match="not UTF-8 text .byte 0xff"):
+        read_frequency_trace(path)

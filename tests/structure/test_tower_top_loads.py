@@ -120,3 +120,37 @@ def test_the_weight_offset_leans_the_tower_upwind_at_rest(five_mw):
     u_fa, theta_y, _, _ = _top(state, tower)
     assert u_fa < 0.0 and theta_y < 0.0  # the 5 MW's rotor-nacelle centre of mass is upwind
     assert loads[TOP_MY] == pytest.approx(G * (tower.rna_first_moment_x + tower.rna_first_moment_z * theta_y))
+
+
+def test_rna_roll_inertia_leaves_the_rotors_spin_to_the_drivetrain():
+    # zero tilt and cone: the blades' particles about the top's x axis are their spin about the shaft plus the
+    # rotor's mass at the apex height; the spin is the drivetrain's, so what stays is m z² of the lumped bodies
+    turbine = load_turbine("nrel_5mw", [("rotor.shaft_tilt", 0.0), ("rotor.precone", 0.0)])
+    body = rotor_nacelle_body(turbine)
+    z_apex = body.apex[1]
+    nacelle_mass = turbine.tower.top_mass - turbine.rotor.mass
+    expected = turbine.rotor.mass * z_apex**2 + nacelle_mass * turbine.tower.nacelle_cm_height**2
+    assert body.roll_inertia == pytest.approx(expected, rel=1e-9)
+
+
+def test_the_raised_centre_of_mass_softens_the_modes_by_its_weight(five_mw):
+    turbine, tower = five_mw
+    body = rotor_nacelle_body(turbine)
+    slope = tower.top_slope
+    same = tower.direction[:, None] == tower.direction[None, :]
+    expected = np.diag(tower.modal_stiffness) - GRAVITY * body.first_moment_z * np.outer(slope, slope) * same
+    np.testing.assert_allclose(tower.stiffness_matrix, expected, rtol=1e-12, atol=1e-9)
+
+
+def test_the_rotor_sees_the_hub_move_with_the_top_s_rotation(five_mw):
+    from dlcrunner.structure.tower import tower_top_velocity
+
+    _, tower = five_mw
+    state = np.zeros(tower.modal_mass.shape[0] * 2)
+    fa = np.flatnonzero(tower.direction == FORE_AFT)
+    # a pure tilt rate: the two fore-aft modes' rates chosen so that the top's own velocity is zero
+    rates = np.linalg.solve(np.array([tower.top_shape[fa], tower.top_slope[fa]]), [0.0, 0.01])
+    state[2 * fa + 1] = rates
+    v_fa, v_ss, tilt_rate, roll_rate = tower_top_velocity(state, tower)
+    assert tilt_rate == pytest.approx(0.01) and roll_rate == 0.0 and v_ss == 0.0
+    assert v_fa == pytest.approx(tower.shaft_height * 0.01, rel=1e-12)  # the apex above the top moves downwind
