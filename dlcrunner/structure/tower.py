@@ -266,33 +266,29 @@ def generalised_forces(tower, thrust, tilt_moment, lateral_force, roll_moment, o
 
 
 @njit(cache=True, inline="always")
+def _top_sums(state, direction, coefficients):
+    """``Σ c_j q_j`` and ``Σ c_j q̇_j`` over the fore-aft and the side-to-side modes: ``(fa, fa rate, ss, ss rate)``."""
+    fa = fa_rate = ss = ss_rate = 0.0
+    for j in range(coefficients.shape[0]):
+        if direction[j] == FORE_AFT:
+            fa += coefficients[j] * state[2 * j]
+            fa_rate += coefficients[j] * state[2 * j + 1]
+        else:
+            ss += coefficients[j] * state[2 * j]
+            ss_rate += coefficients[j] * state[2 * j + 1]
+    return fa, fa_rate, ss, ss_rate
+
+
+@njit(cache=True, inline="always")
 def tower_top_motion(state, tower):
     """Tower-top fore-aft and side-to-side displacements [m] and velocities [m/s]: ``(x_fa, v_fa, x_ss, v_ss)``."""
-    x_fa = v_fa = x_ss = v_ss = 0.0
-    for j in range(tower.top_shape.shape[0]):
-        shape = tower.top_shape[j]
-        if tower.direction[j] == FORE_AFT:
-            x_fa += shape * state[2 * j]
-            v_fa += shape * state[2 * j + 1]
-        else:
-            x_ss += shape * state[2 * j]
-            v_ss += shape * state[2 * j + 1]
-    return x_fa, v_fa, x_ss, v_ss
+    return _top_sums(state, tower.direction, tower.top_shape)
 
 
 @njit(cache=True, inline="always")
 def tower_top_rotation(state, tower):
     """Tower-top tilt and roll angles [rad] and rates [rad/s]: ``(θ_y, θ̇_y, θ_x, θ̇_x)`` (roll positive about x)."""
-    t_y = w_y = t_x = w_x = 0.0
-    for j in range(tower.top_slope.shape[0]):
-        slope = tower.top_slope[j]
-        if tower.direction[j] == FORE_AFT:
-            t_y += slope * state[2 * j]
-            w_y += slope * state[2 * j + 1]
-        else:
-            t_x += slope * state[2 * j]
-            w_x += slope * state[2 * j + 1]
-    return t_y, w_y, t_x, w_x
+    return _top_sums(state, tower.direction, tower.top_slope)
 
 
 @njit(cache=True, inline="always")
