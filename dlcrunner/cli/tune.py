@@ -34,9 +34,11 @@ def _constraints(texts):
             limit = float(value)
         except ValueError:
             raise InputError("--constraint", name, f"{value!r} is not a number [{TUNE_CONSTRAINTS[name]}]") from None
-        if not math.isfinite(limit) or limit < 0.0:
-            unit = TUNE_CONSTRAINTS[name]
-            raise InputError("--constraint", name, f"{value!r}: a limit is a finite number >= 0 [{unit}]")
+        unit = TUNE_CONSTRAINTS[name]
+        if not math.isfinite(limit):
+            raise InputError("--constraint", name, f"{value!r}: a limit is a finite number [{unit}]")
+        if limit < 0.0 and name != "max_load_increase":  # a load may be asked to fall, not a speed or a torque
+            raise InputError("--constraint", name, f"{value!r}: a limit is a number >= 0 [{unit}]")
         if name in dict(limits):
             raise InputError("--constraint", name, f"{value!r}: given twice; give each constraint once")
         limits.append((name, limit))

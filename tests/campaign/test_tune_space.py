@@ -58,9 +58,9 @@ def test_every_default_is_a_numeric_template_key_and_in_the_docs():
     "constraints, message",
     [
         (["max_torque=100", "max_torque=50"], "given twice"),
-        (["max_torque=nan"], "finite number >= 0"),
-        (["min_rotor_speed=inf"], "finite number >= 0"),
-        (["max_torque=-5"], "finite number >= 0"),
+        (["max_torque=nan"], "finite number"),
+        (["min_rotor_speed=inf"], "finite number"),
+        (["max_torque=-5"], "number >= 0"),
     ],
 )
 def test_a_constraint_given_twice_or_not_a_finite_limit_is_refused_before_any_trial(tmp_path, constraints, message):
