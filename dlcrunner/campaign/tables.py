@@ -337,22 +337,20 @@ def _template_keys() -> dict[str, str]:
 
 def _check_header(path: str, line: int, header: list[str]) -> list[str]:
     """Validate the header cells; return them."""
-    if len(header) == 1 and "\t" in header[0]:
-        names = ", ".join(header[0].split("\t")[:3])
-        raise InputError(
-            f"{path}:{line}",
-            "",
-            f"the header is one cell with tabs in it ({names}, …): the table is tab-separated, "
-            "but it must be comma-separated (save it as CSV)",
-        )
-    if len(header) == 1 and ";" in header[0]:
-        names = ", ".join(header[0].split(";")[:3])
-        raise InputError(
-            f"{path}:{line}",
-            "",
-            f"the header is one cell with semicolons in it ({names}, …): the table is semicolon-separated, "
-            "but it must be comma-separated (';' separates the values of a list cell; save it as CSV with commas)",
-        )
+    wrong_separators = (
+        ("\t", "tabs", "tab-separated", "save it as CSV"),
+        (";", "semicolons", "semicolon-separated",
+         "';' separates the values of a list cell; save it as CSV with commas"),
+    )  # fmt: skip
+    for separator, cells, kind, hint in wrong_separators:
+        if len(header) == 1 and separator in header[0]:
+            names = ", ".join(header[0].split(separator)[:3])
+            raise InputError(
+                f"{path}:{line}",
+                "",
+                f"the header is one cell with {cells} in it ({names}, …): the table is {kind}, "
+                f"but it must be comma-separated ({hint})",
+            )
     keys = _template_keys()
     seen: set[str] = set()
     for position, column in enumerate(header, start=1):
