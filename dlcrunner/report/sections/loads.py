@@ -26,7 +26,11 @@ from dlcrunner.report.formatting import (
     rank,
     sort_key,
 )
-from dlcrunner.report.sections.per_event import lifetime_composition, per_event_del_table
+from dlcrunner.report.sections.per_event import (
+    DEL_CONFIGURATION_COLUMNS,
+    lifetime_composition,
+    per_event_del_table,
+)
 from dlcrunner.results import (
     DEL_METRIC,
     EXTREME_METRICS,
@@ -318,13 +322,7 @@ def del_table(context: ReportContext) -> Table | None:
             )
         )
     header = (
-        "channel",
-        "m [-]",
-        "DLC",
-        "wind speed [m/s]",
-        "gearbox",
-        "event [pu]",
-        "controller",
+        *DEL_CONFIGURATION_COLUMNS,
         "jobs",
         "DEL",
         "Δ vs baseline",

@@ -22,6 +22,9 @@ from dlcrunner.report.formatting import (
 )
 from dlcrunner.results import DEL_METRIC, PAIRED_CONFIDENCE, result_file_name
 
+DEL_CONFIGURATION_COLUMNS = ("channel", "m [-]", "DLC", "wind speed [m/s]", "gearbox", "event [pu]", "controller")
+"""The leading columns of the DEL tables (per wind speed here and in :mod:`.loads`): which DEL of which variant."""
+
 
 def campaign_composition(context: ReportContext) -> tuple[bool, bool]:
     """Whether the campaign has done normal-production fatigue jobs (no event) and done event jobs."""
@@ -111,13 +114,7 @@ def per_event_del_table(context: ReportContext, channels: list[str]) -> Table | 
             )
         )
     header = (
-        "channel",
-        "m [-]",
-        "DLC",
-        "wind speed [m/s]",
-        "gearbox",
-        "event [pu]",
-        "controller",
+        *DEL_CONFIGURATION_COLUMNS,
         "pairs",
         "Δ DEL per event [channel unit]",
         f"Δ DEL per event [{PAIRED_CONFIDENCE:.0%} CI]",
