@@ -132,23 +132,6 @@ def digest_of(*parts) -> str:
     return digest.hexdigest()[:32]
 
 
-def kernel_compiled() -> bool | None:
-    """Whether numba's cache holds the compiled time loop for this kernel source.
-
-    Reads the cache index of :func:`dlcrunner.simulation.kernel.simulate_loop` (numba's own
-    ``.nbi`` file, in :func:`cache_folder`): ``False`` when it has no compiled overload, so the next
-    simulation compiles the kernel (about a minute on one core). ``None`` when numba's cache
-    cannot be read this way (another numba version's internals): then nothing is said in advance and
-    :class:`CompileWatch` still reports a compile when it starts.
-    """
-    from dlcrunner.simulation.kernel import simulate_loop
-
-    try:
-        return bool(simulate_loop._cache._cache_file._load_index())
-    except Exception:  # noqa: BLE001 (numba internals; a wrong guess only loses the early notice)
-        return None
-
-
 KERNEL_ENTRY_POINTS = ("simulate_loop", "simulate_loop_recording")
 """The time loops (``simulation/kernel.py``): compiled last, with everything they call inlined."""
 

@@ -9,8 +9,9 @@ import time
 import numpy as np
 from numba import njit
 
-from dlcrunner._kernel_cache import CompileWatch, kernel_compiled
+from dlcrunner._kernel_cache import CompileWatch
 from dlcrunner.cli.app import COMPILE_NOTICE
+from dlcrunner.simulation.compiled import kernel_compiled
 
 
 def watched(function, *args, interval=0.05):
@@ -43,7 +44,7 @@ def test_a_compile_is_started_followed_and_done_once_and_a_compiled_function_is_
 
 
 def test_an_empty_cache_is_known_before_anything_compiles(tmp_path):
-    code = "from dlcrunner._kernel_cache import kernel_compiled; print(kernel_compiled())"
+    code = "from dlcrunner.simulation.compiled import kernel_compiled; print(kernel_compiled())"
     environment = {**os.environ, "DLCRUNNER_CACHE_DIR": str(tmp_path)}
     environment.pop("NUMBA_CACHE_DIR", None)
     result = subprocess.run([sys.executable, "-c", code], env=environment, capture_output=True, text=True, timeout=120)

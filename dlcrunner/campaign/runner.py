@@ -482,7 +482,7 @@ def _records(payloads, backend, n_workers, scheduler, on_start):
         )
     workers = executors.choose_workers([p["case"]["duration"] for p in payloads], n_workers)
     if workers > 1:
-        from dlcrunner._kernel_cache import kernel_compiled
+        from dlcrunner.simulation.compiled import kernel_compiled
 
         if kernel_compiled() is False:
             warm_up(payloads[0])

@@ -110,7 +110,7 @@ def explaining_compiles(announce_early: bool = True):
     """Within the block, a compile of the numba kernel is announced on stderr, with its progress.
 
     The notice (:data:`COMPILE_NOTICE`) comes at once when ``announce_early`` and the cache index
-    shows that the kernel is not compiled (``_kernel_cache.kernel_compiled``), else at the first
+    shows that the kernel is not compiled (``simulation.compiled.kernel_compiled``), else at the first
     compile numba reports in this process; then what is being compiled every few seconds, and the
     count and time when it is done. With a warm cache nothing is printed.
 
@@ -120,7 +120,8 @@ def explaining_compiles(announce_early: bool = True):
         Check the cache before anything runs (false when the kernel runs elsewhere, on a Dask
         cluster) [-].
     """
-    from dlcrunner._kernel_cache import CompileWatch, cache_folder, kernel_compiled
+    from dlcrunner._kernel_cache import CompileWatch, cache_folder
+    from dlcrunner.simulation.compiled import kernel_compiled
 
     interactive = sys.stderr.isatty()
     said, width = [], [0]  # the notice given; the longest progress line (overwritten in place on a terminal)

@@ -46,8 +46,8 @@ def wind(turbine, overrides, wind_speed, ti, seed, model, duration, grid_text, f
     from dlcrunner.io.wind_cache import user_cache_folder
     from dlcrunner.wind.box import box_grid
     from dlcrunner.wind.generate import generate_box
-    from dlcrunner.wind.inflow import turbulence_sigma
     from dlcrunner.wind.shear import SHEAR_MODELS, shear_factor
+    from dlcrunner.wind.turbulence import turbulence_sigma
 
     model_turbine = load_model(turbine, overrides)
     case = SimulationCase.from_dict(

@@ -14,7 +14,7 @@ from dlcrunner.config import SimulationCase, Turbine
 from dlcrunner.errors import SimulationError
 from dlcrunner.simulation.kernel import simulate_loop, simulate_loop_recording
 from dlcrunner.simulation.setup import KernelInputs, kernel_inputs
-from dlcrunner.wind.inflow import turbulence_sigma
+from dlcrunner.wind.turbulence import turbulence_sigma
 
 
 @dataclass(frozen=True)

@@ -163,7 +163,7 @@ def generate_box(
 def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None) -> TurbulenceBox:
     """The box of ``case`` on ``turbine`` with ``model``: cached under ``cache_dir`` (or :func:`box_cache`'s)."""
     from dlcrunner.io.wind_cache import BOX_FOLDER, read_box_entry, write_box_entry
-    from dlcrunner.wind.inflow import turbulence_sigma
+    from dlcrunner.wind.turbulence import turbulence_sigma
 
     grid = box_grid(turbine.rotor.tip_radius, case.duration, case.wind_speed)
     sigma = turbulence_sigma(turbine, case)

@@ -32,14 +32,13 @@ import numpy as np
 from numba import njit
 
 from dlcrunner.wind.shear import SHEAR_MODELS, shear_from_table, shear_table
-from dlcrunner.wind.turbulence import normal_turbulence_sigma, rotor_effective_wind_speed
+from dlcrunner.wind.turbulence import rotor_effective_wind_speed, turbulence_sigma
 
 __all__ = [
     "WIND_MODELS",
     "WIND_MODEL_SUMMARIES",
     "WindModel",
     "box_wind_model",
-    "turbulence_sigma",
     "wind_model",
     "wind_series",
     "wind_plane_position",
@@ -74,13 +73,6 @@ class WindModel(NamedTuple):
     box_dy: float = 1.0  # [m]
     box_dz: float = 1.0  # [m]
     box_periodic: int = 1  # [-] 1: wraps after nt planes; 0: holds the last plane
-
-
-def turbulence_sigma(turbine, case) -> float:
-    """Standard deviation of the longitudinal wind [m/s]: ``ti × V`` or the IEC NTM of the template's class."""
-    if case.ti is not None:
-        return case.ti * case.wind_speed
-    return normal_turbulence_sigma(case.wind_speed, turbine.wind.turbulence_class)
 
 
 def wind_series(turbine, case, n_steps: int) -> np.ndarray:

@@ -3,7 +3,8 @@
 The functions here turn the normal turbulence model (NTM) of IEC 61400-1 into a time series of
 the longitudinal wind speed the rotor sees:
 
-* :func:`normal_turbulence_sigma` -- the NTM standard deviation sigma_1 (§6.3.2.3, Eq. (10)).
+* :func:`normal_turbulence_sigma` -- the NTM standard deviation sigma_1 (§6.3.2.3, Eq. (10));
+  :func:`turbulence_sigma` -- a case's sigma: its own turbulence intensity, else the NTM.
 * :func:`turbulence_length_scale` -- the turbulence scale parameter Lambda_1 (§6.3.1, Eq. (5)).
 * :func:`kaimal_spectrum` -- the longitudinal Kaimal spectrum (Annex C, Eq. (C.2)).
 * :func:`rotor_averaging_factor` -- the spectral admittance of the rotor-disk average, from the
@@ -39,6 +40,7 @@ __all__ = [
     "COHERENCE_LENGTH_SCALE_FACTOR",
     "NORMAL_TURBULENCE_OFFSET",
     "normal_turbulence_sigma",
+    "turbulence_sigma",
     "turbulence_length_scale",
     "kaimal_spectrum",
     "rotor_averaging_factor",
@@ -139,6 +141,13 @@ def normal_turbulence_sigma(wind_speed: float, turbulence_class: str) -> float:
     wind_speed = _non_negative_float(wind_speed, "wind_speed", "[m/s]")
     reference_intensity = TURBULENCE_CLASSES[turbulence_class]
     return float(reference_intensity * (0.75 * wind_speed + NORMAL_TURBULENCE_OFFSET))
+
+
+def turbulence_sigma(turbine, case) -> float:
+    """Standard deviation of the longitudinal wind [m/s]: ``ti × V`` or the IEC NTM of the template's class."""
+    if case.ti is not None:
+        return case.ti * case.wind_speed
+    return normal_turbulence_sigma(case.wind_speed, turbine.wind.turbulence_class)
 
 
 def turbulence_length_scale(hub_height: float) -> float:
