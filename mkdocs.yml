@@ -45,6 +45,7 @@ nav:
       - Input limits: input-limits.md
       - The report: report.md
       - Control and aero switches: control-and-aero-switches.md
+      - Minimum-pitch schedule: min-pitch-schedule.md
       - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md
   - Reference:
@@ -56,4 +57,5 @@ nav:
   - Verification:
       - What the tests show: verification.md
       - Against OpenFAST: openfast-reference.md
+      - IEA-3.4 steady curve (generated): iea-3.4mw-performance.md
   - Changelog: changelog.md

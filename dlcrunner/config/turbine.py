@@ -308,6 +308,14 @@ class Control:
     speed_filter_frequency: float = parameter(
         "Hz", "corner of the generator-speed low-pass filter", minimum=0, exclusive_minimum=True
     )
+    min_pitch_wind_speeds: tuple[float, ...] = parameter(
+        "m/s", "wind speeds of the below-rated minimum-pitch schedule (ROSCO PS_WindSpeeds); empty: none",
+        default=(), minimum=0, exclusive_minimum=True,
+    )  # fmt: skip
+    min_pitch_schedule: tuple[float, ...] = parameter(
+        "deg", "minimum pitch at min_pitch_wind_speeds (ROSCO PS_BldPitchMin), at least min_pitch; held at its "
+        "end values outside them", default=(), minimum=-10, maximum=90,
+    )  # fmt: skip
     pitch_reference_generator_speed: float | None = parameter(
         "rpm",
         "generator speed held by the pitch controller, defining region-3 power "
@@ -343,6 +351,7 @@ class Control:
             )
         if self.max_pitch <= self.min_pitch:
             yield "max_pitch", f"{self.max_pitch!r} must exceed min_pitch {self.min_pitch!r} deg"
+        yield from self.validate_min_pitch_schedule()
         reference = self.pitch_reference_generator_speed
         if reference is not None and reference < self.rated_generator_speed:
             yield (
@@ -354,6 +363,20 @@ class Control:
                 "max_generator_torque",
                 f"{self.max_generator_torque!r} is below rated_generator_torque {self.rated_generator_torque!r} N m",
             )
+
+    def validate_min_pitch_schedule(self):
+        speeds, pitches = self.min_pitch_wind_speeds, self.min_pitch_schedule
+        if len(speeds) != len(pitches):
+            yield "min_pitch_schedule", f"{len(pitches)} values for {len(speeds)} min_pitch_wind_speeds: give one each"
+        elif any(b <= a for a, b in zip(speeds, speeds[1:], strict=False)):
+            yield "min_pitch_wind_speeds", f"{list(speeds)!r} must increase strictly"
+        elif any(p < self.min_pitch for p in pitches):
+            yield "min_pitch_schedule", f"{list(pitches)!r} must be at least min_pitch {self.min_pitch!r} deg"
+        elif any(p >= self.max_pitch for p in pitches):
+            yield "min_pitch_schedule", f"{list(pitches)!r} must stay below max_pitch {self.max_pitch!r} deg"
+        elif speeds and speeds[-1] >= self.cut_out_wind_speed:
+            limit = self.cut_out_wind_speed
+            yield "min_pitch_wind_speeds", f"{speeds[-1]!r} must be below cut_out_wind_speed {limit!r} m/s"
 
 
 @dataclass(frozen=True)

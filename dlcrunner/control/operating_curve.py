@@ -70,7 +70,7 @@ def torque_law_region(generator_speed: float, law) -> str:
 
 
 def operating_point(
-    wind_speed, rotor, law, gear_ratio, regulated_speed, min_pitch, max_pitch, torque_scale=1.0
+    wind_speed, rotor, law, gear_ratio, regulated_speed, min_pitch, max_pitch, torque_scale=1.0, min_pitch_table=None
 ) -> OperatingPoint:
     """Steady operating point at ``wind_speed``.
 
@@ -90,6 +90,9 @@ def operating_point(
         Pitch limits [rad].
     torque_scale : float
         Factor on the whole torque law (``1 − margin`` for de-loaded operation) [-].
+    min_pitch_table : tuple of numpy.ndarray, optional
+        ``(T_k [N m], θ_k [rad])``: the lowest pitch against the torque law's demand
+        (:func:`min_pitch_torques`); default: ``min_pitch`` at every torque.
 
     Returns
     -------
@@ -107,18 +110,35 @@ def operating_point(
     :func:`torque_law_region`): the stable root of ``T_aero(ω) = N s T_law(N ω)``, i.e. where the
     difference crosses zero from above. If the difference is still positive at rated speed,
     region 3: ``ω`` = the pitch controller's reference and the smallest pitch with ``T_aero(θ) = N s T_law(ω_g,rated)``.
+    With a minimum-pitch schedule the pitch below rated is ``θ_min(T_law(N ω))`` (the kernel's
+    :func:`dlcrunner.control.pitch.scheduled_min_pitch`), and region 3 starts from ``θ_min`` at
+    the region-3 torque.
     """
 
     from scipy import optimize  # here: a cached point (steady_point) needs no root finder
+
+    def lowest_pitch(torque):
+        return min_pitch if min_pitch_table is None else float(np.interp(torque, *min_pitch_table))
+
+    def below_rated_torque(rotor_speed):  # the law's speed segments: no pitch of the pitch controller
+        return torque_demand(gear_ratio * rotor_speed, -math.inf, law)
+
+    def below_rated_pitch(rotor_speed):
+        return lowest_pitch(below_rated_torque(rotor_speed))
 
     def torque_balance(rotor_speed, pitch):
         aero, _, _ = rotor_loads(wind_speed, rotor_speed, pitch, rotor)
         return aero - gear_ratio * torque_scale * torque_demand(gear_ratio * rotor_speed, pitch, law)
 
+    def below_rated_balance(rotor_speed):
+        pitch = below_rated_pitch(rotor_speed)
+        aero, _, _ = rotor_loads(wind_speed, rotor_speed, pitch, rotor)
+        return aero - gear_ratio * torque_scale * below_rated_torque(rotor_speed)
+
     rated_rotor_speed = law.rated_speed / gear_ratio
     regulated_rotor_speed = regulated_speed / gear_ratio
     speeds = np.linspace(0.02 * rated_rotor_speed, rated_rotor_speed * (1.0 - 1e-9), 400)
-    balance = np.array([torque_balance(w, min_pitch) for w in speeds])
+    balance = np.array([below_rated_balance(w) for w in speeds])
     if balance[-1] < 0.0:
         crossings = np.nonzero((balance[:-1] > 0.0) & (balance[1:] <= 0.0))[0]
         if crossings.size == 0:
@@ -126,12 +146,13 @@ def operating_point(
                 f"no steady operating point at {wind_speed:g} m/s: the rotor cannot turn against the torque law"
             )
         i = crossings[-1]
-        rotor_speed = optimize.brentq(torque_balance, speeds[i], speeds[i + 1], args=(min_pitch,), xtol=1e-12)
-        pitch = min_pitch
+        rotor_speed = optimize.brentq(below_rated_balance, speeds[i], speeds[i + 1], xtol=1e-12)
+        pitch = below_rated_pitch(rotor_speed)
         region = torque_law_region(gear_ratio * rotor_speed, law)
     else:
         rotor_speed = regulated_rotor_speed
-        pitches = np.linspace(min_pitch, max_pitch, 721)
+        region3_min_pitch = lowest_pitch(torque_demand(regulated_speed, max_pitch, law))
+        pitches = np.linspace(region3_min_pitch, max_pitch, 721)
         values = np.array([torque_balance(rotor_speed, p + 1e-9) for p in pitches])
         crossings = np.nonzero((values[:-1] >= 0.0) & (values[1:] < 0.0))[0]
         if crossings.size == 0:
@@ -225,4 +246,104 @@ def solve_steady_point(turbine, wind_speed: float, controller_name: str = BASELI
         math.radians(c.min_pitch),
         math.radians(c.max_pitch),
         controller(controller_name).torque_scale(c),
+        min_pitch_torques(turbine),
     )
+
+
+def min_pitch_torques(turbine) -> tuple[np.ndarray, np.ndarray]:
+    """The below-rated minimum-pitch schedule against the generator torque: ``(T_k [N m], θ_k [rad])``.
+
+    Parameters
+    ----------
+    turbine : Turbine
+        Validated turbine; its ``control.min_pitch_wind_speeds`` and ``min_pitch_schedule`` [m/s, deg].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        Increasing HSS torques and the lowest pitch at each; ``([0], [min_pitch])`` without a schedule.
+
+    Raises
+    ------
+    InputError
+        When a scheduled wind speed has no below-rated steady point at its pitch, or the torques
+        do not increase with the wind speed (the schedule cannot be told apart by the torque).
+
+    Notes
+    -----
+    ROSCO schedules ``PS_BldPitchMin`` against its estimated wind speed (Abbas et al. 2022, Wind
+    Energ. Sci. 7, 53-73). Below rated the steady torque of the law rises with the wind speed, so
+    the same schedule is expressed against the torque: ``T_k = T_law(N ω_k)`` with ``ω_k`` the
+    steady rotor speed at ``V_k`` and the fixed pitch ``θ_k``. In steady operation the two
+    schedules give the same points; in the time loop the torque is the law's demand, so no
+    wind-speed estimator is needed.
+    """
+    return _min_pitch_torques_cached(turbine.content_text())
+
+
+@functools.lru_cache(maxsize=16)
+def _min_pitch_torques_cached(turbine_json: str) -> tuple[np.ndarray, np.ndarray]:
+    from dlcrunner.config import Turbine
+    from dlcrunner.errors import InputError
+
+    turbine = Turbine.from_dict(json.loads(turbine_json), source="minimum-pitch schedule")
+    c = turbine.control
+    if not c.min_pitch_wind_speeds:
+        return np.zeros(1), np.array([math.radians(c.min_pitch)])
+    rotor = rotor_model(turbine)
+    law = torque_law_from_control(c, turbine.pitch_reference_speed)
+    ratio = turbine.drivetrain.gear_ratio
+    torques = []
+    for wind_speed, pitch in zip(c.min_pitch_wind_speeds, c.min_pitch_schedule, strict=True):
+        key = "control.min_pitch_wind_speeds"
+        try:
+            point = operating_point(wind_speed, rotor, law, ratio, turbine.pitch_reference_speed,
+                                    math.radians(pitch), math.radians(c.max_pitch))  # fmt: skip
+        except ValueError as error:
+            raise InputError("template", key, f"{wind_speed!r} m/s at {pitch!r} deg: {error}") from None
+        if point.region == "3":
+            raise InputError("template", key, f"{wind_speed!r} m/s at {pitch!r} deg is above rated: the schedule "
+                             "is a below-rated one (region 3 is the pitch controller's)")  # fmt: skip
+        torques.append(torque_demand(ratio * point.rotor_speed, -math.inf, law))
+    if any(b <= a for a, b in zip(torques, torques[1:], strict=False)):
+        raise InputError("template", "control.min_pitch_wind_speeds", f"steady generator torques {torques!r} N m do "
+                         "not increase with the wind speed: the torque cannot follow the schedule")  # fmt: skip
+    return np.array(torques), np.radians(np.asarray(c.min_pitch_schedule, dtype=float))
+
+
+def max_power_pitch(turbine, wind_speeds, rotor_speed: float, step: float = 0.02) -> np.ndarray:
+    """Pitch maximising the power coefficient at a fixed rotor speed, per wind speed [deg].
+
+    Parameters
+    ----------
+    turbine : Turbine
+        Validated turbine (blade, airfoils, rotor) [-].
+    wind_speeds : sequence of float
+        Wind speeds [m/s].
+    rotor_speed : float
+        Rotor speed held (the minimum rotor speed of region 1½) [rad/s].
+    step : float
+        Pitch resolution of the search [deg].
+
+    Notes
+    -----
+    ``θ*(V) = argmax_θ C_P(λ = ω R / V, θ)`` with the steady BEM of :mod:`dlcrunner.aero.coefficients`
+    on a pitch grid of ``step``, refined by the parabola through the best three points: the
+    rule behind the region-1½ pitch of CCBlade/ROSCO performance tables at a minimum rotor speed
+    (Bortolotti et al. 2019, NREL/TP-5000-73492, IEA-3.4-130-RWT), a design aid for
+    ``control.min_pitch_schedule``.
+    """
+    from dlcrunner.aero.blade_rotor import turbine_blade_aerodynamics
+    from dlcrunner.aero.coefficients import rotor_coefficients
+
+    blade = turbine_blade_aerodynamics(turbine)
+    grid = np.radians(np.arange(-2.0, 12.0 + 1e-9, step))
+    result = []
+    for wind_speed in wind_speeds:
+        tsr = rotor_speed * turbine.rotor.tip_radius / float(wind_speed)
+        cp = rotor_coefficients(blade, np.array([tsr, tsr + 1e-3]), grid).power[0]
+        i = int(np.clip(np.argmax(cp), 1, grid.size - 2))
+        a, b, c = cp[i - 1 : i + 2]
+        shift = 0.5 * (a - c) / (a - 2.0 * b + c) if a - 2.0 * b + c < 0.0 else 0.0
+        result.append(math.degrees(grid[i] + shift * (grid[1] - grid[0])))
+    return np.array(result)

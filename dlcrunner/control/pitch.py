@@ -35,7 +35,9 @@ PitchController = namedtuple(
         "schedule_pitch",  # [rad] increasing pitch of the sensitivity table
         "schedule_sensitivity",  # [W/rad] ∂P/∂θ (< 0) at those pitches
         "reference_speed",  # [rad/s] generator speed set point
-        "min_pitch",  # [rad]
+        "min_pitch",  # [rad] the pitch's lower angle limit
+        "min_pitch_torque",  # [N m] increasing HSS torques of the below-rated minimum-pitch schedule
+        "min_pitch_values",  # [rad] minimum pitch command at those torques (>= min_pitch)
         "max_pitch",  # [rad]
         "max_rate",  # [rad/s]
         "servo_time_constant",  # [s]
@@ -135,7 +137,23 @@ def inverse_sensitivity(pitch, controller):
 
 
 @njit(cache=True, inline="always")
-def pitch_command(speed_error, integral, pitch, time_step, controller):
+def scheduled_min_pitch(torque, controller):
+    """Lowest pitch command [rad] at the generator torque ``torque`` [N m] (HSS, the torque law's demand).
+
+    Notes
+    -----
+    ``θ_min(T) = interp(T; T_k, θ_k)``, held at the end values outside the table: the below-rated
+    minimum-pitch schedule of the template (``control.min_pitch_wind_speeds``, ``min_pitch_schedule``,
+    as ROSCO's ``PS_WindSpeeds``/``PS_BldPitchMin``, Abbas et al. 2022, Wind Energ. Sci. 7, 53-73)
+    mapped from wind speed to the steady generator torque at each wind speed, which rises
+    monotonically below rated (:func:`dlcrunner.control.operating_curve.min_pitch_torques`), so it
+    needs no wind-speed estimator. A single-entry table is a constant ``min_pitch``.
+    """
+    return interpolate_scalar(torque, controller.min_pitch_torque, controller.min_pitch_values)
+
+
+@njit(cache=True, inline="always")
+def pitch_command(speed_error, integral, pitch, time_step, controller, min_pitch):
     """One step of the gain-scheduled PI.
 
     Parameters
@@ -150,6 +168,8 @@ def pitch_command(speed_error, integral, pitch, time_step, controller):
         Controller step [s].
     controller : PitchController
         Gains and limits [-].
+    min_pitch : float
+        Lowest command now (:func:`scheduled_min_pitch`) [rad].
 
     Returns
     -------
@@ -162,9 +182,9 @@ def pitch_command(speed_error, integral, pitch, time_step, controller):
     schedule = inverse_sensitivity(pitch, controller)
     integral = integral + speed_error * time_step
     integral_gain = controller.integral_numerator * schedule
-    integral = min(max(integral, controller.min_pitch / integral_gain), controller.max_pitch / integral_gain)
+    integral = min(max(integral, min_pitch / integral_gain), controller.max_pitch / integral_gain)
     command = controller.proportional_numerator * schedule * speed_error + integral_gain * integral
-    command = min(max(command, controller.min_pitch), controller.max_pitch)
+    command = min(max(command, min_pitch), controller.max_pitch)
     return command, integral
 
 

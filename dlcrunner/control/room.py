@@ -37,7 +37,13 @@ from dlcrunner.control.frequency_support import (
     support_model,
     support_signal,
 )
-from dlcrunner.control.pitch import PitchController, inverse_sensitivity, pitch_command, pitch_servo
+from dlcrunner.control.pitch import (
+    PitchController,
+    inverse_sensitivity,
+    pitch_command,
+    pitch_servo,
+    scheduled_min_pitch,
+)
 from dlcrunner.control.schedule import pitch_controller
 from dlcrunner.control.torque import TorqueLaw, limit_torque, torque_demand, torque_law_from_control
 
@@ -147,7 +153,9 @@ def step_control(state, filter_state, generator_speed, deviation, previous_devia
     if not first:
         step_support_filter(filter_state, previous_deviation, deviation, support, scratch)
     signal = support_signal(filter_state, deviation, support)
-    law_torque = torque_demand(speed, state[PITCH], law)
+    # the below-rated minimum-pitch schedule on the law's own (rate-limited) torque of the previous step
+    min_pitch = scheduled_min_pitch(state[DEMAND_PREVIOUS], pitch)
+    law_torque = torque_demand(speed, state[PITCH], law, min_pitch - pitch.min_pitch)
     if support.rate_limited:
         # the sum through the law's rate limit (dlcrunner <= 0.1)
         demand, power_support = support_demand(law_torque, signal, speed, state[POWER_SUPPORT], support, dt)
@@ -161,7 +169,7 @@ def step_control(state, filter_state, generator_speed, deviation, previous_devia
         demand = limit_support(demand, speed, law.max_torque, support)
     state[POWER_SUPPORT] = power_support
     error = speed - pitch.reference_speed
-    command, integral = pitch_command(error, state[PITCH_INTEGRAL], state[PITCH], dt, pitch)
+    command, integral = pitch_command(error, state[PITCH_INTEGRAL], state[PITCH], dt, pitch, min_pitch)
     state[PITCH_INTEGRAL] = integral
     state[PITCH_NEXT] = pitch_servo(state[PITCH], command, dt, pitch)
     support_torque = demand - law_torque if support.action != ACTION_NONE else 0.0

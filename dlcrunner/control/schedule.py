@@ -21,7 +21,7 @@ import numpy as np
 from dlcrunner._kernel_cache import cached_arrays, digest_of
 from dlcrunner.aero.blade_rotor import turbine_blade_aerodynamics
 from dlcrunner.config import Turbine
-from dlcrunner.control.operating_curve import power_pitch_sensitivity, solve_steady_point
+from dlcrunner.control.operating_curve import min_pitch_torques, power_pitch_sensitivity, solve_steady_point
 from dlcrunner.control.pitch import PitchController, PitchGainDesign, design_pitch_gains
 from dlcrunner.drivetrain.room import drivetrain_parameters
 
@@ -77,6 +77,7 @@ def pitch_controller(turbine: Turbine) -> PitchController:
     """The kernel's pitch controller record of ``turbine``."""
     c = turbine.control
     design = pitch_design(turbine)
+    torques, pitches = min_pitch_torques(turbine)
     return PitchController(
         proportional_numerator=design.proportional_numerator,
         integral_numerator=design.integral_numerator,
@@ -84,6 +85,8 @@ def pitch_controller(turbine: Turbine) -> PitchController:
         schedule_sensitivity=np.ascontiguousarray(design.sensitivity),
         reference_speed=turbine.pitch_reference_speed,
         min_pitch=math.radians(c.min_pitch),
+        min_pitch_torque=np.ascontiguousarray(torques),
+        min_pitch_values=np.ascontiguousarray(pitches),
         max_pitch=math.radians(c.max_pitch),
         max_rate=math.radians(c.max_pitch_rate),
         servo_time_constant=c.pitch_servo_time_constant,

@@ -88,7 +88,7 @@ def torque_law_from_control(control, pitch_reference_speed: float | None = None)
 
 
 @njit(cache=True, inline="always")
-def torque_demand(generator_speed, pitch, law):
+def torque_demand(generator_speed, pitch, law, min_pitch_raise=0.0):
     """Generator torque demand of the torque–speed law.
 
     Parameters
@@ -99,6 +99,9 @@ def torque_demand(generator_speed, pitch, law):
         Current blade pitch (command) [rad].
     law : TorqueLaw
         Law parameters [-].
+    min_pitch_raise : float
+        How far the below-rated minimum-pitch schedule raises the lowest pitch above ``min_pitch`` now
+        (:func:`dlcrunner.control.pitch.scheduled_min_pitch` minus ``min_pitch``) [rad].
 
     Returns
     -------
@@ -107,12 +110,13 @@ def torque_demand(generator_speed, pitch, law):
 
     Notes
     -----
-    Region 3 when ``ω_g ≥ ω_rated`` or ``θ ≥ θ_min + 1°``: ``T = P_rated/ω_g`` (constant power)
+    Region 3 when ``ω_g ≥ ω_rated`` or ``θ − Δθ_min ≥ θ_min + 1°`` (``Δθ_min`` the schedule's
+    raise: a pitch held up by the schedule is not the pitch controller's): ``T = P_rated/ω_g`` (constant power)
     or ``T_rated``. Otherwise 0 below ``ω_1½``, linear to ``k ω_2²`` up to ``ω_2``, ``k ω_g²`` up
     to ``ω_tr``, then ``s (ω_g − ω_sync)``.
     """
     w = generator_speed
-    if w >= law.rated_speed or pitch >= law.region3_min_pitch:
+    if w >= law.rated_speed or pitch - min_pitch_raise >= law.region3_min_pitch:
         if law.constant_power > 0.5:
             return law.rated_power / max(w, 1e-3)
         return law.rated_torque
