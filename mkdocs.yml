@@ -40,6 +40,7 @@ nav:
       - Template schema: template-schema.md
       - Template keys: template-keys.md
       - Turbine import: turbine-import.md
+      - windIO import: windio-import.md
       - Tuning a support law: tune.md
       - File formats: file-formats.md
       - Input limits: input-limits.md

@@ -12,7 +12,7 @@ from dlcrunner.config import parse_override
 
 @main.group()
 def turbine():
-    """Import a turbine from an OpenFAST deck, or show a template's key figures."""
+    """Import a turbine from an OpenFAST deck or a windIO file, or show a template's key figures."""
 
 
 @turbine.command(name="import")
@@ -25,13 +25,18 @@ def turbine():
                    "provenance. Repeatable.")  # fmt: skip
 @click.option("--note", "notes", multiple=True, metavar="TEXT",
               help="Why the --set values were chosen (their source), for the provenance. Repeatable.")  # fmt: skip
+@click.option("--structure-from", metavar="NAME|PATH",
+              help="windIO only: template (bundled name or .toml) giving what the windIO file lacks: blade beam "
+                   "properties, hub and nacelle masses, drivetrain stiffness, generator, site.")  # fmt: skip
 @click.option("--force", is_flag=True, help="Overwrite an existing output file.")
 @reports_errors
-def import_(source, output, name, overrides, notes, force):
-    """Write a template from an OpenFAST .fst deck (ElastoDyn, AeroDyn 15, ServoDyn, ROSCO DISCON.IN).
+def import_(source, output, name, overrides, notes, structure_from, force):
+    """Write a template from an OpenFAST .fst deck (ElastoDyn, AeroDyn 15, ServoDyn, ROSCO DISCON.IN)
+    or a windIO 2.x .yaml file (IEA Wind Task 37 ontology).
 
     What the deck lacks (gearbox stages, DFIG data, frequency support, grid) comes from the bundled
-    nrel_5mw template and is listed as a warning; the template is validated before it is written.
+    nrel_5mw template, what a windIO file lacks from --structure-from; each is listed as a warning.
+    The template is validated before it is written.
     """
     from dlcrunner.errors import InputError
     from dlcrunner.io.turbine_import import import_turbine, write_template
@@ -43,7 +48,7 @@ def import_(source, output, name, overrides, notes, force):
     if output.suffix != ".toml":
         raise InputError(str(output), "", "the template must be a .toml file")
     result = import_turbine(source, [parse_override(text) for text in overrides], name=name or output.stem,
-                            notes=notes, output=str(output))  # fmt: skip
+                            notes=notes, output=str(output), structure_from=structure_from)  # fmt: skip
     for warning in result.warnings:
         click.echo(f"warning: {warning}", err=True)
     write_template(output, result.text)

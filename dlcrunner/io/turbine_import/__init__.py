@@ -1,8 +1,10 @@
-"""``dlc turbine import``: an OpenFAST deck as a dlcrunner turbine template, validated like the bundled ones.
+"""``dlc turbine import``: an OpenFAST deck or a windIO file as a dlcrunner turbine template, validated like the
+bundled ones.
 
-:func:`import_turbine` reads the deck (:mod:`.fast_deck`), builds the tables (:mod:`.openfast`), fills
-what the deck lacks from documented defaults (:mod:`.defaults`, each named in a warning), applies the
-``--set`` overrides (recorded in the provenance), validates the result with
+:func:`import_turbine` reads the deck (:mod:`.fast_deck`) and builds the tables (:mod:`.openfast`), or
+reads a windIO 2.x ontology file (:mod:`.windio`) over the template of ``structure_from``; it fills
+what the source lacks from documented defaults (:mod:`.defaults`, each named in a warning), applies
+the ``--set`` overrides (recorded in the provenance), validates the result with
 :meth:`dlcrunner.config.Turbine.from_dict` and returns the TOML text.
 """
 
@@ -27,7 +29,7 @@ SECTION_ORDER = ("rotor", "blade", "airfoils", "tower", "drivetrain", "generator
                  "plant", "solver")  # fmt: skip
 """Order of the tables in the written template (that of the bundled ones)."""
 
-SUFFIXES = {".fst": "OpenFAST deck"}
+SUFFIXES = {".fst": "OpenFAST deck", ".yaml": "windIO file", ".yml": "windIO file"}
 """What ``dlc turbine import`` reads, by file suffix."""
 
 
@@ -83,44 +85,60 @@ def import_turbine(
     name: str | None = None,
     notes: Iterable[str] = (),
     output: str = "template",
+    structure_from: str | None = None,
 ) -> ImportedTurbine:
-    """Import the turbine of ``path`` (an OpenFAST ``.fst`` deck).
+    """Import the turbine of ``path`` (an OpenFAST ``.fst`` deck or a windIO ``.yaml`` file).
 
     Parameters
     ----------
     path : Path
-        The ``.fst`` file [-].
+        The ``.fst`` or ``.yaml`` file [-].
     overrides : iterable of (str, object)
         ``(dotted key, value)`` set after the import, in the template's units; listed in the provenance [-].
     name : str, optional
-        ``[meta] name`` (default: the deck's file name) [-].
+        ``[meta] name`` (default: the file's name) [-].
     notes : iterable of str
         Why the overrides were set (their sources), written after them in the provenance [-].
     output : str
         Where the template goes, for the messages of its validation [-].
+    structure_from : str, optional
+        windIO only: bundled template name or ``.toml`` path giving what the file lacks (blade beam
+        properties, hub and nacelle masses, drivetrain stiffness, generator, site) [-].
 
     Raises
     ------
     InputError
-        Unsupported file type, unreadable deck, missing key, or a template that does not validate.
+        Unsupported file type, unreadable file, missing or bad key, or a template that does not validate.
     """
-    if path.suffix.lower() not in SUFFIXES:
-        allowed = ", ".join(f"{suffix} ({what})" for suffix, what in SUFFIXES.items())
+    suffix = path.suffix.lower()
+    if suffix not in SUFFIXES:
+        allowed = ", ".join(f"{s} ({what})" for s, what in SUFFIXES.items())
         raise InputError(str(path), "", f"cannot import a {path.suffix or 'suffix-less'} file; allowed: {allowed}")
-    deck = read_deck(path)
-    record = deck_record(deck)
-    title = str(deck.fst.get("description", "") or "").strip() or path.stem
+    if SUFFIXES[suffix] == "windIO file":
+        from .windio_template import windio_tables
+
+        data, record, files, title = windio_tables(path, structure_from)
+        source = "windIO file"
+    else:
+        if structure_from is not None:
+            raise InputError("--structure-from", "", "is for windIO files; a deck gives its own structure")
+        deck = read_deck(path)
+        record = deck_record(deck)
+        data, files = nested(record.tables), deck.files
+        title = str(deck.fst.get("description", "") or "").strip() or path.stem
+        source = "OpenFAST deck"
     overrides = list(overrides)
-    data = apply_overrides(nested(record.tables), overrides)
+    data = apply_overrides(data, overrides)
     root = path.resolve().parent
-    lines = [f"Imported by `dlc turbine import` from the OpenFAST deck {path.name} (files relative to its folder):"]
-    lines += [file_line(p, root) for p in deck.files]
-    lines += ["", "TAKEN FROM THE DECK", *record.taken, "", "DERIVED (rule and reason)", *record.derived]
-    lines += ["", "DEFAULTS (not in the deck; each also a warning of the import)", *(f"- {w}" for w in record.warnings)]
+    lines = [f"Imported by `dlc turbine import` from the {source} {path.name} (files relative to its folder):"]
+    lines += [file_line(p, root) for p in files]
+    lines += ["", f"TAKEN FROM THE {source.upper()}", *record.taken, "", "DERIVED (rule and reason)", *record.derived]
+    lines += ["", f"DEFAULTS (not in the {source}; each also a warning of the import)"]
+    lines += [f"- {w}" for w in record.warnings]
     if overrides:
         lines += ["", "SET ON THE COMMAND LINE (--set)", *(f"- {key} = {value!r}" for key, value in overrides)]
         lines += [f"- {note}" for note in notes]
-    meta = {"name": name or path.stem, "description": f"Imported from the OpenFAST deck {path.name}: {title}",
+    meta = {"name": name or path.stem, "description": f"Imported from the {source} {path.name}: {title}",
             "provenance": "\n".join(lines)}  # fmt: skip
     text = toml_document([("meta", meta), *ordered_sections(data)], f"# dlcrunner turbine template: {meta['name']}\n"
                          "# Written by `dlc turbine import`; schema docs/template-schema.md.")  # fmt: skip
