@@ -37,6 +37,9 @@ AERODYNAMIC_STATIONS = 30
 
 RPM = 30.0 / math.pi
 
+REGION15_RAMP = 0.98
+"""Region 1½ starts at this fraction of the windIO minimum speed (the torque law's ramp up to it) [-]."""
+
 
 class Ontology:
     """The parsed file; :meth:`get` raises an :class:`InputError` naming the file and the key path."""
@@ -305,6 +308,7 @@ def control(o: Ontology, record: Record, tip_radius: float, gear_ratio: float, e
     minimum_speed = o.number(f"{key}.torque.VS_minspd", 0.0, 100.0, default=0.0)  # [rpm] rotor
     if minimum_speed > 0.0:
         values["region2_generator_speed"] = round(minimum_speed * gear_ratio, 4)
+        values["region15_generator_speed"] = round(REGION15_RAMP * minimum_speed * gear_ratio, 4)
     record.update("control", values)
     record.put("generator", "rated_power", rated_power)
     record.put("generator", "apparent_power", rated_power)
@@ -312,7 +316,8 @@ def control(o: Ontology, record: Record, tip_radius: float, gear_ratio: float, e
         "- control: cut_in/cut_out = control.supervisory.Vin/Vout; rated_generator_speed = maxTS / tip_radius x "
         "gear_ratio [rad/s -> rpm]; min_pitch, max_pitch [deg], max_pitch_rate [deg/s] = control.pitch; "
         "max_torque_rate = control.torque.max_torque_rate / gearbox efficiency; region2_generator_speed = "
-        "VS_minspd x gear_ratio when VS_minspd > 0; generator rated_power = apparent_power = assembly.rated_power."
+        f"VS_minspd x gear_ratio when VS_minspd > 0 (region15_generator_speed {REGION15_RAMP} x that: a 2 % ramp, "
+        "as iea_3.4mw); generator rated_power = apparent_power = assembly.rated_power."
     )
     record.derived.append(
         "- rated_generator_torque and region2_gain: designed from the imported rotor after the import (the torque "

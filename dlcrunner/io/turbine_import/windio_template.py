@@ -17,6 +17,7 @@ from typing import Any
 from dlcrunner.errors import InputError
 from dlcrunner.io.templates import read_template, resolve_template
 
+from . import defaults
 from .openfast import Record
 from .windio import Ontology, windio_record
 
@@ -27,7 +28,7 @@ STRUCTURE_KEYS = {
     "tower": ("top_mass", "nacelle_mass", "nacelle_cm_downwind", "nacelle_cm_height", "damping_ratio"),
     "drivetrain": ("generator_inertia", "lss_stiffness", "lss_damping", "stage_ratios", "stage_inertias",
                    "stage_shaft_stiffness", "stage_shaft_damping"),
-    "generator": ("efficiency", "pole_pairs"),
+    "generator": ("efficiency",),
     "control": ("region15_generator_speed", "region2_generator_speed", "region25_slip", "pitch_servo_time_constant",
                 "pitch_design_frequency", "pitch_design_damping", "speed_filter_frequency", "min_pitch_wind_speeds",
                 "min_pitch_schedule", "constant_power_region3"),
@@ -64,7 +65,26 @@ def windio_tables(path: Path, structure_from: str | None) -> tuple[dict[str, Any
     site = [k for k in base if k not in ("meta", "airfoils", *STRUCTURE_KEYS, "wind", "tower")]
     record.warnings.append(f"[wind], [{'], ['.join(site)}] and the frequency-support tables: from {base_path.name}")
     record.taken.insert(0, f"- the file was {ontology.validated_with}; every key read is checked again here.")
+    stage_ratios = data["drivetrain"].get("stage_ratios")
+    base_ratio = float(base["drivetrain"]["gear_ratio"])
+    if stage_ratios is not None and not math.isclose(base_ratio, figures["gear_ratio"], rel_tol=1e-9):
+        data["drivetrain"]["stage_ratios"] = [figures["gear_ratio"] ** (1.0 / 3.0)] * 3  # for the design's check
+    if not math.isclose(base_ratio, figures["gear_ratio"], rel_tol=1e-9):
+        scale = figures["gear_ratio"] / base_ratio  # the template's speeds are the rotor's, referred to its gearing
+        for key in ("region15_generator_speed", "region2_generator_speed"):
+            if key not in record.tables.get("control", {}):
+                data["control"][key] = round(float(data["control"][key]) * scale, 4)
+                record.derived.append(f"- control.{key} = {base_path.name}'s x gear ratio {figures['gear_ratio']:g} "
+                                      f"/ {base_ratio:g} (the same rotor speed)")  # fmt: skip
     design_torque_law(data, figures, record)
+    if stage_ratios is not None and not math.isclose(base_ratio, figures["gear_ratio"], rel_tol=1e-9):
+        torque = float(data["control"]["rated_generator_torque"])
+        gearbox = defaults.scaled_gearbox(base, figures["gear_ratio"], torque * figures["gear_ratio"], torque)
+        for key in ("stage_ratios", "stage_inertias", "stage_shaft_stiffness", "stage_shaft_damping"):
+            data["drivetrain"][key] = gearbox[key]
+        record.warnings.append(f"[drivetrain] stage_*: the gearbox stages of {base_path.name} rescaled to the windIO "
+                               f"gear ratio {figures['gear_ratio']:g} and the rated torques (constant-stress "
+                               "similarity, as the deck import)")  # fmt: skip
     title = str(ontology.get("name", path.stem))
     return data, record, [path], title
 
@@ -89,8 +109,10 @@ def design_torque_law(data: dict[str, Any], figures: dict[str, float], record: R
     speed = control["rated_generator_speed"] * math.pi / 30.0
     control["rated_generator_torque"] = round(generator["rated_power"] / (generator["efficiency"] * speed), 3)
     control["max_generator_torque"] = round(control["rated_generator_torque"] * old_max / old_rated, 3)
+    generator["pole_pairs"] = defaults.pole_pairs(control["rated_generator_speed"], float(data["grid"]["f0"]))
     meta = {"name": "windio", "description": "torque-law design", "provenance": "-"}
-    turbine = Turbine.from_dict({**data, "meta": meta}, source="windIO import (torque-law design)")
+    provisional = {**data, "meta": meta, "generator": {**generator, "model": "torque_lag"}}  # only the rotor is used
+    turbine = Turbine.from_dict(provisional, source="windIO import (torque-law design)")
     rotor = rotor_model(turbine)
     tsr = figures["tsr"]
     cp, _ = rotor_coefficients_at(tsr, math.radians(control["min_pitch"]), rotor)
@@ -101,7 +123,8 @@ def design_torque_law(data: dict[str, Any], figures: dict[str, float], record: R
         f"- region2_gain = rho pi R^5 C_P / (2 tsr^3 N^3) = {gain:.6g} N m/(rad/s)^2 with tsr = {tsr:g} "
         f"(control.torque.tsr), C_P = {cp:.5f} of dlcrunner's BEM at min_pitch; rated_generator_torque = rated_power "
         f"/ (generator.efficiency x rated speed) = {control['rated_generator_torque']:.6g} N m; max_generator_torque "
-        f"= {old_max / old_rated:.4g} x that (the ratio of the structure template)."
+        f"= {old_max / old_rated:.4g} x that (the ratio of the structure template); generator.pole_pairs = "
+        f"{generator['pole_pairs']}: round(60 f0 x 1.2 / rated generator rpm), as the deck import."
     )
     if not control["region15_generator_speed"] <= control["region2_generator_speed"] < control["rated_generator_speed"]:
         raise InputError("windIO import", "control.region2_generator_speed", "the minimum speed of the structure "

@@ -135,3 +135,13 @@ def test_cli_writes_a_template_that_loads(tmp_path):
     assert "not in the windIO file, from iea_3.4mw.toml" in result.output
     turbine = load_turbine(str(output))
     assert "windIO file IEA-3p4-130-RWT.yaml" in turbine.meta.provenance
+
+
+def test_another_gear_ratio_rescales_the_stages_and_the_pole_pairs(tmp_path):
+    """A windIO gear ratio unlike the structure template's: its stages are re-split, the pole pairs follow the rule."""
+    path = bad_copy(tmp_path, "gear_ratio: 97", "gear_ratio: 50")
+    turbine = import_turbine(path, structure_from="iea_3.4mw").turbine
+    assert math.prod(turbine.drivetrain.stage_ratios) == pytest.approx(50.0, rel=1e-12)
+    rated_rpm = turbine.control.rated_generator_speed
+    assert rated_rpm == pytest.approx(80.0 / turbine.rotor.tip_radius * 50.0 * 30.0 / math.pi)
+    assert turbine.generator.pole_pairs == round(60.0 * turbine.grid.f0 * 1.2 / rated_rpm)  # 5 at 589 rpm
