@@ -58,5 +58,6 @@ nav:
   - Verification:
       - What the tests show: verification.md
       - Against OpenFAST: openfast-reference.md
+      - OpenFAST steady loads (generated): openfast-steady-generated.md
       - IEA-3.4 steady curve (generated): iea-3.4mw-performance.md
   - Changelog: changelog.md

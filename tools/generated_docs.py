@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Write the documentation pages generated from the code: ``docs/template-keys.md`` (every template key,
 from the field definitions), ``docs/channels.md`` (the channel glossary, from ``dlcrunner/channels.py``)
-and ``docs/iea-3.4mw-performance.md`` (the published IEA-3.4 table beside ``dlc steady``, from the
-tests' data: ``tools/verification_tables.py``).
+``docs/iea-3.4mw-performance.md`` (the published IEA-3.4 table beside ``dlc steady``) and
+``docs/openfast-steady-generated.md`` (the OpenFAST reference statistics beside a fresh run), both from
+the tests' data by ``tools/verification_tables.py``.
 
 Usage::
 
@@ -24,11 +25,12 @@ if str(REPOSITORY) not in sys.path:
 
 from dlcrunner.config.schema_markdown import schema_markdown  # noqa: E402
 from dlcrunner.glossary_markdown import glossary_markdown  # noqa: E402
-from tools.verification_tables import performance_markdown  # noqa: E402
+from tools.verification_tables import openfast_markdown, performance_markdown  # noqa: E402
 
 DOCS = REPOSITORY / "docs"
 PAGES = {DOCS / "template-keys.md": schema_markdown, DOCS / "channels.md": glossary_markdown,
-         DOCS / "iea-3.4mw-performance.md": performance_markdown}  # fmt: skip
+         DOCS / "iea-3.4mw-performance.md": performance_markdown,
+         DOCS / "openfast-steady-generated.md": openfast_markdown}  # fmt: skip
 
 
 def main() -> int:
