@@ -8,15 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from dlcrunner.config import support as laws
 from dlcrunner.config.fields import parameter
-from dlcrunner.config.support import (
-    DeloadedControl,
-    DroopControl,
-    InertialCompensationControl,
-    InertialControl,
-    PowerSetpointControl,
-    SupportActuation,
-)
 
 __all__ = ["Control"]
 
@@ -72,14 +65,16 @@ class Control:
         exclusive_minimum=True,
     )
     rated_wind_speed_hint: float = parameter("m/s", "published rated wind speed (informative)", default=0.0, minimum=0)
-    inertial: InertialControl = parameter("-", "inertial response", default=InertialControl())
-    inertial_comp: InertialCompensationControl = parameter(
-        "-", "inertial response, compensation element", default=InertialCompensationControl()
+    inertial: laws.InertialControl = parameter("-", "inertial response", default=laws.InertialControl())
+    inertial_comp: laws.InertialCompensationControl = parameter(
+        "-", "inertial response, compensation element", default=laws.InertialCompensationControl()
     )
-    droop: DroopControl = parameter("-", "droop", default=DroopControl())
-    power_setpoint: PowerSetpointControl = parameter("-", "power set-point law", default=PowerSetpointControl())
-    deloaded: DeloadedControl = parameter("-", "de-loaded operation", default=DeloadedControl())
-    support: SupportActuation = parameter("-", "limits of the support torque", default=SupportActuation())
+    droop: laws.DroopControl = parameter("-", "droop", default=laws.DroopControl())
+    power_setpoint: laws.PowerSetpointControl = parameter(
+        "-", "power set-point law", default=laws.PowerSetpointControl()
+    )
+    deloaded: laws.DeloadedControl = parameter("-", "de-loaded operation", default=laws.DeloadedControl())
+    support: laws.SupportActuation = parameter("-", "limits of the support torque", default=laws.SupportActuation())
 
     def validate(self):
         if self.cut_out_wind_speed <= self.cut_in_wind_speed:
