@@ -110,3 +110,17 @@ def test_bad_schedule_is_refused_naming_the_key(control, key, text):
 def test_schedule_above_rated_is_refused():
     message = without_schedule_error(min_pitch_wind_speeds=[3.0, 3.5, 4.0, 4.5, 5.0, 5.4, 15.0])
     assert "control.min_pitch_wind_speeds" in message and "above rated" in message
+
+
+@pytest.mark.parametrize("wind_speed", [3.5, 4.5])
+def test_time_loop_holds_the_scheduled_pitch(runner, iea, wind_speed):
+    """Started at the steady point, 60 s of steady wind keep its pitch and speed: the kernel follows the schedule
+    (without it the PI's lower limit would pull the pitch to min_pitch, 1 deg, within seconds)."""
+    point = steady_point(iea, wind_speed)
+    channels = runner("iea_3.4mw", [("wind.shear_exponent", 0.0)], wind_speed=wind_speed, ti=0.0, duration=60.0,
+                      event_size=0.0).channels  # fmt: skip
+    late = channels["time"] >= 30.0
+    pitch = channels["pitch"][late]  # [deg]
+    assert pitch.mean() == pytest.approx(math.degrees(point.pitch), abs=0.05)
+    assert pitch.min() > iea.control.min_pitch + 1.0
+    assert channels["rotor_speed"][late].mean() == pytest.approx(point.rotor_speed * 30.0 / math.pi, rel=0.005)
