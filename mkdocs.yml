@@ -40,11 +40,13 @@ nav:
       - Template schema: template-schema.md
       - Template keys: template-keys.md
       - Turbine import: turbine-import.md
+      - windIO import: windio-import.md
       - Tuning a support law: tune.md
       - File formats: file-formats.md
       - Input limits: input-limits.md
       - The report: report.md
       - Control and aero switches: control-and-aero-switches.md
+      - Minimum-pitch schedule: min-pitch-schedule.md
       - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md
   - Reference:
@@ -56,4 +58,6 @@ nav:
   - Verification:
       - What the tests show: verification.md
       - Against OpenFAST: openfast-reference.md
+      - OpenFAST steady loads (generated): openfast-steady-generated.md
+      - IEA-3.4 steady curve (generated): iea-3.4mw-performance.md
   - Changelog: changelog.md
