@@ -15,7 +15,8 @@ acceleration rule (unconditionally stable, second order) with the loads held ove
 
     m_j q̈ + c_j q̇ + (k0_j + Ω² k_cf,j − Ω² m_j [edge]) q = Q_j − s_j a_hub,j,
 
-``Q_j = Σ p φ_j dr`` from the rotor room, gravity ``g s_e sin ψ_b cos τ`` on the edge, and the
+``Q_j = Σ p φ_j dr`` from the rotor room, gravity ``g s_e sin ψ_b cos τ`` on the edge and
+``s_j g·n`` on the flaps (the weight along the coned blade's flap direction ``n``), and the
 tower top's acceleration along the mode (``a_hub``, of the step start: the blade–tower coupling
 is exchanged once per step; its mass ratio is a few per cent).
 
@@ -202,7 +203,22 @@ def _modal_forces(loads, blade, azimuth, blades):
     """Aerodynamic and gravity forces on the three modes of ``blade`` [N]."""
     base = blade_load_index(blade, BLADE_Q_FLAP1)
     edge = loads[blade_load_index(blade, BLADE_Q_EDGE1)] + _edge_gravity(azimuth, blade, blades)
-    return np.array([loads[base], loads[base + 1], edge])
+    weight = _flap_gravity(azimuth, blade, blades)
+    return np.array([loads[base] + blades.mass_participation[0] * weight,
+                     loads[base + 1] + blades.mass_participation[1] * weight, edge])  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def _flap_gravity(azimuth, blade, blades):
+    """The weight along ``blade``'s flap direction per unit mass [m/s^2]: ``g·n = g_s cos β + g cos τ sin β cos ψ_b``.
+
+    The flap direction of a coned blade on a tilted shaft, ``n = cos β x_shaft − sin β e_r``, sees
+    the weight's component along the shaft ``g_s`` (downwind for an upwind end up) and, through the cone,
+    its component along the blade once per revolution; times ``s_j = ∫ μ φ_j dx`` it is the weight's
+    force on flap mode ``j`` (the same terms as the root moment's weight in :func:`write_blade_channels`).
+    """
+    psi = _blade_azimuth(azimuth, blade, blades)
+    return blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * math.cos(psi)
 
 
 @njit(cache=True, inline="always")
@@ -224,10 +240,12 @@ def collective_edge_force(loads, azimuth, blades):
 
 @njit(cache=True, inline="always")
 def edge_gravity_torque(state, collective_deflection, azimuth, blades):
-    """The edge-deflected blades' weight moment about the shaft [N m], driving positive.
+    """The deflected blades' weight moment about the shaft [N m], driving positive.
 
-    ``T_g = g cos τ s_e Σ_b cos ψ_b (a_b + q_c)`` = ``−∂V/∂ψ`` of the weight's potential on the
-    edge deflections (:func:`blade_gravity_potential`), with ``collective_deflection`` q_c [m]
+    ``T_g = g cos τ s_e Σ_b cos ψ_b (a_b + q_c) − g cos τ sin β Σ_b sin ψ_b Σ_j s_j q_bj`` =
+    ``−∂V/∂ψ`` of the weight's potential on the edge and flap deflections
+    (:func:`blade_gravity_potential`; a coned blade's flap deflection moves its mass radially by
+    ``−sin β q``), with ``collective_deflection`` q_c [m]
     and the asymmetric parts ``a_b`` of ``state``. The rotor receives it beside the aerodynamic
     torque, so the weight's work on the edge modes (``g cos τ s_e sin ψ_b q̇_b``) and on the
     rotation together are ``−dV/dt``, as in ElastoDyn's equations with gravity on every body: a
@@ -237,10 +255,14 @@ def edge_gravity_torque(state, collective_deflection, azimuth, blades):
     if not blades.flexible:
         return 0.0
     total = 0.0
+    flap = 0.0
     for b in range(blades.n_blades):
+        psi = _blade_azimuth(azimuth, b, blades)
         deflection = state[_index(b, EDGE, DISPLACEMENT)] + collective_deflection
-        total += math.cos(_blade_azimuth(azimuth, b, blades)) * deflection
-    return blades.gravity_factor * blades.mass_participation[EDGE] * total
+        total += math.cos(psi) * deflection
+        flap += math.sin(psi) * (blades.mass_participation[0] * state[_index(b, 0, DISPLACEMENT)]
+                                 + blades.mass_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
+    return blades.gravity_factor * (blades.mass_participation[EDGE] * total - blades.cone_sin * flap)
 
 
 @njit(cache=True, inline="always")
@@ -300,8 +322,9 @@ def step_blades(state, loads, azimuth, rotor_speed, hub_acceleration, blades, dt
     for b in range(blades.n_blades):
         psi = _blade_azimuth(azimuth, b, blades)
         base = blade_load_index(b, BLADE_Q_FLAP1)
+        weight = _flap_gravity(azimuth + rotor_speed * dt, b, blades)  # at the step's end, as the edge's
         for j in range(2):
-            force = loads[base + j] - blades.mass_participation[j] * fa_acceleration
+            force = loads[base + j] + blades.mass_participation[j] * (weight - fa_acceleration)
             stiffness = blades.stiffness[j] + omega_squared * blades.centrifugal[j]
             _newmark(state, b, j, force, blades.modal_mass[j], blades.damping[j], stiffness, dt)
         # a_hub · t_b = s̈ cos ψ_b for the side-to-side coordinate towards −y
@@ -368,8 +391,7 @@ def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor
                 - blades.root_participation[1] * state[_index(b, 1, ACCELERATION)]
                 - blades.first_moment * fa_acceleration
                 - spin * (blades.cone_sin * blades.axis_moment + blades.cone_cos * deflection)
-                + blades.first_moment * (blades.shaft_gravity * blades.cone_cos
-                                         + blades.gravity_factor * blades.cone_sin * math.cos(psi))  # fmt: skip
+                + blades.first_moment * _flap_gravity(azimuth, b, blades)
             )
             edge = (
                 loads[blade_load_index(b, BLADE_EDGE)]
@@ -441,17 +463,22 @@ def blade_dissipation_power(state, blades: BladeModel):
 
 
 def blade_gravity_potential(state, collective_deflection, azimuth, blades: BladeModel):
-    """Potential energy of the weight on the edge deflections [J]: ``−g cos τ s_e Σ_b sin ψ_b (a_b + q_c)``.
+    """Potential energy of the weight on the edge and flap deflections [J].
 
+    ``V = −g cos τ s_e Σ_b sin ψ_b (a_b + q_c) − Σ_b (g·n)_b Σ_j s_j q_bj`` with the flap
+    direction's weight ``(g·n)_b = −g sin τ cos β + g cos τ sin β cos ψ_b``;
     ``collective_deflection`` q_c [m] and ``azimuth`` of blade 1 [rad] broadcast with the
-    state's leading axes. The force ``−∂V/∂q_b`` is the room's ``g cos τ s_e sin ψ_b``; ``V``
-    also changes with the azimuth, ``∂V/∂ψ Ω``: the deflected blades' weight moment about the
-    shaft, which the drivetrain does not receive.
+    state's leading axes. The forces ``−∂V/∂q`` are the room's; ``V`` also changes with the
+    azimuth, ``∂V/∂ψ Ω``: the deflected blades' weight moment about the shaft, which the
+    drivetrain receives (:func:`edge_gravity_torque`).
     """
     q, _ = _modal_arrays(state, blades)
     psi = np.asarray(azimuth, dtype=float)[..., None] + 2.0 * math.pi * np.arange(blades.n_blades) / blades.n_blades
     edge = q[..., EDGE] + np.asarray(collective_deflection, dtype=float)[..., None]
-    return -blades.gravity_factor * blades.mass_participation[EDGE] * np.sum(np.sin(psi) * edge, axis=-1)
+    flap_weight = blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * np.cos(psi)
+    flap = blades.mass_participation[0] * q[..., 0] + blades.mass_participation[1] * q[..., 1]
+    return -np.sum(blades.gravity_factor * blades.mass_participation[EDGE] * np.sin(psi) * edge + flap_weight * flap,
+                   axis=-1)  # fmt: skip
 
 
 def blade_tower_kinetic_coupling(state, collective_rate, azimuth, top_velocity, blades: BladeModel):

@@ -67,8 +67,8 @@ class Ledger:
     aero_tower_rotation: float  # of aero_tower: the part through the tower-top slopes (rotation)
     aero_rotor_view_rotation: float  # of aero_rotor_view: the hub's and elements' motion from the top's rotation
     aero_rotor_view_roll: float  # of aero_rotor_view: the rotor's torque on the top's roll rate
-    gravity_edges: float  # the weight on the edge modes
-    gravity_rotor: float  # the edge-deflected blades' weight moment on the rotor speed
+    gravity_edges: float  # the weight on the edge and flap modes
+    gravity_rotor: float  # the deflected blades' weight moment on the rotor speed
     generator: float  # generator torque on the generator speed (to electrical + generator loss)
     electrical: float  # ∫ power_electric (the channel, trapezoid)
     dissipation_drivetrain: float
@@ -78,7 +78,7 @@ class Ledger:
     stored_drivetrain: float  # Δ energy, collective edge included
     stored_tower: float
     stored_blades: float
-    gravity_potential: float  # Δ of the edges' weight potential
+    gravity_potential: float  # Δ of the deflections' weight potential
     gravity_tower: float  # the rotor-nacelle assembly's weight offset moment on the tower modes (conservative)
     tower_from_blade_inertia: float  # the blades' modal inertia on the hub, on the tower modes
     blades_from_tower_motion: float  # the tower top's acceleration on the blade modes
@@ -230,6 +230,10 @@ def _blade_terms(inputs, r, rotor_speed, dt):
     if blades.flexible:
         weight = blades.gravity_factor * blades.mass_participation[EDGE] * np.sin(psi + rotor_speed[:, None] * dt)
         gravity[..., EDGE] = weight - weight.mean(axis=1, keepdims=True)
+        psi_end = psi + rotor_speed[:, None] * dt  # the room takes the weight at the step's end azimuth
+        flap_weight = blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * np.cos(psi_end)
+        for j in range(2):
+            gravity[..., j] = blades.mass_participation[j] * flap_weight
     base = np.zeros_like(aero)
     for j in range(2):
         base[..., j] = -blades.mass_participation[j] * r.hub_acceleration[:, 0, None]

@@ -26,7 +26,7 @@ def free_blade(mode, rotor_speed, dt=0.01, seconds=20.0, damping=False):
     stiffness = blades.stiffness[mode] + rotor_speed**2 * blades.centrifugal[mode]
     state[mode * 3 + 2] = -stiffness / blades.modal_mass[mode]
     loads = np.zeros(rotor_load_size(3))
-    blades = blades._replace(gravity_factor=0.0)
+    blades = blades._replace(gravity_factor=0.0, shaft_gravity=0.0)  # no weight on the edge or the flap modes
     out = []
     for _ in range(int(round(seconds / dt))):
         step_blades(state, loads, 0.0, rotor_speed, (0.0, 0.0), blades, dt)
