@@ -131,3 +131,28 @@ def test_the_pair_is_the_first_and_second_mode_of_one_solve():
                                 n_modes=order)[order - 1]  # fmt: skip
             assert mode.frequency == alone.frequency and mode.top_slope == alone.top_slope
     assert pair[0].frequency < pair[1].frequency
+
+
+def _elastodyn_first_mode_flexibility(tower, direction):
+    """1/K of ElastoDyn's fitted first-mode polynomial, weightless [m/N] (its Rayleigh–Ritz top stiffness)."""
+    z = np.linspace(0.0, tower.height, 20001)
+    stations = np.asarray(tower.station_fraction) * tower.height
+    stiffness = np.interp(z, stations, getattr(tower, f"{direction}_stiffness"))
+    c = ELASTODYN_TOWER_SHAPES_5MW[direction]
+    curvature = sum(ci * (i + 2) * (i + 1) * (z / tower.height) ** i for i, ci in enumerate(c)) / tower.height**2
+    return 1.0 / np.trapezoid(stiffness * curvature**2, z)
+
+
+def test_two_modes_hold_the_beams_static_flexibility_and_elastodyns_shape_is_5_percent_stiffer():
+    # a weightless cantilever's top deflection per top force is ∫ (H − z)² / EI dz (Euler–Bernoulli, exact);
+    # the modes' Σ φ_j(H)² / k_j (unit top displacement) with two modes is within 0.02 % of it, ElastoDyn's
+    # single fitted shape 5.4 % stiffer: the share of the NREL 5 MW's TTDspFA excess over OpenFAST (+6 … +8 %)
+    # that is OpenFAST's, not this model's (docs/openfast-reference.md)
+    tower = load_turbine("nrel_5mw").tower
+    z = np.linspace(0.0, tower.height, 20001)
+    stiffness = np.interp(z, np.asarray(tower.station_fraction) * tower.height, tower.fore_aft_stiffness)
+    exact = np.trapezoid((tower.height - z) ** 2 / stiffness, z)
+    modes = tower_modes(tower.height, tower.station_fraction, tower.mass_density, tower.fore_aft_stiffness,
+                        tower.top_mass, gravity=False, n_modes=2)  # fmt: skip
+    assert sum(1.0 / mode.modal_stiffness for mode in modes) == pytest.approx(exact, rel=5e-4)
+    assert 1.0 - _elastodyn_first_mode_flexibility(tower, "fore_aft") / exact == pytest.approx(0.054, abs=0.002)
