@@ -3,10 +3,12 @@
 Steady 8 and 13 m/s, no shear, tower influence (potential flow) on, the mean over the last 60 s of a
 120 s run against OpenFAST's statistics over whole revolutions of its settled run. What this model
 gets within the issue's 3 % is held here at 3 %; the tower-top displacement within its 5 % target
-plus the margin measured today (the tower is about 6 % softer than ElastoDyn's fitted modes,
-tests/data/openfast_reference/README.md). Not yet within target, and not asserted: TwrBsMxt
-(+5 … +10 %, the rotor's lateral force is −2.1 kN against OpenFAST's −0.4 kN at 8 m/s) and the
-13 m/s TwrBsMyt std (2.8× OpenFAST's, 7.6× before the tower-top rotation reached the rotor).
+plus the margin measured today (ElastoDyn's fitted tower shape is 5.4 % stiffer than the beam,
+tests/structure/test_tower_modes.py). Not yet within target, and not asserted: TwrBsMxt
+(+5 … +10 %: the rotor's lateral force is +0.4 kN against OpenFAST's +1.6 … +2.5 kN, which
+OpenFAST gets from its structurally twisted flap modes under the weight and its skewed-wake model,
+docs/openfast-reference.md) and the 13 m/s TwrBsMyt std (2.8× OpenFAST's, 7.6× before the
+tower-top rotation reached the rotor).
 """
 
 import pathlib
