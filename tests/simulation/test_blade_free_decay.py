@@ -4,7 +4,8 @@ The NREL 5 MW parked (rotor at rest, blade 1 up), generator locked (a 1e9 kg m²
 condition of `dlc modes --locked-generator` and Jonkman's Table 9-1), in still air (the rotor
 room's air density set to ~0 in its record, so there is no aerodynamic damping: modes in vacuum,
 as the full-system model), released from an initial flap 1, flap 2 and edge deflection of each
-blade (a different amount per blade, so that every multi-blade component moves). The root
+blade (a different amount per blade, so that every multi-blade component moves; the flap kicks
+about the blades' static deflection under their weight). The root
 moments' multi-blade components (Coleman at the parked azimuth: collective, cosine, sine) separate
 the families; each spectrum's peak (Hann window, 300 s, zero-padded) is compared with the
 full-system mode of the same name.
@@ -23,6 +24,7 @@ from dlcrunner.generator import generator_initial_state
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.simulation.run import run_kernel
 from dlcrunner.simulation.setup import kernel_inputs
+from dlcrunner.structure.blades import blade_initial_state
 from dlcrunner.structure.system_modes import system_modes
 
 LOCKED = [("drivetrain.generator_inertia", 1e9)]
@@ -44,10 +46,15 @@ def run_free_decay():
     state.drivetrain[:] = 0.0  # parked: no speed, no twist, no collective edge deflection
     state.tower[:] = 0.0
     state.generator[:] = generator_initial_state(models.generator, 0.0, 0.0)
+    # released from the kick about the flap modes' static deflection under their weight (blade 1 up)
+    at_rest = blade_initial_state(models.blades, np.zeros(models.rotor.n_loads), 0.0, 0.0)
     blades = np.zeros(state.blades.shape[1])
+    for b in range(3):
+        for j in (0, 1):
+            blades[(3 * b + j) * 3] = at_rest[(3 * b + j) * 3]
     for name, amounts in KICK.items():
         for b, amount in enumerate(amounts):
-            blades[(3 * b + MODE_INDEX[name]) * 3] = amount
+            blades[(3 * b + MODE_INDEX[name]) * 3] += amount
     assert abs(sum(KICK["edge1"])) < 1e-12  # the blade room's edge entries are the asymmetric parts
     state.blades[:] = blades
     output, _, code, _ = run_kernel(inputs)
