@@ -41,6 +41,7 @@ from dlcrunner.aero.arctangent import inflow_angle
 from dlcrunner.aero.bem import steady_bem
 from dlcrunner.aero.blade import blade_aerodynamics
 from dlcrunner.aero.dynamic_stall import OYE_A, dynamic_lift, separation_step_of, stall_tables
+from dlcrunner.aero.skewed_wake import redistribute_induction
 from dlcrunner.aero.tower_shadow import tower_shadow_factor
 from dlcrunner.aero.unsteady_bem import (
     OYE_K,
@@ -122,6 +123,7 @@ class BladeRotor(NamedTuple):
     polar: np.ndarray  # [-] (n_element, n_alpha, 5): POLAR_LIFT, _DRAG, _INVISCID, _SEPARATED, _SEPARATION
     dynamic_stall: bool  # [-] Øye's separation lag on (else static polars)
     dynamic_inflow: bool  # [-] Øye's dynamic inflow on (else the quasi-steady induction of each step)
+    skewed_wake: bool  # [-] Pitt & Peters' skewed-wake redistribution of the axial induction on
     hub_radius: float  # [m]
     tip_radius: float  # [m]
     air_density: float  # [kg/m^3]
@@ -144,6 +146,7 @@ class BladeRotor(NamedTuple):
     stall_gain: np.ndarray  # [1/m] 1/(A c) of Øye's separation lag τ = A c/V
     half_rho_chord: np.ndarray  # [kg/m^2] ½ ρ c
     induction_weight: np.ndarray  # [-] r dr (active) over B Σ r dr: the rotor-mean induction's weights
+    radius_ratio: np.ndarray  # [-] r/R of the skewed-wake correction
     alpha_inverse_step: float  # [1/rad] 1/alpha_step of the polar grid
 
 
@@ -202,6 +205,7 @@ def blade_rotor(turbine, flap_shape=None, edge_shape=None) -> BladeRotor:
         ),
         dynamic_stall=turbine.aero.dynamic_stall == "oye",
         dynamic_inflow=turbine.aero.dynamic_inflow == "oye",
+        skewed_wake=turbine.aero.skewed_wake == "pitt_peters",
         hub_radius=float(rotor.hub_radius),
         tip_radius=float(rotor.tip_radius),
         air_density=float(turbine.wind.air_density),
@@ -223,6 +227,7 @@ def blade_rotor(turbine, flap_shape=None, edge_shape=None) -> BladeRotor:
         stall_gain=np.ascontiguousarray(1.0 / (OYE_A * aero.chord)),
         half_rho_chord=np.ascontiguousarray(0.5 * rho * aero.chord),
         induction_weight=np.ascontiguousarray(weights / (rotor.n_blades * np.sum(weights))),
+        radius_ratio=np.ascontiguousarray(radius / (float(rotor.tip_radius) * math.cos(cone))),
         alpha_inverse_step=1.0 / tables.alpha_step,
     )
 
@@ -338,8 +343,9 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
     hub_velocity : tuple of float
         The tower top's motion as the rotor sees it (:func:`dlcrunner.structure.tower.tower_top_velocity`):
         the hub's fore-aft (downwind) and side-to-side (the tower room's coordinate, towards −y)
-        velocities [m/s], and the top's tilt and roll rates [rad/s] (an element ``z`` above the
-        hub moves downwind by ``ω_y z``; the roll adds ``ω_x r cos τ`` to its speed in the plane).
+        velocities [m/s], the top's tilt and roll rates [rad/s] (an element ``z`` above the
+        hub moves downwind by ``ω_y z``; the roll adds ``ω_x r cos τ`` to its speed in the plane)
+        and its tilt angle θ_y [rad] (the skewed wake's disk orientation).
     blade_rates : ndarray
         Modal velocities of flap 1, flap 2, edge 1 per blade, (n_blades, 3) [m/s].
     loads : ndarray
@@ -357,11 +363,23 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
     quantities handed on in ``scratch``: each pass's iterations overlap in the processor, where
     one long pass per element would wait on its own chain of square root, arctangent, table
     lookup and exponentials. The arithmetic is the same as element by element.
+
+    With ``aero.skewed_wake = pitt_peters`` the quasi-steady induction is that of the
+    axisymmetric (unskewed) induction state, and the loads are those of the state redistributed
+    by :func:`dlcrunner.aero.skewed_wake.redistribute_induction`: the order of AeroDyn's BEMT
+    (the BEM solution, its dynamic filter, then the skewed-wake correction of the induction the
+    loads see), at the cost of a second inflow angle and polar lookup per element.
     """
-    _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, blade_rates, scratch)
+    disk_wind = _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, blade_rates, scratch)
     _angle_pass(rotor, pitch, scratch)
-    _lift_pass(rotor, state, dt, scratch)
+    _lift_pass(rotor, state, dt, scratch, not rotor.skewed_wake)
     _quasi_steady_pass(rotor, state, scratch)
+    if rotor.skewed_wake:  # the loads with the induction redistributed; the momentum balance without (AeroDyn)
+        first = _element_index(rotor, 0, 0) + WA
+        redistribute_induction(rotor, state, MEAN_INDUCTION, first, ELEMENT_STATE_SIZE, disk_wind, hub_velocity,
+                               scratch[S_VN], scratch[S_BLADE_SIN], scratch[S_BLADE_COS])  # fmt: skip
+        _angle_pass(rotor, pitch, scratch)
+        _lift_pass(rotor, state, dt, scratch, True)
     _induction_pass(rotor, state, wind, dt, scratch)
     _load_pass(rotor, loads, scratch)
 
@@ -370,7 +388,8 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
 def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, blade_rates, scratch):
     """Free-stream and relative inflow of every element: normal, its wind part, and v_n, v_t [m/s]."""
     n = rotor.radius.shape[0]
-    fa_velocity, ss_velocity, tilt_rate, roll_rate = hub_velocity
+    fa_velocity, ss_velocity, tilt_rate, roll_rate, _ = hub_velocity
+    u_sum = v_sum = w_sum = 0.0
     plane = wind_plane_position(wind, step)  # the box's planes of this step, for every element
     cos_tilt, sin_tilt, cos_cone = rotor.cos_tilt, rotor.sin_tilt, rotor.cos_cone
     normal_fa = fa_velocity * cos_tilt * cos_cone
@@ -391,6 +410,9 @@ def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, 
             u, v, w = wind_velocity_in_plane(wind, plane, step, instance, y, z_plane * cos_tilt)
             if rotor.shadow:
                 u *= tower_shadow_factor(rotor, y, z_plane, rotor.cone_offset[i])
+            u_sum += u
+            v_sum += v
+            w_sum += w
             wind_normal = (u * cos_tilt - w * sin_tilt) * cos_cone
             wind_tangential = -v * c - s * (u * sin_tilt + w * cos_tilt)
             normal = (wind_normal - normal_fa - normal_tilt * z_plane - rotor.flap_shape[0, i] * flap1_rate
@@ -401,6 +423,8 @@ def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, 
             scratch[S_WIND_NORMAL, e] = wind_normal
             scratch[S_VN, e] = normal - state[k + WA]
             scratch[S_VT, e] = tangential + state[k + WT]
+    inverse_count = 1.0 / (rotor.n_blades * n)
+    return u_sum * inverse_count, v_sum * inverse_count, w_sum * inverse_count
 
 
 @njit(cache=True, inline="always")
@@ -426,8 +450,8 @@ def _angle_pass(rotor, pitch, scratch):
 
 
 @njit(cache=True, inline="always")
-def _lift_pass(rotor, state, dt, scratch):
-    """Lift and drag of every element from its polar (Øye's lagged separation, advanced over ``dt``)."""
+def _lift_pass(rotor, state, dt, scratch, advance):
+    """Lift and drag of every element from its polar (Øye's lagged separation, advanced over ``dt`` if ``advance``)."""
     n = rotor.radius.shape[0]
     n_alpha = rotor.polar.shape[1]
     polar = rotor.polar
@@ -447,7 +471,8 @@ def _lift_pass(rotor, state, dt, scratch):
                 )
                 static_separation = _polar_at(polar, i, cell, weight, POLAR_SEPARATION)
                 step_ratio = dt * max(scratch[S_SPEED, e], 0.1) * rotor.stall_gain[i]
-                state[k + SEPARATION] = separation_step_of(separation, static_separation, step_ratio)
+                if advance:
+                    state[k + SEPARATION] = separation_step_of(separation, static_separation, step_ratio)
             else:
                 cl = _polar_at(polar, i, cell, weight, POLAR_LIFT)
             cd = _polar_at(polar, i, cell, weight, POLAR_DRAG)

@@ -145,8 +145,8 @@ def azimuth_of(state):
 def step_aero(aero, state, wind, step, instance, rotor_speed, pitch, hub_velocity, blade_rates, loads, dt, scratch):
     """Aerodynamic loads at the start of the step into ``loads``; the aerodynamic states over ``dt``.
 
-    ``hub_velocity`` = the hub's (fore-aft, side-to-side) velocities [m/s] and the tower top's
-    (tilt, roll) rates [rad/s], ``blade_rates`` the
+    ``hub_velocity`` = the hub's (fore-aft, side-to-side) velocities [m/s], the tower top's
+    (tilt, roll) rates [rad/s] and its tilt angle [rad], ``blade_rates`` the
     blade modal velocities (n_blades, 3) [m/s], ``scratch`` a work array of
     :func:`aero_scratch_shape`; see :func:`dlcrunner.aero.blade_rotor.step_blade_rotor`.
     """

@@ -431,6 +431,10 @@ class Aero:
         "-", "dynamic inflow model: oye (Øye's two time constants) or none (quasi-steady BEM induction)",
         default="oye", choices=("oye", "none"),
     )  # fmt: skip
+    skewed_wake: str = parameter(
+        "-", "skewed-wake correction of the axial induction: pitt_peters (Pitt & Peters 1981, AeroDyn's "
+        "Skew_Mod = 1) or none (axisymmetric)", default="pitt_peters", choices=("pitt_peters", "none"),
+    )  # fmt: skip
     tower_shadow: bool = parameter(
         "-", "potential-flow tower shadow upwind of the tower (needs rotor.overhang and the tower diameters)",
         default=True,

@@ -293,15 +293,16 @@ def tower_top_rotation(state, tower):
 
 @njit(cache=True, inline="always")
 def tower_top_velocity(state, tower):
-    """The tower top's motion as the rotor sees it: ``(v_fa, v_ss, ω_y, ω_x)``.
+    """The tower top's motion as the rotor sees it: ``(v_fa, v_ss, ω_y, ω_x, θ_y)``.
 
     The hub's fore-aft and side-to-side velocities [m/s] (downwind; towards −y): the top's
-    translation plus its rotation times the apex height ``z_h``; and the top's tilt and roll
-    rates [rad/s], which move each blade element by its distance from the hub.
+    translation plus its rotation times the apex height ``z_h``; the top's tilt and roll
+    rates [rad/s], which move each blade element by its distance from the hub; and the top's
+    tilt angle [rad], which turns the rotor disk (the skewed wake's inflow angle).
     """
     _, v_fa, _, v_ss = tower_top_motion(state, tower)
-    _, w_y, _, w_x = tower_top_rotation(state, tower)
-    return v_fa + tower.shaft_height * w_y, v_ss + tower.shaft_height * w_x, w_y, w_x
+    theta_y, w_y, _, w_x = tower_top_rotation(state, tower)
+    return v_fa + tower.shaft_height * w_y, v_ss + tower.shaft_height * w_x, w_y, w_x, theta_y
 
 
 @njit(cache=True, inline="always")

@@ -266,8 +266,8 @@ def ledger(inputs, output, record) -> Ledger:
     v_fa, v_ss = motion[:, 1], motion[:, 3]
     rates = b.rates.copy()
     rates[..., EDGE] += d.q_c_rate[:, None]
-    seen = np.array([tower_top_velocity(s, tower) for s in r.tower])  # hub velocities, tilt and roll rates
-    hub_fa, hub_ss, tilt_rate, roll_rate = seen.T
+    seen = np.array([tower_top_velocity(s, tower) for s in r.tower])  # hub velocities, tilt and roll rates, tilt
+    hub_fa, hub_ss, tilt_rate, roll_rate, _ = seen.T
     translation_view = v_fa * rotor.cos_tilt * r.loads[:, LOAD_THRUST] - v_ss * r.loads[:, LOAD_LATERAL]
     rotation_view = (
         (hub_fa - v_fa) * rotor.cos_tilt * r.loads[:, LOAD_THRUST] - (hub_ss - v_ss) * r.loads[:, LOAD_LATERAL]

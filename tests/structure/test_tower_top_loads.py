@@ -151,6 +151,6 @@ def test_the_rotor_sees_the_hub_move_with_the_top_s_rotation(five_mw):
     # a pure tilt rate: the two fore-aft modes' rates chosen so that the top's own velocity is zero
     rates = np.linalg.solve(np.array([tower.top_shape[fa], tower.top_slope[fa]]), [0.0, 0.01])
     state[2 * fa + 1] = rates
-    v_fa, v_ss, tilt_rate, roll_rate = tower_top_velocity(state, tower)
+    v_fa, v_ss, tilt_rate, roll_rate, _ = tower_top_velocity(state, tower)
     assert tilt_rate == pytest.approx(0.01) and roll_rate == 0.0 and v_ss == 0.0
     assert v_fa == pytest.approx(tower.shaft_height * 0.01, rel=1e-12)  # the apex above the top moves downwind
