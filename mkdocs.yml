@@ -46,6 +46,7 @@ nav:
       - Input limits: input-limits.md
       - The report: report.md
       - Control and aero switches: control-and-aero-switches.md
+      - Skewed wake: skewed-wake.md
       - Minimum-pitch schedule: min-pitch-schedule.md
       - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md
