@@ -4,11 +4,12 @@ Steady 8 and 13 m/s, no shear, tower influence (potential flow) on, the mean ove
 120 s run against OpenFAST's statistics over whole revolutions of its settled run. What this model
 gets within the issue's 3 % is held here at 3 %; the tower-top displacement within its 5 % target
 plus the margin measured today (ElastoDyn's fitted tower shape is 5.4 % stiffer than the beam,
-tests/structure/test_tower_modes.py). Not yet within target, and not asserted: TwrBsMxt
-(+5 … +10 %: the rotor's lateral force is +0.4 kN against OpenFAST's +1.6 … +2.5 kN, which
-OpenFAST gets from its structurally twisted flap modes under the weight and its skewed-wake model,
-docs/openfast-reference.md) and the 13 m/s TwrBsMyt std (2.8× OpenFAST's, 7.6× before the
-tower-top rotation reached the rotor).
+tests/structure/test_tower_modes.py). TwrBsMxt is within 3 % at 13 m/s since the skewed-wake
+model (``aero.skewed_wake``, +1.2 kN of lateral force; it was +4.9 %), and held at its +3.9 % plus a
+margin at 8 m/s, where the rest of OpenFAST's lateral force comes from its structurally twisted
+flap modes under the weight (docs/openfast-reference.md). Not yet within target, and not
+asserted: the 13 m/s TwrBsMyt std (2.8× OpenFAST's, 7.6× before the tower-top rotation reached
+the rotor).
 """
 
 import pathlib
@@ -68,3 +69,12 @@ def test_tower_top_tilt_moment_has_openfasts_sign_and_size(case):
     expected = openfast.loc["YawBrMyp", "mean"]
     assert ours["tower_top_fa_moment"] < 0.0
     assert ours["tower_top_fa_moment"] == pytest.approx(expected, abs=150.0)  # kN m, of a 1.39 MN m weight moment
+
+
+TOWER_BASE_SIDE = {8.0: 0.045, 13.0: 0.03}  # 8 m/s: today +3.9 % (+9.7 % without the skewed wake)
+
+
+def test_tower_base_side_to_side_moment_against_openfast(case):
+    ours, openfast = case
+    allowed = TOWER_BASE_SIDE[round(ours["wind_speed"])]  # the steady case's wind [m/s]
+    assert ours["tower_base_ss_moment"] == pytest.approx(openfast.loc["TwrBsMxt", "mean"], rel=allowed)
