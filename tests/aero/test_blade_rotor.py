@@ -15,6 +15,7 @@ UNIFORM = [
     ("rotor.precone", 0.0),
     ("rotor.shaft_tilt", 0.0),
     ("aero.tower_shadow", False),
+    ("aero.skewed_wake", "none"),  # the tower top's tilt under the thrust (~0.3°) would skew the wake
     ("wind.shear_exponent", 0.0),
     ("plant.n_turbines", 0),
 ]
