@@ -26,6 +26,7 @@ import json
 import math
 import warnings
 from collections.abc import Callable, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -216,6 +217,27 @@ def _sampler(spec: TuneSpec, first_number: int):
         )
 
 
+@contextmanager
+def _readable_storage(folder: Path):
+    """Within the block, a study database SQLite cannot read (truncated, overwritten) is bad input.
+
+    Raises
+    ------
+    InputError
+        Naming ``DIR/study.db`` and what to do: the finished jobs in ``DIR/campaign`` are kept and reused.
+    """
+    from sqlalchemy.exc import DatabaseError
+
+    try:
+        yield
+    except DatabaseError as error:
+        reason = str(getattr(error, "orig", None) or error).splitlines()[0]
+        raise InputError(
+            str(folder / STUDY_FILE), "", f"is not a readable Optuna study database ({reason}); move it away and "
+            f"run the same command to start the study again (the finished jobs in {CAMPAIGN_FOLDER}/ are reused)",
+        ) from None  # fmt: skip
+
+
 def _open_study(spec: TuneSpec, folder: Path):
     import optuna
 
@@ -334,12 +356,18 @@ def run_tune(
     tuple of pandas.DataFrame
         ``trials`` and ``pareto`` (:func:`tune_tables`).
     """
-    from optuna.distributions import FloatDistribution
-    from optuna.trial import TrialState
-
     check_case(spec)
     base = _rows(spec, "baseline", {})  # a bad case is refused before the study exists
     folder.mkdir(parents=True, exist_ok=True)
+    with _readable_storage(folder):
+        return _search(spec, folder, base, run_jobs, on_trial, on_batch)
+
+
+def _search(spec, folder, base, run_jobs, on_trial, on_batch):
+    """:func:`run_tune`'s loop: open or resume the study and run batches until it has its trials."""
+    from optuna.distributions import FloatDistribution
+    from optuna.trial import TrialState
+
     study = _open_study(spec, folder)
     distributions = {p.key: FloatDistribution(p.low, p.high, log=p.log) for p in spec.parameters}
     campaign = folder / CAMPAIGN_FOLDER
