@@ -34,10 +34,12 @@ def import_(source, output, name, overrides, notes, force):
     nrel_5mw template and is listed as a warning; the template is validated before it is written.
     """
     from dlcrunner.errors import InputError
+    from dlcrunner.io.paths import file_problem
     from dlcrunner.io.turbine_import import import_turbine, write_template
 
-    if not source.is_file():
-        raise InputError(str(source), "", "file not found")
+    problem = file_problem(source)
+    if problem is not None:
+        raise InputError(str(source), "", problem)
     if output.exists() and not force:
         raise InputError(str(output), "", "exists; give --force to overwrite it")
     if output.suffix != ".toml":

@@ -23,3 +23,34 @@ def path_text(path: Path | str) -> str:
         The name, valid UTF-8 [-].
     """
     return str(path).encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
+
+
+def file_problem(path: Path) -> str | None:
+    """Why ``path`` cannot be read as a regular file, in words; None when it can.
+
+    Parameters
+    ----------
+    path : Path
+        A file name [-].
+
+    Returns
+    -------
+    str or None
+        ``"not found"``, ``"a directory, not a file"``, ``"a symbolic link loop"``, … [-].
+    """
+    import errno
+    import stat
+
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        return "a symbolic link to a missing file" if path.is_symlink() else "not found"
+    except OSError as error:  # a symlink loop, a permission refused on the way, a name too long
+        if error.errno == errno.ELOOP:
+            return "a symbolic link loop, not a file"
+        return f"cannot be read: {error.strerror or error}"
+    if stat.S_ISDIR(mode):
+        return "a directory, not a file"
+    if not stat.S_ISREG(mode):
+        return "not a regular file (a device, socket or pipe)"
+    return None

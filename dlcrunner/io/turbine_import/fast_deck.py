@@ -13,6 +13,7 @@ and the key.
 
 from __future__ import annotations
 
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -21,6 +22,10 @@ from typing import Any
 import numpy as np
 
 from dlcrunner.errors import InputError
+from dlcrunner.io.paths import file_problem
+
+MAX_NODES = 10_000
+"""The most analysis nodes (``BldNodes``, ``TwrNodes``) a deck may ask for: ElastoDyn decks use tens [-]."""
 
 KEY_ALIASES = {
     "BldFlDmp(1)": ("BldFlDmp(1)", "BldFlDmp1"),
@@ -38,10 +43,15 @@ class FastFile:
     def __init__(self, path: Path, what: str):
         from weio.fast_input_file import FASTInputFile
 
-        if not path.is_file():
-            raise InputError(str(path), "", f"{what} not found")
+        problem = file_problem(path)
+        if problem is not None:
+            raise InputError(str(path), "", f"{what}: {problem}")
+        if not path.read_bytes().strip():
+            raise InputError(str(path), "", f"{what}: the file is empty")
         try:
             self._file = FASTInputFile(str(path))
+        except NameError as error:  # weio 0.x names an exception it never defined on a file with no input lines
+            raise InputError(str(path), "", f"cannot read this {what}: it has no input lines") from error
         except Exception as error:  # weio raises its own and plain errors for files it cannot parse
             raise InputError(str(path), "", f"cannot read this {what}: {str(error).splitlines()[0]}") from error
         self.path = path
@@ -60,18 +70,37 @@ class FastFile:
             raise InputError(str(self.path), key, "missing; this key is needed to import the turbine")
         return value
 
-    def number(self, key: str) -> float:
-        value = self[key]
+    def number(self, key: str, default: float | None = None) -> float:
+        """The finite number under ``key`` (``default`` when the key is absent and a default is given)."""
+        value = self[key] if default is None else self.get(key, default)
         try:
-            return float(value)
+            number = float(value)
         except (TypeError, ValueError):
             raise InputError(str(self.path), key, f"{value!r} is not a number") from None
+        if not math.isfinite(number):
+            raise InputError(str(self.path), key, f"{value!r}: a finite number is needed")
+        return number
+
+    def count(self, key: str, low: int, high: int) -> int:
+        """The whole number under ``key``, between ``low`` and ``high`` (a count of blades, nodes, tables)."""
+        number = self.number(key)
+        if number != int(number) or not low <= number <= high:
+            raise InputError(str(self.path), key, f"{self[key]!r}: a whole number from {low} to {high} is needed")
+        return int(number)
 
     def table(self, key: str, min_columns: int) -> np.ndarray:
-        value = np.asarray(self[key], dtype=float)
+        try:
+            value = np.asarray(self[key], dtype=float)
+        except (TypeError, ValueError):
+            raise InputError(str(self.path), key, "the table holds a value that is not a number") from None
         if value.ndim != 2 or value.shape[1] < min_columns or value.shape[0] < 2:
             allowed = f"needs >= 2 rows of >= {min_columns} columns"
             raise InputError(str(self.path), key, f"table of shape {value.shape}: {allowed}")
+        bad = np.argwhere(~np.isfinite(value))
+        if len(bad):
+            row, column = (int(i) for i in bad[0])
+            where = f"{float(value[row, column])!r} at row {row + 1} of the table, column {column + 1}"
+            raise InputError(str(self.path), key, f"{where}: a finite number is needed")
         return value
 
     def file_named(self, key: str) -> Path:
@@ -79,7 +108,15 @@ class FastFile:
         name = str(self[key]).replace("\\", "/")
         if name.lower() in ("unused", "none", ""):
             raise InputError(str(self.path), key, f"{name!r}: no file named, and the import needs it")
-        return (self.path.parent / name).resolve()
+        return resolved(self.path.parent / name)
+
+
+def resolved(path: Path) -> Path:
+    """``path`` made absolute with its links followed; a link loop is left as it is, for its reader to name."""
+    try:
+        return path.resolve()
+    except (RuntimeError, OSError):  # Python 3.11 raises RuntimeError on a symbolic link loop
+        return path.absolute()
 
 
 DISCON_LINE = re.compile(r"^\s*(?P<value>[^!]+?)\s*!\s*(?P<key>[A-Za-z_][A-Za-z0-9_]*)")
@@ -87,8 +124,9 @@ DISCON_LINE = re.compile(r"^\s*(?P<value>[^!]+?)\s*!\s*(?P<key>[A-Za-z_][A-Za-z0
 
 def read_discon(path: Path) -> dict[str, Any]:
     """The ``value(s) ! KEY - description`` lines of a ROSCO ``DISCON.IN``: floats, lists of floats or text."""
-    if not path.is_file():
-        raise InputError(str(path), "", "DISCON input file (ServoDyn DLL_InFile) not found")
+    problem = file_problem(path)
+    if problem is not None:
+        raise InputError(str(path), "", f"DISCON input file (ServoDyn DLL_InFile): {problem}")
     values: dict[str, Any] = {}
     for line in path.read_text(encoding="latin-1").splitlines():
         match = DISCON_LINE.match(line)
@@ -148,7 +186,7 @@ def read_deck(path: Path) -> Deck:
     blade = FastFile(elastodyn.file_named("BldFile(1)"), "ElastoDyn blade file")
     tower = FastFile(elastodyn.file_named("TwrFile"), "ElastoDyn tower file")
     aerodyn_blade = FastFile(aerodyn.file_named("ADBlFile(1)"), "AeroDyn 15 blade file")
-    polar_paths = [(aerodyn.path.parent / str(name).strip().strip('"').replace("\\", "/")).resolve()
+    polar_paths = [resolved(aerodyn.path.parent / str(name).strip().strip('"').replace("\\", "/"))
                    for name in aerodyn["AFNames"]]  # fmt: skip
     stems = [p.stem for p in polar_paths]
     prefix = _common_prefix(stems)

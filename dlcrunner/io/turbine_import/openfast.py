@@ -18,7 +18,7 @@ import numpy as np
 from dlcrunner.errors import InputError
 
 from . import defaults
-from .fast_deck import Deck, FastFile
+from .fast_deck import MAX_NODES, Deck, FastFile
 
 RAD_PER_S_TO_RPM = 30.0 / math.pi
 
@@ -79,10 +79,10 @@ def rotor_and_blade(deck: Deck, record: Record) -> dict[str, float]:
     fraction = props[:, 0]
     length = tip - hub
     mass_density = props[:, 3] * bl.number("AdjBlMs")
-    nodes = int(ed.number("BldNodes"))
+    nodes = ed.count("BldNodes", 1, MAX_NODES)
     blade_mass, blade_inertia = elastodyn_mass(fraction, mass_density, length, nodes, hub,
                                                math.cos(math.radians(precone)))  # fmt: skip
-    n_blades = int(ed.number("NumBl"))
+    n_blades = ed.count("NumBl", 1, 10)
     rotor_mass = n_blades * blade_mass + ed.number("HubMass")
     rotor_inertia = ed.number("HubIner") + n_blades * blade_inertia
     hub_height = ed.number("TowerHt") + ed.number("Twr2Shft") + overhang * math.sin(math.radians(tilt))
@@ -124,26 +124,26 @@ def rotor_and_blade(deck: Deck, record: Record) -> dict[str, float]:
 
 
 def airfoil_table(polar: FastFile) -> dict[str, Any]:
-    if int(polar.number("NumTabs")) != 1:
+    if polar.count("NumTabs", 1, 1000) != 1:
         raise InputError(str(polar.path), "NumTabs", f"{polar['NumTabs']}: only single-table polar files are imported")
     coefficients = polar.table("AFCoeff", 3)
     moment = coefficients[:, 3] if coefficients.shape[1] >= 4 else np.zeros(len(coefficients))
     table: dict[str, Any] = {"alpha": coefficients[:, 0].tolist(), "cl": coefficients[:, 1].tolist(),
                              "cd": coefficients[:, 2].tolist(), "cm": moment.tolist()}  # fmt: skip
-    reynolds = polar.get("Re", polar.get("re"))
-    if reynolds is not None:
-        table["reynolds"] = float(reynolds) * 1e6
+    label = "Re" if polar.get("Re") is not None else "re"
+    if polar.get(label) is not None:
+        table["reynolds"] = polar.number(label) * 1e6
     return table
 
 
 def tower(deck: Deck, record: Record, rotor_mass: float) -> None:
     ed, tw = deck.elastodyn, deck.tower
     props = tw.table("TowProp", 4)
-    height = ed.number("TowerHt") - float(ed.get("TowerBsHt", 0.0))
+    height = ed.number("TowerHt") - ed.number("TowerBsHt", 0.0)
     mass_density = props[:, 1] * tw.number("AdjTwMa")
     nacelle = ed.number("NacMass")
-    yaw_bearing = float(ed.get("YawBrMass", 0.0))
-    tower_mass, _ = elastodyn_mass(props[:, 0], mass_density, height, int(ed.number("TwrNodes")))
+    yaw_bearing = ed.number("YawBrMass", 0.0)
+    tower_mass, _ = elastodyn_mass(props[:, 0], mass_density, height, ed.count("TwrNodes", 1, MAX_NODES))
     values = {"height": height, "mass": round(tower_mass, 3),
               "top_mass": round(rotor_mass + nacelle + yaw_bearing, 3), "nacelle_mass": nacelle,
               "nacelle_cm_downwind": ed.number("NacCMxn"), "nacelle_cm_height": ed.number("NacCMzn"),
@@ -153,7 +153,8 @@ def tower(deck: Deck, record: Record, rotor_mass: float) -> None:
               "damping_ratio": tw.number("TwrFADmp(1)") / 100.0}  # fmt: skip
     shadow = deck.aerodyn.get("TowProp")
     if shadow is not None and np.asarray(shadow).ndim == 2:
-        values["base_diameter"], values["top_diameter"] = float(shadow[0][1]), float(shadow[-1][1])
+        shadow = deck.aerodyn.table("TowProp", 2)
+        values["base_diameter"], values["top_diameter"] = float(shadow[0, 1]), float(shadow[-1, 1])
     record.update("tower", values)
     record.taken.append(
         f"- tower: height = TowerHt - TowerBsHt, NacMass, NacCMxn, NacCMzn of {ed.path.name}; HtFract, TMassDen x "
@@ -165,8 +166,8 @@ def tower(deck: Deck, record: Record, rotor_mass: float) -> None:
 
 def discon_value(deck: Deck, key: str) -> float:
     value = deck.discon.get(key) if deck.discon else None
-    if not isinstance(value, float):
-        raise InputError(str(deck.discon_path), key, f"{value!r}: missing or not one number in the DISCON input")
+    if not isinstance(value, float) or not math.isfinite(value):
+        raise InputError(str(deck.discon_path), key, f"{value!r}: missing or not one finite number in the DISCON input")
     return value
 
 
@@ -283,9 +284,10 @@ def aerodynamic_options(deck: Deck, record: Record) -> None:
         value = ad.get(key)
         if value is not None and bool(value) != expected:
             record.warnings.append(f"{ad.path.name}: {key} = {value}: dlcrunner's BEM works with {key} = {expected}")
-    density = deck.fst.get("AirDens", ad.get("AirDens"))
+    source = deck.fst if deck.fst.get("AirDens") is not None else ad
+    density = source.get("AirDens")
     if density is not None and str(density).lower() != "default":
-        record.put("wind", "air_density", float(density))
+        record.put("wind", "air_density", source.number("AirDens"))
         record.taken.append("- wind.air_density = AirDens of the deck.")
 
 
