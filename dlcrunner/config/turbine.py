@@ -24,7 +24,7 @@ from dlcrunner.config.support import (
     SupportActuation,
 )
 from dlcrunner.generator.names import DEFAULT_GENERATOR, GENERATOR_NAMES
-from dlcrunner.grid.events import EVENT_KINDS, FREQUENCY_TRACE, STEP
+from dlcrunner.grid.events import EVENT_KINDS, FREQUENCY_RAMP, FREQUENCY_TRACE, IMPOSED_KINDS, STEP
 from dlcrunner.grid.presets import CUSTOM, GRID_PRESETS, PRIME_MOVERS
 from dlcrunner.wind.inflow import WIND_MODEL_SUMMARIES
 from dlcrunner.wind.kaimal_box import KAIMAL_SCALINGS
@@ -547,6 +547,7 @@ class Turbine:
                     (f"{name!r} is not an [airfoils] table; available: {', '.join(sorted(self.airfoils))}"),
                 )
         yield from self._check_synchronous_speed()
+        yield from self._check_imposed_frequency()
         plant_rating = self.plant.n_turbines * self.generator.apparent_power / 1e6  # MW
         if plant_rating > MAX_PLANT_SHARE * self.grid.S_base:
             yield (
@@ -555,6 +556,30 @@ class Turbine:
                 f"{plant_rating:g} MW, more than {MAX_PLANT_SHARE:.0%} of the system base grid.S_base "
                 f"{self.grid.S_base:g} MW: the lumped grid model cannot carry it",
             )
+
+    def _check_imposed_frequency(self):
+        """An imposed frequency (ramp or trace) must stay within the grid model's ±10 % of ``grid.f0``.
+
+        The time loop fails a job whose frequency deviation ``f/f0 − 1`` leaves
+        ``±grid.power_system.FREQUENCY_LIMIT`` (no power system stays connected beyond): an imposed
+        event that goes there is refused here, before any job runs, on the same expression.
+        """
+        event, f0 = self.event, self.grid.f0
+        if event.kind not in IMPOSED_KINDS:
+            return
+        from dlcrunner.grid.power_system import FREQUENCY_LIMIT  # numba: imported only for an imposed event
+
+        low, high = f0 * (1.0 - FREQUENCY_LIMIT), f0 * (1.0 + FREQUENCY_LIMIT)
+        allowed = f"allowed: |f/f0 - 1| <= {FREQUENCY_LIMIT:g} as the grid model computes it, {low:.6g} to "
+        allowed += f"{high:.6g} Hz for grid.f0 = {f0:g} Hz (beyond, no power system stays connected)"
+        if event.kind == FREQUENCY_RAMP and abs((f0 - event.depth) / f0 - 1.0) > FREQUENCY_LIMIT:
+            yield "event.depth", f"{event.depth!r} Hz takes the frequency to {f0 - event.depth:.6g} Hz; {allowed}"
+        points = zip(event.trace_time, event.trace_frequency, strict=False) if event.kind == FREQUENCY_TRACE else ()
+        for point, (time, frequency) in enumerate(points, 1):
+            if abs(frequency / f0 - 1.0) > FREQUENCY_LIMIT:
+                where = f"{event.trace}: point {point} (time {time!r} s after the event)"
+                yield "event.trace", f"{where}: {frequency!r} Hz; {allowed}"
+                return
 
     def _check_synchronous_speed(self):
         """The grid frequency and the pole pairs must put rated speed within the generator's slip range.
