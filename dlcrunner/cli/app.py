@@ -255,6 +255,15 @@ COMMAND_MODULES = {
 loaded only when that command runs or is listed (``dlc --help``, shell completion)."""
 
 
+class FolderOrFile(click.Path):
+    """``click.Path`` that refuses an empty name: ``Path("")`` is ``.``, so ``-o ""`` wrote into the current folder."""
+
+    def convert(self, value, param, ctx):
+        if isinstance(value, str) and not value.strip():
+            self.fail(f"{value!r}: an empty path; name a {'folder' if not self.file_okay else 'file'}", param, ctx)
+        return super().convert(value, param, ctx)
+
+
 UTF8 = ("utf-8", "utf8")
 """Encodings of an output stream whose error handler ``dlc`` sets to ``surrogateescape``."""
 

@@ -11,6 +11,7 @@ import click
 
 from dlcrunner.cli.app import (
     EXIT_FAILED,
+    FolderOrFile,
     explaining_compiles,
     main,
     reports_errors,
@@ -54,7 +55,7 @@ def max_jobs_option(command):
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FolderOrFile(dir_okay=False, path_type=Path),
     default=None,
     help="File to write (default: print; parquet needs -o).",
 )
@@ -86,8 +87,15 @@ SIZE_UNITS |= {"GIB": 2**30, "TIB": 2**40}
 """Units of a size on the command line (SI: 1 GB = 10⁹ B; binary: 1 GiB = 2³⁰ B)."""
 
 
+MIN_SIZE = 1000
+"""Smallest non-zero size [B]: 1 kB, less than any box; a smaller count is a slip (``1.5`` meant as GB)."""
+
+
 def parse_size(text: str, option: str) -> int:
-    """A size such as ``2GB``, ``500 MB``, ``1.5GiB`` or ``1000000`` in bytes [B]; InputError naming ``option``."""
+    """A size such as ``2GB``, ``500 MB``, ``1.5GiB`` or ``1000000`` in bytes [B]; InputError naming ``option``.
+
+    Without a unit the size is a whole number of bytes; 0, or at least :data:`MIN_SIZE`.
+    """
     import re
 
     match = re.fullmatch(r"\s*([0-9]+(?:\.[0-9]*)?)\s*([A-Za-z]*)\s*", text)
@@ -96,7 +104,14 @@ def parse_size(text: str, option: str) -> int:
         raise InputError(
             "command line", option, f"{text!r}: use a size such as 2GB, 500MB, 1.5GiB, or 0 (keep no boxes)"
         )
-    return int(round(float(match.group(1)) * SIZE_UNITS[unit]))
+    if not unit and "." in match.group(1):
+        raise InputError("command line", option, f"{text!r}: a size without a unit is a whole number of bytes; "
+                         "give the unit (1.5GB, 1.5GiB)")  # fmt: skip
+    size = int(round(float(match.group(1)) * SIZE_UNITS[unit]))
+    if 0 < size < MIN_SIZE:
+        raise InputError("command line", option, f"{text!r} is {size} B, smaller than any box: give 0 (keep no "
+                         f"boxes) or at least {MIN_SIZE} B, e.g. 500MB")  # fmt: skip
+    return size
 
 
 def _clock(seconds: float) -> str:
@@ -146,7 +161,7 @@ def _progress_printer(total_width: int = 30):
 @click.option(
     "-o",
     "--outdir",
-    type=click.Path(file_okay=False, path_type=Path),
+    type=FolderOrFile(file_okay=False, path_type=Path),
     required=True,
     help="Campaign folder for the results.",
 )
@@ -187,7 +202,7 @@ def _progress_printer(total_width: int = 30):
 @click.option(
     "--wind-cache",
     "wind_cache",
-    type=click.Path(file_okay=False, path_type=Path),
+    type=FolderOrFile(file_okay=False, path_type=Path),
     default=None,
     help="Folder of the turbulence boxes, shared by campaigns (boxes are keyed by their content). "
     "Default: OUTDIR/wind_cache.",
@@ -197,8 +212,9 @@ def _progress_printer(total_width: int = 30):
     "wind_cache_size",
     metavar="SIZE",
     default=None,
-    help="Largest size of the kept turbulence boxes (2GB, 500MB, 1.5GiB; bytes without a unit); the least "
-    "recently used go first. 0 keeps no boxes (each variant makes its own). Default: no limit.",
+    help="Largest size of the kept turbulence boxes (2GB, 500MB, 1.5GiB; without a unit a whole number of bytes, "
+    "at least 1000); the least recently used go first. 0 keeps no boxes (each variant makes its own). "
+    "Default: no limit.",
 )
 @click.option(
     "--wait",

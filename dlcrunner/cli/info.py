@@ -6,7 +6,15 @@ from pathlib import Path
 
 import click
 
-from dlcrunner.cli.app import format_frame, load_model, main, reports_errors, table_format_option, turbine_options
+from dlcrunner.cli.app import (
+    FolderOrFile,
+    format_frame,
+    load_model,
+    main,
+    reports_errors,
+    table_format_option,
+    turbine_options,
+)
 
 
 @main.command()
@@ -105,7 +113,7 @@ def templates(output_format):
     "-o",
     "--output",
     "folder",
-    type=click.Path(file_okay=False, path_type=Path),
+    type=FolderOrFile(file_okay=False, path_type=Path),
     default=Path("dlc_tables"),
     show_default=True,
     help="Folder to write the tables into (created when missing).",

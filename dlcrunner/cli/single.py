@@ -10,6 +10,7 @@ import click
 
 from dlcrunner import __version__
 from dlcrunner.cli.app import (
+    FolderOrFile,
     controller_option,
     explaining_compiles,
     format_frame,
@@ -58,7 +59,7 @@ OPENFAST_SUFFIXES = (".outb", ".out")
 @click.option(
     "-o",
     "--output",
-    type=click.Path(dir_okay=False, path_type=Path),
+    type=FolderOrFile(dir_okay=False, path_type=Path),
     default=Path("ts.parquet"),
     show_default=True,
     help="File to write, format by extension: .parquet, .csv (units in the header), OpenFAST .outb or .out, "

@@ -9,7 +9,15 @@ from pathlib import Path
 import click
 
 from dlcrunner.campaign.tune import SEARCH_SPACES
-from dlcrunner.cli.app import EXIT_FAILED, gearbox_option, main, reports_errors, stopping_on_signals, turbine_options
+from dlcrunner.cli.app import (
+    EXIT_FAILED,
+    FolderOrFile,
+    gearbox_option,
+    main,
+    reports_errors,
+    stopping_on_signals,
+    turbine_options,
+)
 from dlcrunner.config import parse_override
 from dlcrunner.errors import InputError
 from dlcrunner.results import TUNE_BENEFITS, TUNE_CONSTRAINTS, TUNE_COSTS, TUNE_UNITS
@@ -78,7 +86,7 @@ def _constraints(texts):
 @click.option("--trials", type=int, default=12, show_default=True, help="Trials to finish (a resumed study goes on).")
 @click.option("--batch", type=int, default=2, show_default=True, help="Trials asked and run together [-].")
 @click.option("--seed", "sampler_seed", type=int, default=1, show_default=True, help="Seed of the sampler [-].")
-@click.option("-o", "--output", type=click.Path(file_okay=False, path_type=Path), required=True, help="Tune folder.")
+@click.option("-o", "--output", type=FolderOrFile(file_okay=False, path_type=Path), required=True, help="Tune folder.")
 @click.option("-j", "--jobs", "n_workers", type=int, default=None, help="Parallel workers (as dlc run).")
 @click.option("--backend", type=click.Choice(["loky", "dask"]), default="loky", show_default=True, help="As dlc run.")
 @reports_errors

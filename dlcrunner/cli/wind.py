@@ -8,7 +8,7 @@ from pathlib import Path
 
 import click
 
-from dlcrunner.cli.app import load_model, main, reports_errors, turbine_options
+from dlcrunner.cli.app import FolderOrFile, load_model, main, reports_errors, turbine_options
 from dlcrunner.config.case import case_default
 from dlcrunner.errors import InputError
 
@@ -36,7 +36,7 @@ from dlcrunner.errors import InputError
     help="hawc2: u.bin, v.bin, w.bin and box.json; turbsim: box.bts (mean wind and shear added).",
 )
 @click.option(
-    "-o", "--output", type=click.Path(file_okay=False, path_type=Path), required=True, help="Folder to write."
+    "-o", "--output", type=FolderOrFile(file_okay=False, path_type=Path), required=True, help="Folder to write."
 )
 @reports_errors
 def wind(turbine, overrides, wind_speed, ti, seed, model, duration, grid_text, file_format, output):

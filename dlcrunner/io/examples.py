@@ -37,7 +37,9 @@ def write_examples(folder: Path, overwrite: bool = False) -> list[Path]:
     Raises
     ------
     InputError
-        A file of the same name with other content is there and ``overwrite`` is false: nothing is written.
+        A file of the same name with other content is there and ``overwrite`` is false, a file is where
+        the folder goes or a folder where a table goes (nothing is written), or the folder cannot be
+        made or written.
     """
     folder = Path(folder)
     names = available_examples()
@@ -45,15 +47,25 @@ def write_examples(folder: Path, overwrite: bool = False) -> list[Path]:
         raise InputError("dlcrunner/examples", "", "the bundled tables are missing from this installation")
     contents = {name: (EXAMPLE_DIR / name).read_bytes() for name in names}
     targets = {name: folder / name for name in names}
-    if not overwrite:
-        for name, target in targets.items():
-            if target.exists() and target.read_bytes() != contents[name]:
-                raise InputError(str(target), "", "exists with other content; use --force to replace it")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except (FileExistsError, NotADirectoryError):
+        raise InputError(str(folder), "", "a file is in the way: give the name of a folder") from None
+    except OSError as error:
+        raise InputError(str(folder), "", f"cannot make the folder: {error.strerror}") from None
+    for name, target in targets.items():
+        if target.is_dir() or (target.exists() and not target.is_file()):
+            raise InputError(str(target), "", "a folder or other non-file is in the way of the table; nothing written")
+        if not overwrite and target.exists() and target.read_bytes() != contents[name]:
+            raise InputError(str(target), "", "exists with other content; use --force to replace it")
     written = []
     for name, target in targets.items():
         if target.exists() and target.read_bytes() == contents[name]:
             continue
-        with replacing(target) as temporary:
-            temporary.write_bytes(contents[name])
+        try:
+            with replacing(target) as temporary:
+                temporary.write_bytes(contents[name])
+        except OSError as error:
+            raise InputError(str(target), "", f"cannot write the table: {error.strerror}") from None
         written.append(target)
     return written

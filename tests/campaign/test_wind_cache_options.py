@@ -84,3 +84,22 @@ def test_sizes_are_si_or_binary():
     assert [parse_size(text, "-") for text in ("0", "1000", "2GB", "500 MB", "1.5GiB", "3kb")] == [
         0, 1000, 2 * 10**9, 5 * 10**8, 3 * 2**29, 3000
     ]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("size", "message"),
+    [
+        ("1.5", "'1.5': a size without a unit is a whole number of bytes; give the unit (1.5GB, 1.5GiB)"),
+        ("5", "'5' is 5 B, smaller than any box: give 0 (keep no boxes) or at least 1000 B, e.g. 500MB"),
+        ("0.5kB", "'0.5kB' is 500 B, smaller than any box: give 0 (keep no boxes) or at least 1000 B, e.g. 500MB"),
+    ],
+)
+def test_a_size_without_a_unit_is_whole_bytes_and_a_size_is_0_or_at_least_1000_bytes(size, message):
+    """On main ``--wind-cache-size 1.5`` (meant as GB) was 2 B: every box evicted as soon as written."""
+    from dlcrunner.cli.campaign import parse_size
+    from dlcrunner.errors import InputError
+
+    with pytest.raises(InputError) as caught:
+        parse_size(size, "--wind-cache-size")
+    assert caught.value.key == "--wind-cache-size" and caught.value.message == message
+    assert parse_size("1000", "-") == 1000 and parse_size("1kB", "-") == 1000 and parse_size("0", "-") == 0

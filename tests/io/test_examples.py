@@ -45,3 +45,28 @@ def test_force_replaces_an_edited_table(tmp_path):
     result = CliRunner().invoke(main, ["examples", "-o", str(tmp_path), "--force"])
     assert result.exit_code == 0, result.output
     assert (tmp_path / "smoke.csv").read_bytes() == (SOURCE_TABLES / "smoke.csv").read_bytes()
+
+
+def examples(folder) -> tuple[int, list[str]]:
+    result = CliRunner().invoke(main, ["examples", "-o", str(folder)])
+    return result.exit_code, result.output.strip().splitlines()
+
+
+def test_a_file_in_the_way_of_the_folder_is_one_line_exit_2(tmp_path):
+    (tmp_path / "afile").write_text("mine")
+    code, lines = examples(tmp_path / "afile" / "sub")  # on main: "Not a directory", exit 1
+    folder = tmp_path / "afile" / "sub"
+    assert code == 2 and lines == [f"error: {folder}: a file is in the way: give the name of a folder"]
+
+
+def test_a_folder_in_the_way_of_a_table_is_one_line_exit_2_and_nothing_written(tmp_path):
+    (tmp_path / "smoke.csv").mkdir()
+    code, lines = examples(tmp_path)  # on main: "Is a directory", exit 1
+    assert code == 2 and lines == [f"error: {tmp_path / 'smoke.csv'}: a folder or other non-file is in the way of "
+                                   "the table; nothing written"]  # fmt: skip
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["smoke.csv"]
+
+
+def test_a_folder_that_cannot_be_made_is_one_line_exit_2(tmp_path):
+    code, lines = examples("/proc/dlcrunner-examples")  # /proc takes no new folder, even for root
+    assert code == 2 and lines == ["error: /proc/dlcrunner-examples: cannot make the folder: No such file or directory"]
