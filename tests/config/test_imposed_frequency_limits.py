@@ -9,7 +9,7 @@ refuses just beyond the bound is what the loop fails.
 import pytest
 
 from dlcrunner.config import SimulationCase
-from dlcrunner.errors import InputError, SimulationError
+from dlcrunner.errors import InputError
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.simulation.run import simulate
 
@@ -61,13 +61,27 @@ def test_what_the_check_accepts_at_its_bound_the_time_loop_runs(tmp_path):
     assert run([("event.kind", "frequency_trace"), ("event.trace", path)]).channels["grid_frequency"].min() == 45.0
 
 
-def test_what_the_check_refuses_just_beyond_the_bound_the_time_loop_fails(tmp_path):
-    """Bypassing the load check (the record built directly), the same ramp fails in the time loop."""
+@pytest.mark.parametrize(("depth", "unstable"), [(4.999, False), (5.01, True), (-5.01, True)])
+def test_what_the_check_refuses_the_time_loops_grid_check_fails(depth, unstable):
+    """The ramp's held end as ``grid_model`` imposes it, through the time loop's own ``grid_status``.
+
+    (A turbine with such an event cannot be built any more, so the deviation is made here as
+    ``grid_model`` makes it: ``imposed_frequency(...) / f0 - 1``.)
+    """
     import dataclasses
 
-    turbine = load_turbine("windpact_1.5mw", [*RAMP, ("event.depth", 4.0)])
-    deep = dataclasses.replace(turbine, event=dataclasses.replace(turbine.event, depth=5.01))
-    case = SimulationCase.from_dict({"wind_speed": 8.0, "ti": 0.0, "duration": 1.0, "event_time": 0.5,
-                                     "event_size": 0.01, "controller": "baseline"})  # fmt: skip
-    with pytest.raises(SimulationError, match="grid frequency left"):
-        simulate(deep, case)
+    import numpy as np
+
+    from dlcrunner import status
+    from dlcrunner.grid.events import imposed_frequency
+    from dlcrunner.grid.power_system import grid_status
+
+    event = dataclasses.replace(load_turbine("windpact_1.5mw", RAMP).event, depth=depth)
+    deviation = imposed_frequency(event, np.array([0.0, 10.0]), 0.0, 50.0) / 50.0 - 1.0
+    assert grid_status(deviation[-1:]) == (status.GRID_UNSTABLE if unstable else status.OK)
+    accepted = not unstable
+    try:
+        load_turbine("windpact_1.5mw", [*RAMP, ("event.depth", depth)])
+    except InputError:
+        accepted = False
+    assert accepted == (not unstable)
