@@ -128,7 +128,11 @@ def search_space(controller: str, bounds: Sequence[tuple[str, str]], keys: Mappi
         raise InputError("--controller", controller, f"has nothing to tune; use one of {', '.join(SEARCH_SPACES)}")
     space = {p.key: p for p in SEARCH_SPACES[controller]}
     fixed: list[tuple[str, float]] = []
+    given: set[str] = set()
     for key, text in bounds:
+        if key in given:
+            raise InputError("--param", key, f"{text!r}: given twice; give each key once")
+        given.add(key)
         if not keys.get(key, "").startswith("number"):
             raise InputError("--param", key, "not a numeric template key (see dlc keys)")
         parts = text.split(":")
@@ -184,8 +188,11 @@ def check_case(spec: TuneSpec) -> None:
     Raises
     ------
     InputError
-        ``--event-size`` 0, or ``--event-time`` not after ``transient`` and before ``--duration`` [s].
+        ``--duration`` not after ``transient``, ``--event-size`` 0, or ``--event-time`` not after
+        ``transient`` and before ``--duration`` [s].
     """
+    if not spec.duration > spec.transient:
+        raise InputError("--duration", f"{spec.duration!r}", f"must be more than the transient, {spec.transient:g} s")
     if spec.event_size == 0.0:
         raise InputError("--event-size", "0", "gives no event, so nothing to pair; use e.g. 0.08 [pu]")
     if not spec.transient < spec.event_time < spec.duration:
@@ -208,8 +215,9 @@ def _violations(trial) -> list[float]:
 def _sampler(spec: TuneSpec, first_number: int):
     import optuna
 
-    with warnings.catch_warnings():  # constraints in TPE are "experimental" in Optuna's terms
+    with warnings.catch_warnings():  # constraints in TPE: "experimental" in Optuna 4, deprecated for a new API in 5
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        warnings.filterwarnings("ignore", message="`constraints_func` has been deprecated", category=FutureWarning)
         return optuna.samplers.TPESampler(
             seed=(spec.seed * 1_000_003 + first_number) % 2**32,
             n_startup_trials=max(2, min(10, spec.trials // 2)),

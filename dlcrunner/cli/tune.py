@@ -106,8 +106,18 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
         if case[name] < 1:
             raise InputError("command line", f"--{name}", f"{case[name]!r}: use a count >= 1")
     keys = {key: type_name for key, type_name, _, _ in describe(Turbine)}
+    units = {key: unit for key, _, unit, _ in describe(Turbine)}
     parameters, fixed = search_space(controller, _pairs(params, "--param"), keys)
-    parsed = tuple(parse_override(text) for text in overrides) + fixed
+    parsed = tuple(parse_override(text) for text in overrides)
+    searched = {parameter.key: parameter for parameter in parameters}
+    for key, value in parsed:  # each trial sets its searched keys, a fixed --param comes after --set: --set lost
+        if key in searched:
+            bounds = f"{searched[key].low:g} to {searched[key].high:g} {units[key]}"
+            raise InputError("--set", key, f"{value!r}: this key is searched ({bounds}); fix it with --param "
+                             f"{key}={value}, or search other bounds with --param {key}=LOW:HIGH")  # fmt: skip
+        if key in dict(fixed):
+            raise InputError("--set", key, f"{value!r}: also fixed by --param {key}={dict(fixed)[key]:g}; give it once")
+    parsed += fixed
     for parameter in parameters:  # both bounds must be values the template accepts
         for value in (parameter.low, parameter.high):
             try:
@@ -153,7 +163,6 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
     from dlcrunner.report import render_html
     from dlcrunner.report.sections.tune import tune_report
 
-    units = {key: unit for key, _, unit, _ in describe(Turbine)}
     document = tune_report(trials, pareto, spec.identity(), units, str(output))
     write_text_atomic(output / "report.html", render_html(document, read_report_template()))
     failed = int((trials["state"] == "failed").sum())

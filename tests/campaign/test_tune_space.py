@@ -75,3 +75,59 @@ def test_a_constraint_given_twice_or_not_a_finite_limit_is_refused_before_any_tr
     assert result.exit_code == 2, result.output
     assert message in result.output and "Traceback" not in result.output
     assert not (tmp_path / "t").exists()  # nothing written: the study would keep the bad settings
+
+
+def tune_refusal(tmp_path, *extra) -> list[str]:
+    from click.testing import CliRunner
+
+    from dlcrunner.cli import main
+
+    args = ["tune", "--controller", "inertial", "--wind-speed", "7.5", "--trials", "1", "-o", str(tmp_path / "t")]
+    result = CliRunner().invoke(main, [*args, *extra])
+    assert result.exit_code == 2, result.output
+    assert not (tmp_path / "t").exists()  # refused before the study exists
+    return result.output.strip().splitlines()
+
+
+def test_a_param_given_twice_is_refused_naming_it(tmp_path):
+    """On main the last of ``--param H_wt=2:3 --param H_wt=4:5`` silently won."""
+    lines = tune_refusal(tmp_path, "--param", "control.inertial.H_wt=2:3", "--param", "control.inertial.H_wt=4:5")
+    assert lines == ["error: --param: control.inertial.H_wt: '4:5': given twice; give each key once"]
+
+
+def test_a_set_of_a_searched_key_is_refused_with_the_param_that_fixes_it(tmp_path):
+    """On main a warning spoke of a 'table column' and the --set had no effect: every trial sets the key."""
+    lines = tune_refusal(tmp_path, "--set", "control.inertial.H_wt=3")
+    assert lines == [
+        "error: --set: control.inertial.H_wt: 3: this key is searched (1 to 8 s); fix it with --param "
+        "control.inertial.H_wt=3, or search other bounds with --param control.inertial.H_wt=LOW:HIGH"
+    ]
+
+
+def test_a_set_of_a_key_a_param_fixes_is_refused(tmp_path):
+    """On main the --param value silently replaced the --set one (it came later in the overrides)."""
+    lines = tune_refusal(tmp_path, "--param", "control.inertial.T_filter=0.1", "--set", "control.inertial.T_filter=0.2")
+    assert lines == ["error: --set: control.inertial.T_filter: 0.2: also fixed by --param control.inertial.T_filter=0.1; "
+                     "give it once"]  # fmt: skip
+
+
+@pytest.mark.parametrize("duration", ["-5", "0"])
+def test_a_duration_not_after_the_transient_names_duration(tmp_path, duration):
+    """On main the message named --event-time."""
+    lines = tune_refusal(tmp_path, "--duration", duration)
+    assert lines == [f"error: --duration: {float(duration)!r}: must be more than the transient, 0 s"]
+
+
+def test_the_sampler_with_constraints_prints_no_optuna_warning():
+    """Optuna 5 deprecates ``constraints_func`` (FutureWarning) and Optuna 4 calls it experimental: silenced
+    where dlc tune makes its sampler, and only there (a warning of ours or of another call still shows)."""
+    import warnings
+
+    from dlcrunner.campaign.tune import TuneSpec, _sampler
+
+    spec = TuneSpec("inertial", SEARCH_SPACES["inertial"], 7.5, 1, 30.0, 10.0, 0.08, constraints=(("max_torque", 1.0),))
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        _sampler(spec, 0)
+        warnings.warn("another", FutureWarning, stacklevel=1)
+    assert [str(w.message) for w in caught] == ["another"]
