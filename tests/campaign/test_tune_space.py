@@ -107,8 +107,8 @@ def test_a_set_of_a_searched_key_is_refused_with_the_param_that_fixes_it(tmp_pat
 def test_a_set_of_a_key_a_param_fixes_is_refused(tmp_path):
     """On main the --param value silently replaced the --set one (it came later in the overrides)."""
     lines = tune_refusal(tmp_path, "--param", "control.inertial.T_filter=0.1", "--set", "control.inertial.T_filter=0.2")
-    assert lines == ["error: --set: control.inertial.T_filter: 0.2: also fixed by --param control.inertial.T_filter=0.1; "
-                     "give it once"]  # fmt: skip
+    message = "also fixed by --param control.inertial.T_filter=0.1; give it once"
+    assert lines == [f"error: --set: control.inertial.T_filter: 0.2: {message}"]
 
 
 @pytest.mark.parametrize("duration", ["-5", "0"])
