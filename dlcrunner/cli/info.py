@@ -9,6 +9,7 @@ import click
 from dlcrunner.cli.app import (
     FolderOrFile,
     format_frame,
+    json_frame,
     load_model,
     main,
     reports_errors,
@@ -96,16 +97,27 @@ def templates(output_format):
             "M": p.values["M"],
             "Kp": p.values["Kp"],
             "Ki": p.values["Ki"],
-            "source": p.source if len(p.source) <= 60 else p.source[:57] + "...",
+            "source": p.source,
         }
         for p in GRID_PRESETS.values()
     ]
     turbine_units = {"template": "-", "turbine": "-", "rating": "MVA", "rotor_diameter": "m", "hub_height": "m",
                      "grid_preset": "-"}  # fmt: skip
     grid_units = {"grid_preset": "-", "prime_mover": "-", "M": "s", "Kp": "pu/pu", "Ki": "pu/(pu s)", "source": "-"}
-    click.echo(format_frame(pd.DataFrame(turbines), output_format, turbine_units), nl=False)
-    click.echo("")
-    click.echo(format_frame(pd.DataFrame(grids), output_format, grid_units), nl=False)
+    tables = {"turbines": pd.DataFrame(turbines), "grids": pd.DataFrame(grids)}
+    if output_format == "json":  # one document: {"turbines": {units, rows}, "grids": {units, rows}}
+        import json
+
+        data = {name: json_frame(frame, turbine_units | grid_units) for name, frame in tables.items()}
+        click.echo(json.dumps(data, indent=1))
+    elif output_format == "csv":  # one table, as pandas reads a stream: a `table` column tells the rows apart
+        both = pd.concat([frame.assign(table=name) for name, frame in tables.items()], ignore_index=True)
+        both = both[["table", *(c for c in both.columns if c != "table")]]
+        click.echo(format_frame(both, "csv", {"table": "-"} | turbine_units | grid_units), nl=False)
+    else:
+        click.echo(format_frame(tables["turbines"], output_format, turbine_units))
+        short = tables["grids"]["source"].map(lambda text: text if len(text) <= 60 else text[:57] + "...")
+        click.echo(format_frame(tables["grids"].assign(source=short), output_format, grid_units), nl=False)
 
 
 @main.command()

@@ -38,11 +38,25 @@ def test_keys_shows_the_turbine_value_default_and_range_after_overrides():
     assert choices == "first_order | reheat"
 
 
-def test_templates_lists_the_bundled_turbines_and_grid_presets():
-    text = csv_frame("templates")
-    turbines, grids = text.strip().split("\n\n")
-    assert [line.split(",")[0] for line in turbines.splitlines()[1:]] == available_templates()
-    assert [line.split(",")[0] for line in grids.splitlines()[1:]] == list(GRID_PRESETS)
+def test_templates_lists_the_bundled_turbines_and_grid_presets_in_one_csv_table():
+    """One table pandas reads (issue 23: two tables in one stream), the rows told apart by ``table``."""
+    frame = pd.read_csv(io.StringIO(csv_frame("templates"))).rename(columns=lambda c: c.split(" [")[0])
+    assert list(frame.loc[frame["table"] == "turbines", "template"]) == available_templates()
+    assert list(frame.loc[frame["table"] == "grids", "grid_preset"]) == list(GRID_PRESETS)
+    assert "rating [MVA]" in csv_frame("templates").splitlines()[0]
+
+
+def test_templates_json_is_one_document():
+    """On main ``--format json`` printed two JSON documents one after the other (json.loads failed)."""
+    import json
+
+    result = CliRunner().invoke(main, ["templates", "--format", "json"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert [row["template"] for row in data["turbines"]["rows"]] == available_templates()
+    assert [row["grid_preset"] for row in data["grids"]["rows"]] == list(GRID_PRESETS)
+    assert data["turbines"]["units"]["rating"] == "MVA" and data["grids"]["units"]["M"] == "s"
+    assert [row["source"] for row in data["grids"]["rows"]] == [p.source for p in GRID_PRESETS.values()]  # whole
 
 
 def test_keys_text_fits_100_columns_and_lists_every_key():
