@@ -16,6 +16,7 @@ from typing import Any
 
 from dlcrunner.config import Turbine, apply_overrides
 from dlcrunner.errors import InputError
+from dlcrunner.io.paths import file_problem
 
 TEMPLATE_DIR: Traversable = files("dlcrunner") / "templates"
 """Folder of the bundled templates inside the installed package (package data)."""
@@ -42,9 +43,10 @@ def resolve_template(name_or_path: str) -> Path | Traversable:
         Neither a file nor a bundled name; the message lists the bundled names.
     """
     candidate = Path(name_or_path)
-    if candidate.suffix == ".toml" or candidate.exists():
-        if not candidate.is_file():
-            raise InputError(str(candidate), "", "template file not found")
+    if candidate.suffix == ".toml" or candidate.exists() or candidate.is_symlink():
+        problem = file_problem(candidate)
+        if problem is not None:
+            raise InputError(str(candidate), "", f"template file: {problem}")
         return candidate
     bundled = available_templates()
     if name_or_path in bundled:
