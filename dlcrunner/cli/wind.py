@@ -49,7 +49,7 @@ def wind(turbine, overrides, wind_speed, ti, seed, model, duration, grid_text, f
     from dlcrunner.wind.inflow import turbulence_sigma
     from dlcrunner.wind.shear import SHEAR_MODELS, shear_factor
 
-    model_turbine = load_model(turbine, overrides)
+    model_turbine = load_model(turbine, (f"wind.turbulence={model}", *overrides))  # the box made is --model's
     case = SimulationCase.from_dict(
         {"wind_speed": wind_speed, "ti": ti, "seed": seed, "duration": duration}, source="command line"
     )

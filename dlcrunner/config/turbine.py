@@ -385,6 +385,13 @@ class Wind:
         choices=KAIMAL_SCALINGS,
     )  # fmt: skip
 
+    def validate(self):
+        # refused, not warned: the results would carry a setting that changed nothing, and a warning is lost
+        # among a campaign's jobs; the Mann box has its own spectral tensor (no Kaimal amplitudes to scale)
+        if self.turbulence == "mann" and self.kaimal_scaling != KAIMAL_SCALINGS[0]:
+            what = f"{self.kaimal_scaling!r} scales a Kaimal box's amplitudes, and wind.turbulence = 'mann' makes"
+            yield "kaimal_scaling", f"{what} a Mann box: remove it, or use wind.turbulence = 'kaimal'"
+
 
 @dataclass(frozen=True)
 class Grid:
