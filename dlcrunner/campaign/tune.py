@@ -141,6 +141,8 @@ def search_space(controller: str, bounds: Sequence[tuple[str, str]], keys: Mappi
         except ValueError:
             raise InputError("--param", key, f"{text!r}: give LOW:HIGH or one VALUE, numbers") from None
         if len(values) == 1:
+            if not math.isfinite(values[0]):
+                raise InputError("--param", key, f"{text!r}: a fixed value is a finite number")
             space.pop(key, None)
             fixed.append((key, values[0]))
             continue

@@ -95,6 +95,7 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
     the nadir) against cost (paired change of the event-window maxima of LSS torque and tower-top side
     moment, rotor-speed dip); write OUTDIR/trials.parquet and OUTDIR/pareto.parquet. Killed, the same
     command resumes."""
+    from dlcrunner.campaign.jobs import MAX_JOBS
     from dlcrunner.campaign.runner import CampaignOptions, run_campaign
     from dlcrunner.campaign.tune import TuneSpec, run_tune, search_space
     from dlcrunner.config.fields import describe
@@ -105,6 +106,10 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
     for name in ("seeds", "trials", "batch"):
         if case[name] < 1:
             raise InputError("command line", f"--{name}", f"{case[name]!r}: use a count >= 1")
+    if case["batch"] * case["seeds"] > MAX_JOBS:  # every job of a batch is built, and its trials stored, at once
+        jobs = f"--batch {case['batch']} x --seeds {case['seeds']}"
+        raise InputError("command line", jobs, f"more than {MAX_JOBS} jobs at once; use a smaller batch or fewer "
+                         "seeds (the trials run batch after batch)")  # fmt: skip
     keys = {key: type_name for key, type_name, _, _ in describe(Turbine)}
     units = {key: unit for key, _, unit, _ in describe(Turbine)}
     parameters, fixed = search_space(controller, _pairs(params, "--param"), keys)
@@ -117,6 +122,11 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
                              f"{key}={value}, or search other bounds with --param {key}=LOW:HIGH")  # fmt: skip
         if key in dict(fixed):
             raise InputError("--set", key, f"{value!r}: also fixed by --param {key}={dict(fixed)[key]:g}; give it once")
+    for key, value in fixed:  # a fixed value is checked alone, before it is named in another key's bound check
+        try:
+            load_turbine(turbine, [*parsed, (key, value)])
+        except InputError as error:
+            raise InputError("--param", key, error.message) from None
     parsed += fixed
     for parameter in parameters:  # both bounds must be values the template accepts
         for value in (parameter.low, parameter.high):

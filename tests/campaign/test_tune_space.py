@@ -131,3 +131,18 @@ def test_the_sampler_with_constraints_prints_no_optuna_warning():
         _sampler(spec, 0)
         warnings.warn("another", FutureWarning, stacklevel=1)
     assert [str(w.message) for w in caught] == ["another"]
+
+
+def test_a_fixed_param_out_of_range_or_not_finite_names_its_own_key(tmp_path):
+    """On main ``--param control.inertial.H_wt=1000`` (or ``=inf``) was named as a bound of T_filter."""
+    lines = tune_refusal(tmp_path, "--param", "control.inertial.H_wt=1000")
+    assert lines == ["error: --param: control.inertial.H_wt: 1000.0 is out of range; must be <= 100 s"]
+    lines = tune_refusal(tmp_path, "--param", "control.inertial.H_wt=inf")
+    assert lines == ["error: --param: control.inertial.H_wt: 'inf': a fixed value is a finite number"]
+
+
+def test_a_batch_of_more_jobs_than_a_campaign_takes_is_refused(tmp_path):
+    """On main ``--batch 1000000000`` asked a billion trials into study.db before any job ran (it hung)."""
+    lines = tune_refusal(tmp_path, "--trials", "1000000000", "--batch", "1000000000")
+    assert lines == ["error: command line: --batch 1000000000 x --seeds 2: more than 100000 jobs at once; use a "
+                     "smaller batch or fewer seeds (the trials run batch after batch)"]  # fmt: skip
