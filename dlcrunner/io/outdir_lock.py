@@ -129,12 +129,18 @@ def outdir_lock(outdir: Path, *, wait: bool = False, on_wait: Callable[[str], No
 
 
 def _open(path: Path, outdir: Path) -> int:
+    import errno
+
     try:
         Path(outdir).mkdir(parents=True, exist_ok=True)
-        return os.open(path, os.O_RDWR | os.O_CREAT, 0o644)  # no O_TRUNC: keep the holder's line
+        # no O_TRUNC: keep the holder's line; no link followed: the holder truncates and writes the file it
+        # opened, and a link planted at the lock's name would have it overwrite the file the link names
+        return os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW, 0o644)
     except (FileExistsError, NotADirectoryError):
         raise InputError(str(outdir), "", "exists and is not a folder: give another -o/--outdir") from None
     except OSError as error:
+        if error.errno == errno.ELOOP:
+            raise InputError(str(path), "", "is a symbolic link, not dlc run's lock file: remove it") from None
         reason = f"cannot take the campaign folder's lock: {error.strerror or error}"
         raise InputError(str(outdir), "", reason) from None
 

@@ -89,3 +89,16 @@ def test_dlc_run_wait_starts_when_the_holder_ends(tmp_path):
     )
     assert time.monotonic() - start >= 1.0  # it did wait for the holder
     assert (tmp_path / "out" / "stats.parquet").is_file()
+
+
+def test_a_link_planted_at_the_lock_name_is_refused_and_its_target_left_alone(tmp_path):
+    """On main the holder truncated and wrote the file the link named (``~/.bashrc`` in a shared folder)."""
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious\n")
+    outdir = tmp_path / "out"
+    outdir.mkdir()
+    (outdir / LOCK_FILE).symlink_to(victim)
+    with pytest.raises(InputError) as caught, outdir_lock(outdir):
+        pass
+    assert caught.value.source == str(outdir / LOCK_FILE) and "is a symbolic link" in caught.value.message
+    assert victim.read_text() == "precious\n"
