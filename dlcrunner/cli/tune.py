@@ -97,10 +97,11 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
     command resumes."""
     from dlcrunner.campaign.jobs import MAX_JOBS
     from dlcrunner.campaign.runner import CampaignOptions, run_campaign
-    from dlcrunner.campaign.tune import TuneSpec, run_tune, search_space
+    from dlcrunner.campaign.tune import TuneSpec, check_case, run_tune, search_space
     from dlcrunner.config.fields import describe
     from dlcrunner.config.turbine import Turbine
     from dlcrunner.io.campaign import write_frame
+    from dlcrunner.io.outdir_lock import outdir_lock
     from dlcrunner.io.templates import load_turbine
 
     for name in ("seeds", "trials", "batch"):
@@ -166,9 +167,10 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
         write_frame(trials, output / "trials.parquet", metadata)
         write_frame(pareto, output / "pareto.parquet", metadata)
 
-    with stopping_on_signals():
+    check_case(spec)  # refused before the folder exists, as the lock below makes it
+    with stopping_on_signals(), outdir_lock(output, command="dlc tune"):  # one study per folder at a time
         trials, pareto = run_tune(spec, output, run_jobs, on_trial=show, on_batch=write_tables)
-    write_tables(trials, pareto)
+        write_tables(trials, pareto)
     from dlcrunner.io.report import read_report_template, write_text_atomic
     from dlcrunner.report import render_html
     from dlcrunner.report.sections.tune import tune_report

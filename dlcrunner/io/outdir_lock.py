@@ -70,7 +70,9 @@ def _holder(descriptor: int) -> str:
 
 
 @contextlib.contextmanager
-def outdir_lock(outdir: Path, *, wait: bool = False, on_wait: Callable[[str], None] | None = None) -> Iterator[Path]:
+def outdir_lock(
+    outdir: Path, *, wait: bool = False, on_wait: Callable[[str], None] | None = None, command: str = "dlc run"
+) -> Iterator[Path]:
     """Hold ``outdir``'s lock for the block; refuse, or wait, while another process holds it.
 
     Parameters
@@ -81,6 +83,8 @@ def outdir_lock(outdir: Path, *, wait: bool = False, on_wait: Callable[[str], No
         Wait (polling every :data:`WAIT_POLL`) until the holder ends instead of refusing [-].
     on_wait : callable, optional
         Called once, with the holder's line, when the lock is held by another process and ``wait`` [-].
+    command : str
+        The command that takes the lock, for the refusal; only ``dlc run`` offers ``--wait`` [-].
 
     Yields
     ------
@@ -109,11 +113,9 @@ def outdir_lock(outdir: Path, *, wait: bool = False, on_wait: Callable[[str], No
         if locked:  # the file was removed by its holder as it ended: try the new one
             continue
         if not wait:
+            hint = ", or add --wait to start when it has" if command == "dlc run" else ""
             raise InputError(
-                str(outdir),
-                "",
-                f"another `dlc run` is using this folder ({holder}); "
-                "wait for it to end, or add --wait to start when it has",
+                str(outdir), "", f"another `{command}` is using this folder ({holder}); wait for it to end{hint}"
             )
         if on_wait and not told:
             on_wait(holder)

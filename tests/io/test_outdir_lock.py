@@ -102,3 +102,21 @@ def test_a_link_planted_at_the_lock_name_is_refused_and_its_target_left_alone(tm
         pass
     assert caught.value.source == str(outdir / LOCK_FILE) and "is a symbolic link" in caught.value.message
     assert victim.read_text() == "precious\n"
+
+
+def test_a_dlc_tune_on_a_folder_in_use_exits_2_and_touches_no_study(tmp_path):
+    """On main a second ``dlc tune`` on one folder ran beside the first and ended in Optuna's
+    ``UpdateFinishedTrialError`` traceback (both told the same trials)."""
+    holder = hold(tmp_path / "tune", 60)
+    try:
+        arguments = ["tune", "--controller", "inertial", "--wind-speed", "8", "--trials", "1", "-o"]
+        result = CliRunner().invoke(main, [*arguments, str(tmp_path / "tune")])
+    finally:
+        holder.kill()
+        holder.wait()
+    assert result.exit_code == 2, result.output
+    holder_line = (tmp_path / "tune" / LOCK_FILE).read_text().strip()
+    assert result.output.strip().splitlines() == [
+        f"error: {tmp_path / 'tune'}: another `dlc tune` is using this folder ({holder_line}); wait for it to end"
+    ]
+    assert sorted(p.name for p in (tmp_path / "tune").iterdir()) == [LOCK_FILE]  # no study.db, no campaign/
