@@ -186,3 +186,30 @@ def test_weio_reads_what_dlcrunner_writes(tmp_path, compressed):
     assert info["attribute_names"] == ["Time", "GenPwr"]
     tolerance = 0.5 * 2 / 65535 * 1.01 if compressed else 1e-12  # half a count of the range 2 kW
     assert np.allclose(data[:, 1], channels["GenPwr"], rtol=0, atol=tolerance)
+
+
+@pytest.mark.parametrize(
+    ("values", "shown"),
+    [
+        ([1e308, -1e308, 0.0, 1.0], "1e+308 at t = 0 s"),  # on main: every value decoded as -inf
+        ([0.0, np.nan, 1.0, 2.0], "nan at t = 0.1 s"),  # on main: one NaN made the whole channel NaN
+        ([0.0, np.inf, 1.0, 2.0], "inf at t = 0.1 s"),
+        ([1e39] * 4, "1e+39 at t = 0 s"),  # constant beyond float32: on main decoded as inf
+    ],
+    ids=["pm1e308", "nan", "inf", "constant 1e39"],
+)
+def test_int16_refuses_a_channel_it_cannot_hold_naming_it(tmp_path, values, shown):
+    channels = {"Time": np.arange(4) * 0.1, "RotSpeed": np.array(values)}
+    with pytest.raises(InputError) as caught:
+        write_outb(tmp_path / "x.outb", channels, {"Time": "s", "RotSpeed": "rpm"}, compressed=True)
+    assert caught.value.key == "RotSpeed" and caught.value.message.startswith(f"{shown} cannot be packed in int16")
+    assert "--outb-format float64" in caught.value.message and not (tmp_path / "x.outb").exists()
+    write_outb(tmp_path / "exact.outb", channels, {"Time": "s", "RotSpeed": "rpm"})  # float64 keeps them exactly
+    np.testing.assert_array_equal(read_outb(tmp_path / "exact.outb").channels["RotSpeed"], values)
+
+
+def test_int16_keeps_a_huge_range_to_one_count(tmp_path):
+    """1e39 and 0: the float32 scale still holds it; every value within one count, span/65535, as OpenFAST."""
+    channels = {"Time": np.arange(4) * 0.1, "X": np.array([1e39, 0.0, 5e38, 0.0])}
+    back = read_outb(write_outb(tmp_path / "x.outb", channels, {"Time": "s", "X": "N"}, compressed=True))
+    np.testing.assert_allclose(back.channels["X"], channels["X"], rtol=0, atol=1e39 / 65535)

@@ -179,8 +179,8 @@ def outb_bytes(
     Raises
     ------
     InputError
-        Time not in equal steps, fewer than 2 samples, or (FileFmtID 3) a unit longer than 8
-        characters.
+        Time not in equal steps, fewer than 2 samples, (FileFmtID 3) a unit longer than 8
+        characters, or (FileFmtID 4) a channel int16 cannot hold (NaN, inf, a range float32 cannot scale).
     """
     names = list(channels)
     time = np.asarray(channels[names[0]], dtype=np.float64)
@@ -197,8 +197,10 @@ def outb_bytes(
     if compressed:
         file_id = CHAN_LEN_IN
         length = max(NAME_LENGTH, *(len(n) for n in names), *(len(u) for u in unit_texts))
-        slopes, offsets = _int16_scaling(data)
-        packed = np.rint(data * slopes.astype(np.float64) + offsets.astype(np.float64))
+        with np.errstate(all="ignore"):  # a range int16 cannot hold is refused just below
+            slopes, offsets = _int16_scaling(data)
+            packed = np.rint(data * slopes.astype(np.float64) + offsets.astype(np.float64))
+        _check_packable(data, packed, slopes, offsets, names[1:], time, source)
         payload = np.clip(packed, -32768, 32767).astype("<i2").tobytes(order="C")
         scaling = slopes.tobytes() + offsets.tobytes()
         header = struct.pack("<hhiidd", file_id, length, len(names) - 1, len(time), float(time[0]), increment)
@@ -215,6 +217,25 @@ def outb_bytes(
     name_block = b"".join(name[:length].ljust(length).encode("ascii", errors="replace") for name in names)
     unit_block = b"".join(unit[:length].ljust(length).encode("ascii", errors="replace") for unit in unit_texts)
     return header + scaling + struct.pack("<i", len(text)) + text + name_block + unit_block + payload
+
+
+def _check_packable(data, packed, slopes, offsets, names: list[str], time: np.ndarray, source: str) -> None:
+    """Refuse a channel int16 cannot hold: NaN or inf (one poisons the range: every value decoded NaN), or a
+    range whose float32 ``ColScl``/``ColOff`` overflow or cannot resolve it (±1e308: decoded as −inf)."""
+    with np.errstate(all="ignore"):
+        decoded = (packed - offsets.astype(np.float64)) / slopes.astype(np.float64)
+        span = data.max(axis=0) - data.min(axis=0)
+        tolerance = np.where(span > 0, span / 65535.0, np.abs(data[0]) * 2.0**-23)  # a count, or float32's rounding
+        bad = ~np.isfinite(data)  # named first: the value itself
+        if not bad.any():
+            bad = ~np.isfinite(span) | ~(np.abs(decoded - data) <= tolerance)  # a range the scaling cannot hold
+    if bad.any():
+        row, column = (int(i[0]) for i in np.nonzero(bad))
+        raise InputError(
+            source, names[column], f"{float(data[row, column])!r} at t = {time[row]:g} s cannot be packed in int16 "
+            "(NaN, inf, or a range beyond float32's scale and offset); write the exact float64 file instead "
+            "(dlc sim --outb-format float64)",
+        )  # fmt: skip
 
 
 def _int16_scaling(data: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
