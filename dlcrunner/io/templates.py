@@ -74,6 +74,8 @@ def read_template(path: Path | Traversable) -> dict[str, Any]:
         raise InputError(str(path), "", f"not UTF-8 text ({where}): a template is a UTF-8 TOML file") from None
     except OSError as error:
         raise InputError(str(path), "", f"cannot read: {error.strerror}") from error
+    except RecursionError:  # tomllib parses nested arrays and inline tables recursively
+        raise InputError(str(path), "", "arrays or tables nested too deeply to be a template") from None
 
 
 def load_turbine(name_or_path: str = DEFAULT_TURBINE, overrides: Iterable[tuple[str, Any]] = ()) -> Turbine:

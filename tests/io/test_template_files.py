@@ -40,3 +40,13 @@ def test_a_directory_named_without_the_toml_suffix_is_a_directory_too(tmp_path):
     with pytest.raises(InputError) as caught:
         load_turbine(str(tmp_path))
     assert caught.value.message == "template file: a directory, not a file"
+
+
+def test_arrays_nested_too_deeply_are_one_line_not_a_recursion_error(tmp_path):
+    """On main tomllib's RecursionError reached the user as a traceback (third adversarial pass)."""
+    path = tmp_path / "deep.toml"
+    path.write_text("a = " + "[" * 100_000 + "]" * 100_000 + "\n")
+    with pytest.raises(InputError) as caught:
+        read_template(path)
+    message = "arrays or tables nested too deeply to be a template"
+    assert (caught.value.source, caught.value.message) == (str(path), message)
