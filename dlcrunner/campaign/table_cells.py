@@ -227,7 +227,10 @@ def parse_probability(cell: Cell) -> tuple[float, bool]:
 
 def parse_template_value(cell: Cell, type_name: str, text: str) -> Any:
     """Parse one value of a template-key column like ``--set`` and check its type."""
-    value = parse_value(text)
+    try:
+        value = parse_value(text)
+    except ValueError as error:  # nested too deeply
+        raise cell.error(str(error)) from None
     base_type = type_name.removesuffix(" (optional)")
     if base_type.startswith("list of "):
         element_type = base_type.removeprefix("list of ")

@@ -21,11 +21,22 @@ def parse_value(text: str) -> Any:
     """Parse an override value as a TOML literal (number, bool, list, quoted string).
 
     A bare word that is not a TOML literal (``4dof``, ``inertial``) is taken as a string.
+
+    Raises
+    ------
+    ValueError
+        Arrays or inline tables nested too deeply for the parser (:data:`TOO_DEEP`).
     """
     try:
         return tomllib.loads(f"value = {text}")["value"]
     except tomllib.TOMLDecodeError:
         return text.strip()
+    except RecursionError:  # tomllib parses nested arrays recursively: a traceback otherwise
+        raise ValueError(TOO_DEEP) from None
+
+
+TOO_DEEP = "arrays or tables nested too deeply for a value"
+"""Why :func:`parse_value` refuses a value of thousands of nested brackets."""
 
 
 def parse_override(text: str, *, source: str = "--set") -> tuple[str, Any]:
@@ -42,7 +53,10 @@ def parse_override(text: str, *, source: str = "--set") -> tuple[str, Any]:
         raise InputError(source, text, "expected section.key=value, e.g. control.inertial.H_wt=4.0")
     if "." not in key:
         raise InputError(source, key, "expected a dotted key section.key, e.g. grid.M=8")
-    return key, parse_value(value)
+    try:
+        return key, parse_value(value)
+    except ValueError as error:
+        raise InputError(source, key, str(error)) from None
 
 
 def apply_overrides(

@@ -234,3 +234,11 @@ def test_wohler_exponent_columns_are_allowed_per_row(tmp_path):
     )
     (job,) = read_table(path)
     assert dict(job.overrides) == {"fatigue.wohler_exponents.lss_torque": [4.0]}
+
+
+def test_a_template_cell_nested_too_deeply_names_its_line_and_column(tmp_path):
+    """On main a cell of 50000 nested brackets was tomllib's RecursionError traceback."""
+    deep = "[" * 50_000 + "]" * 50_000
+    path, message = table_error(tmp_path, COLUMNS + ",rotor.tip_radius", good_row() + f',"{deep}"')
+    assert message.startswith(f"{path}:4:rotor.tip_radius: ")
+    assert message.endswith("arrays or tables nested too deeply for a value")

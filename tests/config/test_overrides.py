@@ -37,3 +37,11 @@ def test_override_does_not_touch_the_original():
 def test_optional_table_may_be_created():
     changed = apply_overrides({"control": {}}, [("control.inertial.H_wt", 6.0)])
     assert changed["control"]["inertial"]["H_wt"] == 6.0
+
+
+def test_a_value_nested_too_deeply_is_an_input_error_naming_the_key():
+    """On main ``--set rotor.tip_radius=[[[…]]]`` (50000 deep) was tomllib's RecursionError traceback."""
+    with pytest.raises(InputError) as caught:
+        parse_override("rotor.tip_radius=" + "[" * 50_000 + "]" * 50_000)
+    assert (caught.value.source, caught.value.key) == ("--set", "rotor.tip_radius")
+    assert caught.value.message == "arrays or tables nested too deeply for a value"
