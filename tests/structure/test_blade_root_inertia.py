@@ -62,3 +62,12 @@ def test_a_sideways_hub_acceleration_loads_an_upright_blade_in_edge_and_a_horizo
     across = root_moments(azimuth=math.pi / 2, hub_acceleration=(0.0, 0.5))[1] - root_moments(azimuth=math.pi / 2)[1]
     assert abs(upright) == pytest.approx(0.5 * first, rel=1e-12)
     assert across == pytest.approx(0.0, abs=1e-9 * abs(upright))
+
+
+def test_the_weight_of_a_descending_blade_pulls_it_forward_as_a_decelerating_rotor_would():
+    """At ψ = 90° the blade (azimuth from up, turning towards −y) is horizontal and moving down: its weight
+    acts in its direction of rotation, the opposite of the d'Alembert load of a rotor accelerating forward."""
+    first, _ = integrals()
+    weight = root_moments(azimuth=math.pi / 2)[1] - root_moments(azimuth=0.0)[1]
+    forward = root_moments(azimuth=0.0, rotor_acceleration=0.2)[1] - root_moments(azimuth=0.0)[1]
+    assert weight == pytest.approx(-np.sign(forward) * 9.80665 * first, rel=1e-3)

@@ -81,3 +81,13 @@ def test_base_side_to_side_moment_takes_the_towers_own_dalembert_moment(accelera
     carried = loads[TOP_MX] - tower.height * (loads[TOP_FY])  # θ_x = x_ss = 0 here
     assert abs(k["inertia_ss"]) > 1e-3 * abs(carried)
     assert loads[BASE_MX] == pytest.approx(carried - k["inertia_ss"], rel=1e-9)
+
+
+def test_the_blades_tilt_inertia_about_their_centre_is_half_their_polar_inertia():
+    """Three blades in the rotor plane (no cone, no tilt): ``Σ m z² = Σ m (y² + z²) / 2`` about their centre."""
+    turbine = load_turbine("nrel_5mw", [("rotor.precone", 0.0), ("rotor.shaft_tilt", 0.0)])
+    r = turbine.rotor.hub_radius + np.asarray(turbine.blade.structure_fraction) * (
+        turbine.rotor.tip_radius - turbine.rotor.hub_radius
+    )
+    polar = turbine.rotor.n_blades * np.trapezoid(np.asarray(turbine.blade.mass_density) * r**2, r)
+    assert rotor_nacelle_body(turbine).blade_tilt_inertia == pytest.approx(polar / 2, rel=0.02)
