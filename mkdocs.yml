@@ -56,4 +56,5 @@ nav:
   - Verification:
       - What the tests show: verification.md
       - Against OpenFAST: openfast-reference.md
+      - Robustness passes: robustness.md
   - Changelog: changelog.md
