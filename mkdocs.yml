@@ -60,4 +60,5 @@ nav:
       - Against OpenFAST: openfast-reference.md
       - OpenFAST steady loads (generated): openfast-steady-generated.md
       - IEA-3.4 steady curve (generated): iea-3.4mw-performance.md
+      - Robustness passes: robustness.md
   - Changelog: changelog.md
