@@ -10,8 +10,11 @@ A campaign folder holds
   Parquet metadata of each carries ``channel_units`` (channel → unit), ``kpi_units``
   (:data:`KPI_UNITS`), ``paired_kpi_units`` (:data:`PAIRED_KPI_UNITS`), ``dlcrunner_version`` and the
   command's ``tables``, ``turbine`` and ``overrides``;
-* ``jobs/<job_id>.json`` (:data:`JOBS_FOLDER`, :func:`job_record_path`): the record of every job as it
-  finishes, so an interrupted campaign resumes; an event job's record also carries ``kpi_series``, the
+* ``jobs/<job_id>.json`` (:data:`JOBS_FOLDER`, :func:`job_record_path`): the small record of every job as
+  it finishes (status, fingerprint, error, wall time, the name and SHA-256 of its part file), so an
+  interrupted campaign resumes;
+* ``parts/<job_id>.arrow`` (:mod:`dlcrunner.io.job_parts`): each finished job's reductions, a one-row
+  Arrow IPC file its worker wrote, read by the aggregation; an event job's part also carries ``kpi_series``, the
   :data:`KPI_SERIES_CHANNELS` over the event window at :data:`KPI_SERIES_STEP` as float32 base64
   (:func:`dlcrunner.post.paired_kpi.compact_series`), about 8 kB for the default 50 s window, and
   ``load_series``, the :data:`PAIRED_LOAD_CHANNELS` over the same window at the output step (about 14 kB
@@ -114,6 +117,8 @@ RESULT_SUFFIX = ".parquet"
 
 JOBS_FOLDER = "jobs"
 """Folder of the job records, ``OUTDIR/jobs/<job_id>.json``."""
+PARTS_FOLDER = "parts"
+"""Folder of the job part files (each finished job's reductions), ``OUTDIR/parts/<job_id>.arrow``."""
 LOCK_FILE = ".dlcrunner.lock"
 """File of ``OUTDIR`` that the running ``dlc run`` holds locked (removed as it ends)."""
 WIND_CACHE_FOLDER = "wind_cache"

@@ -7,7 +7,7 @@ gives the same bytes whatever the worker count or completion order.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -33,6 +33,9 @@ from dlcrunner.results import (
     REDUCTION_COLUMNS,
     RESULT_KINDS,
 )
+
+JOB_SCALARS = ("window_start", "window_end", "simulated_ti", "status", "error", "wall_time")
+"""Columns of ``jobs.parquet`` taken from each job's record, after the job matrix's own."""
 
 EVENT_ANALYSES = ("fatigue", "ultimate")
 """Analyses whose events per year enter the lifetime: an event classed ``ultimate`` for its extremes still
@@ -93,25 +96,30 @@ def record_columns(records: Sequence[dict[str, Any]]) -> dict[str, _Columns]:
     """The columns of every kind of :data:`dlcrunner.results.REDUCTION_COLUMNS` from the done job records, in order."""
     kinds = {kind: _Columns(columns) for kind, columns in REDUCTION_COLUMNS.items()}
     for record in records:
-        if record["status"] != "done":
-            continue
-        job = {"job_id": record["job_id"]}
-        for prefix in ("", EVENT_PREFIX):
-            kinds[f"{prefix}stats"].rows(job, record.get(f"{prefix}stats") or ())
-            for row in record.get(f"{prefix}ldd") or ():
-                columns = {"level": row["level"], "time_at_or_above": row["time_at_or_above"]}
-                kinds[f"{prefix}ldd"].block({**job, "channel": row["channel"]}, columns)
-            kinds[f"{prefix}del"].rows(job, record.get(f"{prefix}del") or ())
-        for row in record.get("lrd") or ():
-            fixed = {**job, "channel": row["channel"], "speed_channel": row["speed_channel"]}
-            columns = {"level": row["level"], "revolutions": row["revolutions"]}
-            kinds["lrd"].block({**fixed, "record_time": row["record_time"]}, columns)
-        for row in record.get("markov") or ():
-            kinds["markov"].block({**job, "channel": row["channel"]}, cell_edges(row))
-        kinds["damage"].rows(job, record.get("damage") or ())
-        if record.get("kpi"):
-            kinds["kpi"].rows(job, [record["kpi"]])
+        add_reductions(kinds, record)
     return kinds
+
+
+def add_reductions(kinds: dict[str, _Columns], record: dict[str, Any]) -> None:
+    """Append a done job record's reductions to the columns of each kind (nothing for a failed job)."""
+    if record["status"] != "done":
+        return
+    job = {"job_id": record["job_id"]}
+    for prefix in ("", EVENT_PREFIX):
+        kinds[f"{prefix}stats"].rows(job, record.get(f"{prefix}stats") or ())
+        for row in record.get(f"{prefix}ldd") or ():
+            columns = {"level": row["level"], "time_at_or_above": row["time_at_or_above"]}
+            kinds[f"{prefix}ldd"].block({**job, "channel": row["channel"]}, columns)
+        kinds[f"{prefix}del"].rows(job, record.get(f"{prefix}del") or ())
+    for row in record.get("lrd") or ():
+        fixed = {**job, "channel": row["channel"], "speed_channel": row["speed_channel"]}
+        columns = {"level": row["level"], "revolutions": row["revolutions"]}
+        kinds["lrd"].block({**fixed, "record_time": row["record_time"]}, columns)
+    for row in record.get("markov") or ():
+        kinds["markov"].block({**job, "channel": row["channel"]}, cell_edges(row))
+    kinds["damage"].rows(job, record.get("damage") or ())
+    if record.get("kpi"):
+        kinds["kpi"].rows(job, [record["kpi"]])
 
 
 def record_frames(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
@@ -136,47 +144,66 @@ def record_frames(records: Sequence[dict[str, Any]]) -> dict[str, pd.DataFrame]:
     return {kind: columns.frame() for kind, columns in record_columns(records).items()}
 
 
-def extreme_event_frame(records: Sequence[dict[str, Any]]) -> pd.DataFrame:
-    """Each done job's channel extremes with their concurrent values, one column per channel."""
+def extreme_event_rows(record: dict[str, Any]) -> list[dict[str, Any]]:
+    """A done job record's channel extremes with their concurrent values, one dict per extreme."""
+    if record["status"] != "done":
+        return []
+    names = record.get("extreme_event_channels") or ()
     rows = []
-    for record in records:
-        if record["status"] != "done":
-            continue
-        names = record.get("extreme_event_channels") or ()
-        for row in record.get("extreme_events") or ():
-            fixed = {"job_id": record["job_id"], "channel": row["channel"], "extreme": row["extreme"]}
-            rows.append({**fixed, "time": row["time"], **dict(zip(names, row["values"], strict=True))})
+    for row in record.get("extreme_events") or ():
+        fixed = {"job_id": record["job_id"], "channel": row["channel"], "extreme": row["extreme"]}
+        rows.append({**fixed, "time": row["time"], **dict(zip(names, row["values"], strict=True))})
+    return rows
+
+
+def extreme_rows_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
+    """The frame of :func:`extreme_event_rows`' dicts, one column per channel in glossary order."""
     channels = [name for name in CHANNEL_UNITS if name != "time"]
     return pd.DataFrame(rows, columns=["job_id", "channel", "extreme", "time", *channels])
 
 
-def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turbine) -> dict[str, pd.DataFrame]:
+def campaign_frames(jobs: Sequence[Job], records: Iterable[dict[str, Any]], turbine) -> dict[str, pd.DataFrame]:
     """All result tables of a campaign, keyed by kind.
 
     Parameters
     ----------
     jobs : sequence of Job
         Job matrix, in its order [-].
-    records : sequence of dict
-        One record per job, same order (see ``worker.execute_job``) [-].
+    records : iterable of dict
+        One record per job, same order, each with its reductions when done (see ``worker.execute_job``):
+        read once, one at a time, so an iterator over the part files (:func:`dlcrunner.io.job_parts.job_contents`)
+        holds one job's reductions at a time [-].
     turbine : Turbine
         The campaign's base turbine, for the fatigue assumptions and the Campbell diagram [-].
     """
+    kinds = {kind: _Columns(columns) for kind, columns in REDUCTION_COLUMNS.items()}
+    scalars: dict[str, list] = {name: [] for name in JOB_SCALARS}
+    extreme_rows: list[dict[str, Any]] = []
+    series, loads = {}, {}
+    for record in records:  # one pass
+        bounds = record.get("event_window") or (float("nan"), float("nan"))
+        scalars["window_start"].append(float(bounds[0]))
+        scalars["window_end"].append(float(bounds[1]))
+        scalars["simulated_ti"].append(float(record.get("simulated_ti", float("nan"))))
+        scalars["status"].append(record["status"])
+        scalars["error"].append(record.get("error") or "")
+        scalars["wall_time"].append(float(record.get("wall_time", float("nan"))))
+        add_reductions(kinds, record)
+        extreme_rows += extreme_event_rows(record)
+        if record.get("kpi_series"):
+            series[record["job_id"]] = record["kpi_series"]
+        if record.get("load_series"):
+            loads[record["job_id"]] = record["load_series"]
     job_table = jobs_frame(jobs)
     job_table["seed_index"] = [job.seed_index for job in jobs]
     job_table["representative"] = [is_representative(job) for job in jobs]
-    bounds = [record.get("event_window") or (float("nan"), float("nan")) for record in records]
-    job_table["window_start"] = [float(start) for start, _ in bounds]
-    job_table["window_end"] = [float(end) for _, end in bounds]
-    job_table["simulated_ti"] = [float(record.get("simulated_ti", float("nan"))) for record in records]
-    job_table["status"] = [record["status"] for record in records]
-    job_table["error"] = [record.get("error") or "" for record in records]
-    job_table["wall_time"] = [float(record.get("wall_time", float("nan"))) for record in records]
+    for name, values in scalars.items():
+        job_table[name] = values
 
-    frames = {"jobs": job_table, **record_frames(records)}
+    frames = {"jobs": job_table, **{kind: columns.frame() for kind, columns in kinds.items()}}
     frames["extremes"] = characteristic_extremes(job_table, frames["stats"])
     frames["event_extremes"] = characteristic_extremes(job_table, frames["event_stats"])
-    frames["extreme_events"] = extreme_event_table(job_table, extreme_event_frame(records))
+    frames["extreme_events"] = extreme_event_table(job_table, extreme_rows_frame(extreme_rows))
     lifetime = {
         "mean_speed": wind_class_mean_speed(turbine.fatigue.wind_class),
         "lifetime_years": turbine.fatigue.lifetime_years,
@@ -189,9 +216,7 @@ def campaign_frames(jobs: Sequence[Job], records: Sequence[dict[str, Any]], turb
     )
     frames["lifetime_damage"] = lifetime_damage_table(job_table, frames["damage"], **lifetime)
     frames["lifetime_lrd"] = lifetime_lrd_table(job_table, frames["lrd"], **lifetime)
-    series = {record["job_id"]: record["kpi_series"] for record in records if record.get("kpi_series")}
     frames["paired_kpi"] = paired_kpi_table(job_table, frames["kpi"], series)
-    loads = {record["job_id"]: record["load_series"] for record in records if record.get("load_series")}
     frames["paired_loads"] = paired_load_table(job_table, loads)
     comparisons = [
         comparison_table(job_table, frames["stats"], frames["del"], frames["extremes"], window="run"),

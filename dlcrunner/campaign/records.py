@@ -8,15 +8,11 @@ from __future__ import annotations
 
 from typing import Any
 
-RESULT_VERSION = 5  # 2: event window; 3: rocof_500ms, compact KPI series; 4: LRD, Markov, damage; 5: campaign ids
-SERIES_KEY = "series"
-"""Key of a worker's record holding the series the client writes; never part of a job record on disk."""
+RESULT_VERSION = 6  # 2: event window; 3: rocof_500ms, compact KPI series; 4: LRD, Markov, damage; 5: campaign ids;
+# 6: the reductions in the worker's part file (dlcrunner.io.job_parts), the record only its status and checksum
 WARNINGS_KEY = "warnings"
 """Key of a worker's record holding the lines the ``dlc`` process reports as warnings (a cached wind box
 that failed its checksum, …); never part of a job record on disk."""
-TEXT_KEY = "record_text"
-"""Key of a worker's record holding the record's JSON text (encoded in the worker, in parallel), which the
-client writes as it is; never part of a job record on disk."""
 
 
 def failed_record(payload: dict[str, Any], reason: str) -> dict[str, Any]:

@@ -1,9 +1,12 @@
 """Run a job matrix (in-process, loky or Dask: :mod:`.executors`), keeping each finished job on disk at once.
 
-Each finished job is written atomically to ``OUTDIR/jobs/<job_id>.json`` as soon as it arrives,
-so a campaign killed at any moment keeps everything it finished; rerunning the same command
-skips those jobs (``resume``) and the aggregated Parquet is the same as an uninterrupted run's,
-because aggregation reads the job files in job-matrix order, never in completion order.
+The worker that runs a job writes its series and its reductions (the part file
+``OUTDIR/parts/<job_id>.arrow``, :mod:`dlcrunner.io.job_parts`) itself and hands back a small status
+record (status, part name, the part's SHA-256), which the ``dlc`` process writes atomically to
+``OUTDIR/jobs/<job_id>.json`` as soon as it arrives; so a campaign killed at any moment keeps
+everything it finished, rerunning the same command skips those jobs (``resume``), and the
+aggregated Parquet is the same as an uninterrupted run's, because aggregation reads the parts in
+job-matrix order, never in completion order.
 A job that raises or diverges is recorded as failed with its reason; the others go on.
 """
 
@@ -15,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from dlcrunner.campaign.records import RESULT_VERSION, SERIES_KEY, TEXT_KEY, WARNINGS_KEY
+from dlcrunner.campaign.records import RESULT_VERSION, WARNINGS_KEY
 from dlcrunner.campaign.worker import execute_job
 from dlcrunner.errors import InputError
 
@@ -77,15 +80,21 @@ def job_fingerprint(job: Job, options: CampaignOptions, template_digest: str, tr
 
 
 def job_payload(
-    job: Job, options: CampaignOptions, fingerprint: str, turbine: ResolvedTurbine, wind_cache: str | None = None
+    job: Job,
+    options: CampaignOptions,
+    fingerprint: str,
+    turbine: ResolvedTurbine,
+    wind_cache: str | None = None,
+    outdir: Path | None = None,
 ) -> dict[str, Any]:
     """The plain, serialisable description a worker receives and rebuilds everything from.
 
     It carries the validated turbine itself (its plain data, every override applied), not a
-    template path, so a worker needs no access to the client's files; and no output path: the
-    worker returns what it produced and the client writes it. ``wind_cache`` is the folder of the
-    turbulence boxes the variants of a case share; a worker that cannot use it regenerates the
-    identical box from its key.
+    template path, so a worker needs no access to the client's template files; ``outdir`` is the
+    campaign folder the worker writes the job's part file and series into (on a cluster, a folder
+    every worker sees: a shared file system), None to write nothing and return the reductions.
+    ``wind_cache`` is the folder of the turbulence boxes the variants of a case share; a worker that
+    cannot use it regenerates the identical box from its key.
     """
     return {
         "fingerprint": fingerprint,
@@ -96,10 +105,13 @@ def job_payload(
         "transient": job.transient,
         "turbine": turbine.data,
         "turbine_key": turbine.key,
-        "keep_timeseries": options.keep_timeseries,
-        "representative": is_representative(job),
         "wind_cache": wind_cache,
         "wind_cache_size": options.wind_cache_size,
+        # absolute: a Dask worker on another machine or in another folder writes to the same shared folder
+        "outdir": None if outdir is None else str(Path(outdir).absolute()),
+        "series_paths": {} if outdir is None else {
+            name: str(path.absolute()) for name, path in series_paths(outdir, job, options).items()
+        },  # fmt: skip
     }
 
 
@@ -361,17 +373,19 @@ def run_campaign(
         read_job_record,
         recover_result_set,
         remove_stale_temporaries,
+        write_job_record,
     )
+    from dlcrunner.io.job_parts import part_problem
     from dlcrunner.io.templates import template_digest
     from dlcrunner.io.wind_cache import BOX_FOLDER, CLAIM_WAIT, STENCIL_FOLDER
-    from dlcrunner.results import JOBS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER
+    from dlcrunner.results import JOBS_FOLDER, PARTS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER
 
     outdir = Path(outdir)
     if turbines is None:
         turbines = check_campaign(jobs, options, backend)
     for line in override_conflicts(jobs, options) if on_warning else ():
         on_warning(line)
-    folders = [outdir, outdir / JOBS_FOLDER]
+    folders = [outdir, outdir / JOBS_FOLDER, outdir / PARTS_FOLDER]
     if any(is_representative(job) for job in jobs):
         folders.append(outdir / REPRESENTATIVE_FOLDER)
     if options.keep_timeseries:
@@ -396,14 +410,18 @@ def run_campaign(
     pending = []
     for job in jobs:
         existing, problem = read_job_record(job_record_path(outdir, job.job_id)) if resume else (None, None)
-        if problem is not None and on_warning:
-            on_warning(f"{job_record_path(outdir, job.job_id)}: {problem}; the job runs again")
-        if (
+        reusable = (
             existing is not None
             and existing.get("status") == "done"
             and existing.get("fingerprint") == fingerprints[job.job_id]
             and all(path.is_file() for path in series_paths(outdir, job, options).values())
-        ):
+        )
+        if reusable:  # the part it names must be the one written with it, and hold what the tables can use
+            problem = part_problem(outdir, existing)
+            reusable = problem is None
+        if problem is not None and on_warning:
+            on_warning(f"{job_record_path(outdir, job.job_id)}: {problem}; the job runs again")
+        if reusable:
             records[job.job_id] = {**existing, "skipped": True}
         else:
             pending.append(job)
@@ -420,10 +438,10 @@ def run_campaign(
     if on_progress and not pending:
         on_progress(Progress(done, failed, skipped, len(jobs), 0.0))
     if pending:
-        by_id = {job.job_id: job for job in pending}
         folder = str(wind_cache) if wind_cache else None  # turbulence boxes shared by the variants of a case
         payloads = [
-            job_payload(job, options, fingerprints[job.job_id], turbines[overrides_key(job)], folder) for job in pending
+            job_payload(job, options, fingerprints[job.job_id], turbines[overrides_key(job)], folder, outdir)
+            for job in pending
         ]
         arriving = _records(payloads, backend, n_workers, scheduler, started)
         try:
@@ -431,7 +449,7 @@ def run_campaign(
                 for line in record.pop(WARNINGS_KEY, None) or ():
                     if on_warning:
                         on_warning(f"job {record['job_id']}: {line}")
-                store_record(outdir, by_id[record["job_id"]], options, record)
+                write_job_record(job_record_path(outdir, record["job_id"]), record)
                 records[record["job_id"]] = {**record, "skipped": False}
                 if record["status"] == "done":
                     done += 1
@@ -461,7 +479,7 @@ def warm_up(payload: dict[str, Any]) -> None:
     is written but the cache; a failure is left for the job itself to report.
     """
     case = {**payload["case"], "duration": min(float(payload["case"]["duration"]), WARM_UP_DURATION)}
-    execute_job({**payload, "case": case, "keep_timeseries": False, "representative": False, "wind_cache": None})
+    execute_job({**payload, "case": case, "outdir": None, "series_paths": {}, "wind_cache": None})
 
 
 def _records(payloads, backend, n_workers, scheduler, on_start):
@@ -504,7 +522,7 @@ def campaign_wind_cache(outdir: Path, options: CampaignOptions) -> Path | None:
 
 
 def series_paths(outdir: Path, job: Job, options: CampaignOptions) -> dict[str, Path]:
-    """The series files a done job leaves in ``outdir``, by :data:`SERIES_KEY` entry."""
+    """The series files a done job leaves in ``outdir`` (``representative``, ``timeseries``), written by its worker."""
     from dlcrunner.results import TIMESERIES_FOLDER
 
     paths = {}
@@ -513,20 +531,3 @@ def series_paths(outdir: Path, job: Job, options: CampaignOptions) -> dict[str, 
     if options.keep_timeseries:
         paths["timeseries"] = Path(outdir) / TIMESERIES_FOLDER / f"{job.name}_{job.job_id}.parquet"
     return paths
-
-
-def store_record(outdir: Path, job: Job, options: CampaignOptions, record: dict[str, Any]) -> None:
-    """Write a returned record's series, then the record itself (JSON, without the series).
-
-    The record goes last: a record on disk means that its job's files are complete.
-    """
-    from dlcrunner.io.campaign import job_record_path, write_job_record
-    from dlcrunner.io.timeseries import write_timeseries
-
-    series = record.pop(SERIES_KEY, None) or {}
-    text = record.pop(TEXT_KEY, None)
-    for name, path in series_paths(outdir, job, options).items():
-        if name in series:
-            item = series[name]
-            write_timeseries(path, item["channels"], item["units"], item["metadata"])
-    write_job_record(job_record_path(outdir, record["job_id"]), record, text)

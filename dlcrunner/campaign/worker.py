@@ -1,8 +1,9 @@
 """A campaign's worker side: one job's payload in, its record out (:func:`execute_job`). Never raises.
 
 Runs in a loky or Dask worker process (or in the ``dlc`` process with ``-j 1``): it imports the
-kernel and the reductions, never pandas or pyarrow (``tests/campaign/test_worker_imports.py``),
-and nothing of the runner, which imports it.
+kernel, the reductions and the writers of its own files (its part file, :mod:`dlcrunner.io.job_parts`,
+and its series, :mod:`dlcrunner.io.timeseries`: pyarrow), never the campaign tables
+(``tests/campaign/test_worker_imports.py``), and nothing of the runner, which imports it.
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Any
 
-from dlcrunner.campaign.records import RESULT_VERSION, SERIES_KEY, TEXT_KEY, WARNINGS_KEY
+from dlcrunner.campaign.records import RESULT_VERSION, WARNINGS_KEY
 from dlcrunner.errors import DlcError, SimulationError
 
 REPRESENTATIVE_CHANNELS = (
@@ -61,17 +62,22 @@ def payload_turbine(payload: dict[str, Any]):
 
 
 def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
-    """Worker entry point: rebuild the turbine and case, simulate, reduce. Never raises.
+    """Worker entry point: rebuild the turbine and case, simulate, reduce, write the job's files. Never raises.
+
+    With ``payload["outdir"]`` the worker writes the job's series (``payload["series_paths"]``:
+    ``representative``, the window around the event; ``timeseries``, every channel with
+    ``--timeseries``) and then its reductions as the part file ``OUTDIR/parts/<job_id>.arrow``
+    (:func:`dlcrunner.io.job_parts.write_part`), each atomically, and returns only the small status
+    record; without it (the warm-up) nothing is written and the reductions are returned in the record.
 
     Returns
     -------
     dict
-        ``job_id``, ``status`` (``"done"`` or ``"failed"``), ``error`` (the reason or None),
-        ``wall_time`` [s] and, when done, the reductions of :func:`dlcrunner.campaign.reduce.reduce_simulation`
-        and, under :data:`SERIES_KEY`, the series the client writes (``representative``: the
-        window around the event; ``timeseries``: every channel with ``--timeseries``), each as
-        ``{"channels": {name: array}, "units": …, "metadata": …}``; under :data:`TEXT_KEY` the record
-        (without the series) as the JSON text of its file.
+        ``version``, ``job_id``, ``fingerprint``, ``status`` (``"done"`` or ``"failed"``), ``error`` (the
+        reason or None), ``wall_time`` [s] and, when done, ``part`` (the part file's name) and
+        ``part_sha256`` (the SHA-256 of its bytes), or the reductions of
+        :func:`dlcrunner.campaign.reduce.reduce_simulation` without ``outdir``; under :data:`WARNINGS_KEY`
+        the lines the ``dlc`` process reports.
     """
     from dlcrunner.campaign.reduce import reduce_simulation
     from dlcrunner.config import SimulationCase
@@ -95,18 +101,6 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
         if lines:
             record[WARNINGS_KEY] = lines
         event_window = (turbine.analysis.event_window_start, turbine.analysis.event_window_end)
-        series = {}
-        if payload["keep_timeseries"]:
-            series["timeseries"] = {"channels": result.channels, "units": result.units, "metadata": result.metadata()}
-        if payload["representative"]:
-            metadata = {
-                "units": result.units,
-                "case": case.to_dict(),
-                "job_id": payload["job_id"],
-                "name": payload["name"],
-            }
-            window = representative_window(result.channels, case.event_time, event_window)
-            series["representative"] = {"channels": window, "units": result.units, "metadata": metadata}
         reduced = reduce_simulation(
             result,
             payload["transient"],
@@ -122,20 +116,40 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
         problem = record_content_problem(reduced)
         if problem is not None:  # NaN or infinity from the run: no table may take it as a maximum
             raise SimulationError(f"the reductions hold a value the result tables cannot use: {problem}")
-        record.update(status="done", **reduced)
-        if series:
-            record[SERIES_KEY] = series
+        if payload.get("outdir") is None:
+            record.update(status="done", **reduced)
+        else:
+            write_series(payload, result, case, event_window)
+            record.update(status="done", **write_reductions(payload, reduced))
     except DlcError as error:
         record["error"] = str(error)
     except Exception as error:  # a job must never stop the campaign: record why it failed
         record["error"] = f"{type(error).__name__}: {error}"
     record["wall_time"] = time.perf_counter() - start
-    from dlcrunner.io.job_records import job_record_text
-
-    record[TEXT_KEY] = job_record_text(
-        {key: value for key, value in record.items() if key not in (SERIES_KEY, WARNINGS_KEY)}
-    )
     return record
+
+
+def write_series(payload: dict[str, Any], result, case, event_window: tuple[float, float]) -> None:
+    """Write the job's series files named in ``payload["series_paths"]`` (before its part: a part on disk
+    means the job's series are complete)."""
+    from dlcrunner.io.timeseries import write_timeseries
+
+    paths = payload.get("series_paths") or {}
+    if "timeseries" in paths:
+        write_timeseries(paths["timeseries"], result.channels, result.units, result.metadata())
+    if "representative" in paths:
+        metadata = {"units": result.units, "case": case.to_dict(), "job_id": payload["job_id"], "name": payload["name"]}
+        window = representative_window(result.channels, case.event_time, event_window)
+        write_timeseries(paths["representative"], window, result.units, metadata)
+
+
+def write_reductions(payload: dict[str, Any], reduced: dict[str, Any]) -> dict[str, str]:
+    """Write ``reduced`` (with the ``job_id``, so a dataset of parts names its rows) as the job's part file;
+    the record's ``part`` and ``part_sha256``."""
+    from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, part_path, write_part
+
+    path = part_path(payload["outdir"], payload["job_id"])
+    return {PART_KEY: path.name, CHECKSUM_KEY: write_part(path, {"job_id": payload["job_id"], **reduced})}
 
 
 @contextmanager

@@ -281,7 +281,9 @@ def run(
             on_warning=lambda line: click.echo(f"warning: {line}", err=True),
             on_start=lambda where: click.echo(f"running {len(jobs)} jobs: {where}", err=True),
         )
-        frames = campaign_frames(jobs, records, base)
+        from dlcrunner.io.job_parts import job_contents
+
+        frames = campaign_frames(jobs, job_contents(outdir, records), base)  # one part at a time
         from dlcrunner.io.paths import path_text
 
         context = {"tables": [path_text(t) for t in tables], "turbine": path_text(turbine)}

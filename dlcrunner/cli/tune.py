@@ -115,11 +115,14 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
     )  # fmt: skip
     options = CampaignOptions(turbine=turbine, overrides=parsed)
 
-    def run_jobs(jobs, folder):
-        return run_campaign(
+    def run_jobs(jobs, folder):  # a batch's records with their reductions (few jobs: all in memory)
+        from dlcrunner.io.job_parts import job_contents
+
+        records = run_campaign(
             jobs, folder, options, n_workers=n_workers, backend=backend, resume=True,
             on_warning=lambda line: click.echo(f"warning: {line}", err=True),
         )  # fmt: skip
+        return list(job_contents(folder, records))
 
     def show(number, state, figures, error):
         if figures is None:

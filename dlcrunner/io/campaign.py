@@ -18,7 +18,6 @@ from dlcrunner.io.atomic import TEMPORARY_SUFFIX, replacing
 from dlcrunner.io.job_records import (  # noqa: F401  (the job records' own module; imported here too)
     FINISHED_RECORD_REDUCTIONS,
     job_record_path,
-    job_record_text,
     read_job_record,
     write_job_record,
 )

@@ -1,7 +1,8 @@
-"""Job records: one JSON file per job, written atomically by the ``dlc`` process, read on resume.
+"""Job records: one small JSON file per job (status, fingerprint, its part file's name and checksum),
+written atomically by the ``dlc`` process, read on resume; the job's reductions are in its part file
+(:mod:`dlcrunner.io.job_parts`), checked here (:func:`record_content_problem`).
 
-Plain ``json`` only (no pandas, no pyarrow): a worker encodes its own record
-(:func:`job_record_text`), so this is what a worker process imports of the campaign files.
+Plain ``json`` only (no pandas, no pyarrow).
 """
 
 from __future__ import annotations
@@ -18,34 +19,25 @@ from dlcrunner.results import job_record_path as job_record_path  # where the ru
 __all__ = [
     "FINISHED_RECORD_REDUCTIONS",
     "job_record_path",
-    "job_record_text",
     "read_job_record",
     "record_content_problem",
     "write_job_record",
 ]
 
 
-def job_record_text(record: dict[str, Any]) -> str:
-    """A job record as the JSON text :func:`write_job_record` writes (keys sorted, NaN allowed)."""
-    # json.dumps, not json.dump: dump streams through the pure-Python encoder, about 20x slower on a
-    # record's thousands of floats
-    return json.dumps(record, sort_keys=True, allow_nan=True)
-
-
-def write_job_record(path: Path, record: dict[str, Any], text: str | None = None) -> None:
-    """Write a job record atomically (temporary file in the same folder, then rename).
-
-    ``text`` is the record's :func:`job_record_text` when the worker encoded it already (the
-    encoding of a record's ~15 000 floats is the largest part of writing it, and the ``dlc`` process
-    that writes every record is the campaign's one serial process).
-    """
-    text = job_record_text(record) if text is None else text
+def write_job_record(path: Path, record: dict[str, Any]) -> None:
+    """Write a job record atomically (temporary file in the same folder, then rename), as JSON with sorted keys."""
+    text = json.dumps(record, sort_keys=True, allow_nan=True)
     with replacing(path) as temporary, temporary.open("w") as stream:
         stream.write(text)
 
 
 FINISHED_RECORD_REDUCTIONS = ("stats", "ldd", "del")
-"""Lists every record with status ``done`` holds (the reductions of the analysed run)."""
+"""Lists every finished job's reductions hold (the reductions of the analysed run, in its part file)."""
+
+FINISHED_RECORD_KEYS = ("part", "part_sha256")
+"""Text every record with status ``done`` holds: its part file's name and SHA-256
+(:data:`dlcrunner.io.job_parts.PART_KEY`, :data:`dlcrunner.io.job_parts.CHECKSUM_KEY`)."""
 
 _JSON_TYPES = {list: "array", str: "string", int: "number", float: "number", bool: "true/false", type(None): "null"}
 
@@ -58,8 +50,10 @@ def read_job_record(path: Path) -> tuple[dict[str, Any] | None, str | None]:
     (dict or None, str or None)
         ``(record, None)`` for a job record; ``(None, None)`` when there is no file; ``(None, reason)``
         when the file is unreadable, not JSON, not a JSON object, without a status ``done`` or
-        ``failed``, or ``done`` without its reductions. Such a record holds nothing the campaign can
-        use, so the caller runs the job again (and says so) rather than stopping the campaign.
+        ``failed``, or ``done`` without its part file's name and checksum (:data:`FINISHED_RECORD_KEYS`).
+        Such a record holds nothing the campaign can use, so the caller runs the job again (and says
+        so) rather than stopping the campaign; the part itself is checked by
+        :func:`dlcrunner.io.job_parts.record_part`.
     """
     try:
         with path.open() as stream:
@@ -75,12 +69,9 @@ def read_job_record(path: Path) -> tuple[dict[str, Any] | None, str | None]:
     if record.get("status") not in ("done", "failed"):
         return None, f"not a job record: status {record.get('status')!r}, expected 'done' or 'failed'"
     if record["status"] == "done":
-        missing = [key for key in FINISHED_RECORD_REDUCTIONS if not isinstance(record.get(key), list)]
+        missing = [key for key in FINISHED_RECORD_KEYS if not isinstance(record.get(key), str)]
         if missing:
-            return None, "a finished job record without its reductions " + ", ".join(map(repr, missing))
-        problem = record_content_problem(record)
-        if problem is not None:
-            return None, f"a finished job record the tables cannot use: {problem}"
+            return None, "a finished job record without " + ", ".join(map(repr, missing))
     return record, None
 
 

@@ -1,7 +1,8 @@
 """Aggregation is linear in the jobs: N and 4N synthetic job records cost exactly 4 times the work.
 
 Not timed: the work is counted. The records are built as a worker builds them (``reduce_simulation`` of
-a series, no simulation), written and read back with the runner's record writer and reader, then
+a series, no simulation), written as part files and small records and read back with the runner's
+writers and readers (:func:`dlcrunner.io.job_parts.job_contents`), then
 aggregated (:func:`dlcrunner.campaign.aggregate.campaign_frames`, every result table). Counted: the
 accesses to each record, the rows of the long tables, the rows that go through ``pd.concat`` and
 ``np.concatenate`` anywhere in the aggregation, and the frames built. A per-job concatenation (the
@@ -20,6 +21,7 @@ from dlcrunner.campaign.reduce import reduce_simulation
 from dlcrunner.campaign.tables import expand_tables
 from dlcrunner.channels import CHANNELS
 from dlcrunner.io.campaign import job_record_path, read_job_record, write_job_record
+from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, job_contents, part_path, write_part
 from dlcrunner.io.templates import load_turbine
 
 TABLE = (
@@ -80,10 +82,12 @@ def aggregated_work(tmp_path, seeds: int, reductions, monkeypatch) -> dict[str, 
     (outdir / "jobs").mkdir(parents=True)
     for job in jobs:
         reduced = reductions[(1 + job.seed_index % 2, job.case["event_size"] != 0.0)]
-        record = {"version": 5, "job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None,
-                  "wall_time": 0.1, **reduced}  # fmt: skip
+        path = part_path(outdir, job.job_id)
+        record = {"version": 6, "job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None,
+                  "wall_time": 0.1, PART_KEY: path.name, CHECKSUM_KEY: write_part(path, reduced)}  # fmt: skip
         write_job_record(job_record_path(outdir, job.job_id), record)
-    records = [CountingRecord(read_job_record(job_record_path(outdir, job.job_id))[0]) for job in jobs]
+    small = [read_job_record(job_record_path(outdir, job.job_id))[0] for job in jobs]
+    records = [CountingRecord(record) for record in job_contents(outdir, small)]
 
     counts = {"concatenated_rows": 0, "concatenations": 0, "frames": 0}
     concat, concatenate, frame_init = pd.concat, np.concatenate, pd.DataFrame.__init__

@@ -167,6 +167,7 @@ def test_the_campaign_folder_follows_the_results_schema(serial_run):
         EXTREME_FIGURE_COLUMNS,
         JOBS_FOLDER,
         LIFETIME_FIGURE_COLUMNS,
+        PARTS_FOLDER,
         REDUCTION_COLUMNS,
         REPRESENTATIVE_FOLDER,
         RESULT_KINDS,
@@ -178,7 +179,8 @@ def test_the_campaign_folder_follows_the_results_schema(serial_run):
 
     names = {path.name for path in serial_run.iterdir()}
     # the templates' Mann wind shares its boxes between a case's variants in wind_cache/
-    assert names == {*map(result_file_name, RESULT_KINDS), JOBS_FOLDER, REPRESENTATIVE_FOLDER, WIND_CACHE_FOLDER}
+    assert names == {*map(result_file_name, RESULT_KINDS), JOBS_FOLDER, PARTS_FOLDER, REPRESENTATIVE_FOLDER,
+                     WIND_CACHE_FOLDER}  # fmt: skip
     jobs = pd.read_parquet(serial_run / result_file_name("jobs"))
     assert all(job_record_path(serial_run, job_id).is_file() for job_id in jobs["job_id"])
     for job_id in jobs.loc[jobs["representative"], "job_id"]:
@@ -208,45 +210,76 @@ def test_resume_reruns_records_that_are_not_finished_job_records(serial_run, sha
     records = sorted((out / "jobs").glob("*.json"))
     records[0].write_text("[]")
     records[1].write_text("5")
-    without_stats = json.loads(records[2].read_text())
-    del without_stats["stats"]
-    records[2].write_text(json.dumps(without_stats))
+    without_part = json.loads(records[2].read_text())
+    del without_part["part"]
+    records[2].write_text(json.dumps(without_part))
+    cut = out / "parts" / json.loads(records[3].read_text())["part"]  # a part cut short: its checksum tells
+    cut.write_bytes(cut.read_bytes()[:-100])
     result = CliRunner().invoke(main, ["run", str(shared_table), "-o", str(out), "-j", "1"])
     assert result.exit_code == 0, result.output
     warnings = [line for line in result.output.splitlines() if line.startswith("warning:")]
-    assert len(warnings) == 3
-    for path, problem in zip(records[:3], ("JSON array", "JSON number", "'stats'"), strict=True):
+    assert len(warnings) == 4
+    problems = ("JSON array", "JSON number", "'part'", f"its part file {cut} does not match the record's checksum")
+    for path, problem in zip(records[:4], problems, strict=True):
         assert any(str(path) in line and problem in line and "runs again" in line for line in warnings)
-    assert f"skipped {len(records) - 3}" in result.output
+    assert f"skipped {len(records) - 4}" in result.output
     assert_same_results(serial_run, out)
 
 
-def test_resume_reruns_records_with_nan_or_wrongly_typed_values_and_no_nan_reaches_the_tables(
+def rewrite_part(out: Path, record_path: Path, change) -> dict:
+    """Change a finished job's part with ``change`` (content → None) and give its record the new checksum: a
+    part that passes its checksum but holds what the tables cannot use."""
+    import json
+
+    from dlcrunner.io.job_parts import read_part, write_part
+
+    record = json.loads(record_path.read_text())
+    content, problem = read_part(out / "parts" / record["part"], record["part_sha256"])
+    assert problem is None
+    change(content)
+    record["part_sha256"] = write_part(out / "parts" / record["part"], content)
+    record_path.write_text(json.dumps(record))
+    return content
+
+
+def test_resume_reruns_parts_with_nan_or_wrongly_typed_values_and_no_nan_reaches_the_tables(
     serial_run, shared_table, tmp_path
 ):
-    import json
     import shutil
+
+    from dlcrunner.io.job_parts import read_part
 
     out = tmp_path / "out"
     shutil.copytree(serial_run, out)
     paths = sorted((out / "jobs").glob("*.json"))
-    events = [p for p in paths if json.loads(p.read_text()).get("event_stats")][:2]
-    nan_maxima = json.loads(events[0].read_text())
-    for row in nan_maxima["stats"] + nan_maxima["event_stats"]:
-        row["max"] = float("nan")
-    events[0].write_text(json.dumps(nan_maxima))  # NaN, as json writes it
-    text_value = json.loads(events[1].read_text())
-    text_value["event_stats"][3]["min"] = "-1.5"
-    events[1].write_text(json.dumps(text_value))
+
+    def has_event(path):
+        import json
+
+        record = json.loads(path.read_text())
+        return bool(read_part(out / "parts" / record["part"], record["part_sha256"])[0].get("event_stats"))
+
+    events = [p for p in paths if has_event(p)][:2]
+
+    def nan_maxima(content):
+        for row in content["stats"] + content["event_stats"]:
+            row["max"] = float("nan")
+
+    def text_minima(content):
+        for row in content["event_stats"]:
+            row["min"] = "-1.5"
+
+    nan_content = rewrite_part(out, events[0], nan_maxima)
+    text_content = rewrite_part(out, events[1], text_minima)
     result = CliRunner().invoke(main, ["run", str(shared_table), "-o", str(out), "-j", "1"])
     assert result.exit_code == 0, result.output
     warnings = [line for line in result.output.splitlines() if line.startswith("warning:")]
-    channel = text_value["event_stats"][3]["channel"]
+    channel = text_content["event_stats"][0]["channel"]
     assert sorted(warnings) == sorted(
         [
             f"warning: {events[0]}: a finished job record the tables cannot use: stats[0] (channel "
-            f"{nan_maxima['stats'][0]['channel']!r}) max: nan, expected a finite number; the job runs again",
-            f"warning: {events[1]}: a finished job record the tables cannot use: event_stats[3] "
+            f"{nan_content['stats'][0]['channel']!r}) max: nan, expected a finite number; the job runs again",
+            f"warning: {events[1]}: a finished job record the tables cannot use: event_stats[0] "
             f"(channel {channel!r}) min: '-1.5' is a JSON string, expected a number; the job runs again",
         ]
     )

@@ -35,10 +35,11 @@ def test_warm_up_only_before_workers_on_a_cold_cache(monkeypatch, recorded, comp
 def test_the_warm_up_is_a_short_copy_of_the_job_that_writes_nothing(monkeypatch):
     seen = []
     monkeypatch.setattr(runner, "execute_job", seen.append)
-    payload = {"job_id": "j0", "case": {"duration": 600.0, "event_time": 60.0}, "keep_timeseries": True,
-               "representative": True, "wind_cache": "/somewhere/wind_cache"}  # fmt: skip
+    payload = {"job_id": "j0", "case": {"duration": 600.0, "event_time": 60.0}, "outdir": "/somewhere/out",
+               "series_paths": {"representative": "/somewhere/out/representative/j0.parquet"},
+               "wind_cache": "/somewhere/wind_cache"}  # fmt: skip
     runner.warm_up(payload)
     (short,) = seen
     assert short["case"] == {"duration": runner.WARM_UP_DURATION, "event_time": 60.0}
-    assert (short["keep_timeseries"], short["representative"], short["wind_cache"]) == (False, False, None)
+    assert (short["outdir"], short["series_paths"], short["wind_cache"]) == (None, {}, None)
     assert payload["case"]["duration"] == 600.0  # the job itself is untouched

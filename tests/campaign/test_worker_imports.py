@@ -1,10 +1,13 @@
-"""A worker process runs a job with the kernel and the reductions only: no pandas, no pyarrow.
+"""A worker process runs a job with the kernel, the reductions and its file writers only: no campaign tables.
 
-Every loky or Dask worker pays its imports once before its first job, while the cores wait; the
-campaign tables (pandas) and the Parquet files (pyarrow) are the ``dlc`` process's work. Not timed
-(speed is ``make bench``'s): what a fresh worker-like process imports is checked.
+Every loky or Dask worker pays its imports once before its first job, while the cores wait. A
+worker writes its own part file and series (pyarrow, which imports pandas for its type checks of
+Python values: about 0.6 s once per worker process, not per job); the campaign tables, the report
+and the result set are the ``dlc`` process's work. Not timed (speed is ``make bench``'s): what a
+fresh worker-like process imports, and that it hands back only a small status record, is checked.
 """
 
+import hashlib
 import json
 import subprocess
 import sys
@@ -22,24 +25,29 @@ PROBE = """
 import json, sys
 from dlcrunner.campaign.worker import execute_job
 record = execute_job(json.load(open(sys.argv[1])))
-print(json.dumps({"status": record["status"], "error": record["error"], "modules": sorted(sys.modules)}))
+print(json.dumps({"record": record, "modules": sorted(sys.modules)}))
 """
 
 
-def test_a_worker_runs_a_job_without_importing_pandas_or_pyarrow(tmp_path):
+def test_a_worker_writes_its_part_and_returns_a_small_record_without_importing_the_campaign_tables(tmp_path):
     table = tmp_path / "table.csv"
     table.write_text(TABLE)
     (job,) = expand_tables([table])
     options = CampaignOptions(turbine="windpact_1.5mw")
     (turbine,) = validate_jobs([job], options).values()
     fingerprint = job_fingerprint(job, options, template_digest(options.turbine))
-    payload = job_payload(job, options, fingerprint, turbine, str(tmp_path / "wind_cache"))
+    payload = job_payload(job, options, fingerprint, turbine, str(tmp_path / "wind_cache"), tmp_path / "out")
     (tmp_path / "payload.json").write_text(json.dumps(payload))
     output = subprocess.run(
         [sys.executable, "-c", PROBE, str(tmp_path / "payload.json")], capture_output=True, text=True, check=True
     ).stdout
     result = json.loads(output.strip().splitlines()[-1])
-    assert result["status"] == "done", result["error"]
+    record = result["record"]
+    assert record["status"] == "done", record["error"]
+    assert sorted(record) == ["error", "fingerprint", "job_id", "part", "part_sha256", "status", "version", "wall_time"]
+    part = tmp_path / "out" / "parts" / record["part"]
+    assert hashlib.sha256(part.read_bytes()).hexdigest() == record["part_sha256"]
+    assert (tmp_path / "out" / "representative" / f"{job.job_id}.parquet").is_file()  # the first seed's event
     modules = set(result["modules"])
-    for unused in ("pandas", "pyarrow", "matplotlib", "dlcrunner.report", "dlcrunner.io.campaign"):
+    for unused in ("matplotlib", "dlcrunner.report", "dlcrunner.io.campaign", "dlcrunner.campaign.aggregate"):
         assert unused not in modules, unused

@@ -51,14 +51,14 @@ def test_the_first_bad_value_is_named_with_its_place_and_what_is_allowed(path, v
     assert record_content_problem(changed(path, value)).startswith(problem)
 
 
-def test_json_numbers_too_large_for_a_float_are_refused_on_read(tmp_path):
+def test_a_finished_record_without_its_part_file_name_and_checksum_is_refused_on_read(tmp_path):
     path = tmp_path / "record.json"
-    path.write_text(json.dumps(GOOD).replace("12.5", "1e999"))  # json reads it as inf
+    path.write_text(json.dumps(GOOD))  # the reductions inline, as before part files: not a record of today
     record, problem = read_job_record(path)
     assert record is None
-    assert problem == (
-        "a finished job record the tables cannot use: stats[0] (channel 'pitch') max: inf, expected a finite number"
-    )
+    assert problem == "a finished job record without 'part', 'part_sha256'"
+    path.write_text(json.dumps({"status": "done", "part": "x.arrow", "part_sha256": "0" * 64}))
+    assert read_job_record(path) == ({"status": "done", "part": "x.arrow", "part_sha256": "0" * 64}, None)
 
 
 def test_a_failed_record_is_not_checked_it_runs_again_anyway(tmp_path):

@@ -1,0 +1,142 @@
+"""Part files: the reductions of one job as a one-row Arrow IPC file, written by the worker that ran it.
+
+A worker writes its job's reductions (stats, LDD, DEL, load spectra, KPIs, the compact series, …)
+to ``OUTDIR/parts/<job_id>.arrow`` itself, atomically, and hands back only a small status record
+(``part``: the file's name, ``part_sha256``: the SHA-256 of its bytes). The ``dlc`` process keeps
+that small record as the job's resume key (:mod:`dlcrunner.io.job_records`) and reads the part only
+when it aggregates; a part whose bytes do not match the record's checksum (a half-written or
+altered file, a part of another run) is never read: its job runs again.
+
+The part is binary (float64 values as their 8 bytes, never as decimal text) and columnar: one
+column per reduction, each a list of structs (one per channel) as the worker's record holds it, so
+reading it gives back exactly the record the worker reduced (:func:`read_part`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+from dlcrunner.io.atomic import replacing
+from dlcrunner.results import PARTS_FOLDER
+
+PART_SUFFIX = ".arrow"
+"""Suffix of a part file (Arrow IPC file format) [-]."""
+
+PART_KEY = "part"
+"""Key of a job record holding its part file's name (relative to :data:`PARTS_FOLDER`) [-]."""
+
+CHECKSUM_KEY = "part_sha256"
+"""Key of a job record holding the SHA-256 (hex) of its part file's bytes [-]."""
+
+
+def part_path(outdir: Path, job_id: str) -> Path:
+    """Where the part file of ``job_id`` lives in the campaign folder ``outdir``."""
+    return Path(outdir) / PARTS_FOLDER / f"{job_id}{PART_SUFFIX}"
+
+
+def part_bytes(content: dict[str, Any]) -> bytes:
+    """``content`` (a job's reductions: JSON-like values) as the bytes of a one-row Arrow IPC file."""
+    import pyarrow as pa
+    import pyarrow.ipc
+
+    table = pa.Table.from_pylist([content])
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_file(sink, table.schema) as writer:
+        writer.write_table(table)
+    return sink.getvalue().to_pybytes()
+
+
+def write_part(path: Path, content: dict[str, Any]) -> str:
+    """Write ``content`` to the part file ``path`` atomically (temporary file, then rename).
+
+    Returns
+    -------
+    str
+        The SHA-256 (hex) of the bytes written, for the job record [-].
+    """
+    data = part_bytes(content)
+    with replacing(path) as temporary, temporary.open("wb") as stream:
+        stream.write(data)
+    return hashlib.sha256(data).hexdigest()
+
+
+def read_part(path: Path, checksum: str) -> tuple[dict[str, Any] | None, str | None]:
+    """The content of the part file at ``path`` and, when it cannot be used, why.
+
+    Parameters
+    ----------
+    path : Path
+        The part file [-].
+    checksum : str
+        The SHA-256 (hex) its job record holds [-].
+
+    Returns
+    -------
+    (dict or None, str or None)
+        ``(content, None)``, or ``(None, reason)`` when the file is missing, unreadable, its bytes do not
+        match ``checksum`` (cut short by a kill, altered, another run's) or it is not an Arrow IPC file.
+    """
+    import pyarrow as pa
+    import pyarrow.ipc
+
+    try:
+        data = Path(path).read_bytes()
+    except FileNotFoundError:
+        return None, f"its part file {path} is missing"
+    except OSError as error:
+        return None, f"cannot read its part file {path}: {error.strerror or error}"
+    if hashlib.sha256(data).hexdigest() != checksum:
+        return None, f"its part file {path} does not match the record's checksum"
+    try:
+        table = pa.ipc.open_file(pa.py_buffer(data)).read_all()
+    except (pa.ArrowInvalid, OSError) as error:
+        return None, f"its part file {path} is not an Arrow IPC file ({error})"
+    if table.num_rows != 1:
+        return None, f"its part file {path} holds {table.num_rows} rows, expected 1"
+    return table.to_pylist()[0], None
+
+
+def record_part(outdir: Path, record: dict[str, Any]) -> tuple[dict[str, Any] | None, str | None]:
+    """The content of the part file a finished job record names, checked, and when it cannot be used, why.
+
+    The part must match the record's checksum (:func:`read_part`) and hold only values the result
+    tables can use (:func:`dlcrunner.io.job_records.record_content_problem`).
+    """
+    from dlcrunner.io.job_records import record_content_problem
+
+    content, problem = read_part(Path(outdir) / PARTS_FOLDER / record[PART_KEY], record[CHECKSUM_KEY])
+    if problem is None:
+        problem = record_content_problem(content)
+        if problem is not None:
+            return None, f"a finished job record the tables cannot use: {problem}"
+    return content, problem
+
+
+def part_problem(outdir: Path, record: dict[str, Any]) -> str | None:
+    """Why the part of a finished job record cannot be used (:func:`record_part`), or None."""
+    return record_part(outdir, record)[1]
+
+
+def job_contents(outdir: Path, records) -> Iterator[dict[str, Any]]:
+    """Each job record with, for a finished job, its part's reductions, read one at a time in the records' order.
+
+    The aggregation's one pass over a campaign: only one part is in memory at a time.
+
+    Raises
+    ------
+    InputError
+        A finished job's part that no longer matches its record (changed since the run checked it).
+    """
+    from dlcrunner.errors import InputError
+
+    for record in records:
+        if record["status"] != "done" or PART_KEY not in record:
+            yield record
+            continue
+        content, problem = record_part(outdir, record)
+        if problem is not None:
+            raise InputError(str(Path(outdir) / PARTS_FOLDER / record[PART_KEY]), "", f"{problem}: run dlc run again")
+        yield {**record, **content}

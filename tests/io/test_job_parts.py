@@ -1,0 +1,96 @@
+"""Part files: a worker's reductions come back from their binary part exactly, and a damaged part is never read."""
+
+import math
+
+import pytest
+
+from dlcrunner.campaign.runner import CampaignOptions, job_fingerprint, job_payload, validate_jobs
+from dlcrunner.campaign.tables import expand_tables
+from dlcrunner.campaign.worker import execute_job
+from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, part_path, read_part, record_part, write_part
+from dlcrunner.io.templates import template_digest
+
+TABLE = (
+    "dlc,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,probability\n"
+    "1.2-FS,8,1,8,1,4,0.05,inertial,2dof,ultimate,1/year\n"
+    "1.2,10,1,8,1,4,0,baseline,2dof,fatigue,1.0\n"
+)
+
+
+@pytest.fixture(scope="module")
+def reduced_records(tmp_path_factory):
+    """The in-memory records (reductions included) of an event job and a fatigue job of the table rotor."""
+    folder = tmp_path_factory.mktemp("parts")
+    table = folder / "table.csv"
+    table.write_text(TABLE)
+    jobs = expand_tables([table])
+    options = CampaignOptions(turbine="windpact_1.5mw", overrides=(("rotor.model", "table"),))
+    turbines = validate_jobs(jobs, options)
+    records = []
+    for job in jobs:
+        (turbine,) = turbines.values()
+        payload = job_payload(job, options, job_fingerprint(job, options, template_digest(options.turbine)), turbine)
+        record = execute_job(payload)  # no outdir: the reductions stay in the record
+        assert record["status"] == "done", record["error"]
+        records.append(record)
+    return records
+
+
+def same(a, b, where="") -> None:
+    """``a`` and ``b`` equal with the same Python types at every level (a float that came back an int fails)."""
+    assert type(a) is type(b), (where, type(a), type(b))
+    if isinstance(a, dict):
+        assert list(a) == list(b) or sorted(a) == sorted(b), (where, sorted(a), sorted(b))
+        for key in a:
+            same(a[key], b[key], f"{where}.{key}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), where
+        for index, (x, y) in enumerate(zip(a, b, strict=True)):
+            same(x, y, f"{where}[{index}]")
+    elif isinstance(a, float):
+        assert math.copysign(1, a) == math.copysign(1, b) and (a == b or (math.isnan(a) and math.isnan(b))), where
+    else:
+        assert a == b, where
+
+
+REDUCTION_SKIP = ("version", "job_id", "fingerprint", "status", "error", "wall_time")
+
+
+def test_a_part_gives_back_the_reductions_bit_for_bit(reduced_records, tmp_path):
+    for record in reduced_records:
+        content = {key: value for key, value in record.items() if key not in REDUCTION_SKIP}
+        path = part_path(tmp_path, record["job_id"])
+        checksum = write_part(path, content)
+        back, problem = read_part(path, checksum)
+        assert problem is None
+        same(content, back)
+    assert sorted(p.name for p in path.parent.iterdir()) == sorted(f"{r['job_id']}.arrow" for r in reduced_records)
+
+
+def test_a_part_cut_short_or_altered_is_refused_by_its_checksum(reduced_records, tmp_path):
+    record = reduced_records[0]
+    content = {key: value for key, value in record.items() if key not in REDUCTION_SKIP}
+    path = part_path(tmp_path, record["job_id"])
+    checksum = write_part(path, content)
+    data = path.read_bytes()
+    path.write_bytes(data[: len(data) // 2])  # a kill in the middle of a write that was not atomic
+    assert read_part(path, checksum) == (None, f"its part file {path} does not match the record's checksum")
+    altered = bytearray(data)
+    altered[len(data) // 2] ^= 0x01
+    path.write_bytes(bytes(altered))
+    assert read_part(path, checksum)[1] == f"its part file {path} does not match the record's checksum"
+    path.unlink()
+    assert read_part(path, checksum) == (None, f"its part file {path} is missing")
+
+
+def test_a_part_whose_checksum_matches_but_holds_nan_is_refused_naming_the_value(reduced_records, tmp_path):
+    record = reduced_records[0]
+    content = {key: value for key, value in record.items() if key not in REDUCTION_SKIP}
+    content["stats"][0] = {**content["stats"][0], "max": float("nan")}
+    path = part_path(tmp_path, record["job_id"])
+    small = {"status": "done", PART_KEY: path.name, CHECKSUM_KEY: write_part(path, content)}
+    assert record_part(tmp_path, small) == (
+        None,
+        f"a finished job record the tables cannot use: stats[0] (channel {content['stats'][0]['channel']!r}) "
+        "max: nan, expected a finite number",
+    )
