@@ -7,7 +7,7 @@ gives the same bytes whatever the worker count or completion order.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -162,8 +162,34 @@ def extreme_rows_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["job_id", "channel", "extreme", "time", *channels])
 
 
+STREAMED_KINDS = ("ldd", "event_ldd", "markov")
+"""Kinds written :data:`BATCH_JOBS` jobs at a time (:func:`campaign_tables`), never whole in memory: the
+load-duration tables and the Markov cells are most of a campaign's rows (2 × 50 levels a channel, and
+the cells), and no other table is built from them."""
+
+BATCH_JOBS = 500
+"""Jobs per batch of the streamed kinds: a row group of their Parquet files holds at most this many jobs [-]."""
+
+
 def campaign_frames(jobs: Sequence[Job], records: Iterable[dict[str, Any]], turbine) -> dict[str, pd.DataFrame]:
-    """All result tables of a campaign, keyed by kind.
+    """All result tables of a campaign in memory, keyed by kind (:func:`campaign_tables`' batches joined)."""
+    batches: dict[str, list[pd.DataFrame]] = {}
+    for kind, frame in campaign_tables(jobs, records, turbine):
+        batches.setdefault(kind, []).append(frame)
+    return {
+        kind: frames[0] if len(frames) == 1 else pd.concat(frames, ignore_index=True)
+        for kind, frames in batches.items()
+    }
+
+
+def campaign_tables(
+    jobs: Sequence[Job], records: Iterable[dict[str, Any]], turbine, batch_jobs: int | None = None
+) -> Iterator[tuple[str, pd.DataFrame]]:
+    """All result tables of a campaign as ``(kind, frame)`` pairs, from one pass over the records.
+
+    The kinds of :data:`STREAMED_KINDS` come batch by batch as the pass reaches them (a kind given
+    again is more rows of the same table, in job order); every other kind comes once, at the end.
+    Within a batch only its extreme events that can govern (:func:`extreme_event_candidates`) are kept.
 
     Parameters
     ----------
@@ -171,16 +197,26 @@ def campaign_frames(jobs: Sequence[Job], records: Iterable[dict[str, Any]], turb
         Job matrix, in its order [-].
     records : iterable of dict
         One record per job, same order, each with its reductions when done (see ``worker.execute_job``):
-        read once, one at a time, so an iterator over the part files (:func:`dlcrunner.io.job_parts.job_contents`)
-        holds one job's reductions at a time [-].
+        read once, one at a time, so an iterator over the part files
+        (:func:`dlcrunner.io.job_parts.job_contents`) holds one job's reductions at a time [-].
     turbine : Turbine
         The campaign's base turbine, for the fatigue assumptions and the Campbell diagram [-].
+    batch_jobs : int, optional
+        Jobs per batch of the streamed kinds; None: :data:`BATCH_JOBS` [-].
     """
+    batch_jobs = batch_jobs or BATCH_JOBS
+    job_table = jobs_frame(jobs)
+    job_table["seed_index"] = [job.seed_index for job in jobs]
+    job_table["representative"] = [is_representative(job) for job in jobs]
+    lookup = job_table[["job_id", "name", "dlc"]].assign(status="done")
     kinds = {kind: _Columns(columns) for kind, columns in REDUCTION_COLUMNS.items()}
     scalars: dict[str, list] = {name: [] for name in JOB_SCALARS}
     extreme_rows: list[dict[str, Any]] = []
+    candidates: list[dict[str, Any]] = []
     series, loads = {}, {}
-    for record in records:  # one pass
+    written = set()
+    start = 0
+    for index, record in enumerate(records):  # one pass
         bounds = record.get("event_window") or (float("nan"), float("nan"))
         scalars["window_start"].append(float(bounds[0]))
         scalars["window_end"].append(float(bounds[1]))
@@ -194,16 +230,25 @@ def campaign_frames(jobs: Sequence[Job], records: Iterable[dict[str, Any]], turb
             series[record["job_id"]] = record["kpi_series"]
         if record.get("load_series"):
             loads[record["job_id"]] = record["load_series"]
-    job_table = jobs_frame(jobs)
-    job_table["seed_index"] = [job.seed_index for job in jobs]
-    job_table["representative"] = [is_representative(job) for job in jobs]
+        if index + 1 - start == batch_jobs:
+            for kind in STREAMED_KINDS:
+                if kinds[kind].n_rows:
+                    yield kind, kinds[kind].frame()
+                    written.add(kind)
+                kinds[kind] = _Columns(REDUCTION_COLUMNS[kind])
+            candidates += extreme_event_candidates(lookup.iloc[start : index + 1], extreme_rows)
+            extreme_rows, start = [], index + 1
+    for kind in STREAMED_KINDS:
+        if kinds[kind].n_rows or kind not in written:
+            yield kind, kinds[kind].frame()
+    candidates += extreme_rows
     for name, values in scalars.items():
         job_table[name] = values
 
-    frames = {"jobs": job_table, **{kind: columns.frame() for kind, columns in kinds.items()}}
+    frames = {"jobs": job_table, **{kind: kinds[kind].frame() for kind in kinds if kind not in STREAMED_KINDS}}
     frames["extremes"] = characteristic_extremes(job_table, frames["stats"])
     frames["event_extremes"] = characteristic_extremes(job_table, frames["event_stats"])
-    frames["extreme_events"] = extreme_event_table(job_table, extreme_rows_frame(extreme_rows))
+    frames["extreme_events"] = extreme_event_table(job_table, extreme_rows_frame(candidates))
     lifetime = {
         "mean_speed": wind_class_mean_speed(turbine.fatigue.wind_class),
         "lifetime_years": turbine.fatigue.lifetime_years,
@@ -226,7 +271,29 @@ def campaign_frames(jobs: Sequence[Job], records: Iterable[dict[str, Any]], turb
     ]
     frames["comparison"] = pd.concat([c for c in comparisons if not c.empty] or comparisons[:1], ignore_index=True)
     frames["campbell"] = campbell_frame(turbine, sorted({job.case["gearbox"] for job in jobs}))
-    return frames
+    yield from frames.items()
+
+
+def extreme_event_candidates(jobs: pd.DataFrame, rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """The rows of :func:`extreme_event_rows` of a batch of jobs that govern within the batch.
+
+    The governing extreme of a (channel, extreme, DLC) over the campaign is the governing one over the
+    batches' governing ones (:func:`dlcrunner.post.extreme_events.extreme_event_table`: the largest
+    maximum, the smallest minimum, the first in job order on a tie; batches in job order), so only
+    these rows are kept from a batch.
+
+    Parameters
+    ----------
+    jobs : pandas.DataFrame
+        The batch's jobs: ``job_id``, ``name``, ``dlc``, ``status`` (``"done"``) [-].
+    rows : list of dict
+        Their extreme events [-, -, -, s, channel units].
+    """
+    if not rows:
+        return []
+    governing = extreme_event_table(jobs, extreme_rows_frame(rows))
+    keep = set(zip(governing["job_id"], governing["channel"], governing["extreme"], strict=True))
+    return [row for row in rows if (row["job_id"], row["channel"], row["extreme"]) in keep]
 
 
 CAMPBELL_COLUMNS = ("gearbox", "wind_speed", "rotor_speed", "mode", "frequency")
@@ -287,12 +354,14 @@ def campaign_id(records: Sequence[dict[str, Any]], context: dict[str, Any]) -> s
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def write_campaign(
-    outdir: Path, frames: dict[str, pd.DataFrame], context: dict[str, Any], records: Sequence[dict[str, Any]] = ()
-) -> list[Path]:
+def write_campaign(outdir: Path, frames, context: dict[str, Any], records: Sequence[dict[str, Any]] = ()) -> list[Path]:
     """Write every table of :data:`dlcrunner.results.RESULT_KINDS` to ``outdir/<kind>.parquet`` with channel
     and KPI units and the campaign id (:func:`campaign_id` of ``records``) in the metadata, as one set
-    that a kill leaves old or new (:func:`dlcrunner.io.campaign.write_result_set`)."""
+    that a kill leaves old or new (:func:`dlcrunner.io.campaign.write_result_set`).
+
+    ``frames`` is a dict of frames by kind, or :func:`campaign_tables`' ``(kind, frame)`` pairs, written
+    as they come (the streamed kinds batch by batch).
+    """
     from dlcrunner.io.campaign import CAMPAIGN_ID_KEY, write_result_set
 
     metadata = {
@@ -303,4 +372,8 @@ def write_campaign(
         **context,
         CAMPAIGN_ID_KEY: campaign_id(records, context),
     }
-    return write_result_set(outdir, {kind: frames[kind] for kind in RESULT_KINDS}, metadata)
+    if isinstance(frames, dict):
+        frames = {kind: frames[kind] for kind in RESULT_KINDS}
+    else:
+        frames = ((kind, frame) for kind, frame in frames if kind in RESULT_KINDS)
+    return write_result_set(outdir, frames, metadata)

@@ -224,7 +224,7 @@ def run(
     max_jobs,
 ):
     """Run load-case tables as a campaign and write the aggregated Parquet results to OUTDIR."""
-    from dlcrunner.campaign.aggregate import campaign_frames, write_campaign
+    from dlcrunner.campaign.aggregate import campaign_tables, write_campaign
     from dlcrunner.campaign.runner import CampaignOptions, check_campaign, run_campaign
     from dlcrunner.io.outdir_lock import outdir_lock
 
@@ -282,13 +282,12 @@ def run(
             on_start=lambda where: click.echo(f"running {len(jobs)} jobs: {where}", err=True),
         )
         from dlcrunner.io.job_parts import job_contents
-
-        frames = campaign_frames(jobs, job_contents(outdir, records), base)  # one part at a time
         from dlcrunner.io.paths import path_text
 
         context = {"tables": [path_text(t) for t in tables], "turbine": path_text(turbine)}
         context["overrides"] = [list(o) for o in parsed]
-        write_campaign(outdir, frames, context, records)
+        # one part at a time; the largest tables written batch by batch as the pass reaches them
+        write_campaign(outdir, campaign_tables(jobs, job_contents(outdir, records), base), context, records)
     failed = [(job, record) for job, record in zip(jobs, records, strict=True) if record["status"] != "done"]
     skipped = sum(1 for record in records if record.get("skipped"))
     click.echo(

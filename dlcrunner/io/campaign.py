@@ -148,13 +148,18 @@ def with_field_units(table: pa.Table) -> pa.Table:
     return table.cast(pa.schema(fields, metadata=table.schema.metadata))
 
 
-def write_frame(frame: pd.DataFrame, path: Path, metadata: dict[str, Any] | None = None) -> Path:
-    """Write ``frame`` as Parquet atomically, with the unit of every column in its field's metadata and
-    dlcrunner metadata (units, …) in the schema."""
+def frame_table(frame: pd.DataFrame, metadata: dict[str, Any] | None = None) -> pa.Table:
+    """``frame`` as an Arrow table with the unit of every column in its field's metadata and dlcrunner
+    metadata (units, …) in the schema: what :func:`write_frame` writes."""
     table = with_field_units(pa.Table.from_pandas(frame, preserve_index=False))
     merged = dict(table.schema.metadata or {})
     merged[METADATA_KEY] = json.dumps(metadata or {}, sort_keys=True).encode()
-    return write_table_atomic(table.replace_schema_metadata(merged), Path(path))
+    return table.replace_schema_metadata(merged)
+
+
+def write_frame(frame: pd.DataFrame, path: Path, metadata: dict[str, Any] | None = None) -> Path:
+    """Write ``frame`` as Parquet atomically (:func:`frame_table`)."""
+    return write_table_atomic(frame_table(frame, metadata), Path(path))
 
 
 def read_frame(path: Path) -> tuple[pd.DataFrame, dict[str, Any]]:
@@ -173,33 +178,47 @@ COMMIT_FILE = "COMMIT"
 """File of the staging folder written once every staged table is complete: the set may be moved in."""
 
 
-def write_result_set(outdir: Path, frames: dict[str, pd.DataFrame], metadata: dict[str, Any]) -> list[Path]:
+def write_result_set(outdir: Path, frames, metadata: dict[str, Any]) -> list[Path]:
     """Write a campaign's result tables so that a kill at any moment leaves the old set or the new one.
 
-    Each table (``frames``: kind → frame) is first written to ``OUTDIR/.staging/<kind>.parquet``;
-    then ``.staging/COMMIT`` (the campaign id and the file names) is written atomically; only then
-    are the staged files renamed into ``OUTDIR`` (:func:`commit_staged`) and the staging folder
-    removed. A kill before ``COMMIT`` leaves the old set untouched (the next ``dlc run`` discards
-    the partial staging folder); a kill after it leaves a set that :func:`recover_result_set`
-    completes, and that the readers refuse until then, as they refuse files of two campaign ids.
+    Each table is first written to ``OUTDIR/.staging/<kind>.parquet``; then ``.staging/COMMIT`` (the
+    campaign id and the file names) is written atomically; only then are the staged files renamed
+    into ``OUTDIR`` (:func:`commit_staged`) and the staging folder removed. A kill before ``COMMIT``
+    leaves the old set untouched (the next ``dlc run`` discards the partial staging folder); a kill
+    after it leaves a set that :func:`recover_result_set` completes, and that the readers refuse
+    until then, as they refuse files of two campaign ids.
 
     Parameters
     ----------
     outdir : Path
         Campaign folder [-].
-    frames : dict of pandas.DataFrame
-        Tables by kind, written in this order [-].
+    frames : dict of pandas.DataFrame, or iterable of (str, pandas.DataFrame)
+        Tables by kind, written in this order; as pairs, a kind given again is more rows of the same
+        table (the row groups of a table streamed in batches of jobs; the first batch's schema) [-].
     metadata : dict
         The dlcrunner metadata of every file; must hold :data:`CAMPAIGN_ID_KEY` [-].
     """
+    import pyarrow.parquet as pq
+
     outdir = Path(outdir)
     staging = outdir / STAGING_FOLDER
     _remove_staging(staging)
     staging.mkdir(parents=True)
-    names = []
-    for kind, frame in frames.items():
-        write_frame(frame, staging / result_path(outdir, kind).name, metadata)
-        names.append(result_path(outdir, kind).name)
+    writers: dict[str, tuple[Any, pq.ParquetWriter]] = {}
+    try:  # no atomic writes needed inside the staging folder: nothing of it is used before COMMIT
+        for kind, frame in frames.items() if isinstance(frames, dict) else frames:
+            table = frame_table(frame, metadata)
+            if kind not in writers:
+                # a Python file, not the path: Arrow cannot encode a file name that is not UTF-8 (surrogates)
+                stream = open(staging / result_path(outdir, kind).name, "wb")  # noqa: SIM115 (closed below)
+                writers[kind] = (stream, pq.ParquetWriter(stream, table.schema, compression="zstd"))
+            writer = writers[kind][1]
+            writer.write_table(table.cast(writer.schema))
+    finally:
+        for stream, writer in writers.values():
+            writer.close()
+            stream.close()
+    names = [result_path(outdir, kind).name for kind in writers]
     with replacing(staging / COMMIT_FILE) as temporary:
         temporary.write_text(json.dumps({CAMPAIGN_ID_KEY: metadata[CAMPAIGN_ID_KEY], "files": names}))
     return commit_staged(outdir)

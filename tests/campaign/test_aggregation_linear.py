@@ -143,3 +143,29 @@ def test_the_long_tables_are_built_once_per_kind_from_one_append_per_job_and_row
     for kind in ("stats", "ldd", "markov", "event_ldd"):
         assert columns[kind].blocks == 5 * one[kind].blocks > 0, kind
         assert columns[kind].n_rows == 5 * one[kind].n_rows, kind
+
+
+@pytest.mark.parametrize("batch_jobs", [1, 7])
+def test_tables_streamed_in_batches_of_jobs_are_the_tables_of_one_batch(tmp_path, reductions, batch_jobs):
+    table = tmp_path / "batches.csv"
+    table.write_text(TABLE.format(seeds=3))
+    jobs = expand_tables([table])
+    records = []
+    for index, job in enumerate(jobs):
+        reduced = reductions[(1 + job.seed_index % 2, job.case["event_size"] != 0.0)]  # ties: first in job order
+        record = {"job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None, "wall_time": 0.1}
+        if index == 4:  # a failed job between the batches' done ones
+            record.update(status="failed", error="diverged")
+        else:
+            record.update(reduced)
+        records.append(record)
+    turbine = load_turbine("windpact_1.5mw")
+    whole = dict(aggregate.campaign_tables(jobs, records, turbine, batch_jobs=len(jobs)))
+    batches: dict[str, list] = {}
+    for kind, frame in aggregate.campaign_tables(jobs, records, turbine, batch_jobs=batch_jobs):
+        batches.setdefault(kind, []).append(frame)
+    assert set(batches) == set(whole)
+    for kind, frames in batches.items():  # a batch without rows of a kind (no event, failed) gives no frame
+        assert len(frames) >= 2 if kind in aggregate.STREAMED_KINDS else len(frames) == 1, kind
+        pd.testing.assert_frame_equal(pd.concat(frames, ignore_index=True), whole[kind], check_exact=True)
+    assert len(whole["extreme_events"]) > 0

@@ -85,18 +85,18 @@ def test_a_kill_while_staging_leaves_the_old_set(campaigns, tmp_path, monkeypatc
     shutil.copytree(first, out)
     before = result_bytes(out)
     frames, metadata = staged_write_of(second)
-    real_write, count = campaign_io.write_frame, []
+    real_table, count = campaign_io.frame_table, []
 
-    def write_then_die(frame, path, meta=None):
+    def write_then_die(frame, meta=None):  # each staged table is made (then written) in turn
         if len(count) == files_written:
             raise Killed
-        count.append(path)
-        return real_write(frame, path, meta)
+        count.append(frame)
+        return real_table(frame, meta)
 
     def die(path):  # every table staged, killed writing COMMIT
         raise Killed
 
-    monkeypatch.setattr(campaign_io, "write_frame", write_then_die)
+    monkeypatch.setattr(campaign_io, "frame_table", write_then_die)
     if files_written == "all":
         monkeypatch.setattr(campaign_io, "replacing", die)
     with pytest.raises(Killed):
