@@ -89,3 +89,29 @@ def test_dlc_run_wait_starts_when_the_holder_ends(tmp_path):
     )
     assert time.monotonic() - start >= 1.0  # it did wait for the holder
     assert (tmp_path / "out" / "stats.parquet").is_file()
+
+
+def test_a_lock_won_on_a_file_its_holder_removed_meanwhile_is_taken_again_not_held(tmp_path, monkeypatch):
+    """The race the re-check after locking closes: between our open and our lock, the holder ends (it removes
+    the file, still locked, then releases it) and a third run creates and locks a new file at the same path.
+    Our lock on the removed file succeeds, yet holds nothing: we must see that and be refused by the third."""
+    from dlcrunner.io import outdir_lock as module
+
+    out = tmp_path / "out"
+    real_try_lock, third = module._try_lock, []
+
+    def ending_holder_then_third_run(descriptor):
+        if not third:
+            (out / LOCK_FILE).unlink()  # the ending holder removes the file our descriptor names
+            third.append(hold(out, 60))  # a new file at the path, locked by another run
+        return real_try_lock(descriptor)  # our lock on the removed file: it succeeds
+
+    monkeypatch.setattr(module, "_try_lock", ending_holder_then_third_run)
+    try:
+        with pytest.raises(InputError) as raised, outdir_lock(out):
+            pass
+    finally:
+        for process in third:
+            process.kill()
+            process.wait()
+    assert f"pid {third[0].pid} since " in str(raised.value)
