@@ -7,7 +7,7 @@ that small record as the job's resume key (:mod:`dlcrunner.io.job_records`) and 
 when it aggregates; a part whose bytes do not match the record's checksum (a half-written or
 altered file, a part of another run) is never read: its job runs again.
 
-The part is binary (float64 values as their 8 bytes, never as decimal text) and columnar: one
+The part is binary (float64 values as their 8 bytes, never as decimal text, zstd-compressed) and columnar: one
 column per reduction, each a list of structs (one per channel) as the worker's record holds it, so
 reading it gives back exactly the record the worker reduced (:func:`read_part`).
 """
@@ -24,6 +24,10 @@ from dlcrunner.results import PARTS_FOLDER
 
 PART_SUFFIX = ".arrow"
 """Suffix of a part file (Arrow IPC file format) [-]."""
+
+PART_COMPRESSION = "zstd"
+"""Compression of a part file's buffers: half the bytes of an uncompressed part (143 kB to 66 kB for an
+event job of the table rotor, 87 to 32 kB without an event), against 75 and 36 kB with lz4 [-]."""
 
 PART_KEY = "part"
 """Key of a job record holding its part file's name (relative to :data:`PARTS_FOLDER`) [-]."""
@@ -44,7 +48,7 @@ def part_bytes(content: dict[str, Any]) -> bytes:
 
     table = pa.Table.from_pylist([content])
     sink = pa.BufferOutputStream()
-    with pa.ipc.new_file(sink, table.schema) as writer:
+    with pa.ipc.new_file(sink, table.schema, options=pa.ipc.IpcWriteOptions(compression=PART_COMPRESSION)) as writer:
         writer.write_table(table)
     return sink.getvalue().to_pybytes()
 

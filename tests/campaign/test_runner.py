@@ -407,3 +407,56 @@ def test_the_running_banner_comes_before_the_progress_bar(tmp_path):
     banner = next(i for i, line in enumerate(lines) if line.startswith("running 1 jobs: in-process"))
     bar = next(i for i, line in enumerate(lines) if line.startswith("["))
     assert banner < bar, output
+
+
+DYING_AGGREGATION = """
+import os, signal, sys
+from dlcrunner.campaign import aggregate
+from dlcrunner.io import campaign as campaign_io
+
+aggregate.BATCH_JOBS = 2  # the streamed tables in several batches: kills land between them too
+where, at = sys.argv[1], int(sys.argv[2])
+count = [0]
+
+def die_at_the_nth(real):
+    def dying(*args, **kwargs):
+        count[0] += 1
+        if count[0] == at:
+            os.kill(os.getpid(), signal.SIGKILL)
+        return real(*args, **kwargs)
+    return dying
+
+if where == "staging":  # the nth table (or batch of a streamed one) made for the staging folder
+    campaign_io.frame_table = die_at_the_nth(campaign_io.frame_table)
+else:  # the nth file moved into OUTDIR once the set is committed
+    real_replace = os.replace
+    def replace(source, target, die=die_at_the_nth(real_replace)):
+        return die(source, target) if ".staging" in str(source) else real_replace(source, target)
+    campaign_io.os.replace = replace
+from dlcrunner.cli import main
+main(sys.argv[3:])
+"""
+
+
+@pytest.mark.parametrize(("where", "at"), [("staging", 1), ("staging", 4), ("staging", 20), ("moving", 3)])
+def test_a_kill_during_the_aggregation_then_resume_gives_the_uninterrupted_bytes(
+    serial_run, shared_table, tmp_path, where, at
+):
+    import shutil
+
+    from dlcrunner.errors import InputError
+    from dlcrunner.io.campaign import read_result_tables
+
+    out = tmp_path / "out"
+    shutil.copytree(serial_run, out)
+    for kind in RESULT_KINDS:  # every job finished, no result set yet: the aggregation is all that is left
+        (out / f"{kind}.parquet").unlink()
+    command = [sys.executable, "-c", DYING_AGGREGATION, where, str(at), "run", str(shared_table), "-o", str(out)]
+    killed = subprocess.run([*command, "-j", "1"], capture_output=True, text=True)
+    assert killed.returncode == -signal.SIGKILL, killed.stderr
+    with pytest.raises(InputError):  # what it left is never taken for a result set
+        read_result_tables(out, RESULT_KINDS)
+    code, output = dlc("run", shared_table, "-o", out, "-j", 1)
+    assert code == 0, output
+    assert "skipped 10" in output
+    assert_same_results(serial_run, out)
