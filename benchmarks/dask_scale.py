@@ -26,7 +26,7 @@ def no_op_job(payload: dict) -> dict:
         "fingerprint": payload["fingerprint"],
         "status": "done",
         "error": None,
-        "part": f"{payload['job_id']}.arrow",
+        "part": f"{payload['job_id']}.arrow.zst",
         "part_sha256": "0" * 64,
         "wall_time": 0.0,
     }

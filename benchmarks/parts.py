@@ -4,13 +4,17 @@ Issue 21's choice of the engine that builds the long tables from the workers' pa
 (:mod:`dlcrunner.io.job_parts`). N parts are written by the real writer (:func:`write_part`) from
 two reductions of synthetic series (every glossary channel at 10 Hz for 120 s, one with an event:
 ``reduce_simulation``, no simulation), alternately; then each engine, in a fresh process, builds
-``stats`` and ``ldd`` (the largest table: 50 levels a channel) in the layout of ``stats.parquet``
-and ``ldd.parquet``:
+``stats`` (in memory, as a pandas frame) and ``ldd`` (the largest table, 50 levels a channel: written
+to a Parquet file, never whole in memory) in the layout of ``stats.parquet`` and ``ldd.parquet``:
 
-* ``python``: today's path, :func:`dlcrunner.io.job_parts.job_contents` (read, check the checksum and
-  the values, one part at a time) into :func:`dlcrunner.campaign.aggregate.campaign_frames`'s columns;
-* ``pyarrow``: a ``pyarrow.dataset`` of the parts (IPC format), the nested columns flattened in Arrow;
-* ``duckdb``: DuckDB's ``unnest`` over the same ``pyarrow.dataset`` (DuckDB reads no Arrow IPC file
+* ``python``: the aggregation's path, :func:`dlcrunner.io.job_parts.job_contents` (read, check the
+  checksum and the values, one part at a time) into the columns of
+  :func:`dlcrunner.campaign.aggregate.campaign_tables`, ``ldd`` written :data:`BATCH` parts at a time;
+* ``pyarrow``: a ``pyarrow.dataset`` of the parts (uncompressed copies: a dataset reads IPC files, not a
+  zstd frame around one), the nested columns flattened in Arrow,
+  ``ldd`` written batch by batch from ``to_batches``;
+* ``duckdb``: DuckDB's ``unnest`` over the same ``pyarrow.dataset``, ``ldd`` by ``COPY … TO`` a Parquet
+  file (DuckDB's own streaming); DuckDB reads no Arrow IPC file
   itself without an extension); needs ``duckdb`` importable (``DLC_BENCH_DUCKDB_PATH`` is put on
   ``sys.path``, so an evaluation copy need not be installed).
 
@@ -61,69 +65,107 @@ def synthetic_reductions() -> list[dict]:
 
 def write_parts(folder: Path, n_jobs: int) -> list[dict]:
     """Write ``n_jobs`` parts and their small records under ``folder``; the records, in order."""
+    import pyarrow as pa
+    import pyarrow.ipc
+
     from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, part_path, write_part
 
     reductions = synthetic_reductions()
     records = []
+    (folder / "ipc").mkdir(parents=True, exist_ok=True)
     for index in range(n_jobs):
         job_id = f"job{index:07d}"
         path = part_path(folder, job_id)
-        checksum = write_part(path, {"job_id": job_id, **reductions[index % 2]})
+        content = {"job_id": job_id, **reductions[index % 2]}
+        checksum = write_part(path, content)
+        table = pa.Table.from_pylist([content])  # the same, uncompressed: what a pyarrow.dataset reads
+        with pa.ipc.new_file(folder / "ipc" / f"{job_id}.arrow", table.schema) as writer:
+            writer.write_table(table)
         records.append({"job_id": job_id, "status": "done", PART_KEY: path.name, CHECKSUM_KEY: checksum})
     (folder / "records.json").write_text(json.dumps(records))
     return records
 
 
+BATCH = 500
+"""Parts per batch of the streamed ``ldd`` table, as in the aggregation (``aggregate.BATCH_JOBS``)."""
+
+
 def engine_python(folder: Path) -> dict[str, int]:
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
     from dlcrunner.campaign.aggregate import _Columns, add_reductions
     from dlcrunner.io.job_parts import job_contents
     from dlcrunner.results import REDUCTION_COLUMNS
 
     records = json.loads((folder / "records.json").read_text())
     kinds = {kind: _Columns(columns) for kind, columns in REDUCTION_COLUMNS.items()}
-    for record in job_contents(folder, records):
+    writer, rows = None, 0
+    for index, record in enumerate(job_contents(folder, records)):
         add_reductions(kinds, record)
-    return {kind: len(kinds[kind].frame()) for kind in ("stats", "ldd")}
+        if (index + 1) % BATCH == 0 or index + 1 == len(records):
+            table = pa.Table.from_pandas(kinds["ldd"].frame(), preserve_index=False)
+            writer = writer or pq.ParquetWriter(folder / "ldd-python.parquet", table.schema, compression="zstd")
+            writer.write_table(table)
+            rows += table.num_rows
+            kinds["ldd"] = _Columns(REDUCTION_COLUMNS["ldd"])
+    writer.close()
+    return {"stats": len(kinds["stats"].frame()), "ldd": rows}
 
 
 def part_dataset(folder: Path):
     import pyarrow as pa
     import pyarrow.dataset as ds
 
-    from dlcrunner.io.job_parts import PARTS_FOLDER
-
-    paths = sorted(str(p) for p in (folder / PARTS_FOLDER).iterdir())
+    paths = sorted(str(p) for p in (folder / "ipc").iterdir())
     first = pa.ipc.open_file(paths[0]).schema  # stats and ldd: the same type in every part
     schema = pa.schema([first.field("job_id"), first.field("stats"), first.field("ldd")])
     return ds.dataset(paths, format="ipc", schema=schema)
 
 
-def engine_pyarrow(folder: Path) -> dict[str, int]:
+def flat_ldd(table):
+    """The ``ldd`` long table (job_id, channel, level, time_at_or_above) of a table of parts, in Arrow."""
     import pyarrow as pa
     import pyarrow.compute as pc
 
-    table = part_dataset(folder).to_table()
-    rows = {}
-    for kind in ("stats", "ldd"):
-        column = table.column(kind).combine_chunks()
-        jobs = table.column("job_id").combine_chunks().take(pc.list_parent_indices(column))
-        items = pc.list_flatten(column)
-        if kind == "stats":
-            fields = {name: items.field(name) for name in ("channel", "unit", "min", "max", "mean", "std")}
-            out = pa.table({"job_id": jobs, **fields})
-        else:
-            levels = items.field("level")
-            parents = pc.list_parent_indices(levels)
-            out = pa.table(
-                {
-                    "job_id": jobs.take(parents),
-                    "channel": items.field("channel").take(parents),
-                    "level": pc.list_flatten(levels),
-                    "time_at_or_above": pc.list_flatten(items.field("time_at_or_above")),
-                }
-            )
-        rows[kind] = len(out.to_pandas())
-    return rows
+    column = table.column("ldd").combine_chunks()
+    jobs = table.column("job_id").combine_chunks().take(pc.list_parent_indices(column))
+    items = pc.list_flatten(column)
+    levels = items.field("level")
+    parents = pc.list_parent_indices(levels)
+    return pa.table(
+        {
+            "job_id": jobs.take(parents),
+            "channel": items.field("channel").take(parents),
+            "level": pc.list_flatten(levels),
+            "time_at_or_above": pc.list_flatten(items.field("time_at_or_above")),
+        }
+    )
+
+
+def engine_pyarrow(folder: Path) -> dict[str, int]:
+    import pyarrow as pa
+    import pyarrow.compute as pc
+    import pyarrow.parquet as pq
+
+    dataset = part_dataset(folder)
+    stats = dataset.to_table(columns=["job_id", "stats"])
+    column = stats.column("stats").combine_chunks()
+    items = pc.list_flatten(column)
+    frame = pa.table(
+        {
+            "job_id": stats.column("job_id").combine_chunks().take(pc.list_parent_indices(column)),
+            **{name: items.field(name) for name in ("channel", "unit", "min", "max", "mean", "std")},
+        }
+    ).to_pandas()
+    writer, rows = None, 0
+    for batch in dataset.to_batches(columns=["job_id", "ldd"], batch_size=BATCH):
+        table = flat_ldd(pa.Table.from_batches([batch]))
+        writer = writer or pq.ParquetWriter(folder / "ldd-pyarrow.parquet", table.schema, compression="zstd")
+        writer.write_table(table)
+        rows += table.num_rows
+    writer.close()
+    return {"stats": len(frame), "ldd": rows}
 
 
 def engine_duckdb(folder: Path) -> dict[str, int]:
@@ -132,11 +174,14 @@ def engine_duckdb(folder: Path) -> dict[str, int]:
 
     dataset = part_dataset(folder)  # noqa: F841  (DuckDB finds it by its name)
     stats = duckdb.sql("SELECT job_id, unnest(stats, recursive := true) FROM dataset").df()
-    ldd = duckdb.sql(
-        "SELECT job_id, row.channel AS channel, unnest(row.level) AS level, "
-        "unnest(row.time_at_or_above) AS time_at_or_above FROM (SELECT job_id, unnest(ldd) AS row FROM dataset)"
-    ).df()
-    return {"stats": len(stats), "ldd": len(ldd)}
+    target = folder / "ldd-duckdb.parquet"
+    duckdb.sql(
+        "COPY (SELECT job_id, row.channel AS channel, unnest(row.level) AS level, "
+        "unnest(row.time_at_or_above) AS time_at_or_above FROM (SELECT job_id, unnest(ldd) AS row FROM dataset)) "
+        f"TO '{target}' (FORMAT parquet, COMPRESSION zstd)"
+    )
+    rows = duckdb.sql(f"SELECT count(*) FROM '{target}'").fetchall()[0][0]
+    return {"stats": len(stats), "ldd": rows}
 
 
 ENGINES = {"python": engine_python, "pyarrow": engine_pyarrow, "duckdb": engine_duckdb}

@@ -13,8 +13,9 @@ A campaign folder holds
 * ``jobs/<job_id>.json`` (:data:`JOBS_FOLDER`, :func:`job_record_path`): the small record of every job as
   it finishes (status, fingerprint, error, wall time, the name and SHA-256 of its part file), so an
   interrupted campaign resumes;
-* ``parts/<job_id>.arrow`` (:mod:`dlcrunner.io.job_parts`): each finished job's reductions, a one-row
-  Arrow IPC file its worker wrote, read by the aggregation; an event job's part also carries ``kpi_series``, the
+* ``parts/<job_id>.arrow.zst`` (:mod:`dlcrunner.io.job_parts`): each finished job's reductions, a one-row
+  Arrow IPC file (zstd-compressed) its worker wrote, read by the aggregation; an event job's part also
+  carries ``kpi_series``, the
   :data:`KPI_SERIES_CHANNELS` over the event window at :data:`KPI_SERIES_STEP` as float32 base64
   (:func:`dlcrunner.post.paired_kpi.compact_series`), about 8 kB for the default 50 s window, and
   ``load_series``, the :data:`PAIRED_LOAD_CHANNELS` over the same window at the output step (about 14 kB
@@ -118,7 +119,7 @@ RESULT_SUFFIX = ".parquet"
 JOBS_FOLDER = "jobs"
 """Folder of the job records, ``OUTDIR/jobs/<job_id>.json``."""
 PARTS_FOLDER = "parts"
-"""Folder of the job part files (each finished job's reductions), ``OUTDIR/parts/<job_id>.arrow``."""
+"""Folder of the job part files (each finished job's reductions), ``OUTDIR/parts/<job_id>.arrow.zst``."""
 LOCK_FILE = ".dlcrunner.lock"
 """File of ``OUTDIR`` that the running ``dlc run`` holds locked (removed as it ends)."""
 WIND_CACHE_FOLDER = "wind_cache"

@@ -1,7 +1,7 @@
 """Run a job matrix (in-process, loky or Dask: :mod:`.executors`), keeping each finished job on disk at once.
 
 The worker that runs a job writes its series and its reductions (the part file
-``OUTDIR/parts/<job_id>.arrow``, :mod:`dlcrunner.io.job_parts`) itself and hands back a small status
+``OUTDIR/parts/<job_id>.arrow.zst``, :mod:`dlcrunner.io.job_parts`) itself and hands back a small status
 record (status, part name, the part's SHA-256), which the ``dlc`` process writes atomically to
 ``OUTDIR/jobs/<job_id>.json`` as soon as it arrives; so a campaign killed at any moment keeps
 everything it finished, rerunning the same command skips those jobs (``resume``), and the

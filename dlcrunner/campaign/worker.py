@@ -66,7 +66,7 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
 
     With ``payload["outdir"]`` the worker writes the job's series (``payload["series_paths"]``:
     ``representative``, the window around the event; ``timeseries``, every channel with
-    ``--timeseries``) and then its reductions as the part file ``OUTDIR/parts/<job_id>.arrow``
+    ``--timeseries``) and then its reductions as the part file ``OUTDIR/parts/<job_id>.arrow.zst``
     (:func:`dlcrunner.io.job_parts.write_part`), each atomically, and returns only the small status
     record; without it (the warm-up) nothing is written and the reductions are returned in the record.
 

@@ -1,13 +1,14 @@
 """Part files: the reductions of one job as a one-row Arrow IPC file, written by the worker that ran it.
 
 A worker writes its job's reductions (stats, LDD, DEL, load spectra, KPIs, the compact series, …)
-to ``OUTDIR/parts/<job_id>.arrow`` itself, atomically, and hands back only a small status record
+to ``OUTDIR/parts/<job_id>.arrow.zst`` itself, atomically, and hands back only a small status record
 (``part``: the file's name, ``part_sha256``: the SHA-256 of its bytes). The ``dlc`` process keeps
 that small record as the job's resume key (:mod:`dlcrunner.io.job_records`) and reads the part only
 when it aggregates; a part whose bytes do not match the record's checksum (a half-written or
 altered file, a part of another run) is never read: its job runs again.
 
-The part is binary (float64 values as their 8 bytes, never as decimal text, zstd-compressed) and columnar: one
+The part is binary (float64 values as their 8 bytes, never as decimal text; the file zstd-compressed) and
+columnar: one
 column per reduction, each a list of structs (one per channel) as the worker's record holds it, so
 reading it gives back exactly the record the worker reduced (:func:`read_part`).
 """
@@ -22,12 +23,14 @@ from typing import Any
 from dlcrunner.io.atomic import replacing
 from dlcrunner.results import PARTS_FOLDER
 
-PART_SUFFIX = ".arrow"
-"""Suffix of a part file (Arrow IPC file format) [-]."""
+PART_SUFFIX = ".arrow.zst"
+"""Suffix of a part file: an Arrow IPC file in one zstd frame (``zstd -d`` gives the ``.arrow`` file) [-]."""
 
 PART_COMPRESSION = "zstd"
-"""Compression of a part file's buffers: half the bytes of an uncompressed part (143 kB to 66 kB for an
-event job of the table rotor, 87 to 32 kB without an event), against 75 and 36 kB with lz4 [-]."""
+"""Compression of the whole part file: a quarter of the bytes of the IPC file (115 kB to 29.5 kB on average
+over a table-rotor campaign of event and fatigue jobs; 36 kB with lz4), read in 0.25 ms; the IPC format's
+own compression of each buffer gave 66 kB for an event job and took 3 to 5 ms to read (hundreds of tiny
+buffers) [-]."""
 
 PART_KEY = "part"
 """Key of a job record holding its part file's name (relative to :data:`PARTS_FOLDER`) [-]."""
@@ -42,13 +45,13 @@ def part_path(outdir: Path, job_id: str) -> Path:
 
 
 def part_bytes(content: dict[str, Any]) -> bytes:
-    """``content`` (a job's reductions: JSON-like values) as the bytes of a one-row Arrow IPC file."""
+    """``content`` (a job's reductions: JSON-like values) as a one-row Arrow IPC file, zstd-compressed."""
     import pyarrow as pa
     import pyarrow.ipc
 
     table = pa.Table.from_pylist([content])
     sink = pa.BufferOutputStream()
-    with pa.ipc.new_file(sink, table.schema, options=pa.ipc.IpcWriteOptions(compression=PART_COMPRESSION)) as writer:
+    with pa.CompressedOutputStream(sink, PART_COMPRESSION) as stream, pa.ipc.new_file(stream, table.schema) as writer:
         writer.write_table(table)
     return sink.getvalue().to_pybytes()
 
@@ -95,9 +98,10 @@ def read_part(path: Path, checksum: str) -> tuple[dict[str, Any] | None, str | N
     if hashlib.sha256(data).hexdigest() != checksum:
         return None, f"its part file {path} does not match the record's checksum"
     try:
-        table = pa.ipc.open_file(pa.py_buffer(data)).read_all()
+        ipc = pa.CompressedInputStream(pa.BufferReader(data), PART_COMPRESSION).read()
+        table = pa.ipc.open_file(ipc).read_all()
     except (pa.ArrowInvalid, OSError) as error:
-        return None, f"its part file {path} is not an Arrow IPC file ({error})"
+        return None, f"its part file {path} is not a zstd-compressed Arrow IPC file ({error})"
     if table.num_rows != 1:
         return None, f"its part file {path} holds {table.num_rows} rows, expected 1"
     return table.to_pylist()[0], None
@@ -127,7 +131,9 @@ def part_problem(outdir: Path, record: dict[str, Any]) -> str | None:
 def job_contents(outdir: Path, records) -> Iterator[dict[str, Any]]:
     """Each job record with, for a finished job, its part's reductions, read one at a time in the records' order.
 
-    The aggregation's one pass over a campaign: only one part is in memory at a time.
+    The aggregation's one pass over a campaign: only one part is in memory at a time. The part's bytes
+    are checked against the record's checksum; its values are not checked again (the worker checked
+    them before writing it, :func:`record_part` on resume, and the checksum tells they are those).
 
     Raises
     ------
@@ -140,7 +146,8 @@ def job_contents(outdir: Path, records) -> Iterator[dict[str, Any]]:
         if record["status"] != "done" or PART_KEY not in record:
             yield record
             continue
-        content, problem = record_part(outdir, record)
+        path = Path(outdir) / PARTS_FOLDER / record[PART_KEY]
+        content, problem = read_part(path, record[CHECKSUM_KEY])
         if problem is not None:
-            raise InputError(str(Path(outdir) / PARTS_FOLDER / record[PART_KEY]), "", f"{problem}: run dlc run again")
+            raise InputError(str(path), "", f"{problem}: run dlc run again")
         yield {**record, **content}

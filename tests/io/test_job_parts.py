@@ -64,7 +64,7 @@ def test_a_part_gives_back_the_reductions_bit_for_bit(reduced_records, tmp_path)
         back, problem = read_part(path, checksum)
         assert problem is None
         same(content, back)
-    assert sorted(p.name for p in path.parent.iterdir()) == sorted(f"{r['job_id']}.arrow" for r in reduced_records)
+    assert sorted(p.name for p in path.parent.iterdir()) == sorted(f"{r['job_id']}.arrow.zst" for r in reduced_records)
 
 
 def test_a_part_cut_short_or_altered_is_refused_by_its_checksum(reduced_records, tmp_path):
