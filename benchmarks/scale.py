@@ -3,10 +3,11 @@
 Issue 21's figures for campaigns of many short jobs: the peak memory (resident set) of the `dlc`
 process alone (not its workers), its own CPU time per job (user + system of that process, start-up
 and aggregation included), the aggregation time (from the last job's progress line to the end of
-the command: reading the records, building and writing the tables) and the bytes per job left in
-OUTDIR outside the wind cache. Jobs: the table rotor (`rotor.model = table`) of the WindPACT 1.5 MW,
-10 s each, half with a 5 % generation loss (event reductions, a representative window for the
-first seed), half fatigue; two loky workers.
+the command: reading the parts, building and writing the tables), the bytes per job left in OUTDIR
+outside the wind cache, and the CPU per job and peak until the last job's progress line (the run:
+what feeding the workers costs, start-up included, before the aggregation). Jobs: the table rotor
+(`rotor.model = table`) of the WindPACT 1.5 MW, 10 s each, half with a 5 % generation loss (event
+reductions, a representative window for the first seed), half fatigue; two loky workers.
 
 Sizes: ``DLC_BENCH_SCALE_JOBS`` (comma-separated, default ``10000,100000``). A 100 000-job run takes
 hours on two cores: run it once, not in every ``make bench`` (it is not in the default sections).
@@ -80,13 +81,15 @@ def measure(n_jobs: int, folder: Path) -> dict[str, float]:
 
     reader = threading.Thread(target=read_progress, daemon=True)
     reader.start()
-    peak, cpu = 0, 0.0
+    peak, cpu, run_cpu, run_peak = 0, 0.0, float("nan"), 0
     while process.poll() is None:
         try:
             rss, cpu = own_usage(process.pid)
         except (OSError, IndexError, ValueError):  # the process ended between poll and read
             break
         peak = max(peak, rss)
+        if run_cpu != run_cpu and last_job[0] == last_job[0]:  # the last job has just finished
+            run_cpu, run_peak = cpu, peak
         time.sleep(POLL)
     code = process.wait()
     end = time.perf_counter()
@@ -98,6 +101,8 @@ def measure(n_jobs: int, folder: Path) -> dict[str, float]:
         "wall": end - start,
         "peak": peak,
         "cpu_per_job": cpu / n_jobs,
+        "run_cpu_per_job": run_cpu / n_jobs,  # until the last job's progress line: feeding the workers
+        "run_peak": run_peak,
         "aggregation": end - last_job[0],
         "bytes_per_job": folder_bytes(out, "wind_cache") / n_jobs,
     }
@@ -108,7 +113,10 @@ def campaign_scale() -> None:
     sizes = [int(text) for text in os.environ.get("DLC_BENCH_SCALE_JOBS", "").split(",") if text.strip()] or SIZES
     print()
     print("campaign scale: table rotor, 10 s jobs (half with an event), loky 2 workers; the dlc process alone")
-    print(f"{'jobs':>8}{'wall [s]':>10}{'peak RSS [MB]':>15}{'CPU/job [ms]':>14}{'aggregation [s]':>17}{'kB/job':>8}")
+    print(
+        f"{'jobs':>8}{'wall [s]':>10}{'peak RSS [MB]':>15}{'CPU/job [ms]':>14}{'aggregation [s]':>17}{'kB/job':>8}"
+        f"{'run CPU/job [ms]':>18}{'run peak [MB]':>15}"
+    )
     folder = Path(tempfile.mkdtemp(prefix="dlc-bench-scale-"))
     try:
         for n_jobs in sizes:
@@ -116,6 +124,7 @@ def campaign_scale() -> None:
             print(
                 f"{row['jobs']:>8}{row['wall']:>10.0f}{row['peak'] / 1e6:>15.0f}{1e3 * row['cpu_per_job']:>14.2f}"
                 f"{row['aggregation']:>17.1f}{row['bytes_per_job'] / 1e3:>8.1f}"
+                f"{1e3 * row['run_cpu_per_job']:>18.2f}{row['run_peak'] / 1e6:>15.0f}"
             )
             shutil.rmtree(folder / f"out-{n_jobs}", ignore_errors=True)
     finally:
