@@ -94,7 +94,7 @@ def engine_python(folder: Path) -> dict[str, int]:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    from dlcrunner.campaign.aggregate import _Columns, add_reductions
+    from dlcrunner.campaign.aggregate import STREAMED_KINDS, _Columns, add_reductions
     from dlcrunner.io.job_parts import job_contents
     from dlcrunner.results import REDUCTION_COLUMNS
 
@@ -108,7 +108,8 @@ def engine_python(folder: Path) -> dict[str, int]:
             writer = writer or pq.ParquetWriter(folder / "ldd-python.parquet", table.schema, compression="zstd")
             writer.write_table(table)
             rows += table.num_rows
-            kinds["ldd"] = _Columns(REDUCTION_COLUMNS["ldd"])
+            for kind in STREAMED_KINDS:  # as the aggregation: the streamed kinds never held whole
+                kinds[kind] = _Columns(REDUCTION_COLUMNS[kind])
     writer.close()
     return {"stats": len(kinds["stats"].frame()), "ldd": rows}
 
