@@ -62,6 +62,7 @@ def wind(turbine, overrides, wind_speed, ti, seed, model, duration, grid_text, f
         box = generate_box(
             model, grid, case.wind_speed, sigma, case.seed, rotor.hub_height, user_cache_folder(),
             kaimal_scaling=model_turbine.wind.kaimal_scaling,
+            mann_high_frequency=model_turbine.wind.mann_high_frequency,
         )  # fmt: skip
         elapsed = time.perf_counter() - start
     except ValueError as error:

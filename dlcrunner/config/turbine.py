@@ -384,6 +384,11 @@ class Wind:
         "(the bins normalised to σ², which folds in the variance below 1/T)", default=KAIMAL_SCALINGS[0],
         choices=KAIMAL_SCALINGS,
     )  # fmt: skip
+    mann_high_frequency: bool = parameter(
+        "-", "Mann box high-frequency compensation: the lateral wavenumbers beyond the grid folded onto it "
+        "(Mann 1998 Eq. A.6, as HAWC2 and hipersim), so the grid points carry the model's spectrum up to the "
+        "box's Nyquist frequency; false: the resolved wavenumbers only", default=True,
+    )  # fmt: skip
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,7 @@
 Layout under the cache folder (``OUTDIR/wind_cache`` for a campaign)::
 
     boxes/<key>.npz      u, v, w (float32, time-ordered), the box's scalars and its key fields (JSON)
-    stencils/<key>.npz   a Mann stencil (float32) and its scalars
+    stencils/<key>.npz   a Mann stencil (float32), its expected covariance sums (float64) and its scalars
 
 The JSON header of each file holds the SHA-256 of its arrays (:func:`arrays_checksum`), verified on
 every read: an entry whose values changed on disk is not used but made again, with a
@@ -226,8 +226,12 @@ def _write(path: Path, arrays: dict[str, np.ndarray], header: dict) -> bool:
     return True
 
 
-def _read(path: Path, key: str, names: tuple[str, ...]) -> tuple[dict, list[np.ndarray]] | None:
-    """The JSON header and float32 arrays ``names`` of a cache file, or None when it is missing or unreadable.
+def _read(
+    path: Path, key: str, names: tuple[str, ...], dtypes: dict | None = None
+) -> tuple[dict, list[np.ndarray]] | None:
+    """The JSON header and arrays ``names`` (float32 unless ``dtypes`` says) of a cache file, or None.
+
+    None when it is missing or unreadable.
 
     An entry whose arrays do not match the checksum written with them (changed on disk, or written
     without one) is a miss too, with a :class:`CacheEntryWarning` naming the file: it is made again.
@@ -247,7 +251,8 @@ def _read(path: Path, key: str, names: tuple[str, ...]) -> tuple[dict, list[np.n
         warnings.warn(CacheEntryWarning(f"{path}: the cached wind {why}; it is made again"), stacklevel=3)
         return None
     _touch(path)
-    return header, [np.ascontiguousarray(stored[name], dtype=np.float32) for name in names]
+    dtypes = dtypes or {}
+    return header, [np.ascontiguousarray(stored[name], dtype=dtypes.get(name, np.float32)) for name in names]
 
 
 def _touch(path: Path) -> None:
@@ -334,15 +339,15 @@ def read_box_entry(folder: Path, key: str):
 
 
 def write_stencil(folder: Path, key: str, stencil) -> bool:
-    """Keep a Mann stencil under ``key``; False when it cannot."""
+    """Keep a whole Mann stencil under ``key``; False when it cannot."""
     header = {
         "key": key,
         "grid": stencil.grid._asdict(),
         "parameters": stencil.parameters._asdict(),
-        "alpha_epsilon": stencil.alpha_epsilon,
-        "variance_ratios": list(stencil.variance_ratios),
+        "high_frequency": stencil.high_frequency,
     }
-    return _write(Path(folder) / STENCIL_FOLDER / f"{key}.npz", {"matrix": stencil.matrix}, header)
+    arrays = {"matrix": stencil.matrix, "sums": stencil.sums}
+    return _write(Path(folder) / STENCIL_FOLDER / f"{key}.npz", arrays, header)
 
 
 def read_stencil(folder: Path, key: str):
@@ -350,16 +355,16 @@ def read_stencil(folder: Path, key: str):
     from dlcrunner.wind.box import BoxGrid
     from dlcrunner.wind.mann import MannParameters, MannStencil
 
-    content = _read(Path(folder) / STENCIL_FOLDER / f"{key}.npz", key, ("matrix",))
+    content = _read(Path(folder) / STENCIL_FOLDER / f"{key}.npz", key, ("matrix", "sums"), {"sums": np.float64})
     if content is None:
         return None
-    header, (matrix,) = content
+    header, (matrix, sums) = content
     try:
         grid = BoxGrid(**header["grid"])
+        parameters = MannParameters(**header["parameters"])
+        high_frequency = bool(header["high_frequency"])
     except (KeyError, TypeError):
         return None
-    if matrix.shape != (3, 3, grid.nx, grid.ny, grid.nz // 2 + 1):
+    if matrix.shape != (3, 3, grid.nx // 2 + 1, grid.ny, grid.nz) or sums.shape != (3, 3):
         return None
-    return MannStencil(
-        matrix, grid, MannParameters(**header["parameters"]), header["alpha_epsilon"], tuple(header["variance_ratios"])
-    )
+    return MannStencil(matrix, grid, parameters, high_frequency, sums)

@@ -19,13 +19,14 @@ lateral structure on a grid ~1/30 of the diameter. Any (n_x, n_y, n_z) can be as
 
 Memory bound
 ------------
-Storage: 3 × n_x n_y n_z float32 (101 MB for 8192 × 32 × 32). Generating a Mann box holds, per
-stored wave vector (n_x n_y (n_z/2 + 1) of them), the stencil (9 float32), the white noise
-(6 float32), one complex64 spectrum and two float32 temporaries, plus the three float32
-components, plus, while the stencil is built, one float64 block of 2^21 wave vectors and its
-temporaries (0.6 GB): :func:`generation_bytes`, 1.04 GB for 8192 × 32 × 32 (measured peak RSS of
-the whole process 0.99 GB, ``make bench``), 0.70 GB for the 2048 × 32 × 32 rule grid (0.72 GB).
-Grids whose estimate exceeds :data:`MEMORY_LIMIT` (1.5 GB) are refused.
+Storage: 3 × n_x n_y n_z float32 (101 MB for 8192 × 32 × 32, 403 MB for the 32768 × 32 × 32 of a
+3 h run of the NREL 5 MW at 11 m/s). A Mann box is generated one block of x-wavenumber planes at a
+time (:func:`dlcrunner.wind.mann.mann_box`): it holds the three (k1, y, z) spectra (complex64 on the
+n_x/2 + 1 stored planes, as many bytes as the box), the three float32 components, one block's
+float64 stencil temporaries (:data:`_BLOCK_BYTES`) and, when the stencil is kept whole (9 float32
+per stored wave vector, up to :data:`dlcrunner.wind.mann.STORED_STENCIL_BYTES`), the stencil:
+:func:`generation_bytes`, about twice the box's storage plus 0.1 GB. Grids whose estimate exceeds
+:data:`MEMORY_LIMIT` (1.5 GB) are refused (beyond about 14 h at 11 m/s on the 5 MW rotor).
 """
 
 from __future__ import annotations
@@ -58,7 +59,8 @@ DEFAULT_LATERAL_POINTS = 32
 MEMORY_LIMIT = 1.5e9
 """Largest estimated peak memory of one box generation [B]."""
 
-_BLOCK_BYTES = 6.0e8  # [B] the float64 stencil block of dlcrunner.wind.mann (2^21 wave vectors: C and ~25 temporaries)
+_PLANES_AT_ONCE = 4096  # [-] planes of the disk average converted to float64 at once
+_BLOCK_BYTES = 1.0e8  # [B] one float64 stencil block of dlcrunner.wind.mann (2^16 wave vectors) and its temporaries
 
 
 class BoxGrid(NamedTuple):
@@ -151,16 +153,25 @@ def centred_box(grid: BoxGrid, components, time_step: float, metadata: dict) -> 
     return TurbulenceBox(u, v, w, time_step, float(y[0]), float(z[0]), grid.dy, grid.dz, True, metadata)
 
 
-def generation_bytes(grid: BoxGrid) -> float:
-    """Estimated peak memory of generating a Mann box on ``grid`` [B] (module notes)."""
-    stored = grid.nx * grid.ny * (grid.nz // 2 + 1)
+def generation_bytes(grid: BoxGrid, stored_stencil: bool = False) -> float:
+    """Estimated peak memory of generating a Mann box on ``grid`` [B] (module notes).
+
+    Parameters
+    ----------
+    grid : BoxGrid
+        Points and spacings [m].
+    stored_stencil : bool
+        The whole stencil is held too (9 float32 per stored wave vector) [-].
+    """
+    stored = (grid.nx // 2 + 1) * grid.ny * grid.nz
     points = grid.nx * grid.ny * grid.nz
-    return (9 + 6 + 2) * 4.0 * stored + 8.0 * stored + 3 * 4.0 * points + _BLOCK_BYTES
+    stencil = 36.0 * stored if stored_stencil else 0.0
+    return 3 * 8.0 * stored + 3 * 4.0 * points + stencil + _BLOCK_BYTES
 
 
-def check_memory(grid: BoxGrid) -> None:
+def check_memory(grid: BoxGrid, stored_stencil: bool = False) -> None:
     """Raise ``ValueError`` when generating on ``grid`` would exceed :data:`MEMORY_LIMIT`."""
-    need = generation_bytes(grid)
+    need = generation_bytes(grid, stored_stencil)
     if need > MEMORY_LIMIT:
         raise ValueError(
             f"a {grid.nx} × {grid.ny} × {grid.nz} box needs about {need / 1e9:.1f} GB to generate; "
@@ -201,7 +212,13 @@ def rotor_effective_series(box: TurbulenceBox, rotor_radius: float, mean_speed: 
     The per-plane disk averages are interpolated linearly in time (as the sampler does),
     periodically for a periodic box, else held at the last plane.
     """
-    plane_average = np.tensordot(box.u.astype(np.float64), disk_weights(box, rotor_radius), axes=([1, 2], [0, 1]))
+    weights = disk_weights(box, rotor_radius)
+    plane_average = np.concatenate(
+        [
+            np.tensordot(box.u[start : start + _PLANES_AT_ONCE].astype(np.float64), weights, axes=([1, 2], [0, 1]))
+            for start in range(0, box.u.shape[0], _PLANES_AT_ONCE)
+        ]
+    )  # a float64 copy of a few planes at a time, not of the whole box
     return mean_speed + interpolate_planes(plane_average, box.time_step, box.periodic, time_step, n_steps)
 
 

@@ -30,7 +30,7 @@ from dlcrunner.wind.box import BoxGrid, TurbulenceBox, box_grid
 
 __all__ = ["BOX_VERSION", "box_cache", "box_key", "box_key_fields", "cached_stencil", "generate_box", "generated_box"]
 
-BOX_VERSION = 1
+BOX_VERSION = 2
 """Bumped whenever a generator's output for a key changes (so old cached boxes are not served)."""
 
 _CACHE_FOLDER: ContextVar[Path | None] = ContextVar("wind_box_cache", default=None)
@@ -78,9 +78,9 @@ def _model_parameters(model: str, hub_height: float):
 
 def box_key_fields(
     model: str, grid: BoxGrid, wind_speed: float, sigma: float, seed: int, hub_height: float,
-    kaimal_scaling: str = "spectrum",
+    kaimal_scaling: str = "spectrum", mann_high_frequency: bool = True,
 ) -> dict:  # fmt: skip
-    """Everything a box depends on (a Kaimal box's scaling too; Mann keys are unchanged by it)."""
+    """Everything a box depends on (a Kaimal box's scaling, a Mann box's high-frequency compensation)."""
     parameters = _model_parameters(model, hub_height)
     fields = {
         "model": model,
@@ -93,6 +93,8 @@ def box_key_fields(
     }
     if model == "kaimal":
         fields["kaimal_scaling"] = kaimal_scaling
+    if model == "mann":
+        fields["mann_high_frequency"] = bool(mann_high_frequency)
     return fields
 
 
@@ -101,20 +103,26 @@ def box_key(fields: dict) -> str:
     return content_key(fields)
 
 
-def cached_stencil(parameters, grid: BoxGrid, folder: Path | None = None):
-    """The Mann stencil of ``(parameters, grid)``: from memory, else ``folder``, else built (and kept)."""
-    from dlcrunner.io.wind_cache import STENCIL_FOLDER, read_stencil, write_stencil
-    from dlcrunner.wind.mann import mann_stencil, stencil_key_fields
+def cached_stencil(parameters, grid: BoxGrid, folder: Path | None = None, high_frequency: bool = True):
+    """The Mann stencil of ``(parameters, grid)``: from memory, else ``folder``, else built (and kept).
 
-    key = content_key(stencil_key_fields(parameters, grid))
+    A stencil larger than :data:`dlcrunner.wind.mann.STORED_STENCIL_BYTES` (a long box's) is not kept:
+    it is built block by block as its box is made (:func:`dlcrunner.wind.mann.lazy_stencil`).
+    """
+    from dlcrunner.io.wind_cache import STENCIL_FOLDER, read_stencil, write_stencil
+    from dlcrunner.wind.mann import STORED_STENCIL_BYTES, lazy_stencil, mann_stencil, stencil_bytes, stencil_key_fields
+
+    if stencil_bytes(grid) > STORED_STENCIL_BYTES:
+        return lazy_stencil(parameters, grid, high_frequency)
+    key = content_key(stencil_key_fields(parameters, grid, high_frequency))
     if key in _STENCILS:
         _STENCILS.move_to_end(key)
         return _STENCILS[key]
+    build = functools.partial(mann_stencil, parameters, grid, high_frequency)
     if folder:
-        build = functools.partial(mann_stencil, parameters, grid)
         stencil = _read_or_make(folder, STENCIL_FOLDER, key, read_stencil, build, write_stencil)
     else:
-        stencil = mann_stencil(parameters, grid)
+        stencil = build()
     _STENCILS[key] = stencil
     while len(_STENCILS) > _STENCILS_KEPT:
         _STENCILS.popitem(last=False)
@@ -130,6 +138,7 @@ def generate_box(
     hub_height: float,
     stencil_folder: Path | None = None,
     kaimal_scaling: str = "spectrum",
+    mann_high_frequency: bool = True,
 ) -> TurbulenceBox:
     """Generate the box of a key (no box cache; the Mann stencil is cached).
 
@@ -149,12 +158,16 @@ def generate_box(
         Where Mann stencils are kept on disk [-].
     kaimal_scaling : str
         A Kaimal box's amplitudes, ``wind.kaimal_scaling`` (:func:`dlcrunner.wind.kaimal_box.kaimal_box`) [-].
+    mann_high_frequency : bool
+        A Mann box's high-frequency compensation, ``wind.mann_high_frequency``
+        (:func:`dlcrunner.wind.mann.mann_stencil`) [-].
     """
     parameters = _model_parameters(model, hub_height)
     if model == "mann":
         from dlcrunner.wind.mann import mann_box
 
-        return mann_box(cached_stencil(parameters, grid, stencil_folder), sigma, seed, wind_speed)
+        stencil = cached_stencil(parameters, grid, stencil_folder, mann_high_frequency)
+        return mann_box(stencil, sigma, seed, wind_speed)
     from dlcrunner.wind.kaimal_box import kaimal_box
 
     return kaimal_box(grid, parameters, wind_speed, sigma, seed, kaimal_scaling)
@@ -168,13 +181,12 @@ def generated_box(model: str, turbine, case, cache_dir: str | Path | None = None
     grid = box_grid(turbine.rotor.tip_radius, case.duration, case.wind_speed)
     sigma = turbulence_sigma(turbine, case)
     hub_height = turbine.rotor.hub_height
-    scaling = turbine.wind.kaimal_scaling
-    fields = box_key_fields(model, grid, case.wind_speed, sigma, case.seed, hub_height, scaling)
+    options = {"kaimal_scaling": turbine.wind.kaimal_scaling, "mann_high_frequency": turbine.wind.mann_high_frequency}
+    fields = box_key_fields(model, grid, case.wind_speed, sigma, case.seed, hub_height, **options)
     key = box_key(fields)
     folder = Path(cache_dir) if cache_dir else _CACHE_FOLDER.get()
-    make = functools.partial(
-        generate_box, model, grid, case.wind_speed, sigma, case.seed, hub_height, folder, kaimal_scaling=scaling
-    )
+    arguments = (model, grid, case.wind_speed, sigma, case.seed, hub_height, folder)
+    make = functools.partial(generate_box, *arguments, **options)
     if folder is None:
         return make()
     keep = functools.partial(write_box_entry, fields=fields)

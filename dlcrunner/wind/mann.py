@@ -53,26 +53,36 @@ IEC 61400-1:2019, Annex C.3 (Mann uniform shear turbulence model).
 from __future__ import annotations
 
 import math
-from functools import lru_cache
 from typing import NamedTuple
 
 import numpy as np
 
 from dlcrunner.wind.box import BoxGrid, TurbulenceBox, centred_box, check_memory
+from dlcrunner.wind.mann_tensor import (
+    distortion_matrix,
+    eddy_lifetime,
+    mann_coherence,
+    mann_one_point_spectra,
+    von_karman_one_point_spectra,
+)
 from dlcrunner.wind.turbulence import turbulence_length_scale
 
 __all__ = [
+    "HIGH_FREQUENCY_ORDER",
     "MANN_GAMMA",
     "MANN_LENGTH_FACTOR",
     "MannParameters",
     "MannStencil",
     "distortion_matrix",
     "eddy_lifetime",
+    "lazy_stencil",
     "mann_box",
     "mann_coherence",
     "mann_one_point_spectra",
     "mann_parameters",
     "mann_stencil",
+    "stencil_blocks",
+    "stencil_bytes",
     "von_karman_one_point_spectra",
 ]
 
@@ -82,7 +92,7 @@ MANN_LENGTH_FACTOR = 0.8
 MANN_GAMMA = 3.9
 """IEC 61400-1:2019 Annex C.3: the shear distortion parameter Γ [-]."""
 
-_STENCIL_VERSION = 1  # bump when the stencil's definition changes: the disk cache is keyed by it
+_STENCIL_VERSION = 2  # bump when the stencil's definition changes: the disk cache is keyed by it
 
 
 class MannParameters(NamedTuple):
@@ -98,223 +108,96 @@ def mann_parameters(hub_height: float) -> MannParameters:
 
 
 # --------------------------------------------------------------------------------------------
-# The tensor
-# --------------------------------------------------------------------------------------------
-@lru_cache(maxsize=1)
-def _lifetime_table() -> tuple[np.ndarray, np.ndarray]:
-    """(ln kL, ln τ) on a fine grid: β/Γ interpolated in log-log (error < 1e-7 relative)."""
-    log_kl = np.linspace(math.log(1e-6), math.log(1e6), 6001)
-    kl = np.exp(log_kl)
-    from scipy import special  # here, not at import: a run whose box is cached never needs it
-    lifetime = kl ** (-2.0 / 3.0) / np.sqrt(special.hyp2f1(1.0 / 3.0, 17.0 / 6.0, 4.0 / 3.0, -(kl**-2)))
-    return log_kl, np.log(lifetime)
-
-
-def eddy_lifetime(kl) -> np.ndarray:
-    """Non-dimensional eddy lifetime β/Γ = (kL)^(-2/3) [₂F₁(1/3, 17/6; 4/3; −(kL)^−2)]^(-1/2) [-].
-
-    Parameters
-    ----------
-    kl : array_like
-        Wavenumber magnitude times the length scale, k L > 0 [-].
-
-    Notes
-    -----
-    Mann 1994, Eq. (17). Interpolated linearly in ln–ln on 6001 nodes over kL = 1e-6 .. 1e6
-    from scipy's hypergeometric function (relative error < 1e-7: the function is smooth in
-    ln–ln); beyond the table its power-law asymptotes (kL)^-1 (small kL) and (kL)^(-2/3)
-    (large kL) are continued.
-    """
-    log_kl, log_tau = _lifetime_table()
-    x = np.log(np.asarray(kl, dtype=np.float64))
-    slope_low = (log_tau[1] - log_tau[0]) / (log_kl[1] - log_kl[0])
-    slope_high = (log_tau[-1] - log_tau[-2]) / (log_kl[-1] - log_kl[-2])
-    y = np.interp(x, log_kl, log_tau)
-    y = np.where(x < log_kl[0], log_tau[0] + slope_low * (x - log_kl[0]), y)
-    y = np.where(x > log_kl[-1], log_tau[-1] + slope_high * (x - log_kl[-1]), y)
-    return np.exp(y)
-
-
-def distortion_matrix(k1, k2, k3, length_scale: float, gamma: float, alpha_epsilon: float = 1.0) -> np.ndarray:
-    """The matrix C(k) of the sheared tensor, Φ_ij(k) = Σ_m C_im C_jm, for arrays of wave vectors.
-
-    Parameters
-    ----------
-    k1, k2, k3 : array_like
-        Wave-vector components (broadcast together), k ≠ 0 [rad/m].
-    length_scale : float
-        Mann length scale L [m].
-    gamma : float
-        Shear distortion Γ [-].
-    alpha_epsilon : float
-        αε^(2/3) [m^(4/3)/s²].
-
-    Returns
-    -------
-    numpy.ndarray
-        C with shape ``(3, 3, *broadcast_shape)`` [m^(5/2)/s], so that Φ = C Cᵀ [m⁵/s²].
-
-    Notes
-    -----
-    Mann 1998, Eq. (46), with the arctan difference of the module notes. Where k1 = 0 the
-    distortion vanishes (β k1 = 0) and ζ1 = ζ2 = 0 is taken (their limits multiply k1 there).
-    """
-    k1, k2, k3 = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in (k1, k2, k3)))
-    k_sq = k1 * k1 + k2 * k2 + k3 * k3
-    with np.errstate(divide="ignore", invalid="ignore"):
-        k = np.sqrt(k_sq)
-        beta = gamma * eddy_lifetime(np.where(k > 0, k * length_scale, 1.0))
-        k30 = k3 + beta * k1
-        k0_sq = k1 * k1 + k2 * k2 + k30 * k30
-        s_sq = k1 * k1 + k2 * k2
-        s = np.sqrt(s_sq)
-        c1 = beta * k1 * k1 * (k0_sq - 2.0 * k30 * k30 + beta * k1 * k30) / (k_sq * s_sq)
-        c2 = k2 * k0_sq / (s_sq * s) * (np.arctan(k30 / s) - np.arctan(k3 / s))
-        ratio = k2 / k1
-        zeta1 = np.where(k1 != 0.0, c1 - ratio * c2, 0.0)
-        zeta2 = np.where(k1 != 0.0, ratio * c1 + c2, 0.0)
-        k0l_sq = k0_sq * length_scale**2
-        energy = alpha_epsilon * length_scale ** (5.0 / 3.0) * k0l_sq**2 / (1.0 + k0l_sq) ** (17.0 / 6.0)
-        factor = np.sqrt(energy / (4.0 * math.pi)) / k0_sq
-        matrix = np.zeros((3, 3, *k1.shape))
-        matrix[0, 0] = zeta1 * k2
-        matrix[0, 1] = k30 - zeta1 * k1
-        matrix[0, 2] = -k2
-        matrix[1, 0] = zeta2 * k2 - k30
-        matrix[1, 1] = -zeta2 * k1
-        matrix[1, 2] = k1
-        matrix[2, 0] = k0_sq * k2 / k_sq
-        matrix[2, 1] = -k0_sq * k1 / k_sq
-        matrix *= factor
-    matrix[:, :, k_sq == 0.0] = 0.0
-    return np.nan_to_num(matrix, nan=0.0, posinf=0.0, neginf=0.0)
-
-
-# --------------------------------------------------------------------------------------------
-# Analytic one-point spectra and coherence (quadrature over the k2-k3 plane)
-# --------------------------------------------------------------------------------------------
-def _cross_plane_rule(length_scale: float, n_radius: int = 240, n_angle: int = 128):
-    """Polar rule over the (k2, k3) plane: nodes and weights of ∫∫ f dk2 dk3 [rad²/m²].
-
-    ln ρ uniform on [ln(1e-4/L), ln(1e4/L)] (trapezoid; ρ² dlnρ), θ uniform (periodic
-    trapezoid, spectrally accurate). Φ decays as ρ^(-17/3), so the truncation is < 1e-9.
-    """
-    log_rho = np.linspace(math.log(1e-4 / length_scale), math.log(1e4 / length_scale), n_radius)
-    rho = np.exp(log_rho)
-    d_log = log_rho[1] - log_rho[0]
-    radial = rho * rho * d_log
-    radial[[0, -1]] *= 0.5
-    theta = np.arange(n_angle) * (2.0 * math.pi / n_angle)
-    k2 = rho[:, None] * np.cos(theta)[None, :]
-    k3 = rho[:, None] * np.sin(theta)[None, :]
-    weight = radial[:, None] * np.full(n_angle, 2.0 * math.pi / n_angle)[None, :]
-    return k2, k3, weight
-
-
-def mann_one_point_spectra(k1, length_scale: float, gamma: float, alpha_epsilon: float = 1.0) -> dict:
-    """One-point spectra F_11, F_22, F_33, F_13 of the Mann model at wavenumbers ``k1``.
-
-    Parameters
-    ----------
-    k1 : array_like
-        Longitudinal wavenumbers > 0 [rad/m].
-    length_scale, gamma, alpha_epsilon : float
-        L [m], Γ [-], αε^(2/3) [m^(4/3)/s²].
-
-    Returns
-    -------
-    dict
-        ``"uu"``, ``"vv"``, ``"ww"``, ``"uw"``: two-sided spectra F(k1) [m³/s²] with
-        ∫_{−∞}^{∞} F_11 dk1 = σ_u² (multiply by 2 for the one-sided k1 > 0 spectrum).
-
-    Notes
-    -----
-    F_ij(k1) = ∫∫ Φ_ij(k1, k2, k3) dk2 dk3 (Mann 1994, Eq. (3)), by the polar rule of
-    ``_cross_plane_rule``; for Γ = 0 it reproduces :func:`von_karman_one_point_spectra`.
-    """
-    k1 = np.atleast_1d(np.asarray(k1, dtype=np.float64))
-    k2, k3, weight = _cross_plane_rule(length_scale)
-    spectra = {name: np.empty(k1.shape) for name in ("uu", "vv", "ww", "uw")}
-    for i, value in enumerate(k1):
-        c = distortion_matrix(value, k2, k3, length_scale, gamma, alpha_epsilon)
-        spectra["uu"][i] = np.sum(weight * np.sum(c[0] * c[0], axis=0))
-        spectra["vv"][i] = np.sum(weight * np.sum(c[1] * c[1], axis=0))
-        spectra["ww"][i] = np.sum(weight * np.sum(c[2] * c[2], axis=0))
-        spectra["uw"][i] = np.sum(weight * np.sum(c[0] * c[2], axis=0))
-    return spectra
-
-
-def mann_coherence(k1, separation_y: float, separation_z: float, length_scale: float, gamma: float) -> np.ndarray:
-    """Magnitude-squared u-coherence of two points ``(Δy, Δz)`` apart at wavenumbers ``k1`` [-].
-
-    Notes
-    -----
-    coh(k1, Δ) = |χ_11(k1, Δ)|² / F_11(k1)², χ_11 = ∫∫ Φ_11 e^{i(k2 Δy + k3 Δz)} dk2 dk3
-    (Mann 1994, Eq. (20)), by the quadrature of :func:`mann_one_point_spectra`.
-    """
-    k1 = np.atleast_1d(np.asarray(k1, dtype=np.float64))
-    k2, k3, weight = _cross_plane_rule(length_scale, n_radius=320, n_angle=256)
-    phase = np.exp(1j * (k2 * separation_y + k3 * separation_z))
-    coherence = np.empty(k1.shape)
-    for i, value in enumerate(k1):
-        c = distortion_matrix(value, k2, k3, length_scale, gamma)
-        phi = np.sum(c[0] * c[0], axis=0)
-        coherence[i] = np.abs(np.sum(weight * phi * phase)) ** 2 / np.sum(weight * phi) ** 2
-    return coherence
-
-
-def von_karman_one_point_spectra(k1, length_scale: float, alpha_epsilon: float = 1.0) -> dict:
-    """Closed-form isotropic (Γ = 0) one-point spectra, two-sided [m³/s²].
-
-    Notes
-    -----
-    F_11 = (9/55) αε^(2/3) / (L^-2 + k1²)^(5/6),
-    F_22 = F_33 = (3/110) αε^(2/3) (3 L^-2 + 8 k1²) / (L^-2 + k1²)^(11/6) (Mann 1994, Eq. (18)).
-    """
-    k1 = np.asarray(k1, dtype=np.float64)
-    inverse_sq = length_scale**-2
-    uu = 9.0 / 55.0 * alpha_epsilon / (inverse_sq + k1 * k1) ** (5.0 / 6.0)
-    vv = 3.0 / 110.0 * alpha_epsilon * (3.0 * inverse_sq + 8.0 * k1 * k1) / (inverse_sq + k1 * k1) ** (11.0 / 6.0)
-    return {"uu": uu, "vv": vv, "ww": vv.copy(), "uw": np.zeros_like(uu)}
-
-
-# --------------------------------------------------------------------------------------------
 # The stencil on a box and the box
 # --------------------------------------------------------------------------------------------
 class MannStencil(NamedTuple):
-    """C(k) √(Δk³) on a box's half spectrum, scaled to unit expected hub-point σ_u."""
+    """C(−k1, k2, k3) √(Δk³) on a box's half spectrum along x, at αε^(2/3) = 1 (module notes)."""
 
-    matrix: np.ndarray  # [m/s per unit noise] float32 (3, 3, nx, ny, nz//2 + 1)
+    matrix: np.ndarray | None  # [m/s per unit noise] float32 (3, 3, nx//2 + 1, ny, nz); None: built block by block
     grid: BoxGrid
     parameters: MannParameters
-    alpha_epsilon: float  # [m^(4/3)/s²] αε^(2/3) giving σ_u = 1 m/s on this grid
-    variance_ratios: tuple[float, float, float]  # [-] expected σ_v²/σ_u², σ_w²/σ_u², <uw>/σ_u² of the box
+    high_frequency: bool  # [-] the lateral alias images are in (Mann 1998 Eq. (A.6))
+    sums: np.ndarray | None  # [m²/s²] (3, 3) expected one-point covariance of the box at αε^(2/3) = 1
+
+    @property
+    def alpha_epsilon(self) -> float:
+        """αε^(2/3) giving an expected hub-point σ_u of 1 m/s on this grid [m^(4/3)/s²]."""
+        return 1.0 / float(self.sums[0, 0])
+
+    @property
+    def variance_ratios(self) -> tuple[float, float, float]:
+        """Expected σ_v²/σ_u², σ_w²/σ_u², <uw>/σ_u² of the box [-]."""
+        s = self.sums
+        return (float(s[1, 1] / s[0, 0]), float(s[2, 2] / s[0, 0]), float(s[0, 2] / s[0, 0]))
 
 
 CELL_AVERAGED_INDICES = 3
-"""Cells with |n2|, n3 ≤ this and |k1| ≤ this × the lateral Δk use the cell-averaged tensor [-]."""
+"""Cells with |n2|, |n3| ≤ this and |k1| ≤ this × the lateral Δk use the cell-averaged tensor [-]."""
+
+HIGH_FREQUENCY_ORDER = 2
+"""Lateral alias images |n2|, |n3| ≤ this of the high-frequency compensation (Mann 1998 Eq. (A.6); HAWC2's) [-]."""
+
+STORED_STENCIL_BYTES = 3.0e8
+"""Largest stencil kept whole (in memory and the cache) [B]; a longer box's is built block by block as it is made."""
 
 _SUB_POINTS = 16  # [-] midpoint sub-grid per axis of a cell-averaged cell
+_BLOCK_WAVE_VECTORS = 2**16  # [-] wave vectors of one stencil block (float64 temporaries ~ 25 MB)
 
 
-def _wavenumbers(grid: BoxGrid) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    k1 = 2.0 * math.pi * np.fft.fftfreq(grid.nx, grid.dx)
-    k2 = 2.0 * math.pi * np.fft.fftfreq(grid.ny, grid.dy)
-    k3 = 2.0 * math.pi * np.fft.rfftfreq(grid.nz, grid.dz)
-    return k1, k2, k3
+def stencil_bytes(grid: BoxGrid) -> float:
+    """Size of a whole stored stencil of ``grid`` [B]: 9 float32 per stored wave vector."""
+    return 36.0 * (grid.nx // 2 + 1) * grid.ny * grid.nz
 
 
-def _plane_weights(grid: BoxGrid) -> np.ndarray:
-    """Variance of each stored k3 plane per unit |C|²: 2 (it and its implicit conjugate), ½ (self-conjugate)."""
-    weights = np.full(grid.nz // 2 + 1, 2.0)
-    weights[0] = 0.5
-    if grid.nz % 2 == 0:
-        weights[-1] = 0.5
-    return weights
+def stencil_blocks(grid: BoxGrid) -> list[tuple[int, int]]:
+    """The fixed partition ``[(start, stop), ...]`` of the stored k1 indices 0 .. nx//2 into blocks [-].
+
+    Both the stored and the block-by-block stencil use it, so their floats (and their sums) are the same.
+    """
+    planes = grid.nx // 2 + 1
+    size = max(1, _BLOCK_WAVE_VECTORS // (grid.ny * grid.nz))
+    return [(start, min(planes, start + size)) for start in range(0, planes, size)]
+
+
+def _plane_weights(grid: BoxGrid, start: int, stop: int) -> tuple[np.ndarray, np.ndarray]:
+    """Amplitude factor and variance weight of the stored k1 planes ``start .. stop − 1`` [-].
+
+    A plane 0 < i < nx/2 carries itself and its implicit conjugate (weight 2); the k1 = 0 plane is
+    zero (weight 0); the Nyquist plane i = nx/2 (even nx) enters ``irfft`` by its real part only, so
+    it is multiplied by √2 and weighs ½ (per unit of the amplified |C|²).
+    """
+    index = np.arange(start, stop)
+    nyquist = (grid.nx % 2 == 0) & (index == grid.nx // 2)
+    weight = np.where(index == 0, 0.0, np.where(nyquist, 0.5, 2.0))
+    return np.where(nyquist, math.sqrt(2.0), 1.0), weight
+
+
+def _cholesky3(phi: np.ndarray) -> np.ndarray:
+    """Lower Cholesky factors (3, 3, ...) of symmetric positive semi-definite 3 × 3 matrices ``phi`` (3, 3, ...).
+
+    A relative 1e-12 of the trace is added to the diagonal (a single-wave-vector tensor is of rank 2:
+    incompressibility); zero matrices give zero factors.
+    """
+    jitter = 1e-12 * (phi[0, 0] + phi[1, 1] + phi[2, 2])
+    a = phi + jitter * np.eye(3).reshape(3, 3, *([1] * (phi.ndim - 2)))
+    factor = np.zeros_like(phi)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        factor[0, 0] = np.sqrt(np.maximum(a[0, 0], 0.0))
+        factor[1, 0] = a[1, 0] / factor[0, 0]
+        factor[2, 0] = a[2, 0] / factor[0, 0]
+        factor[1, 1] = np.sqrt(np.maximum(a[1, 1] - factor[1, 0] ** 2, 0.0))
+        factor[2, 1] = (a[2, 1] - factor[2, 0] * factor[1, 0]) / factor[1, 1]
+        factor[2, 2] = np.sqrt(np.maximum(a[2, 2] - factor[2, 0] ** 2 - factor[2, 1] ** 2, 0.0))
+    return np.nan_to_num(factor, nan=0.0, posinf=0.0, neginf=0.0)
+
+
+def _tensor(c: np.ndarray) -> np.ndarray:
+    """Φ = C Cᵀ of matrices C (3, 3, ...)."""
+    return np.einsum("im...,jm...->ij...", c, c)
 
 
 def _cell_averaged(k1, k2, k3, dk2, dk3, length_scale, gamma) -> np.ndarray:
-    """Cholesky factors B (3, 3, n) of the tensor averaged over the (k2, k3) cells around each node.
+    """The tensor (3, 3, n) averaged over the (k2, k3) cells around each node.
 
     Near the k1 axis the tensor varies within one lateral cell (it grows as 1/k² where
     k2, k3 ≪ k1 small), so the node value misrepresents the cell's variance, most of all for w
@@ -325,14 +208,70 @@ def _cell_averaged(k1, k2, k3, dk2, dk3, length_scale, gamma) -> np.ndarray:
     sub2 = k2[:, None, None] + dk2 * offsets[None, :, None]
     sub3 = k3[:, None, None] + dk3 * offsets[None, None, :]
     c = distortion_matrix(k1[:, None, None], sub2, sub3, length_scale, gamma)
-    phi = np.einsum("imnab,jmnab->nij", c, c) / _SUB_POINTS**2
-    scale = np.maximum(np.trace(phi, axis1=1, axis2=2), 1e-300)
-    factor = np.linalg.cholesky(phi + 1e-12 * scale[:, None, None] * np.eye(3))
-    return np.moveaxis(factor, 0, -1)
+    return np.einsum("imnab,jmnab->ijn", c, c) / _SUB_POINTS**2
 
 
-def mann_stencil(parameters: MannParameters, grid: BoxGrid) -> MannStencil:
-    """Build the stencil of ``parameters`` on ``grid`` (no cache here; see :mod:`dlcrunner.wind.generate`).
+def _alias_images(k1, k2, k3, grid: BoxGrid, length_scale: float, gamma: float) -> np.ndarray:
+    """Σ over the lateral images n ≠ 0 of Φ(k1, k2 + 2π n2/Δy, k3 + 2π n3/Δz), |n2|, |n3| ≤ the order (3, 3, ...).
+
+    The box holds the field at its grid points only: the variance of the lateral wavenumbers beyond
+    the grid's Nyquist (π/Δy, π/Δz) appears there folded onto the resolved ones (aliasing). Adding the
+    images to each resolved wave vector's tensor gives the grid points the one-point spectra, the
+    u–w cross-spectrum and the lateral covariances of the continuous field (Mann 1998 Eq. (A.6),
+    the images taken in (k2, k3) only, as HAWC2 and hipersim do; here with the sheared tensor).
+    """
+    phi = 0.0
+    order = HIGH_FREQUENCY_ORDER
+    for n2 in range(-order, order + 1):
+        for n3 in range(-order, order + 1):
+            if n2 == 0 and n3 == 0:
+                continue
+            shifted = distortion_matrix(
+                k1, k2 + 2.0 * math.pi * n2 / grid.dy, k3 + 2.0 * math.pi * n3 / grid.dz, length_scale, gamma
+            )
+            phi = phi + _tensor(shifted)
+    return phi
+
+
+def _stencil_block(parameters: MannParameters, grid: BoxGrid, start: int, stop: int, high_frequency: bool):
+    """The stencil of the stored k1 planes ``start .. stop − 1`` (float32 (3, 3, b, ny, nz)) and its sums (3, 3).
+
+    Built in float64 (module notes): C at −k1 (the time-ordered box); the cells next to the k1 axis
+    (:data:`CELL_AVERAGED_INDICES`) take the Cholesky factor of the cell-averaged tensor; with
+    ``high_frequency`` every wave vector takes the Cholesky factor of its tensor plus its lateral
+    alias images (:func:`_alias_images`). The sums are Σ w(k1) C_im C_jm over the block.
+    """
+    length_scale, gamma = parameters
+    dk1, dk2, dk3 = (2.0 * math.pi / (n * d) for n, d in ((grid.nx, grid.dx), (grid.ny, grid.dy), (grid.nz, grid.dz)))
+    k1 = -dk1 * np.arange(start, stop)  # −k1: the time-ordered box (module notes)
+    k2 = 2.0 * math.pi * np.fft.fftfreq(grid.ny, grid.dy)
+    k3 = 2.0 * math.pi * np.fft.fftfreq(grid.nz, grid.dz)
+    big1, big2, big3 = k1[:, None, None], k2[None, :, None], k3[None, None, :]
+    c = distortion_matrix(big1, big2, big3, length_scale, gamma)
+    near = CELL_AVERAGED_INDICES
+    lateral = np.abs(np.fft.fftfreq(grid.ny, 1.0 / grid.ny)) <= near
+    vertical = np.abs(np.fft.fftfreq(grid.nz, 1.0 / grid.nz)) <= near
+    rows = np.flatnonzero((np.abs(k1) <= near * max(dk2, dk3)) & (k1 != 0.0))
+    near_cells = np.meshgrid(rows, np.flatnonzero(lateral), np.flatnonzero(vertical), indexing="ij")
+    i1, i2, i3 = (a.ravel() for a in near_cells)
+    if high_frequency:
+        phi = _tensor(c) + _alias_images(big1, big2, big3, grid, length_scale, gamma)
+        if rows.size:
+            phi[:, :, i1, i2, i3] = _cell_averaged(k1[i1], k2[i2], k3[i3], dk2, dk3, length_scale, gamma) + (
+                phi[:, :, i1, i2, i3] - _tensor(c[:, :, i1, i2, i3])
+            )
+        c = _cholesky3(phi)
+    elif rows.size:
+        c[:, :, i1, i2, i3] = _cholesky3(_cell_averaged(k1[i1], k2[i2], k3[i3], dk2, dk3, length_scale, gamma))
+    amplitude, weight = _plane_weights(grid, start, stop)
+    c *= math.sqrt(dk1 * dk2 * dk3) * amplitude[None, None, :, None, None]
+    c[:, :, weight == 0.0] = 0.0  # the k1 = 0 plane
+    sums = np.einsum("b,ijb->ij", weight, np.einsum("imbyz,jmbyz->ijb", c, c))
+    return c.astype(np.float32), sums
+
+
+def mann_stencil(parameters: MannParameters, grid: BoxGrid, high_frequency: bool = True) -> MannStencil:
+    """Build the whole stencil of ``parameters`` on ``grid`` (no cache here; see :mod:`dlcrunner.wind.generate`).
 
     Parameters
     ----------
@@ -340,50 +279,35 @@ def mann_stencil(parameters: MannParameters, grid: BoxGrid) -> MannStencil:
         L [m] and Γ [-].
     grid : BoxGrid
         The box's points and spacings [m].
+    high_frequency : bool
+        Add the lateral alias images (the high-frequency compensation, ``wind.mann_high_frequency``) [-].
 
     Notes
     -----
-    Built a block of k1 planes at a time in float64 and stored as float32. The cells next to
-    the k1 axis (|k1|, |k2|, k3 within :data:`CELL_AVERAGED_INDICES` lateral cells) take the
-    Cholesky factor of the cell-averaged tensor instead of C at the node (``_cell_averaged``).
-    The expected variances are the weighted sums Σ w(k3) C_im C_jm Δk³ over every stored wave
-    vector but the k1 = 0 plane (module notes); the stencil is divided by √Σ C_0m² so that a box
-    for σ_u is ``σ_u ×`` the unit box.
+    The blocks of :func:`stencil_blocks`, each by ``_stencil_block``, stored as float32 at
+    αε^(2/3) = 1; the expected one-point covariance Σ w(k1) C Cᵀ is kept beside it, and a box for σ_u
+    is scaled by σ_u / √Σ_11 (:func:`mann_box`). :func:`lazy_stencil` builds the same blocks while a
+    box is generated instead of keeping them.
     """
-    check_memory(grid)
-    length_scale, gamma = parameters
-    k1, k2, k3 = _wavenumbers(grid)
-    dk1, dk2, dk3 = (2.0 * math.pi / (n * d) for n, d in ((grid.nx, grid.dx), (grid.ny, grid.dy), (grid.nz, grid.dz)))
-    variance_weight = _plane_weights(grid)
-    amplitude = math.sqrt(dk1 * dk2 * dk3) * np.where(variance_weight == 0.5, math.sqrt(2.0), 1.0)
-    matrix = np.empty((3, 3, grid.nx, grid.ny, k3.size), dtype=np.float32)
+    check_memory(grid, stored_stencil=True)
+    matrix = np.empty((3, 3, grid.nx // 2 + 1, grid.ny, grid.nz), dtype=np.float32)
     sums = np.zeros((3, 3))
-    block = max(1, 2**21 // (grid.ny * k3.size))
-    near = CELL_AVERAGED_INDICES
-    near_k2 = np.flatnonzero(np.abs(np.fft.fftfreq(grid.ny, 1.0 / grid.ny)) <= near)
-    near_k3 = np.arange(min(near, k3.size - 1) + 1)
-    for start in range(0, grid.nx, block):
-        stop = min(grid.nx, start + block)
-        # −k1: the time-ordered box (module notes)
-        c = distortion_matrix(-k1[start:stop, None, None], k2[None, :, None], k3[None, None, :], length_scale, gamma)
-        rows = np.flatnonzero((np.abs(k1[start:stop]) <= near * max(dk2, dk3)) & (k1[start:stop] != 0.0))
-        if rows.size:
-            i1, i2, i3 = (a.ravel() for a in np.meshgrid(rows, near_k2, near_k3, indexing="ij"))
-            c[:, :, i1, i2, i3] = _cell_averaged(-k1[start + i1], k2[i2], k3[i3], dk2, dk3, length_scale, gamma)
-        c *= amplitude[None, None, None, None, :]
-        if start == 0:
-            c[:, :, 0] = 0.0  # the k1 = 0 plane
-        matrix[:, :, start:stop] = c
-        for i in range(3):
-            for j in range(3):
-                sums[i, j] += np.sum(np.sum(c[i] * c[j], axis=0) * variance_weight)
-    scale = 1.0 / math.sqrt(sums[0, 0])
-    matrix *= np.float32(scale)
-    ratios = (sums[1, 1] / sums[0, 0], sums[2, 2] / sums[0, 0], sums[0, 2] / sums[0, 0])
-    return MannStencil(matrix, grid, MannParameters(length_scale, gamma), scale**2, ratios)
+    for start, stop in stencil_blocks(grid):
+        matrix[:, :, start:stop], block_sums = _stencil_block(parameters, grid, start, stop, high_frequency)
+        sums += block_sums
+    return MannStencil(matrix, grid, MannParameters(*parameters), bool(high_frequency), sums)
 
 
-def stencil_key_fields(parameters: MannParameters, grid: BoxGrid) -> dict:
+def lazy_stencil(parameters: MannParameters, grid: BoxGrid, high_frequency: bool = True) -> MannStencil:
+    """A stencil whose blocks :func:`mann_box` builds as it needs them (the same floats as :func:`mann_stencil`'s).
+
+    For a long box, whose whole stencil would be larger than the box (:data:`STORED_STENCIL_BYTES`):
+    each box then pays the stencil's build, but holds only one block of it at a time.
+    """
+    return MannStencil(None, grid, MannParameters(*parameters), bool(high_frequency), None)
+
+
+def stencil_key_fields(parameters: MannParameters, grid: BoxGrid, high_frequency: bool = True) -> dict:
     """What the stencil depends on (its disk cache key)."""
     return {
         "stencil": "mann",
@@ -391,6 +315,7 @@ def stencil_key_fields(parameters: MannParameters, grid: BoxGrid) -> dict:
         "length_scale": float(parameters.length_scale),
         "gamma": float(parameters.gamma),
         "grid": grid._asdict(),
+        "high_frequency": bool(high_frequency),
     }
 
 
@@ -400,7 +325,7 @@ def mann_box(stencil: MannStencil, sigma: float, seed: int, mean_wind_speed: flo
     Parameters
     ----------
     stencil : MannStencil
-        From :func:`mann_stencil` [-].
+        From :func:`mann_stencil` or :func:`lazy_stencil` [-].
     sigma : float
         Target σ_1 [m/s].
     seed : int
@@ -410,30 +335,47 @@ def mann_box(stencil: MannStencil, sigma: float, seed: int, mean_wind_speed: flo
 
     Notes
     -----
-    n = (a + i b)/√2 with a, b standard normal float32 (component, k1, k2, k3 order); the three
-    spectra û_i = Σ_j C_ij n_j are transformed by ``scipy.fft.irfftn(norm="forward")`` one
-    component at a time (complex64 → float32, one worker). Peak memory: the stencil plus the
-    noise (6 float32 per stored wave vector) plus one complex spectrum and the three float32
-    components (:func:`dlcrunner.wind.box.generation_bytes`).
+    The Mann tensor is stationary in x, so the box is made one block of k1 planes at a time (Mann
+    1998, §3: the wave vectors are independent): for each block (:func:`stencil_blocks`) the noise
+    n = (a + i b)/√2 (a, b standard normal float32, drawn block after block in (component, k1, k2, k3)
+    order), the spectra û_i = Σ_j C_ij n_j (complex64) and their inverse FFT over (k2, k3)
+    (``scipy.fft.ifft2``, ``norm="forward"``); then each component's inverse real FFT along x
+    (``irfft``, float32) and the scale σ / √Σ_11. Peak memory: the three (k1, y, z) spectra
+    (complex64, nx/2 + 1 planes) and the components (float32), one block's float64 stencil
+    temporaries and, if stored, the stencil (:func:`dlcrunner.wind.box.generation_bytes`). The
+    result is the same whether the stencil is stored or built per block (same blocks, same floats).
     """
     from scipy import fft as sp_fft  # here, not at import: a run whose box is cached never needs it
 
     grid = stencil.grid
     generator = np.random.Generator(np.random.PCG64(seed))
-    shape = stencil.matrix.shape[2:]
-    noise = generator.standard_normal((2, 3, *shape), dtype=np.float32)
-    noise *= np.float32(math.sqrt(0.5))
+    spectra = [np.empty((grid.nx // 2 + 1, grid.ny, grid.nz), dtype=np.complex64) for _ in range(3)]
+    sums = np.zeros((3, 3))
+    for start, stop in stencil_blocks(grid):
+        if stencil.matrix is None:
+            block, block_sums = _stencil_block(stencil.parameters, grid, start, stop, stencil.high_frequency)
+            sums += block_sums
+        else:
+            block = stencil.matrix[:, :, start:stop]
+        noise = generator.standard_normal((2, 3, *block.shape[2:]), dtype=np.float32)
+        noise *= np.float32(math.sqrt(0.5))
+        for i in range(3):
+            spectrum = np.zeros(block.shape[2:], dtype=np.complex64)
+            for j in range(3):
+                spectrum.real += block[i, j] * noise[0, j]
+                spectrum.imag += block[i, j] * noise[1, j]
+            spectra[i][start:stop] = sp_fft.ifft2(spectrum, axes=(1, 2), norm="forward", workers=1)
+        del block, noise
+    if stencil.matrix is not None:
+        sums = stencil.sums
+    factor = np.float32(sigma / math.sqrt(sums[0, 0]))
     components = []
     for i in range(3):
-        spectrum = np.zeros(shape, dtype=np.complex64)
-        for j in range(3):
-            weight = stencil.matrix[i, j] * np.float32(sigma)
-            spectrum.real += weight * noise[0, j]
-            spectrum.imag += weight * noise[1, j]
-        field = sp_fft.irfftn(spectrum, s=(grid.nx, grid.ny, grid.nz), axes=(0, 1, 2), norm="forward", workers=1)
-        del spectrum
-        components.append(np.ascontiguousarray(field, dtype=np.float32))
-    del noise
+        field = sp_fft.irfft(spectra[i], n=grid.nx, axis=0, norm="forward", workers=1)
+        spectra[i] = None
+        field = np.ascontiguousarray(field, dtype=np.float32)
+        field *= factor
+        components.append(field)
     return centred_box(
         grid,
         components,
@@ -442,7 +384,8 @@ def mann_box(stencil: MannStencil, sigma: float, seed: int, mean_wind_speed: flo
             "model": "mann",
             "length_scale": stencil.parameters.length_scale,
             "gamma": stencil.parameters.gamma,
-            "alpha_epsilon": stencil.alpha_epsilon * sigma**2,
+            "alpha_epsilon": sigma**2 / float(sums[0, 0]),
+            "high_frequency": stencil.high_frequency,
             "sigma_u": sigma,
             "seed": seed,
             "mean_wind_speed": mean_wind_speed,

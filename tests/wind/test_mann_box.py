@@ -3,7 +3,9 @@
 Reference: the tensor integrated over (k2, k3) by an independent polar quadrature
 (:func:`dlcrunner.wind.mann.mann_one_point_spectra`, itself checked against the closed-form
 von Kármán spectra at Γ = 0). Box: 1024 × 32 × 32 at 4 m (4096 m × 128 m × 128 m), L = 33.6 m
-(IEC: 0.8 × 42 m), Γ = 3.9, σ_u = 2 m/s, 8 seeds. Tolerances: the box resolves k1 L from about
+(IEC: 0.8 × 42 m), Γ = 3.9, σ_u = 2 m/s, 24 seeds (the lowest band, k1 L 0.25-0.36, holds two
+FFT bins of a field correlated across the whole 128 m cross-section: over sets of 8 seeds its ratio
+scatters 0.93-1.26). Tolerances: the box resolves k1 L from about
 0.25 (lateral box 3.8 L) to 5 (a fifth of the grid's Nyquist wavenumber); outside that the
 finite box is known to depart (Mann 1998, §3.2). Spectra within 12 % band by band, the
 magnitude-squared coherence within 0.08.
@@ -26,7 +28,7 @@ from dlcrunner.wind.mann import (
 
 LENGTH, GAMMA, SIGMA = 33.6, 3.9, 2.0
 GRID = BoxGrid(1024, 32, 32, 4.0, 4.0, 4.0)
-SEEDS = range(1, 9)
+SEEDS = range(1, 25)
 SEPARATIONS = (1, 2, 4)  # [grid cells] of 4 m, lateral
 
 
