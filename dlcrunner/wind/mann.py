@@ -141,6 +141,7 @@ STORED_STENCIL_BYTES = 3.0e8
 """Largest stencil kept whole (in memory and the cache) [B]; a longer box's is built block by block as it is made."""
 
 _SUB_POINTS = 16  # [-] midpoint sub-grid per axis of a cell-averaged cell
+_CELLS_AT_ONCE = 256  # [-] cells averaged at once (256 × 16² sub-points: float64 temporaries ~ 20 MB)
 _BLOCK_WAVE_VECTORS = 2**16  # [-] wave vectors of one stencil block (float64 temporaries ~ 25 MB)
 
 
@@ -205,10 +206,14 @@ def _cell_averaged(k1, k2, k3, dk2, dk3, length_scale, gamma) -> np.ndarray:
     to the integral ∫∫ Φ dk2 dk3, i.e. the one-point spectra.
     """
     offsets = (np.arange(_SUB_POINTS) + 0.5) / _SUB_POINTS - 0.5
-    sub2 = k2[:, None, None] + dk2 * offsets[None, :, None]
-    sub3 = k3[:, None, None] + dk3 * offsets[None, None, :]
-    c = distortion_matrix(k1[:, None, None], sub2, sub3, length_scale, gamma)
-    return np.einsum("imnab,jmnab->ijn", c, c) / _SUB_POINTS**2
+    phi = np.empty((3, 3, k1.size))
+    for start in range(0, k1.size, _CELLS_AT_ONCE):  # a long box has thousands of planes near the axis
+        cells = slice(start, start + _CELLS_AT_ONCE)
+        sub2 = k2[cells, None, None] + dk2 * offsets[None, :, None]
+        sub3 = k3[cells, None, None] + dk3 * offsets[None, None, :]
+        c = distortion_matrix(k1[cells, None, None], sub2, sub3, length_scale, gamma)
+        phi[:, :, cells] = np.einsum("imnab,jmnab->ijn", c, c) / _SUB_POINTS**2
+    return phi
 
 
 def _alias_images(k1, k2, k3, grid: BoxGrid, length_scale: float, gamma: float) -> np.ndarray:
