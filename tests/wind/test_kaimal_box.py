@@ -119,3 +119,45 @@ def test_rotor_averaged_spectrum_against_the_closed_form_and_todays_series(stati
     np.testing.assert_allclose((statistics["disk"] / statistics["closed_form"])[resolved], 1.0, atol=0.27)
     np.testing.assert_allclose((statistics["disk"] / statistics["series"])[resolved], 1.0, atol=0.27)
     assert np.mean(statistics["disk"][resolved] / statistics["closed_form"][resolved]) == pytest.approx(1.0, abs=0.1)
+
+
+def _banded_point_ratio(boxes, edges) -> np.ndarray:
+    """Mean u periodogram over the boxes' points and the boxes, over IEC's Kaimal spectrum, per band."""
+    step = boxes[0].time_step
+    nx = boxes[0].u.shape[0]
+    frequency = np.fft.rfftfreq(nx, step)[1:]
+    density = 2.0 * step / nx  # |FFT|² → one-sided density per Hz
+    point = sum(np.mean(np.abs(np.fft.rfft(b.u.astype(np.float64), axis=0)[1:]) ** 2, axis=(1, 2)) for b in boxes)
+    ratio = point * density / len(boxes) / kaimal_spectrum(frequency, SPEED, SIGMA, HUB)
+    bands = [(frequency >= a) & (frequency < b) for a, b in zip(edges[:-1], edges[1:], strict=True)]
+    return np.array([ratio[band].mean() for band in bands])
+
+
+def test_default_kaimal_box_matches_iec_within_10_percent_in_the_lowest_bands_above_one_over_t():
+    # issue 19: the template's default scaling (TurbSim's: IEC's spectrum in every bin above 1/T).
+    # The bands 1/T .. 128/T (the Nyquist of a 4 × 4 grid's 256 planes), 400 seeds: the lowest band
+    # holds 3 bins, so the many seeds (a standard error of about 3 %), not the points, give its precision
+    from dlcrunner.io.templates import load_turbine
+
+    scaling = load_turbine("nrel_5mw", [("wind.turbulence", "kaimal")]).wind.kaimal_scaling
+    assert scaling == "spectrum"
+    grid = box_grid(RADIUS, DURATION, SPEED, n_lateral=4)
+    boxes = [kaimal_box(grid, kaimal_parameters(HUB), SPEED, SIGMA, seed, scaling) for seed in range(400)]
+    edges = np.array([1.0, 4.0, 16.0, 64.0, 128.0]) / DURATION
+    np.testing.assert_allclose(_banded_point_ratio(boxes, edges), 1.0, atol=0.10)
+
+
+def test_default_kaimal_box_of_the_template_matches_iec_within_10_percent_up_to_its_nyquist():
+    # the box a campaign uses (the template's 32 × 32 grid, 2048 planes, Nyquist 1.7 Hz), 4 seeds,
+    # the bands 64/T .. the Nyquist (0.107 .. 1.7 Hz, 920 bins × 1024 points each)
+    from dlcrunner.config import SimulationCase
+    from dlcrunner.io.templates import load_turbine
+    from dlcrunner.wind.generate import generated_box
+
+    turbine = load_turbine("nrel_5mw", [("wind.turbulence", "kaimal")])
+    cases = [SimulationCase.from_dict({"wind_speed": SPEED, "ti": SIGMA / SPEED, "seed": s}) for s in range(1, 5)]
+    boxes = [generated_box("kaimal", turbine, case) for case in cases]
+    assert boxes[0].u.shape == (2048, 32, 32) and boxes[0].metadata["scaling"] == "spectrum"
+    nyquist = 0.5 / boxes[0].time_step
+    edges = np.geomspace(64.0 / DURATION, nyquist, 5)
+    np.testing.assert_allclose(_banded_point_ratio(boxes, edges), 1.0, atol=0.10)
