@@ -36,6 +36,7 @@ nav:
       - Commands: user-guide.md
       - Load-case tables and campaigns: campaigns.md
       - Campaigns at scale: campaigns-at-scale.md
+      - Turbulence boxes: turbulence-boxes.md
       - Turbine templates: templates.md
       - Template schema: template-schema.md
       - Template keys: template-keys.md
