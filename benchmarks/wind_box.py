@@ -28,10 +28,11 @@ SPEED, SIGMA, DURATION, RADIUS, HUB = 10.0, 1.0, 600.0, 63.0, 90.0
 def measure(model: str, nx: int, ny: int, nz: int) -> dict:
     from dlcrunner.wind import generate
     from dlcrunner.wind.box import box_grid, generation_bytes
-    from dlcrunner.wind.mann import mann_parameters
+    from dlcrunner.wind.mann import STORED_STENCIL_BYTES, mann_parameters, stencil_bytes
 
     grid = box_grid(RADIUS, DURATION, SPEED, nx=nx, ny=ny, nz=nz)
-    result = {"model": model, "grid": [grid.nx, grid.ny, grid.nz], "estimate_bytes": generation_bytes(grid)}
+    stored = model == "mann" and stencil_bytes(grid) <= STORED_STENCIL_BYTES  # else built per block, not kept
+    result = {"model": model, "grid": [grid.nx, grid.ny, grid.nz], "estimate_bytes": generation_bytes(grid, stored)}
     tracemalloc.start()
     with tempfile.TemporaryDirectory() as folder:
         if model == "mann":

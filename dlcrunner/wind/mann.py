@@ -2,13 +2,15 @@
 
 * :func:`mann_parameters` -- IEC 61400-1 Annex C parameters: L = 0.8 Λ1, Γ = 3.9.
 * :func:`distortion_matrix` -- the matrix C(k) with Φ(k) = C(k) C(k)ᵀ (Mann 1998, Eq. (46)).
-* :func:`mann_stencil` -- C(k) √(Δk³) on a box's wavenumber grid, for unit σ_u; depends only on
-  (L, Γ, grid), so it is computed once and reused across seeds (in memory here, on disk through
-  :mod:`dlcrunner.io.wind_cache`).
-* :func:`mann_box` -- one seeded box: complex white noise × stencil, inverse FFT (float32).
-* :func:`mann_one_point_spectra` and :func:`mann_coherence` -- the model's analytic one-point
-  spectra F_11, F_22, F_33, F_13 and two-point u-coherence, by quadrature of the tensor over
-  (k2, k3), independent of the box's FFT grid (the tests' reference).
+* :func:`mann_stencil` -- C(k) √(Δk³) on a box's wavenumber grid at αε^(2/3) = 1; depends only
+  on (L, Γ, grid, compensation), so it is computed once and reused across seeds (in memory here, on
+  disk through :mod:`dlcrunner.io.wind_cache`); :func:`lazy_stencil` for a long box, whose stencil
+  is built block by block as the box is made instead of kept.
+* :func:`mann_box` -- one seeded box: complex white noise × stencil, one block of x-wavenumber
+  planes at a time, inverse FFT (float32).
+* :func:`mann_one_point_spectra` and :func:`mann_coherence` (from :mod:`dlcrunner.wind.mann_tensor`)
+  -- the model's analytic one-point spectra F_11, F_22, F_33, F_13 and two-point u-coherence, by
+  quadrature of the tensor over (k2, k3), independent of the box's FFT grid (the tests' reference).
 
 Notes
 -----
@@ -32,15 +34,22 @@ The arctan difference is Mann's ``atan(β k1 s / (k0² − k30 k1 β))`` without
 Mann 1994 Eq. (16)). Γ = 0 gives the isotropic von Kármán tensor.
 
 Discretisation (Mann 1998, §3): u(x) = Σ_k C(k) √(Δk1 Δk2 Δk3) n(k) e^{ik·x} on the box's
-periodic wavenumber grid, n complex standard Gaussian. Storage is the half spectrum along z
-(``irfftn``); the self-conjugate planes k3 = 0 and k3 = Nyquist are multiplied by √2 so that
-every wave vector carries its full variance, and the k1 = 0 plane is zero: it would be constant
-in time at every point, so each point's time mean over the box period is exactly the mean wind
-and its expected variance over the period is exactly σ_u². αε^(2/3) is set from the discrete sum
-so that this expected hub-point σ_u equals the target (the box's own variance, not the
-infinite-domain one, so the finite lateral box and the unresolved small scales do not lower it).
-The box is time-ordered: plane ``i`` passes the rotor at ``t = i Δx / V`` (Taylor), i.e. the
-physical position x = −i Δx upstream, which the stencil builds in by evaluating C at −k1.
+periodic wavenumber grid, n complex standard Gaussian. Storage is the half spectrum along x (k1 ≥ 0,
+every k2, k3; ``irfft`` along x): a plane 0 < k1 < Nyquist carries itself and its implicit
+conjugate; the Nyquist plane, of which ``irfft`` takes the real part, is multiplied by √2 so that
+it carries its full variance; and the k1 = 0 plane is zero: it would be constant in time at every
+point, so each point's time mean over the box period is exactly the mean wind and its expected
+variance over the period is exactly σ_u². αε^(2/3) is set from the discrete sum so that this
+expected hub-point σ_u equals the target (the box's own variance, not the infinite-domain one, so
+the finite lateral box and the unresolved small scales do not lower it). The box is time-ordered:
+plane ``i`` passes the rotor at ``t = i Δx / V`` (Taylor), i.e. the physical position x = −i Δx
+upstream, which the stencil builds in by evaluating C at −k1.
+
+High-frequency compensation (``high_frequency``, Mann 1998 Eq. (A.6)): a grid point holds the
+lateral wavenumbers up to π/Δy, π/Δz only; the images beyond, Φ(k1, k2 + 2π n2/Δy, k3 + 2π n3/Δz)
+with |n2|, |n3| ≤ :data:`HIGH_FREQUENCY_ORDER`, are added to each resolved wave vector's tensor and
+the stencil is its Cholesky factor, so the grid points carry the model's one-point spectra up to
+the box's Nyquist (about 0.9 of u's at 1.4 × the lateral Nyquist with order 2; 0.2 without).
 
 References
 ----------
