@@ -49,7 +49,8 @@ High-frequency compensation (``high_frequency``, Mann 1998 Eq. (A.6)): a grid po
 lateral wavenumbers up to π/Δy, π/Δz only; the images beyond, Φ(k1, k2 + 2π n2/Δy, k3 + 2π n3/Δz)
 with |n2|, |n3| ≤ :data:`HIGH_FREQUENCY_ORDER`, are added to each resolved wave vector's tensor and
 the stencil is its Cholesky factor, so the grid points carry the model's one-point spectra up to
-the box's Nyquist (about 0.9 of u's at 1.4 × the lateral Nyquist with order 2; 0.2 without).
+the box's Nyquist (with order 2, 0.88 of u's expected spectrum at 1.1 × the lateral Nyquist and 0.83
+at 1.4 ×, against 0.20 and 0.11 without: tests/wind/test_mann_high_frequency.py).
 
 References
 ----------
