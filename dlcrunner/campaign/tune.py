@@ -26,6 +26,7 @@ import json
 import math
 import warnings
 from collections.abc import Callable, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -127,7 +128,11 @@ def search_space(controller: str, bounds: Sequence[tuple[str, str]], keys: Mappi
         raise InputError("--controller", controller, f"has nothing to tune; use one of {', '.join(SEARCH_SPACES)}")
     space = {p.key: p for p in SEARCH_SPACES[controller]}
     fixed: list[tuple[str, float]] = []
+    given: set[str] = set()
     for key, text in bounds:
+        if key in given:
+            raise InputError("--param", key, f"{text!r}: given twice; give each key once")
+        given.add(key)
         if not keys.get(key, "").startswith("number"):
             raise InputError("--param", key, "not a numeric template key (see dlc keys)")
         parts = text.split(":")
@@ -136,6 +141,8 @@ def search_space(controller: str, bounds: Sequence[tuple[str, str]], keys: Mappi
         except ValueError:
             raise InputError("--param", key, f"{text!r}: give LOW:HIGH or one VALUE, numbers") from None
         if len(values) == 1:
+            if not math.isfinite(values[0]):
+                raise InputError("--param", key, f"{text!r}: a fixed value is a finite number")
             space.pop(key, None)
             fixed.append((key, values[0]))
             continue
@@ -183,8 +190,11 @@ def check_case(spec: TuneSpec) -> None:
     Raises
     ------
     InputError
-        ``--event-size`` 0, or ``--event-time`` not after ``transient`` and before ``--duration`` [s].
+        ``--duration`` not after ``transient``, ``--event-size`` 0, or ``--event-time`` not after
+        ``transient`` and before ``--duration`` [s].
     """
+    if not spec.duration > spec.transient:
+        raise InputError("--duration", f"{spec.duration!r}", f"must be more than the transient, {spec.transient:g} s")
     if spec.event_size == 0.0:
         raise InputError("--event-size", "0", "gives no event, so nothing to pair; use e.g. 0.08 [pu]")
     if not spec.transient < spec.event_time < spec.duration:
@@ -207,13 +217,35 @@ def _violations(trial) -> list[float]:
 def _sampler(spec: TuneSpec, first_number: int):
     import optuna
 
-    with warnings.catch_warnings():  # constraints in TPE are "experimental" in Optuna's terms
+    with warnings.catch_warnings():  # constraints in TPE: "experimental" in Optuna 4, deprecated for a new API in 5
         warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        warnings.filterwarnings("ignore", message="`constraints_func` has been deprecated", category=FutureWarning)
         return optuna.samplers.TPESampler(
             seed=(spec.seed * 1_000_003 + first_number) % 2**32,
             n_startup_trials=max(2, min(10, spec.trials // 2)),
             constraints_func=_violations if spec.constraints else None,
         )
+
+
+@contextmanager
+def _readable_storage(folder: Path):
+    """Within the block, a study database SQLite cannot read (truncated, overwritten) is bad input.
+
+    Raises
+    ------
+    InputError
+        Naming ``DIR/study.db`` and what to do: the finished jobs in ``DIR/campaign`` are kept and reused.
+    """
+    from sqlalchemy.exc import DatabaseError
+
+    try:
+        yield
+    except DatabaseError as error:
+        reason = str(getattr(error, "orig", None) or error).splitlines()[0]
+        raise InputError(
+            str(folder / STUDY_FILE), "", f"is not a readable Optuna study database ({reason}); move it away and "
+            f"run the same command to start the study again (the finished jobs in {CAMPAIGN_FOLDER}/ are reused)",
+        ) from None  # fmt: skip
 
 
 def _open_study(spec: TuneSpec, folder: Path):
@@ -334,12 +366,18 @@ def run_tune(
     tuple of pandas.DataFrame
         ``trials`` and ``pareto`` (:func:`tune_tables`).
     """
-    from optuna.distributions import FloatDistribution
-    from optuna.trial import TrialState
-
     check_case(spec)
     base = _rows(spec, "baseline", {})  # a bad case is refused before the study exists
     folder.mkdir(parents=True, exist_ok=True)
+    with _readable_storage(folder):
+        return _search(spec, folder, base, run_jobs, on_trial, on_batch)
+
+
+def _search(spec, folder, base, run_jobs, on_trial, on_batch):
+    """:func:`run_tune`'s loop: open or resume the study and run batches until it has its trials."""
+    from optuna.distributions import FloatDistribution
+    from optuna.trial import TrialState
+
     study = _open_study(spec, folder)
     distributions = {p.key: FloatDistribution(p.low, p.high, log=p.log) for p in spec.parameters}
     campaign = folder / CAMPAIGN_FOLDER

@@ -9,7 +9,15 @@ from pathlib import Path
 import click
 
 from dlcrunner.campaign.tune import SEARCH_SPACES
-from dlcrunner.cli.app import EXIT_FAILED, gearbox_option, main, reports_errors, stopping_on_signals, turbine_options
+from dlcrunner.cli.app import (
+    EXIT_FAILED,
+    FolderOrFile,
+    gearbox_option,
+    main,
+    reports_errors,
+    stopping_on_signals,
+    turbine_options,
+)
 from dlcrunner.config import parse_override
 from dlcrunner.errors import InputError
 from dlcrunner.results import TUNE_BENEFITS, TUNE_CONSTRAINTS, TUNE_COSTS, TUNE_UNITS
@@ -78,7 +86,7 @@ def _constraints(texts):
 @click.option("--trials", type=int, default=12, show_default=True, help="Trials to finish (a resumed study goes on).")
 @click.option("--batch", type=int, default=2, show_default=True, help="Trials asked and run together [-].")
 @click.option("--seed", "sampler_seed", type=int, default=1, show_default=True, help="Seed of the sampler [-].")
-@click.option("-o", "--output", type=click.Path(file_okay=False, path_type=Path), required=True, help="Tune folder.")
+@click.option("-o", "--output", type=FolderOrFile(file_okay=False, path_type=Path), required=True, help="Tune folder.")
 @click.option("-j", "--jobs", "n_workers", type=int, default=None, help="Parallel workers (as dlc run).")
 @click.option("--backend", type=click.Choice(["loky", "dask"]), default="loky", show_default=True, help="As dlc run.")
 @reports_errors
@@ -87,19 +95,40 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
     the nadir) against cost (paired change of the event-window maxima of LSS torque and tower-top side
     moment, rotor-speed dip); write OUTDIR/trials.parquet and OUTDIR/pareto.parquet. Killed, the same
     command resumes."""
+    from dlcrunner.campaign.jobs import MAX_JOBS
     from dlcrunner.campaign.runner import CampaignOptions, run_campaign
-    from dlcrunner.campaign.tune import TuneSpec, run_tune, search_space
+    from dlcrunner.campaign.tune import TuneSpec, check_case, run_tune, search_space
     from dlcrunner.config.fields import describe
     from dlcrunner.config.turbine import Turbine
     from dlcrunner.io.campaign import write_frame
+    from dlcrunner.io.outdir_lock import outdir_lock
     from dlcrunner.io.templates import load_turbine
 
     for name in ("seeds", "trials", "batch"):
         if case[name] < 1:
             raise InputError("command line", f"--{name}", f"{case[name]!r}: use a count >= 1")
+    if case["batch"] * case["seeds"] > MAX_JOBS:  # every job of a batch is built, and its trials stored, at once
+        jobs = f"--batch {case['batch']} x --seeds {case['seeds']}"
+        raise InputError("command line", jobs, f"more than {MAX_JOBS} jobs at once; use a smaller batch or fewer "
+                         "seeds (the trials run batch after batch)")  # fmt: skip
     keys = {key: type_name for key, type_name, _, _ in describe(Turbine)}
+    units = {key: unit for key, _, unit, _ in describe(Turbine)}
     parameters, fixed = search_space(controller, _pairs(params, "--param"), keys)
-    parsed = tuple(parse_override(text) for text in overrides) + fixed
+    parsed = tuple(parse_override(text) for text in overrides)
+    searched = {parameter.key: parameter for parameter in parameters}
+    for key, value in parsed:  # each trial sets its searched keys, a fixed --param comes after --set: --set lost
+        if key in searched:
+            bounds = f"{searched[key].low:g} to {searched[key].high:g} {units[key]}"
+            raise InputError("--set", key, f"{value!r}: this key is searched ({bounds}); fix it with --param "
+                             f"{key}={value}, or search other bounds with --param {key}=LOW:HIGH")  # fmt: skip
+        if key in dict(fixed):
+            raise InputError("--set", key, f"{value!r}: also fixed by --param {key}={dict(fixed)[key]:g}; give it once")
+    for key, value in fixed:  # a fixed value is checked alone, before it is named in another key's bound check
+        try:
+            load_turbine(turbine, [*parsed, (key, value)])
+        except InputError as error:
+            raise InputError("--param", key, error.message) from None
+    parsed += fixed
     for parameter in parameters:  # both bounds must be values the template accepts
         for value in (parameter.low, parameter.high):
             try:
@@ -138,14 +167,14 @@ def tune(controller, turbine, overrides, params, constraints, output, n_workers,
         write_frame(trials, output / "trials.parquet", metadata)
         write_frame(pareto, output / "pareto.parquet", metadata)
 
-    with stopping_on_signals():
+    check_case(spec)  # refused before the folder exists, as the lock below makes it
+    with stopping_on_signals(), outdir_lock(output, command="dlc tune"):  # one study per folder at a time
         trials, pareto = run_tune(spec, output, run_jobs, on_trial=show, on_batch=write_tables)
-    write_tables(trials, pareto)
+        write_tables(trials, pareto)
     from dlcrunner.io.report import read_report_template, write_text_atomic
     from dlcrunner.report import render_html
     from dlcrunner.report.sections.tune import tune_report
 
-    units = {key: unit for key, _, unit, _ in describe(Turbine)}
     document = tune_report(trials, pareto, spec.identity(), units, str(output))
     write_text_atomic(output / "report.html", render_html(document, read_report_template()))
     failed = int((trials["state"] == "failed").sum())
