@@ -26,7 +26,8 @@ n_x/2 + 1 stored planes, as many bytes as the box), the three float32 components
 float64 stencil temporaries (:data:`_BLOCK_BYTES`) and, when the stencil is kept whole (9 float32
 per stored wave vector, up to :data:`dlcrunner.wind.mann.STORED_STENCIL_BYTES`), the stencil:
 :func:`generation_bytes`, about twice the box's storage plus 0.1 GB. Grids whose estimate exceeds
-:data:`MEMORY_LIMIT` (1.5 GB) are refused (beyond about 14 h at 11 m/s on the 5 MW rotor).
+:data:`MEMORY_LIMIT` (1.5 GB) are refused: on the 5 MW rotor at 11 m/s, runs longer than 3.7 h
+(13 300 s; the next grid, 65 536 × 32 × 32, needs 1.7 GB).
 """
 
 from __future__ import annotations
