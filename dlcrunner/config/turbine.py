@@ -315,6 +315,9 @@ class Wind:
         if self.turbulence == "mann" and self.kaimal_scaling != KAIMAL_SCALINGS[0]:
             what = f"{self.kaimal_scaling!r} scales a Kaimal box's amplitudes, and wind.turbulence = 'mann' makes"
             yield "kaimal_scaling", f"{what} a Mann box: remove it, or use wind.turbulence = 'kaimal'"
+        if self.turbulence == "kaimal" and not self.mann_high_frequency:
+            what = "false turns off a Mann box's high-frequency compensation, and wind.turbulence = 'kaimal' makes"
+            yield "mann_high_frequency", f"{what} a Kaimal box: remove it, or use wind.turbulence = 'mann'"
 
 
 @dataclass(frozen=True)
