@@ -303,6 +303,11 @@ class Wind:
         "(the bins normalised to σ², which folds in the variance below 1/T)", default=KAIMAL_SCALINGS[0],
         choices=KAIMAL_SCALINGS,
     )  # fmt: skip
+    mann_high_frequency: bool = parameter(
+        "-", "Mann box high-frequency compensation: the lateral wavenumbers beyond the grid folded onto it "
+        "(Mann 1998 Eq. A.6, as HAWC2 and hipersim), so the grid points carry the model's spectrum up to the "
+        "box's Nyquist frequency; false: the resolved wavenumbers only", default=True,
+    )  # fmt: skip
 
     def validate(self):
         # refused, not warned: the results would carry a setting that changed nothing, and a warning is lost
@@ -310,6 +315,9 @@ class Wind:
         if self.turbulence == "mann" and self.kaimal_scaling != KAIMAL_SCALINGS[0]:
             what = f"{self.kaimal_scaling!r} scales a Kaimal box's amplitudes, and wind.turbulence = 'mann' makes"
             yield "kaimal_scaling", f"{what} a Mann box: remove it, or use wind.turbulence = 'kaimal'"
+        if self.turbulence == "kaimal" and not self.mann_high_frequency:
+            what = "false turns off a Mann box's high-frequency compensation, and wind.turbulence = 'kaimal' makes"
+            yield "mann_high_frequency", f"{what} a Kaimal box: remove it, or use wind.turbulence = 'mann'"
 
 
 @dataclass(frozen=True)
