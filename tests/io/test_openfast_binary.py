@@ -213,3 +213,16 @@ def test_int16_keeps_a_huge_range_to_one_count(tmp_path):
     channels = {"Time": np.arange(4) * 0.1, "X": np.array([1e39, 0.0, 5e38, 0.0])}
     back = read_outb(write_outb(tmp_path / "x.outb", channels, {"Time": "s", "X": "N"}, compressed=True))
     np.testing.assert_allclose(back.channels["X"], channels["X"], rtol=0, atol=1e39 / 65535)
+
+
+@pytest.mark.parametrize("compressed", [False, True])
+@pytest.mark.parametrize("where", ["name", "unit"])
+def test_a_non_ascii_channel_name_or_unit_is_refused_not_written_as_question_marks(tmp_path, compressed, where):
+    """Before: 'Vindhastighed_ø' was written as 'Vindhastighed_?' (and 'm/s²' as 'm/s?'), silently."""
+    name, unit = ("Vindhastighed_ø", "m/s") if where == "name" else ("Accel", "m/s²")
+    channels = {"Time": np.arange(4) * 0.1, name: np.arange(4.0)}
+    with pytest.raises(InputError) as caught:
+        write_outb(tmp_path / "x.outb", channels, {"Time": "s", name: unit}, compressed=compressed)
+    shown = name if where == "name" else unit
+    assert caught.value.key == name and f"channel {where} {shown!r}" in caught.value.message
+    assert not (tmp_path / "x.outb").exists()

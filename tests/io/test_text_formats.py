@@ -98,3 +98,10 @@ def test_empty_csv_is_bad_input(tmp_path):
     path.write_text("# nothing\n")
     with pytest.raises(InputError, match="empty file"):
         read_delimited(path)
+
+
+def test_a_channel_name_an_out_file_cannot_hold_is_refused_not_written_as_a_question_mark(tmp_path):
+    channels = {"Time": np.arange(3) * 0.1, "Kraft_ø": np.arange(3.0)}
+    with pytest.raises(InputError) as caught:
+        write_out(tmp_path / "x.out", channels, {"Time": "s", "Kraft_ø": "N"})
+    assert caught.value.key == "Kraft_ø" and not (tmp_path / "x.out").exists()

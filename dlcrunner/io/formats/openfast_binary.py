@@ -34,7 +34,13 @@ from pathlib import Path
 import numpy as np
 
 from dlcrunner.errors import InputError
-from dlcrunner.io.formats.series import TimeSeries, strip_unit_brackets, unique_names, write_bytes_atomic
+from dlcrunner.io.formats.series import (
+    TimeSeries,
+    refuse_non_ascii_names,
+    strip_unit_brackets,
+    unique_names,
+    write_bytes_atomic,
+)
 
 WITH_TIME, WITHOUT_TIME, NO_COMPRESS_WITHOUT_TIME, CHAN_LEN_IN = 1, 2, 3, 4
 FILE_FORMAT_IDS = (WITH_TIME, WITHOUT_TIME, NO_COMPRESS_WITHOUT_TIME, CHAN_LEN_IN)
@@ -179,10 +185,12 @@ def outb_bytes(
     Raises
     ------
     InputError
-        Time not in equal steps, fewer than 2 samples, (FileFmtID 3) a unit longer than 8
+        A channel name or unit that is not ASCII, time not in equal steps, fewer than 2 samples,
+        (FileFmtID 3) a unit longer than 8
         characters, or (FileFmtID 4) a channel int16 cannot hold (NaN, inf, a range float32 cannot scale).
     """
     names = list(channels)
+    refuse_non_ascii_names(names, units, source)
     time = np.asarray(channels[names[0]], dtype=np.float64)
     steps = np.diff(time)
     if len(time) < 2 or not (steps[0] > 0 and np.allclose(steps, steps[0], rtol=1e-9, atol=0.0)):

@@ -17,7 +17,14 @@ from pathlib import Path
 import numpy as np
 
 from dlcrunner.errors import InputError
-from dlcrunner.io.formats.series import TimeSeries, refuse_binary, strip_unit_brackets, unique_names, write_bytes_atomic
+from dlcrunner.io.formats.series import (
+    TimeSeries,
+    refuse_binary,
+    refuse_non_ascii_names,
+    strip_unit_brackets,
+    unique_names,
+    write_bytes_atomic,
+)
 
 _UNIT = re.compile(r"^\(.*\)$")
 VALUE_FORMAT = "%.16E"
@@ -127,5 +134,6 @@ def out_text(channels: dict[str, np.ndarray], units: dict[str, str], description
 
 
 def write_out(path: Path, channels, units, description: str = "", program: str = "") -> Path:
-    """Write ``channels`` (time first) to an OpenFAST text output file atomically."""
+    """Write ``channels`` (time first) to an OpenFAST text output file atomically (ASCII names and units)."""
+    refuse_non_ascii_names(channels, units, str(path))
     return write_bytes_atomic(path, out_text(channels, units, description, program).encode("latin-1", "replace"))

@@ -267,3 +267,27 @@ def analysed_series(
             )
     units = {name: series.units.get(name, "") for name in chosen}
     return AnalysedSeries(kept, {"time": series.units.get(time_name, "s") or "s", **units}, time_name)
+
+
+def refuse_non_ascii_names(names, units: dict[str, str], source: str) -> None:
+    """Refuse a channel name or unit an OpenFAST file cannot hold (ASCII only: it would be written as ``?``).
+
+    Parameters
+    ----------
+    names : iterable of str
+        Channel names [-].
+    units : dict of str
+        Unit of each channel [-].
+    source : str
+        The file written, for the message [-].
+
+    Raises
+    ------
+    InputError
+        Naming the channel and the text.
+    """
+    for name in names:
+        for what, text in (("name", name), ("unit", units.get(name, ""))):
+            if not text.isascii():
+                raise InputError(source, name, f"channel {what} {text!r}: OpenFAST files hold ASCII names and units")
+
