@@ -36,6 +36,7 @@ nav:
       - Commands: user-guide.md
       - Load-case tables and campaigns: campaigns.md
       - Campaigns at scale: campaigns-at-scale.md
+      - Turbulence boxes: turbulence-boxes.md
       - Turbine templates: templates.md
       - Template schema: template-schema.md
       - Template keys: template-keys.md
@@ -61,4 +62,5 @@ nav:
       - Against OpenFAST: openfast-reference.md
       - OpenFAST steady loads (generated): openfast-steady-generated.md
       - IEA-3.4 steady curve (generated): iea-3.4mw-performance.md
+      - Robustness passes: robustness.md
   - Changelog: changelog.md

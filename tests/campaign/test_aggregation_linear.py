@@ -1,7 +1,8 @@
 """Aggregation is linear in the jobs: N and 4N synthetic job records cost exactly 4 times the work.
 
 Not timed: the work is counted. The records are built as a worker builds them (``reduce_simulation`` of
-a series, no simulation), written and read back with the runner's record writer and reader, then
+a series, no simulation), written as part files and small records and read back with the runner's
+writers and readers (:func:`dlcrunner.io.job_parts.job_contents`), then
 aggregated (:func:`dlcrunner.campaign.aggregate.campaign_frames`, every result table). Counted: the
 accesses to each record, the rows of the long tables, the rows that go through ``pd.concat`` and
 ``np.concatenate`` anywhere in the aggregation, and the frames built. A per-job concatenation (the
@@ -20,6 +21,7 @@ from dlcrunner.campaign.reduce import reduce_simulation
 from dlcrunner.campaign.tables import expand_tables
 from dlcrunner.channels import CHANNELS
 from dlcrunner.io.campaign import job_record_path, read_job_record, write_job_record
+from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, job_contents, part_path, write_part
 from dlcrunner.io.templates import load_turbine
 
 TABLE = (
@@ -80,10 +82,12 @@ def aggregated_work(tmp_path, seeds: int, reductions, monkeypatch) -> dict[str, 
     (outdir / "jobs").mkdir(parents=True)
     for job in jobs:
         reduced = reductions[(1 + job.seed_index % 2, job.case["event_size"] != 0.0)]
-        record = {"version": 5, "job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None,
-                  "wall_time": 0.1, **reduced}  # fmt: skip
+        path = part_path(outdir, job.job_id)
+        record = {"version": 6, "job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None,
+                  "wall_time": 0.1, PART_KEY: path.name, CHECKSUM_KEY: write_part(path, reduced)}  # fmt: skip
         write_job_record(job_record_path(outdir, job.job_id), record)
-    records = [CountingRecord(read_job_record(job_record_path(outdir, job.job_id))[0]) for job in jobs]
+    small = [read_job_record(job_record_path(outdir, job.job_id))[0] for job in jobs]
+    records = [CountingRecord(record) for record in job_contents(outdir, small)]
 
     counts = {"concatenated_rows": 0, "concatenations": 0, "frames": 0}
     concat, concatenate, frame_init = pd.concat, np.concatenate, pd.DataFrame.__init__
@@ -139,3 +143,29 @@ def test_the_long_tables_are_built_once_per_kind_from_one_append_per_job_and_row
     for kind in ("stats", "ldd", "markov", "event_ldd"):
         assert columns[kind].blocks == 5 * one[kind].blocks > 0, kind
         assert columns[kind].n_rows == 5 * one[kind].n_rows, kind
+
+
+@pytest.mark.parametrize("batch_jobs", [1, 7])
+def test_tables_streamed_in_batches_of_jobs_are_the_tables_of_one_batch(tmp_path, reductions, batch_jobs):
+    table = tmp_path / "batches.csv"
+    table.write_text(TABLE.format(seeds=3))
+    jobs = expand_tables([table])
+    records = []
+    for index, job in enumerate(jobs):
+        reduced = reductions[(1 + job.seed_index % 2, job.case["event_size"] != 0.0)]  # ties: first in job order
+        record = {"job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None, "wall_time": 0.1}
+        if index == 4:  # a failed job between the batches' done ones
+            record.update(status="failed", error="diverged")
+        else:
+            record.update(reduced)
+        records.append(record)
+    turbine = load_turbine("windpact_1.5mw")
+    whole = dict(aggregate.campaign_tables(jobs, records, turbine, batch_jobs=len(jobs)))
+    batches: dict[str, list] = {}
+    for kind, frame in aggregate.campaign_tables(jobs, records, turbine, batch_jobs=batch_jobs):
+        batches.setdefault(kind, []).append(frame)
+    assert set(batches) == set(whole)
+    for kind, frames in batches.items():  # a batch without rows of a kind (no event, failed) gives no frame
+        assert len(frames) >= 2 if kind in aggregate.STREAMED_KINDS else len(frames) == 1, kind
+        pd.testing.assert_frame_equal(pd.concat(frames, ignore_index=True), whole[kind], check_exact=True)
+    assert len(whole["extreme_events"]) > 0

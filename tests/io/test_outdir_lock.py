@@ -89,3 +89,60 @@ def test_dlc_run_wait_starts_when_the_holder_ends(tmp_path):
     )
     assert time.monotonic() - start >= 1.0  # it did wait for the holder
     assert (tmp_path / "out" / "stats.parquet").is_file()
+
+
+def test_a_link_planted_at_the_lock_name_is_refused_and_its_target_left_alone(tmp_path):
+    """On main the holder truncated and wrote the file the link named (``~/.bashrc`` in a shared folder)."""
+    victim = tmp_path / "victim.txt"
+    victim.write_text("precious\n")
+    outdir = tmp_path / "out"
+    outdir.mkdir()
+    (outdir / LOCK_FILE).symlink_to(victim)
+    with pytest.raises(InputError) as caught, outdir_lock(outdir):
+        pass
+    assert caught.value.source == str(outdir / LOCK_FILE) and "is a symbolic link" in caught.value.message
+    assert victim.read_text() == "precious\n"
+
+
+def test_a_dlc_tune_on_a_folder_in_use_exits_2_and_touches_no_study(tmp_path):
+    """On main a second ``dlc tune`` on one folder ran beside the first and ended in Optuna's
+    ``UpdateFinishedTrialError`` traceback (both told the same trials)."""
+    holder = hold(tmp_path / "tune", 60)
+    try:
+        arguments = ["tune", "--controller", "inertial", "--wind-speed", "8", "--trials", "1", "-o"]
+        result = CliRunner().invoke(main, [*arguments, str(tmp_path / "tune")])
+    finally:
+        holder.kill()
+        holder.wait()
+    assert result.exit_code == 2, result.output
+    holder_line = (tmp_path / "tune" / LOCK_FILE).read_text().strip()
+    assert result.output.strip().splitlines() == [
+        f"error: {tmp_path / 'tune'}: another `dlc tune` is using this folder ({holder_line}); wait for it to end"
+    ]
+    assert sorted(p.name for p in (tmp_path / "tune").iterdir()) == [LOCK_FILE]  # no study.db, no campaign/
+
+
+def test_a_lock_won_on_a_file_its_holder_removed_meanwhile_is_taken_again_not_held(tmp_path, monkeypatch):
+    """The race the re-check after locking closes: between our open and our lock, the holder ends (it removes
+    the file, still locked, then releases it) and a third run creates and locks a new file at the same path.
+    Our lock on the removed file succeeds, yet holds nothing: we must see that and be refused by the third."""
+    from dlcrunner.io import outdir_lock as module
+
+    out = tmp_path / "out"
+    real_try_lock, third = module._try_lock, []
+
+    def ending_holder_then_third_run(descriptor):
+        if not third:
+            (out / LOCK_FILE).unlink()  # the ending holder removes the file our descriptor names
+            third.append(hold(out, 60))  # a new file at the path, locked by another run
+        return real_try_lock(descriptor)  # our lock on the removed file: it succeeds
+
+    monkeypatch.setattr(module, "_try_lock", ending_holder_then_third_run)
+    try:
+        with pytest.raises(InputError) as raised, outdir_lock(out):
+            pass
+    finally:
+        for process in third:
+            process.kill()
+            process.wait()
+    assert f"pid {third[0].pid} since " in str(raised.value)
