@@ -81,7 +81,6 @@ class Ledger:
     gravity_potential: float  # Δ of the deflections' weight potential
     gravity_tower: float  # the rotor-nacelle assembly's weight offset moment on the tower modes (conservative)
     tower_from_blade_inertia: float  # the blades' modal inertia on the hub, on the tower modes
-    tower_from_blade_tilt: float  # of it: the flap modes' tilt moment (one-way: they do not feel the tilt)
     blades_from_tower_motion: float  # the tower top's acceleration on the blade modes
     kinetic_coupling: float  # Δ cross kinetic energy blades × tower top
     tower_from_roll: float  # the drivetrain's roll reaction on the tower modes
@@ -199,9 +198,7 @@ def _tower_terms(inputs, r, dt):
     inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], hub[:, TILT] - loads[:, LOAD_TILT],
                             hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero) - weight  # fmt: skip
     roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL]) - weight
-    blade_tilt = _tower_forces(tower, zero, hub[:, TILT] - loads[:, LOAD_TILT], zero, zero) - weight
     s = SimpleNamespace(
-        blade_tilt=np.sum(blade_tilt * step, axis=1),
         weight=np.sum(weight * step, axis=1),
         aero=np.sum(aero * step, axis=1),
         rotation=np.sum((aero - translation) * step, axis=1),  # the slope terms: the top's rotation
@@ -320,7 +317,6 @@ def ledger(inputs, output, record) -> Ledger:
         gravity_potential=float(potential[-1] - potential[1]),
         gravity_tower=total(t.weight),
         tower_from_blade_inertia=total(t.inertia),
-        tower_from_blade_tilt=total(t.blade_tilt),
         blades_from_tower_motion=float(b.base),
         kinetic_coupling=float(coupling[-1] - coupling[1]),
         tower_from_roll=total(t.roll),

@@ -96,8 +96,7 @@ def one_way(book):
     work beyond the rotor's torque on the roll rate (the drivetrain does not see the nacelle's roll),
     and the centrifugal stiffening the rotor does not pay for.
     """
-    # the flap modes' tilt moment on the top, which they do not feel back (blade_hub_reactions)
-    rotation = book.aero_tower_rotation - book.aero_rotor_view_rotation - book.tower_from_blade_tilt
+    rotation = book.aero_tower_rotation - book.aero_rotor_view_rotation
     roll = book.tower_from_roll + book.drivetrain_from_roll + book.roll_kinetic_coupling - book.aero_rotor_view_roll
     return rotation - roll - book.centrifugal
 
