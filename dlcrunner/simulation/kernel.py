@@ -249,11 +249,11 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                 rotor_scratch,
             )
             # hub loads on the tower: the rotor's aerodynamics and the blades' modal inertia
-            downwind_inertia, lateral_inertia, tilt_inertia = blade_hub_reactions(
+            downwind_inertia, lateral_inertia = blade_hub_reactions(
                 blade_state[k], azimuth, accelerations[k, 1], blades
             )
             thrust = loads[LOAD_THRUST] + downwind_inertia
-            tilt, lateral = loads[LOAD_TILT] + tilt_inertia, loads[LOAD_LATERAL] + lateral_inertia
+            tilt, lateral = loads[LOAD_TILT], loads[LOAD_LATERAL] + lateral_inertia
             demand, support_torque = step_control(
                 control_state[k],
                 support_state[k],

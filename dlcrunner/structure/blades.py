@@ -276,42 +276,18 @@ def blade_rates_of(state, collective_rate, blades, out):
 
 @njit(cache=True, inline="always")
 def blade_hub_reactions(state, azimuth, collective_acceleration, blades):
-    """Inertial loads of the blades' modal accelerations on the hub: (downwind [N], lateral +y [N], tilt [N m]).
-
-    Parameters
-    ----------
-    state : ndarray
-        The blades' modal state [m, m/s, m/s^2].
-    azimuth : float
-        Azimuth of blade 1 [rad] (0: up).
-    collective_acceleration : float
-        The collective edge mode's acceleration (the drivetrain's) [m/s^2].
-    blades : BladeModel
-        The blade room [-].
-
-    Notes
-    -----
-    A flap mode's inertial load ``−μ φ_j q̈_j`` per unit length gives the hub the force
-    ``−s_j q̈_j`` and, about the hub's horizontal axis, the moment ``−S_j q̈_j cos ψ_b``
-    (``S_j = ∫ μ r φ_j dx`` about the rotor axis; positive as the rotor's aerodynamic tilt moment,
-    with more downwind load above the hub). With the aerodynamic loads this is each blade's
-    structural root reaction, which ElastoDyn carries into the tower top's tilt: above the flap
-    frequencies the blades' inertia takes most of a load harmonic (the tower shadow's 12P and 15P
-    at 13 m/s), and the hub feels the remainder (ElastoDyn: Jonkman & Buhl 2005, ref. [1]).
-    """
+    """Inertial forces of the blades' modal accelerations on the hub [N]: (downwind, lateral +y)."""
     downwind = 0.0
     lateral = 0.0
-    tilt = 0.0
     if not blades.flexible:
-        return downwind, lateral, tilt
+        return downwind, lateral
     for b in range(blades.n_blades):
         c = math.cos(_blade_azimuth(azimuth, b, blades))
-        flap1, flap2 = state[_index(b, 0, ACCELERATION)], state[_index(b, 1, ACCELERATION)]
-        downwind -= blades.mass_participation[0] * flap1 + blades.mass_participation[1] * flap2
-        tilt -= (blades.axis_participation[0] * flap1 + blades.axis_participation[1] * flap2) * c
+        downwind -= blades.mass_participation[0] * state[_index(b, 0, ACCELERATION)]
+        downwind -= blades.mass_participation[1] * state[_index(b, 1, ACCELERATION)]
         edge = state[_index(b, EDGE, ACCELERATION)] + collective_acceleration
         lateral += blades.mass_participation[EDGE] * edge * c  # t_b · y = −cos ψ_b, reaction −m a
-    return downwind, lateral, tilt
+    return downwind, lateral
 
 
 @njit(cache=True, inline="always")

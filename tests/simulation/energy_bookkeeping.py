@@ -195,7 +195,7 @@ def _tower_terms(inputs, r, dt):
     fore_aft = tower.direction == FORE_AFT
     translation = np.where(fore_aft, tower.top_shape * tower.shaft_cos * loads[:, LOAD_THRUST, None],
                            -tower.top_shape * loads[:, LOAD_LATERAL, None])  # fmt: skip
-    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], hub[:, TILT] - loads[:, LOAD_TILT],
+    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], zero,
                             hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero) - weight  # fmt: skip
     roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL]) - weight
     s = SimpleNamespace(
