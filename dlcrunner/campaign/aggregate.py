@@ -14,6 +14,7 @@ from typing import Any
 import pandas as pd
 
 from dlcrunner import __version__
+from dlcrunner.campaign.part_columns import batch_tables, part_table, tables_frame
 from dlcrunner.campaign.runner import is_representative
 from dlcrunner.campaign.tables import Job, jobs_frame
 from dlcrunner.channels import CHANNEL_UNITS
@@ -209,7 +210,8 @@ def campaign_tables(
     job_table["seed_index"] = [job.seed_index for job in jobs]
     job_table["representative"] = [is_representative(job) for job in jobs]
     lookup = job_table[["job_id", "name", "dlc"]].assign(status="done")
-    kinds = {kind: _Columns(columns) for kind, columns in REDUCTION_COLUMNS.items()}
+    kept: dict[str, list] = {kind: [] for kind in REDUCTION_COLUMNS if kind not in STREAMED_KINDS}
+    done_ids, done_tables = [], []  # the batch's done jobs and their one-row part tables
     scalars: dict[str, list] = {name: [] for name in JOB_SCALARS}
     extreme_rows: list[dict[str, Any]] = []
     candidates: list[dict[str, Any]] = []
@@ -224,28 +226,36 @@ def campaign_tables(
         scalars["status"].append(record["status"])
         scalars["error"].append(record.get("error") or "")
         scalars["wall_time"].append(float(record.get("wall_time", float("nan"))))
-        add_reductions(kinds, record)
+        if record["status"] == "done":
+            done_ids.append(record["job_id"])
+            done_tables.append(part_table(record))
         extreme_rows += extreme_event_rows(record)
         if record.get("kpi_series"):
             series[record["job_id"]] = record["kpi_series"]
         if record.get("load_series"):
             loads[record["job_id"]] = record["load_series"]
         if index + 1 - start == batch_jobs:
+            flat = batch_tables(done_ids, done_tables)
+            done_ids, done_tables = [], []
             for kind in STREAMED_KINDS:
-                if kinds[kind].n_rows:
-                    yield kind, kinds[kind].frame()
+                if kind in flat:
+                    yield kind, flat.pop(kind).to_pandas()
                     written.add(kind)
-                kinds[kind] = _Columns(REDUCTION_COLUMNS[kind])
+            for kind, table in flat.items():
+                kept[kind].append(table)
             candidates += extreme_event_candidates(lookup.iloc[start : index + 1], extreme_rows)
             extreme_rows, start = [], index + 1
+    flat = batch_tables(done_ids, done_tables)
     for kind in STREAMED_KINDS:
-        if kinds[kind].n_rows or kind not in written:
-            yield kind, kinds[kind].frame()
+        if kind in flat or kind not in written:
+            yield kind, tables_frame(kind, [flat.pop(kind)] if kind in flat else [])
+    for kind, table in flat.items():
+        kept[kind].append(table)
     candidates += extreme_rows
     for name, values in scalars.items():
         job_table[name] = values
 
-    frames = {"jobs": job_table, **{kind: kinds[kind].frame() for kind in kinds if kind not in STREAMED_KINDS}}
+    frames = {"jobs": job_table, **{kind: tables_frame(kind, tables) for kind, tables in kept.items()}}
     frames["extremes"] = characteristic_extremes(job_table, frames["stats"])
     frames["event_extremes"] = characteristic_extremes(job_table, frames["event_stats"])
     frames["extreme_events"] = extreme_event_table(job_table, extreme_rows_frame(candidates))

@@ -302,8 +302,9 @@ def run(
 
         context = {"tables": [path_text(t) for t in tables], "turbine": path_text(turbine)}
         context["overrides"] = [list(o) for o in parsed]
-        # one part at a time; the largest tables written batch by batch as the pass reaches them
-        write_campaign(outdir, campaign_tables(jobs, job_contents(outdir, records), base), context, records)
+        # one part at a time, its tables as Arrow; the largest tables written batch by batch as the pass reaches them
+        contents = job_contents(outdir, records, tables=True)
+        write_campaign(outdir, campaign_tables(jobs, contents, base), context, records)
     failed = [(job, record) for job, record in zip(jobs, records, strict=True) if record["status"] != "done"]
     skipped = sum(1 for record in records if record.get("skipped"))
     click.echo(

@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from dlcrunner.io.atomic import replacing
-from dlcrunner.results import PARTS_FOLDER
+from dlcrunner.results import PARTS_FOLDER, REDUCTION_COLUMNS
 
 PART_SUFFIX = ".arrow.zst"
 """Suffix of a part file: an Arrow IPC file in one zstd frame (``zstd -d`` gives the ``.arrow`` file) [-]."""
@@ -37,6 +37,10 @@ PART_KEY = "part"
 
 CHECKSUM_KEY = "part_sha256"
 """Key of a job record holding the SHA-256 (hex) of its part file's bytes [-]."""
+
+TABLE_KEY = "part_table"
+"""Key under which :func:`job_contents` with ``tables=True`` hands the part's reduction tables on as
+one Arrow row (the columns of :data:`dlcrunner.results.REDUCTION_COLUMNS`), never as Python objects [-]."""
 
 
 def part_path(outdir: Path, job_id: str) -> Path:
@@ -86,6 +90,12 @@ def read_part(path: Path, checksum: str) -> tuple[dict[str, Any] | None, str | N
         ``(content, None)``, or ``(None, reason)`` when the file is missing, unreadable, its bytes do not
         match ``checksum`` (cut short by a kill, altered, another run's) or it is not an Arrow IPC file.
     """
+    table, problem = read_part_table(path, checksum)
+    return (None, problem) if problem is not None else (table.to_pylist()[0], None)
+
+
+def read_part_table(path: Path, checksum: str):
+    """The one-row Arrow table of the part file at ``path`` and, when it cannot be used, why (:func:`read_part`)."""
     import pyarrow as pa
     import pyarrow.ipc
 
@@ -104,7 +114,7 @@ def read_part(path: Path, checksum: str) -> tuple[dict[str, Any] | None, str | N
         return None, f"its part file {path} is not a zstd-compressed Arrow IPC file ({error})"
     if table.num_rows != 1:
         return None, f"its part file {path} holds {table.num_rows} rows, expected 1"
-    return table.to_pylist()[0], None
+    return table, None
 
 
 def record_part(outdir: Path, record: dict[str, Any]) -> tuple[dict[str, Any] | None, str | None]:
@@ -128,12 +138,14 @@ def part_problem(outdir: Path, record: dict[str, Any]) -> str | None:
     return record_part(outdir, record)[1]
 
 
-def job_contents(outdir: Path, records) -> Iterator[dict[str, Any]]:
+def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[str, Any]]:
     """Each job record with, for a finished job, its part's reductions, read one at a time in the records' order.
 
     The aggregation's one pass over a campaign: only one part is in memory at a time. The part's bytes
     are checked against the record's checksum; its values are not checked again (the worker checked
     them before writing it, :func:`record_part` on resume, and the checksum tells they are those).
+    With ``tables``, the reduction tables (:data:`dlcrunner.results.REDUCTION_COLUMNS`) stay the part's
+    one Arrow row under :data:`TABLE_KEY` (the aggregation flattens them in Arrow), the rest are values.
 
     Raises
     ------
@@ -147,7 +159,12 @@ def job_contents(outdir: Path, records) -> Iterator[dict[str, Any]]:
             yield record
             continue
         path = Path(outdir) / PARTS_FOLDER / record[PART_KEY]
-        content, problem = read_part(path, record[CHECKSUM_KEY])
+        table, problem = read_part_table(path, record[CHECKSUM_KEY])
         if problem is not None:
             raise InputError(str(path), "", f"{problem}: run dlc run again")
-        yield {**record, **content}
+        if not tables:
+            yield {**record, **table.to_pylist()[0]}
+            continue
+        flat = [name for name in table.column_names if name in REDUCTION_COLUMNS]
+        rest = [name for name in table.column_names if name not in REDUCTION_COLUMNS]
+        yield {**record, **table.select(rest).to_pylist()[0], TABLE_KEY: table.select(flat)}

@@ -1,0 +1,134 @@
+"""`python benchmarks/aggregate_scale.py N [SOURCE]`: the aggregation alone of N synthetic part files.
+
+Issue 21's figures for the aggregation (`dlc run`'s last step) at 10 000 and 100 000 jobs without
+running them. The parts are copies of the real parts of a small campaign (``SOURCE``, a finished
+``dlc run`` folder of :func:`scale.scale_table`'s table; without it, 16 jobs of it are run first):
+the job matrix of ``scale_table(N)`` is expanded, and each of its jobs gets the content of the real
+part of the source job with the same DLC, wind speed, controller and seed index modulo the source's
+seeds, its ``job_id`` replaced by its own, written by the real writer
+(:func:`dlcrunner.io.job_parts.write_part`) with its small job record. Then, in a fresh process,
+the aggregation of ``dlc run`` (:func:`campaign_tables` over :func:`job_contents`, written by
+:func:`write_campaign`) and its wall time and peak resident set (``ru_maxrss``) are printed.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import resource
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+OVERRIDES = (("rotor.model", "table"),)
+"""Template overrides of :mod:`scale`'s campaigns [-]."""
+
+
+def source_campaign(folder: Path) -> Path:
+    """A finished 16-job campaign of :func:`scale.scale_table` under ``folder`` (run here)."""
+    sys.path.insert(0, str(HERE))
+    from scale import scale_table
+
+    table = folder / "source.csv"
+    table.write_text(scale_table(16))
+    out = folder / "source"
+    command = [sys.executable, "-m", "dlcrunner.cli", "run", str(table), "-o", str(out), "-j", "2"]
+    command += ["--set", "rotor.model=table"]
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    return out
+
+
+def job_key(job, seeds: int) -> tuple:
+    return (job.dlc, job.case["wind_speed"], job.case["controller"], job.seed_index % seeds)
+
+
+def write_synthetic(n_jobs: int, source: Path, folder: Path) -> None:
+    """``n_jobs`` parts under ``folder`` from the real parts of ``source`` (see the module)."""
+    sys.path.insert(0, str(HERE))
+    from scale import scale_table
+
+    from dlcrunner.campaign.tables import expand_tables
+    from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, part_path, read_part, write_part
+    from dlcrunner.results import PARTS_FOLDER
+
+    source_table = folder / "source.csv"
+    source_table.write_text(scale_table(16))
+    source_jobs = expand_tables([source_table])
+    seeds = 1 + max(job.seed_index for job in source_jobs)
+    contents = {}
+    for job in source_jobs:
+        record = json.loads((source / "jobs" / f"{job.job_id}.json").read_text())
+        content, problem = read_part(source / PARTS_FOLDER / record[PART_KEY], record[CHECKSUM_KEY])
+        if problem:
+            raise SystemExit(problem)
+        contents[job_key(job, seeds)] = (record, content)
+    table = folder / "table.csv"
+    table.write_text(scale_table(n_jobs))
+    records = []
+    for job in expand_tables([table], max_jobs=max(n_jobs, 100_000)):
+        record, content = contents[job_key(job, seeds)]
+        path = part_path(folder, job.job_id)
+        checksum = write_part(path, {**content, "job_id": job.job_id})
+        records.append({**record, "job_id": job.job_id, PART_KEY: path.name, CHECKSUM_KEY: checksum})
+    (folder / "records.json").write_text(json.dumps(records))
+
+
+def aggregate(folder: Path, profile: str | None = None) -> dict:
+    """Aggregate the synthetic campaign in ``folder`` as ``dlc run`` does; wall time [s], peak RSS [B]."""
+    from dlcrunner.campaign.aggregate import campaign_tables, write_campaign
+    from dlcrunner.campaign.tables import expand_tables
+    from dlcrunner.io.job_parts import job_contents
+    from dlcrunner.io.templates import load_turbine
+
+    jobs = expand_tables([folder / "table.csv"], max_jobs=10**6)
+    records = json.loads((folder / "records.json").read_text())
+    base = load_turbine("windpact_1.5mw", OVERRIDES)
+    context = {"tables": ["table.csv"], "turbine": "windpact_1.5mw", "overrides": [list(o) for o in OVERRIDES]}
+    arrow = "tables" in inspect.signature(job_contents).parameters  # dlcrunner before it: Python objects
+
+    def run():
+        contents = job_contents(folder, records, tables=True) if arrow else job_contents(folder, records)
+        write_campaign(folder, campaign_tables(jobs, contents, base), context, records)
+
+    start = time.perf_counter()
+    if profile:  # a cProfile of the aggregation, to the file ``profile``
+        import cProfile
+
+        profiler = cProfile.Profile()
+        profiler.runcall(run)
+        profiler.dump_stats(profile)
+    else:
+        run()
+    wall = time.perf_counter() - start
+    return {"jobs": len(jobs), "wall": wall, "peak": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}
+
+
+def main() -> None:
+    if len(sys.argv) >= 3 and sys.argv[1] == "aggregate":
+        print(json.dumps(aggregate(Path(sys.argv[2]), sys.argv[3] if len(sys.argv) > 3 else None)))
+        return
+    n_jobs = int(sys.argv[1]) if len(sys.argv) > 1 else 10_000
+    folder = Path(tempfile.mkdtemp(prefix="dlc-bench-aggregate-"))
+    try:
+        source = Path(sys.argv[2]) if len(sys.argv) > 2 else source_campaign(folder)
+        campaign = folder / "campaign"
+        campaign.mkdir()
+        start = time.perf_counter()
+        write_synthetic(n_jobs, source, campaign)
+        size = sum(p.stat().st_size for p in (campaign / "parts").iterdir())
+        print(f"{n_jobs} parts written in {time.perf_counter() - start:.0f} s, {size / n_jobs / 1e3:.1f} kB a part")
+        done = subprocess.run([sys.executable, __file__, "aggregate", str(campaign)], capture_output=True, text=True)
+        if done.returncode != 0:
+            raise SystemExit(done.stderr.strip())
+        row = json.loads(done.stdout.strip().splitlines()[-1])
+        print(f"aggregation of {row['jobs']} parts: {row['wall']:.1f} s, peak RSS {row['peak'] / 1e6:.0f} MB")
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,190 @@
+"""The long tables of a batch of jobs, flattened from their one-row part tables in Arrow.
+
+A part file (:mod:`dlcrunner.io.job_parts`) is one row: one column per reduction, each a list of
+structs (one per channel). The aggregation concatenates the part tables of a batch of jobs and
+flattens each reduction column with Arrow compute (``list_flatten``, ``list_parent_indices``,
+``take``) into the long table of its kind, with no Python object per value; the frames are those
+the row-by-row path of :class:`dlcrunner.campaign.aggregate._Columns` built from the same values
+(same columns, dtypes and values, bit for bit: float64 values are moved, never converted).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from dlcrunner.post.markov import cell_edges
+from dlcrunner.results import REDUCTION_COLUMNS
+
+LEVEL_KINDS = {
+    "ldd": ("level", "time_at_or_above"),
+    "event_ldd": ("level", "time_at_or_above"),
+    "lrd": ("level", "revolutions"),
+}
+"""Kinds whose rows (one per channel) hold lists, one long-table row per list item: the list fields [-]."""
+
+MARKOV_KIND = "markov"
+"""The kind whose rows hold compact cells (:func:`dlcrunner.post.markov.cell_edges`) [-]."""
+
+KPI_KIND = "kpi"
+"""The kind held as one struct per job (null for a job without an event), not a list [-]."""
+
+FLAT_KINDS = tuple(REDUCTION_COLUMNS)
+"""The kinds flattened here: every reduction table [-]."""
+
+
+def part_table(record: dict[str, Any]):
+    """The one-row Arrow table of a done record's reductions of :data:`FLAT_KINDS`.
+
+    A record read by :func:`dlcrunner.io.job_parts.job_contents` with ``tables=True`` carries its
+    part's table (:data:`dlcrunner.io.job_parts.TABLE_KEY`); a record of reductions in memory (the
+    tests, ``dlc tune``) is made one as the worker makes its part (``pyarrow.Table.from_pylist``).
+    """
+    import pyarrow as pa
+
+    from dlcrunner.io.job_parts import TABLE_KEY
+
+    table = record.get(TABLE_KEY)
+    if table is None:
+        table = pa.Table.from_pylist([{kind: record[kind] for kind in FLAT_KINDS if kind in record}])
+    return table
+
+
+def batch_tables(job_ids: Sequence[str], tables: Sequence) -> dict[str, Any]:
+    """The long tables of every kind of :data:`FLAT_KINDS` of a batch of done jobs, as Arrow tables.
+
+    Parameters
+    ----------
+    job_ids : sequence of str
+        The batch's done jobs, in job order [-].
+    tables : sequence of pyarrow.Table
+        Their one-row part tables (:func:`part_table`), same order [-].
+
+    Returns
+    -------
+    dict of pyarrow.Table
+        Only the kinds with rows; columns of :data:`dlcrunner.results.REDUCTION_COLUMNS`.
+    """
+    import pyarrow as pa
+
+    ids = pa.array(list(job_ids), pa.string())
+    out = {}
+    for kind in FLAT_KINDS:
+        chunks, owners = [], []
+        for index, table in enumerate(tables):
+            if kind not in table.column_names:
+                continue
+            column = table.column(kind)
+            if column.null_count == len(column) or pa.types.is_null(_item_type(column.type)):
+                continue  # no rows (a fatigue job's event kinds, an empty list)
+            chunks.append(column.chunk(0) if column.num_chunks == 1 else column.combine_chunks())
+            owners.append(index)
+        if not chunks:
+            continue
+        if len({chunk.type for chunk in chunks}) > 1:  # parts of differing types: unify them as Arrow would
+            merged = pa.concat_tables(
+                [pa.table({kind: chunk}) for chunk in chunks], promote_options="permissive"
+            ).column(kind)
+            chunks = [merged.combine_chunks()]
+            column = chunks[0]
+        else:
+            column = pa.concat_arrays(chunks)
+        flat = _flat(kind, column, ids.take(pa.array(owners, pa.int64())))
+        if flat is not None and flat.num_rows:
+            out[kind] = flat
+    return out
+
+
+def _item_type(type_):
+    import pyarrow as pa
+
+    return type_.value_type if pa.types.is_list(type_) or pa.types.is_large_list(type_) else type_
+
+
+def _flat(kind: str, column, ids):
+    """The long table of ``kind`` of the concatenated column (one item per job) and its jobs' ids."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    names = REDUCTION_COLUMNS[kind]
+    if kind == KPI_KIND:  # one struct per job or null
+        keep = pc.is_valid(column)
+        items, jobs = column.filter(keep), ids.filter(keep)
+        return _assemble(names, {"job_id": jobs}, items, len(items))
+    items = pc.list_flatten(column)
+    jobs = ids.take(pc.list_parent_indices(column))
+    if kind == MARKOV_KIND:
+        return _markov(names, items, jobs)
+    if kind in LEVEL_KINDS:
+        lists = LEVEL_KINDS[kind]
+        first = items.field(lists[0])
+        parents = pc.list_parent_indices(first)
+        columns = {"job_id": jobs.take(parents)}
+        for name in names:
+            if name in lists:
+                columns[name] = pc.list_flatten(items.field(name))
+            elif name != "job_id":
+                columns[name] = items.field(name).take(parents)
+        return pa.table({name: columns[name] for name in names})
+    return _assemble(names, {"job_id": jobs}, items, len(items))
+
+
+def _assemble(names, fixed, items, n_rows):
+    """A table of ``names``: the ``fixed`` columns, the others the struct ``items``' fields (NaN where missing)."""
+    import pyarrow as pa
+
+    fields = {items.type.field(i).name for i in range(items.type.num_fields)}
+    columns = {}
+    for name in names:
+        if name in fixed:
+            columns[name] = fixed[name]
+        elif name in fields:
+            columns[name] = items.field(name)
+        else:  # a key a row lacks is NaN, as in a frame of row dicts
+            columns[name] = pa.array(np.full(n_rows, np.nan))
+    return pa.table(columns)
+
+
+def _markov(names, items, jobs):
+    """The Markov cells' long table: each channel row's cells made edges by :func:`cell_edges`, as before."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    n_rows = len(items)
+    if not n_rows:
+        return None
+    lists = {}
+    for name in ("spans", "first", "second", "cycles"):
+        field = items.field(name)
+        offsets = field.offsets.to_numpy(zero_copy_only=False)
+        start = offsets[0]
+        lists[name] = (pc.list_flatten(field).to_numpy(zero_copy_only=False), offsets - start)
+    n_bins = items.field("n_bins").to_numpy(zero_copy_only=False)
+    blocks: dict[str, list] = {}
+    counts = np.empty(n_rows, dtype=np.int64)
+    for row in range(n_rows):
+        cells = {name: values[offsets[row] : offsets[row + 1]] for name, (values, offsets) in lists.items()}
+        cells["n_bins"] = n_bins[row]
+        edges = cell_edges(cells)
+        counts[row] = len(edges["cycles"])
+        for name, values in edges.items():
+            blocks.setdefault(name, []).append(values)
+    parents = pa.array(np.repeat(np.arange(n_rows), counts))
+    columns = {"job_id": jobs.take(parents), "channel": items.field("channel").take(parents)}
+    for name, values in blocks.items():
+        columns[name] = pa.array(np.concatenate(values).astype(float, copy=False))
+    return pa.table({name: columns[name] for name in names})
+
+
+def tables_frame(kind: str, tables: Sequence) -> pd.DataFrame:
+    """The frame of ``kind`` from its long tables of the batches (none: the empty frame of its columns)."""
+    import pyarrow as pa
+
+    names = list(REDUCTION_COLUMNS[kind])
+    if not tables:
+        return pd.DataFrame([], columns=names)
+    table = tables[0] if len(tables) == 1 else pa.concat_tables(tables, promote_options="permissive")
+    return table.to_pandas()
