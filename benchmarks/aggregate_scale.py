@@ -43,7 +43,7 @@ def source_campaign(folder: Path) -> Path:
 
 
 def job_key(job, seeds: int) -> tuple:
-    return (job.dlc, job.case["wind_speed"], job.case["controller"], job.seed_index % seeds)
+    return (job.dlc, job.case["wind_speed"], job.case["controller"], (job.seed_index - 1) % seeds)
 
 
 def write_synthetic(n_jobs: int, source: Path, folder: Path) -> None:
@@ -58,7 +58,7 @@ def write_synthetic(n_jobs: int, source: Path, folder: Path) -> None:
     source_table = folder / "source.csv"
     source_table.write_text(scale_table(16))
     source_jobs = expand_tables([source_table])
-    seeds = 1 + max(job.seed_index for job in source_jobs)
+    seeds = max(job.seed_index for job in source_jobs)  # seed indices count from 1
     contents = {}
     for job in source_jobs:
         record = json.loads((source / "jobs" / f"{job.job_id}.json").read_text())

@@ -376,6 +376,7 @@ def run_campaign(
         write_job_record,
     )
     from dlcrunner.io.job_parts import part_problem
+    from dlcrunner.io.job_records import OLDER_VERSION
     from dlcrunner.io.templates import template_digest
     from dlcrunner.io.wind_cache import BOX_FOLDER, CLAIM_WAIT, STENCIL_FOLDER
     from dlcrunner.results import JOBS_FOLDER, PARTS_FOLDER, REPRESENTATIVE_FOLDER, TIMESERIES_FOLDER
@@ -408,6 +409,7 @@ def run_campaign(
     }
     records: dict[str, dict[str, Any]] = {}
     pending = []
+    older = 0  # finished records of a dlcrunner before part files
     for job in jobs:
         existing, problem = read_job_record(job_record_path(outdir, job.job_id)) if resume else (None, None)
         reusable = (
@@ -419,12 +421,18 @@ def run_campaign(
         if reusable:  # the part it names must be the one written with it, and hold what the tables can use
             problem = part_problem(outdir, existing)
             reusable = problem is None
-        if problem is not None and on_warning:
+        if problem == OLDER_VERSION:  # one line for the folder, below
+            older += 1
+        elif problem is not None and on_warning:
             on_warning(f"{job_record_path(outdir, job.job_id)}: {problem}; the job runs again")
         if reusable:
             records[job.job_id] = {**existing, "skipped": True}
         else:
             pending.append(job)
+    if older and on_warning:
+        folder = job_record_path(outdir, jobs[0].job_id).parent
+        old = f"{older} records from an older dlcrunner version (before part files)"
+        on_warning(f"{folder}: {old}: rerun, their jobs run again")
     start = time.perf_counter()
     done = failed = 0
     skipped = len(jobs) - len(pending)

@@ -18,6 +18,7 @@ from dlcrunner.results import job_record_path as job_record_path  # where the ru
 
 __all__ = [
     "FINISHED_RECORD_REDUCTIONS",
+    "OLDER_VERSION",
     "job_record_path",
     "read_job_record",
     "record_content_problem",
@@ -38,6 +39,13 @@ FINISHED_RECORD_REDUCTIONS = ("stats", "ldd", "del")
 FINISHED_RECORD_KEYS = ("part", "part_sha256")
 """Text every record with status ``done`` holds: its part file's name and SHA-256
 (:data:`dlcrunner.io.job_parts.PART_KEY`, :data:`dlcrunner.io.job_parts.CHECKSUM_KEY`)."""
+
+PART_FILES_VERSION = 6
+"""The first result format (a record's ``version``) whose finished records name a part file [-]."""
+
+OLDER_VERSION = "a finished job record of an older dlcrunner version (no part file)"
+"""The problem :func:`read_job_record` gives for a finished record written before part files: the
+runner counts them and says so once for the folder, not once per job."""
 
 _JSON_TYPES = {list: "array", str: "string", int: "number", float: "number", bool: "true/false", type(None): "null"}
 
@@ -71,6 +79,9 @@ def read_job_record(path: Path) -> tuple[dict[str, Any] | None, str | None]:
     if record["status"] == "done":
         missing = [key for key in FINISHED_RECORD_KEYS if not isinstance(record.get(key), str)]
         if missing:
+            version = record.get("version")
+            if not isinstance(version, int) or isinstance(version, bool) or version < PART_FILES_VERSION:
+                return None, OLDER_VERSION
             return None, "a finished job record without " + ", ".join(map(repr, missing))
     return record, None
 

@@ -226,6 +226,32 @@ def test_resume_reruns_records_that_are_not_finished_job_records(serial_run, sha
     assert_same_results(serial_run, out)
 
 
+def test_a_folder_of_an_older_version_gets_one_warning_line_not_one_per_job(serial_run, shared_table, tmp_path):
+    import json
+    import shutil
+
+    from dlcrunner.io.job_parts import read_part
+
+    out = tmp_path / "out"
+    shutil.copytree(serial_run, out)
+    records = sorted((out / "jobs").glob("*.json"))
+    for path in records:  # as dlcrunner 5 wrote them: the reductions in the record, no part file
+        record = json.loads(path.read_text())
+        content, problem = read_part(out / "parts" / record.pop("part"), record.pop("part_sha256"))
+        assert problem is None
+        path.write_text(json.dumps({**record, **content, "version": 5}))
+    shutil.rmtree(out / "parts")
+    result = CliRunner().invoke(main, ["run", str(shared_table), "-o", str(out), "-j", "1"])
+    assert result.exit_code == 0, result.output
+    warnings = [line for line in result.output.splitlines() if line.startswith("warning:")]
+    assert warnings == [
+        f"warning: {out / 'jobs'}: {len(records)} records from an older dlcrunner version (before part files): "
+        "rerun, their jobs run again"
+    ]
+    assert "skipped 0" in result.output
+    assert_same_results(serial_run, out)
+
+
 def rewrite_part(out: Path, record_path: Path, change) -> dict:
     """Change a finished job's part with ``change`` (content → None) and give its record the new checksum: a
     part that passes its checksum but holds what the tables cannot use."""

@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from dlcrunner.io.job_records import read_job_record, record_content_problem
+from dlcrunner.io.job_records import OLDER_VERSION, read_job_record, record_content_problem
 
 GOOD = {
     "status": "done",
@@ -53,7 +53,7 @@ def test_the_first_bad_value_is_named_with_its_place_and_what_is_allowed(path, v
 
 def test_a_finished_record_without_its_part_file_name_and_checksum_is_refused_on_read(tmp_path):
     path = tmp_path / "record.json"
-    path.write_text(json.dumps(GOOD))  # the reductions inline, as before part files: not a record of today
+    path.write_text(json.dumps({**GOOD, "version": 6}))  # today's format, its part's name and checksum lost
     record, problem = read_job_record(path)
     assert record is None
     assert problem == "a finished job record without 'part', 'part_sha256'"
@@ -65,3 +65,11 @@ def test_a_failed_record_is_not_checked_it_runs_again_anyway(tmp_path):
     path = tmp_path / "record.json"
     path.write_text(json.dumps({"status": "failed", "error": "x", "wall_time": float("nan")}))
     assert read_job_record(path)[1] is None
+
+
+@pytest.mark.parametrize("version", [None, 5, 1, "6", True])
+def test_a_finished_record_of_a_version_before_part_files_is_named_as_such(tmp_path, version):
+    path = tmp_path / "record.json"
+    record = dict(GOOD) if version is None else {**GOOD, "version": version}
+    path.write_text(json.dumps(record))  # the reductions inline, as dlcrunner wrote them before part files
+    assert read_job_record(path) == (None, OLDER_VERSION)
