@@ -14,7 +14,7 @@ from typing import Any
 import pandas as pd
 
 from dlcrunner import __version__
-from dlcrunner.campaign.part_columns import batch_tables, part_table, tables_frame
+from dlcrunner.campaign.part_columns import EXTREME_KEYS, batch_tables, extreme_frame, part_table, tables_frame
 from dlcrunner.campaign.runner import is_representative
 from dlcrunner.campaign.tables import Job, jobs_frame
 from dlcrunner.channels import CHANNEL_UNITS
@@ -213,8 +213,7 @@ def campaign_tables(
     kept: dict[str, list] = {kind: [] for kind in REDUCTION_COLUMNS if kind not in STREAMED_KINDS}
     done_ids, done_tables = [], []  # the batch's done jobs and their one-row part tables
     scalars: dict[str, list] = {name: [] for name in JOB_SCALARS}
-    extreme_rows: list[dict[str, Any]] = []
-    candidates: list[dict[str, Any]] = []
+    candidates: list[pd.DataFrame] = []  # the extreme events that govern within their batch
     series, loads = {}, {}
     written = set()
     start = 0
@@ -229,13 +228,13 @@ def campaign_tables(
         if record["status"] == "done":
             done_ids.append(record["job_id"])
             done_tables.append(part_table(record))
-        extreme_rows += extreme_event_rows(record)
         if record.get("kpi_series"):
             series[record["job_id"]] = record["kpi_series"]
         if record.get("load_series"):
             loads[record["job_id"]] = record["load_series"]
         if index + 1 - start == batch_jobs:
             flat = batch_tables(done_ids, done_tables)
+            events = batch_extreme_events(done_ids, done_tables)
             done_ids, done_tables = [], []
             for kind in STREAMED_KINDS:
                 if kind in flat:
@@ -243,22 +242,24 @@ def campaign_tables(
                     written.add(kind)
             for kind, table in flat.items():
                 kept[kind].append(table)
-            candidates += extreme_event_candidates(lookup.iloc[start : index + 1], extreme_rows)
-            extreme_rows, start = [], index + 1
+            candidates.append(extreme_event_candidates(lookup.iloc[start : index + 1], events))
+            start = index + 1
     flat = batch_tables(done_ids, done_tables)
+    candidates.append(batch_extreme_events(done_ids, done_tables))
     for kind in STREAMED_KINDS:
         if kind in flat or kind not in written:
             yield kind, tables_frame(kind, [flat.pop(kind)] if kind in flat else [])
     for kind, table in flat.items():
         kept[kind].append(table)
-    candidates += extreme_rows
+    candidates = [frame for frame in candidates if len(frame)]
     for name, values in scalars.items():
         job_table[name] = values
 
     frames = {"jobs": job_table, **{kind: tables_frame(kind, tables) for kind, tables in kept.items()}}
     frames["extremes"] = characteristic_extremes(job_table, frames["stats"])
     frames["event_extremes"] = characteristic_extremes(job_table, frames["event_stats"])
-    frames["extreme_events"] = extreme_event_table(job_table, extreme_rows_frame(candidates))
+    events = pd.concat(candidates, ignore_index=True) if candidates else extreme_rows_frame([])
+    frames["extreme_events"] = extreme_event_table(job_table, events)
     lifetime = {
         "mean_speed": wind_class_mean_speed(turbine.fatigue.wind_class),
         "lifetime_years": turbine.fatigue.lifetime_years,
@@ -284,8 +285,25 @@ def campaign_tables(
     yield from frames.items()
 
 
-def extreme_event_candidates(jobs: pd.DataFrame, rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """The rows of :func:`extreme_event_rows` of a batch of jobs that govern within the batch.
+def batch_extreme_events(job_ids: Sequence[str], tables: Sequence) -> pd.DataFrame:
+    """The frame of :func:`extreme_event_rows` of a batch of done jobs from their part tables.
+
+    In Arrow (:func:`dlcrunner.campaign.part_columns.extreme_frame`) when the jobs name the same channels;
+    row by row otherwise.
+    """
+    channels = [name for name in CHANNEL_UNITS if name != "time"]
+    frame = extreme_frame(job_ids, tables, channels)
+    if frame is not None:
+        return frame
+    rows = []
+    for job_id, table in zip(job_ids, tables, strict=True):
+        keys = [key for key in EXTREME_KEYS if key in table.column_names]
+        rows += extreme_event_rows({**table.select(keys).to_pylist()[0], "job_id": job_id, "status": "done"})
+    return extreme_rows_frame(rows)
+
+
+def extreme_event_candidates(jobs: pd.DataFrame, rows: pd.DataFrame) -> pd.DataFrame:
+    """The rows of a batch's extreme events (:func:`batch_extreme_events`) that govern within the batch.
 
     The governing extreme of a (channel, extreme, DLC) over the campaign is the governing one over the
     batches' governing ones (:func:`dlcrunner.post.extreme_events.extreme_event_table`: the largest
@@ -296,14 +314,15 @@ def extreme_event_candidates(jobs: pd.DataFrame, rows: list[dict[str, Any]]) -> 
     ----------
     jobs : pandas.DataFrame
         The batch's jobs: ``job_id``, ``name``, ``dlc``, ``status`` (``"done"``) [-].
-    rows : list of dict
+    rows : pandas.DataFrame
         Their extreme events [-, -, -, s, channel units].
     """
-    if not rows:
-        return []
-    governing = extreme_event_table(jobs, extreme_rows_frame(rows))
+    if rows.empty:
+        return rows
+    governing = extreme_event_table(jobs, rows)
     keep = set(zip(governing["job_id"], governing["channel"], governing["extreme"], strict=True))
-    return [row for row in rows if (row["job_id"], row["channel"], row["extreme"]) in keep]
+    mask = [key in keep for key in zip(rows["job_id"], rows["channel"], rows["extreme"], strict=True)]
+    return rows[mask]
 
 
 CAMPBELL_COLUMNS = ("gearbox", "wind_speed", "rotor_speed", "mode", "frequency")

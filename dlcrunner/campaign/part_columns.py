@@ -35,6 +35,9 @@ KPI_KIND = "kpi"
 FLAT_KINDS = tuple(REDUCTION_COLUMNS)
 """The kinds flattened here: every reduction table [-]."""
 
+EXTREME_KEYS = ("extreme_events", "extreme_event_channels")
+"""A part's extreme events (channel, extreme, time, the concurrent values) and the channels of the values [-]."""
+
 
 def part_table(record: dict[str, Any]):
     """The one-row Arrow table of a done record's reductions of :data:`FLAT_KINDS`.
@@ -49,7 +52,8 @@ def part_table(record: dict[str, Any]):
 
     table = record.get(TABLE_KEY)
     if table is None:
-        table = pa.Table.from_pylist([{kind: record[kind] for kind in FLAT_KINDS if kind in record}])
+        keys = (*FLAT_KINDS, *EXTREME_KEYS)
+        table = pa.Table.from_pylist([{key: record[key] for key in keys if key in record}])
     return table
 
 
@@ -188,3 +192,48 @@ def tables_frame(kind: str, tables: Sequence) -> pd.DataFrame:
         return pd.DataFrame([], columns=names)
     table = tables[0] if len(tables) == 1 else pa.concat_tables(tables, promote_options="permissive")
     return table.to_pandas()
+
+
+def extreme_frame(job_ids: Sequence[str], tables: Sequence, channels: Sequence[str]) -> pd.DataFrame | None:
+    """The extreme events of a batch of done jobs, one row per (job, channel, extreme), in Arrow.
+
+    Columns ``job_id``, ``channel``, ``extreme``, ``time`` [s], then one per name of ``channels`` (the
+    concurrent value [channel unit]; NaN for a channel a job did not record), as the frame of
+    :func:`dlcrunner.campaign.aggregate.extreme_event_rows` gives them. None when the jobs' parts do not
+    all name the same channels (the caller then takes the row-by-row path).
+    """
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    chunks, owners, names = [], [], None
+    for index, table in enumerate(tables):
+        if EXTREME_KEYS[0] not in table.column_names or EXTREME_KEYS[1] not in table.column_names:
+            continue
+        column = table.column(EXTREME_KEYS[0])
+        if column.null_count == len(column) or pa.types.is_null(_item_type(column.type)):
+            continue
+        own = table.column(EXTREME_KEYS[1])[0].as_py()
+        if names is None:
+            names = own
+        elif own != names:
+            return None
+        chunks.append(column.combine_chunks())
+        owners.append(index)
+    columns = ["job_id", "channel", "extreme", "time", *channels]
+    if not chunks:
+        return pd.DataFrame([], columns=columns)
+    if len({chunk.type for chunk in chunks}) > 1 or len(set(names)) != len(names):
+        return None
+    column = pa.concat_arrays(chunks)
+    items = pc.list_flatten(column)
+    jobs = pa.array(list(job_ids), pa.string()).take(pa.array(owners, pa.int64())).take(pc.list_parent_indices(column))
+    lengths = pc.list_value_length(items.field("values")).to_numpy(zero_copy_only=False)
+    if (lengths != len(names)).any():
+        return None
+    values = pc.list_flatten(items.field("values")).to_numpy(zero_copy_only=False).reshape(len(items), len(names))
+    position = {name: index for index, name in enumerate(names)}
+    out = {"job_id": jobs, "channel": items.field("channel"), "extreme": items.field("extreme")}
+    out["time"] = items.field("time")
+    for name in channels:
+        out[name] = values[:, position[name]] if name in position else np.full(len(items), np.nan)
+    return pa.table({name: out[name] for name in columns}).to_pandas()

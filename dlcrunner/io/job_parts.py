@@ -40,7 +40,10 @@ CHECKSUM_KEY = "part_sha256"
 
 TABLE_KEY = "part_table"
 """Key under which :func:`job_contents` with ``tables=True`` hands the part's reduction tables on as
-one Arrow row (the columns of :data:`dlcrunner.results.REDUCTION_COLUMNS`), never as Python objects [-]."""
+one Arrow row (:data:`TABLE_COLUMNS`), never as Python objects [-]."""
+
+TABLE_COLUMNS = frozenset((*REDUCTION_COLUMNS, "extreme_events", "extreme_event_channels"))
+"""The columns of a part kept as Arrow under :data:`TABLE_KEY`: the reduction tables and the extreme events [-]."""
 
 
 def part_path(outdir: Path, job_id: str) -> Path:
@@ -144,7 +147,7 @@ def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[s
     The aggregation's one pass over a campaign: only one part is in memory at a time. The part's bytes
     are checked against the record's checksum; its values are not checked again (the worker checked
     them before writing it, :func:`record_part` on resume, and the checksum tells they are those).
-    With ``tables``, the reduction tables (:data:`dlcrunner.results.REDUCTION_COLUMNS`) stay the part's
+    With ``tables``, the reduction tables and extreme events (:data:`TABLE_COLUMNS`) stay the part's
     one Arrow row under :data:`TABLE_KEY` (the aggregation flattens them in Arrow), the rest are values.
 
     Raises
@@ -165,6 +168,6 @@ def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[s
         if not tables:
             yield {**record, **table.to_pylist()[0]}
             continue
-        flat = [name for name in table.column_names if name in REDUCTION_COLUMNS]
-        rest = [name for name in table.column_names if name not in REDUCTION_COLUMNS]
+        flat = [name for name in table.column_names if name in TABLE_COLUMNS]
+        rest = [name for name in table.column_names if name not in TABLE_COLUMNS]
         yield {**record, **table.select(rest).to_pylist()[0], TABLE_KEY: table.select(flat)}

@@ -127,9 +127,7 @@ def lifetime_lrd_table(
     for where, group, n_failed, _ in groups:
         if group["occurrences"].isna().any():
             continue
-        per_job = [job for _, job in group.groupby("job_id", sort=False)]
-        distributions = [(job["level"].to_numpy(float), job["revolutions"].to_numpy(float)) for job in per_job]
-        weights = [float(job["occurrences"].iloc[0]) for job in per_job]
+        distributions, weights = per_job_distributions(group)
         levels, revolutions = summed_load_duration(distributions, n_levels, weights)
         part = pd.DataFrame({"level": levels, "revolutions": revolutions})
         fixed = {
@@ -139,9 +137,32 @@ def lifetime_lrd_table(
             **{column: where[column] for column in configuration},
         }
         parts.append(
-            part.assign(**fixed, lifetime_years=float(lifetime_years), n_jobs=len(per_job), n_failed_jobs=n_failed)
+            part.assign(**fixed, lifetime_years=float(lifetime_years), n_jobs=len(weights), n_failed_jobs=n_failed)
         )
     columns = ["channel", "unit", "speed_channel", *configuration, *LIFETIME_LRD_FIGURE_COLUMNS]
     if not parts:
         return pd.DataFrame(columns=columns)
     return pd.concat(parts, ignore_index=True)[columns]
+
+
+def per_job_distributions(group: pd.DataFrame) -> tuple[list[tuple[np.ndarray, np.ndarray]], list[float]]:
+    """Each job's (level, revolutions) of a lifetime group and its occurrences, jobs in first-row order.
+
+    The rows of each job in their order, as ``group.groupby("job_id", sort=False)`` gives them, from one
+    stable sort of the job codes (a frame per job cost 1 ms each: 10 s for 10 000 jobs).
+
+    Parameters
+    ----------
+    group : pandas.DataFrame
+        ``job_id``, ``level`` [channel unit], ``revolutions`` [-], ``occurrences`` [-] rows.
+    """
+    codes, uniques = pd.factorize(group["job_id"], sort=False)
+    if not len(uniques):
+        return [], []
+    order = np.argsort(codes, kind="stable")
+    bounds = np.cumsum(np.bincount(codes, minlength=len(uniques)))[:-1]
+    levels = np.split(group["level"].to_numpy(float)[order], bounds)
+    revolutions = np.split(group["revolutions"].to_numpy(float)[order], bounds)
+    firsts = np.concatenate(([0], bounds)).astype(int)
+    occurrences = group["occurrences"].to_numpy(float)[order][firsts]
+    return list(zip(levels, revolutions, strict=True)), [float(value) for value in occurrences]

@@ -14,6 +14,7 @@ from dlcrunner.campaign import aggregate
 from dlcrunner.campaign.tables import expand_tables
 from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, TABLE_KEY, job_contents, part_path, write_part
 from dlcrunner.io.templates import load_turbine
+from dlcrunner.post.extreme_events import extreme_event_table
 from dlcrunner.results import REDUCTION_COLUMNS
 from tests.campaign.test_aggregation_linear import TABLE, reductions  # noqa: F401 (the fixture)
 
@@ -48,3 +49,8 @@ def test_arrow_flattened_tables_equal_the_row_by_row_frames(tmp_path, reductions
         got = pd.concat(batches[kind], ignore_index=True) if len(batches[kind]) > 1 else batches[kind][0]
         assert len(got) > 0, kind
         pd.testing.assert_frame_equal(got, expected[kind], check_exact=True, check_dtype=True, obj=kind)
+    # the extreme events: the governing rows of all jobs' rows as dicts, against those of the batches in Arrow
+    rows = [row for record in full for row in aggregate.extreme_event_rows(record)]
+    events = extreme_event_table(batches["jobs"][0], aggregate.extreme_rows_frame(rows))
+    assert len(events) > 0
+    pd.testing.assert_frame_equal(batches["extreme_events"][0], events, check_exact=True, check_dtype=True)
