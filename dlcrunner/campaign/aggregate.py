@@ -320,9 +320,8 @@ def extreme_event_candidates(jobs: pd.DataFrame, rows: pd.DataFrame) -> pd.DataF
     if rows.empty:
         return rows
     governing = extreme_event_table(jobs, rows)
-    keep = set(zip(governing["job_id"], governing["channel"], governing["extreme"], strict=True))
-    mask = [key in keep for key in zip(rows["job_id"], rows["channel"], rows["extreme"], strict=True)]
-    return rows[mask]
+    keys = ["job_id", "channel", "extreme"]
+    return rows[pd.MultiIndex.from_frame(rows[keys]).isin(pd.MultiIndex.from_frame(governing[keys]))]
 
 
 CAMPBELL_COLUMNS = ("gearbox", "wind_speed", "rotor_speed", "mode", "frequency")
