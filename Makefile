@@ -32,8 +32,9 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py
 
-bench-scale: $(STAMP)  # the dlc process per job at 10 000 and 100 000 jobs (hours): DLC_BENCH_SCALE_JOBS=1000 for less
-	$(BIN)/python benchmarks/run.py scale
+bench-scale: $(STAMP)  # the dlc process per job at 10 000 and 100 000 jobs (hours): DLC_BENCH_SCALE_JOBS=1000 for less;
+	@# SYNTHETIC=100000: the aggregation alone of 100 000 synthetic parts (minutes) instead of the campaigns
+	DLC_BENCH_SCALE_SYNTHETIC=$(SYNTHETIC) $(BIN)/python benchmarks/run.py scale
 
 lint: $(STAMP)
 	$(BIN)/ruff check dlcrunner tests tools benchmarks

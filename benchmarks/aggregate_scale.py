@@ -38,7 +38,9 @@ def source_campaign(folder: Path) -> Path:
     out = folder / "source"
     command = [sys.executable, "-m", "dlcrunner.cli", "run", str(table), "-o", str(out), "-j", "2"]
     command += ["--set", "rotor.model=table"]
-    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise SystemExit(f"benchmarks/aggregate_scale.py: the source campaign failed: {done.stderr.strip()}")
     return out
 
 

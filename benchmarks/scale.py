@@ -11,6 +11,8 @@ reductions, a representative window for the first seed), half fatigue; two loky 
 
 Sizes: ``DLC_BENCH_SCALE_JOBS`` (comma-separated, default ``10000,100000``). A 100 000-job run takes
 hours on two cores: run it once, not in every ``make bench`` (it is not in the default sections).
+``DLC_BENCH_SCALE_SYNTHETIC=100000`` (``make bench-scale SYNTHETIC=100000``) measures the aggregation
+alone of that many synthetic parts instead (``benchmarks/aggregate_scale.py``: minutes, 3 GB of parts).
 """
 
 from __future__ import annotations
@@ -108,9 +110,22 @@ def measure(n_jobs: int, folder: Path) -> dict[str, float]:
     }
 
 
+def sizes_of(variable: str) -> list[int]:
+    """The comma-separated job counts of the environment variable ``variable`` (none when unset) [-]."""
+    return [int(text) for text in os.environ.get(variable, "").split(",") if text.strip()]
+
+
 def campaign_scale() -> None:
-    """Print one row per size of ``DLC_BENCH_SCALE_JOBS``."""
-    sizes = [int(text) for text in os.environ.get("DLC_BENCH_SCALE_JOBS", "").split(",") if text.strip()] or SIZES
+    """Print one row per size of ``DLC_BENCH_SCALE_JOBS``; with ``DLC_BENCH_SCALE_SYNTHETIC``, first the
+    aggregation alone of that many synthetic parts (:mod:`aggregate_scale`), and the campaigns only
+    when ``DLC_BENCH_SCALE_JOBS`` is set as well."""
+    synthetic = sizes_of("DLC_BENCH_SCALE_SYNTHETIC")
+    for n_jobs in synthetic:
+        print(f"\naggregation alone of synthetic parts (copies of a 16-job campaign's), {n_jobs} jobs:", flush=True)
+        subprocess.run([sys.executable, str(Path(__file__).with_name("aggregate_scale.py")), str(n_jobs)], check=True)
+    sizes = sizes_of("DLC_BENCH_SCALE_JOBS") or ([] if synthetic else SIZES)
+    if not sizes:
+        return
     print()
     print("campaign scale: table rotor, 10 s jobs (half with an event), loky 2 workers; the dlc process alone")
     print(
