@@ -255,7 +255,8 @@ def campaign_tables(
     for name, values in scalars.items():
         job_table[name] = values
 
-    frames = {"jobs": job_table, **{kind: tables_frame(kind, tables) for kind, tables in kept.items()}}
+    # each kind's Arrow tables freed once it is a frame (popped), so the two copies never coexist for all kinds
+    frames = {"jobs": job_table, **{kind: tables_frame(kind, kept.pop(kind)) for kind in list(kept)}}
     frames["extremes"] = characteristic_extremes(job_table, frames["stats"])
     frames["event_extremes"] = characteristic_extremes(job_table, frames["event_stats"])
     events = pd.concat(candidates, ignore_index=True) if candidates else extreme_rows_frame([])
