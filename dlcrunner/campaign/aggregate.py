@@ -14,6 +14,7 @@ from typing import Any
 import pandas as pd
 
 from dlcrunner import __version__
+from dlcrunner.campaign.part_columns import EXTREME_KEYS, batch_tables, extreme_frame, part_table, tables_frame
 from dlcrunner.campaign.runner import is_representative
 from dlcrunner.campaign.tables import Job, jobs_frame
 from dlcrunner.channels import CHANNEL_UNITS
@@ -209,10 +210,10 @@ def campaign_tables(
     job_table["seed_index"] = [job.seed_index for job in jobs]
     job_table["representative"] = [is_representative(job) for job in jobs]
     lookup = job_table[["job_id", "name", "dlc"]].assign(status="done")
-    kinds = {kind: _Columns(columns) for kind, columns in REDUCTION_COLUMNS.items()}
+    kept: dict[str, list] = {kind: [] for kind in REDUCTION_COLUMNS if kind not in STREAMED_KINDS}
+    done_ids, done_tables = [], []  # the batch's done jobs and their one-row part tables
     scalars: dict[str, list] = {name: [] for name in JOB_SCALARS}
-    extreme_rows: list[dict[str, Any]] = []
-    candidates: list[dict[str, Any]] = []
+    candidates: list[pd.DataFrame] = []  # the extreme events that govern within their batch
     series, loads = {}, {}
     written = set()
     start = 0
@@ -224,31 +225,42 @@ def campaign_tables(
         scalars["status"].append(record["status"])
         scalars["error"].append(record.get("error") or "")
         scalars["wall_time"].append(float(record.get("wall_time", float("nan"))))
-        add_reductions(kinds, record)
-        extreme_rows += extreme_event_rows(record)
+        if record["status"] == "done":
+            done_ids.append(record["job_id"])
+            done_tables.append(part_table(record))
         if record.get("kpi_series"):
             series[record["job_id"]] = record["kpi_series"]
         if record.get("load_series"):
             loads[record["job_id"]] = record["load_series"]
         if index + 1 - start == batch_jobs:
+            flat = batch_tables(done_ids, done_tables)
+            events = batch_extreme_events(done_ids, done_tables)
+            done_ids, done_tables = [], []
             for kind in STREAMED_KINDS:
-                if kinds[kind].n_rows:
-                    yield kind, kinds[kind].frame()
+                if kind in flat:
+                    yield kind, flat.pop(kind).to_pandas()
                     written.add(kind)
-                kinds[kind] = _Columns(REDUCTION_COLUMNS[kind])
-            candidates += extreme_event_candidates(lookup.iloc[start : index + 1], extreme_rows)
-            extreme_rows, start = [], index + 1
+            for kind, table in flat.items():
+                kept[kind].append(table)
+            candidates.append(extreme_event_candidates(lookup.iloc[start : index + 1], events))
+            start = index + 1
+    flat = batch_tables(done_ids, done_tables)
+    candidates.append(batch_extreme_events(done_ids, done_tables))
     for kind in STREAMED_KINDS:
-        if kinds[kind].n_rows or kind not in written:
-            yield kind, kinds[kind].frame()
-    candidates += extreme_rows
+        if kind in flat or kind not in written:
+            yield kind, tables_frame(kind, [flat.pop(kind)] if kind in flat else [])
+    for kind, table in flat.items():
+        kept[kind].append(table)
+    candidates = [frame for frame in candidates if len(frame)]
     for name, values in scalars.items():
         job_table[name] = values
 
-    frames = {"jobs": job_table, **{kind: kinds[kind].frame() for kind in kinds if kind not in STREAMED_KINDS}}
+    # each kind's Arrow tables freed once it is a frame (popped), so the two copies never coexist for all kinds
+    frames = {"jobs": job_table, **{kind: tables_frame(kind, kept.pop(kind)) for kind in list(kept)}}
     frames["extremes"] = characteristic_extremes(job_table, frames["stats"])
     frames["event_extremes"] = characteristic_extremes(job_table, frames["event_stats"])
-    frames["extreme_events"] = extreme_event_table(job_table, extreme_rows_frame(candidates))
+    events = pd.concat(candidates, ignore_index=True) if candidates else extreme_rows_frame([])
+    frames["extreme_events"] = extreme_event_table(job_table, events)
     lifetime = {
         "mean_speed": wind_class_mean_speed(turbine.fatigue.wind_class),
         "lifetime_years": turbine.fatigue.lifetime_years,
@@ -274,8 +286,25 @@ def campaign_tables(
     yield from frames.items()
 
 
-def extreme_event_candidates(jobs: pd.DataFrame, rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """The rows of :func:`extreme_event_rows` of a batch of jobs that govern within the batch.
+def batch_extreme_events(job_ids: Sequence[str], tables: Sequence) -> pd.DataFrame:
+    """The frame of :func:`extreme_event_rows` of a batch of done jobs from their part tables.
+
+    In Arrow (:func:`dlcrunner.campaign.part_columns.extreme_frame`) when the jobs name the same channels;
+    row by row otherwise.
+    """
+    channels = [name for name in CHANNEL_UNITS if name != "time"]
+    frame = extreme_frame(job_ids, tables, channels)
+    if frame is not None:
+        return frame
+    rows = []
+    for job_id, table in zip(job_ids, tables, strict=True):
+        keys = [key for key in EXTREME_KEYS if key in table.column_names]
+        rows += extreme_event_rows({**table.select(keys).to_pylist()[0], "job_id": job_id, "status": "done"})
+    return extreme_rows_frame(rows)
+
+
+def extreme_event_candidates(jobs: pd.DataFrame, rows: pd.DataFrame) -> pd.DataFrame:
+    """The rows of a batch's extreme events (:func:`batch_extreme_events`) that govern within the batch.
 
     The governing extreme of a (channel, extreme, DLC) over the campaign is the governing one over the
     batches' governing ones (:func:`dlcrunner.post.extreme_events.extreme_event_table`: the largest
@@ -286,14 +315,14 @@ def extreme_event_candidates(jobs: pd.DataFrame, rows: list[dict[str, Any]]) -> 
     ----------
     jobs : pandas.DataFrame
         The batch's jobs: ``job_id``, ``name``, ``dlc``, ``status`` (``"done"``) [-].
-    rows : list of dict
+    rows : pandas.DataFrame
         Their extreme events [-, -, -, s, channel units].
     """
-    if not rows:
-        return []
-    governing = extreme_event_table(jobs, extreme_rows_frame(rows))
-    keep = set(zip(governing["job_id"], governing["channel"], governing["extreme"], strict=True))
-    return [row for row in rows if (row["job_id"], row["channel"], row["extreme"]) in keep]
+    if rows.empty:
+        return rows
+    governing = extreme_event_table(jobs, rows)
+    keys = ["job_id", "channel", "extreme"]
+    return rows[pd.MultiIndex.from_frame(rows[keys]).isin(pd.MultiIndex.from_frame(governing[keys]))]
 
 
 CAMPBELL_COLUMNS = ("gearbox", "wind_speed", "rotor_speed", "mode", "frequency")
