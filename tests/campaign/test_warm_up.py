@@ -4,7 +4,7 @@ with a warm cache, or in-process, there is no warm-up."""
 
 import pytest
 
-import dlcrunner._kernel_cache
+import dlcrunner.simulation.compiled
 from dlcrunner.campaign import executors, runner
 
 PAYLOADS = [{"job_id": f"j{k}", "case": {"duration": 600.0, "wind_speed": 8.0}} for k in range(4)]
@@ -26,7 +26,7 @@ def recorded(monkeypatch):
     ids=["cold-loky", "warm-loky", "unknown-loky", "cold-in-process"],
 )
 def test_warm_up_only_before_workers_on_a_cold_cache(monkeypatch, recorded, compiled, n_workers, expected):
-    monkeypatch.setattr(dlcrunner._kernel_cache, "kernel_compiled", lambda: compiled)
+    monkeypatch.setattr(dlcrunner.simulation.compiled, "kernel_compiled", lambda: compiled)
     runner._records(PAYLOADS, "loky", n_workers, None, None)
     assert recorded["warm_up"] == expected
     assert recorded["executor"] == ["loky" if n_workers > 1 else "in-process"]

@@ -57,7 +57,8 @@ def test_speed_is_regulated_in_turbulent_region3(runner, turbine):
     reference = model.pitch_reference_speed * 30.0 / np.pi
     error = c["generator_speed"][steady] / reference - 1.0
     assert abs(error.mean()) < 0.005
-    # seen: std 2.2 % (5 MW), 3.9 % (WindPACT, lighter rotor); max 5 % and 10 %
+    # seen: std 2.3 % (5 MW), 4.7 % (WindPACT, lighter rotor); max 7.6 % and 15.6 % (std 3.9 %, max 10 %
+    # on the WindPACT before the Mann box carried its spectrum up to 1.7 Hz: faster gusts than the pitch follows)
     assert error.std() < 0.05
-    assert np.abs(error).max() < 0.15
+    assert np.abs(error).max() < 0.18
     assert c["pitch"][steady].min() > model.control.min_pitch + 1.0  # regulating, not saturated

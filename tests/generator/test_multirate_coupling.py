@@ -61,9 +61,11 @@ def errors(result, reference):
 
 def test_default_steps_are_close_to_the_fine_step_reference(reference):
     nadir, lss, torque = errors(run(0.01, 10), reference)
-    assert abs(nadir) < 0.5e-3  # [Hz]: 0.27 mHz, against a 27 mHz support effect
-    assert abs(lss) < 5e-4  # 0.024 %
-    assert torque < 5e-4  # 0.020 %
+    assert abs(nadir) < 0.5e-3  # [Hz]: 0.25 mHz, against a 27 mHz support effect
+    # 0.053 % (0.024 % before the Mann box carried its spectrum up to 1.7 Hz: the peak is a gust's now);
+    # halving the mechanical step gives 0.024 %, so it is the step's first-order error, not a bias
+    assert abs(lss) < 1e-3
+    assert torque < 5e-4  # 0.017 %
 
 
 def test_coupling_error_is_first_order_in_the_mechanical_step(reference):

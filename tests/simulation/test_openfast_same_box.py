@@ -39,9 +39,9 @@ LIMITS = {
     "lss_torque": ("RotTorq", 0.03, 0.10),
     "blade1_root_flap_moment": ("RootMyc1", 0.03, 0.10),
     "tower_base_fa_moment": ("TwrBsMyt", 0.03, 0.10),
-    "tower_base_ss_moment": ("TwrBsMxt", 0.07, 0.24),  # today: mean +5.9 %, DEL −21.5 % (+10.4, −23.4 % without skew)
+    "tower_base_ss_moment": ("TwrBsMxt", 0.06, 0.10),  # today: mean +4.5 % (no structural twist), DEL −9.2 %
     "tower_top_side_moment": ("YawBrMxp", 0.03, 0.10),
-    "tower_top_fa_displacement": ("TTDspFA", 0.075, 0.10),  # today: mean +6.5 % (ElastoDyn's stiffer tower shape)
+    "tower_top_fa_displacement": ("TTDspFA", 0.075, 0.10),  # today: mean +6.3 % (ElastoDyn's stiffer tower shape)
 }
 
 
