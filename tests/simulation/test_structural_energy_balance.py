@@ -35,9 +35,10 @@ CASE = {"wind_speed": 11.0, "ti": 0.12, "seed": 3, "duration": 100.0, "event_siz
 ROUNDING = 1e-10  # of the aero work: float64 sums of 10^4 steps of terms ~1e-4 of it, with margin
 
 
-def recorded(gearbox="2dof", time_step=0.01):
+def recorded(gearbox="2dof", time_step=0.01, overrides=()):
     turbine = load_turbine(
-        "nrel_5mw", [("plant.n_turbines", 0), ("solver.time_step", time_step), ("solver.output_step", time_step)]
+        "nrel_5mw",
+        [("plant.n_turbines", 0), ("solver.time_step", time_step), ("solver.output_step", time_step), *overrides],
     )
     inputs = kernel_inputs(turbine, SimulationCase.from_dict({**CASE, "gearbox": gearbox}))
     output, record = recorded_run(inputs)
@@ -115,10 +116,14 @@ def test_the_airs_work_on_the_structure_closes_the_physical_balance(run_2dof):
         for name, share in (("aero_tower_rotation", 0.4), ("tower_from_roll", 0.3), ("centrifugal", 0.3)):
             assert abs(getattr(book, name)) < share * damping, name
     # what is left besides the one-way couplings is the loads exchanged once per step and held: it
-    # vanishes with the step (seen: 17.5, 11.3, 7.1 kJ at 10, 5, 2.5 ms, order 0.65; with the pitch
-    # gains of the equilibrium sensitivity, which limit-cycled near rated, the ratio was 2.0)
-    hold = [physical_residual(book) - one_way(book) for book in (coarse, fine)]
+    # vanishes with the step. Without the skewed wake 9.8, 6.1, 3.3 kJ at 10, 5, 2.5 ms; the skew's
+    # induction, held over the step as well, adds −6.6, −3.3, −1.7 kJ, also first order, so the sum
+    # (3.2, 2.8, 1.7 kJ) cancels and its ratio says little: each part is checked on its own
+    unskewed = [ledger(*recorded("2dof", step, [("aero.skewed_wake", "none")])[1:]) for step in (0.01, 0.005)]
+    hold = [physical_residual(book) - one_way(book) for book in unskewed]
     assert hold[0] / hold[1] > 1.4
+    skew = [physical_residual(a) - one_way(a) - h for a, h in zip((coarse, fine), hold, strict=True)]
+    assert skew[0] / skew[1] > 1.4
     # the weight's work is conservative: on the edge modes (at the end of each Newmark step) and,
     # through the deflected blades' moment, on the rotor, it is the potential's drop
     for book in (coarse, fine):
