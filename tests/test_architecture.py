@@ -1,8 +1,8 @@
 """The package's import graph has no circles, counting the imports deferred into functions.
 
 A circle hidden behind a function-level import still couples two modules both ways (and breaks as
-soon as one of the imports moves to the top of its file). Imports under ``if TYPE_CHECKING:`` are
-annotations only and are not counted.
+soon as one of the imports moves to the top of its file). Imports under ``if TYPE_CHECKING:`` count
+too: an annotation that needs the other module both ways is the same coupling.
 """
 
 from __future__ import annotations
@@ -25,16 +25,6 @@ def _is_module(name: str) -> bool:
     return (PACKAGE / relative).with_suffix(".py").is_file()
 
 
-def _type_checking_blocks(tree: ast.AST) -> set[int]:
-    """Line numbers of the statements inside ``if TYPE_CHECKING:`` blocks."""
-    lines = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
-            for statement in node.body:
-                lines.update(range(statement.lineno, (statement.end_lineno or statement.lineno) + 1))
-    return lines
-
-
 def import_graph() -> dict[str, set[str]]:
     """Module -> the package's modules (not packages) it imports anywhere in its file."""
     graph = {}
@@ -42,11 +32,8 @@ def import_graph() -> dict[str, set[str]]:
         name = _module_name(path)
         package = name.split(".") if path.name == "__init__.py" else name.split(".")[:-1]
         tree = ast.parse(path.read_text(encoding="utf-8"))
-        skipped = _type_checking_blocks(tree)
         targets = set()
         for node in ast.walk(tree):
-            if getattr(node, "lineno", None) in skipped:
-                continue
             if isinstance(node, ast.ImportFrom):
                 base = package[: len(package) - node.level + 1] if node.level else []
                 module = ".".join(base + ([node.module] if node.module else []))

@@ -11,15 +11,11 @@ from __future__ import annotations
 
 import functools
 from collections import defaultdict
-from typing import TYPE_CHECKING
 
 from dlcrunner.report import figures
+from dlcrunner.report.context import ReportContext, TradeOff
 from dlcrunner.report.document import Block, Figure
 from dlcrunner.report.formatting import MILLI, clean_value, format_number
-
-if TYPE_CHECKING:
-    from dlcrunner.report.context import ReportContext
-    from dlcrunner.report.sections.trade_off import TradeOff
 
 LEVER_FIGURES = (
     ("benefit", "delta_nadir", MILLI, "Δ nadir [mHz]"),

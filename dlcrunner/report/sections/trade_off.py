@@ -11,13 +11,12 @@ over wind speeds: below and above rated a support law can cost and give opposite
 from __future__ import annotations
 
 from collections import defaultdict
-from dataclasses import dataclass
 
 import numpy as np
 
 from dlcrunner.control.controllers import ACTION_DELOAD, CONTROLLERS
 from dlcrunner.report import figures
-from dlcrunner.report.context import ReportContext, Variant
+from dlcrunner.report.context import ReportContext, TradeOff, Variant
 from dlcrunner.report.document import NOWRAP, NUMBER, Block, Cell, Figure, Note, Section, Table
 from dlcrunner.report.formatting import (
     MILLI,
@@ -44,41 +43,6 @@ COST_CHANNEL = "lss_torque"
 
 TRADE_OFF_ROWS_IN_SUMMARY = 40
 """Rows of the trade-off table the Markdown summary lists at the most [-]."""
-
-
-@dataclass(frozen=True)
-class TradeOff:
-    """Benefit and cost of one support setting on one gearbox model at one wind speed.
-
-    Parameters
-    ----------
-    figure_group : tuple
-        ``(dlc, event_size)`` [-, pu].
-    wind_speed : float
-        Mean wind speed [m/s].
-    variant : Variant
-        Controller, gearbox, template keys [-].
-    n_pairs : int
-        Support jobs paired with their same-seed baseline [-].
-    benefit : dict
-        Mean over the pairs of each figure of ``paired_kpi.parquet`` [its unit].
-    cost : dict
-        Relative changes of the LSS torque against the baseline [-]: ``event_max``, ``run_max``,
-        ``event_del`` (the paired means over the seeds of ``comparison.parquet``), ``lifetime_del``
-        (None when the campaign has no such figure); ``pulse``, the mean over the pairs of the LSS
-        torque's peak increment of ``paired_loads.parquet`` [channel unit].
-    cost_rows : dict
-        The ``comparison.parquet`` rows behind ``event_max``, ``run_max`` and ``event_del`` (None where
-        missing), for their intervals [-].
-    """
-
-    figure_group: tuple
-    wind_speed: float
-    variant: Variant
-    n_pairs: int
-    benefit: dict
-    cost: dict
-    cost_rows: dict
 
 
 def _cost_exponent(context: ReportContext) -> float | None:

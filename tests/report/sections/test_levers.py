@@ -1,8 +1,7 @@
 """The design levers of a campaign: template keys the support settings vary alone."""
 
-from dlcrunner.report.context import Variant
+from dlcrunner.report.context import TradeOff, Variant
 from dlcrunner.report.sections.levers import lever_keys
-from dlcrunner.report.sections.trade_off import TradeOff
 
 FILTER, INERTIA = "control.inertial.T_filter", "control.inertial.H_wt"
 
