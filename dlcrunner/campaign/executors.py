@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import os
+import queue
 import threading
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Any
@@ -237,9 +238,26 @@ def loky_records(
             fill()
             yield from records
     except BaseException:
-        executor.shutdown(wait=False, kill_workers=True)
+        _kill(executor)
         raise
     executor.shutdown(wait=True)
+
+
+def _kill(executor) -> None:
+    """Shut a loky pool down at once, its workers killed.
+
+    loky's shutdown with ``kill_workers`` drops the pending work items and then moves the queued
+    work ids on to the workers, which finds them gone: a ``KeyError`` traceback from its manager
+    thread on the terminal at every early stop (Ctrl-C, a full disk). Emptying the queue of work
+    ids first (a private attribute, hence the guard) leaves it nothing to move.
+    """
+    work_ids = getattr(executor, "_work_ids", None)
+    while work_ids is not None:
+        try:
+            work_ids.get(block=False)
+        except queue.Empty:
+            break
+    executor.shutdown(wait=False, kill_workers=True)
 
 
 def killed_reason(error: BaseException, deaths: int) -> str:
