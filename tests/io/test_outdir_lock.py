@@ -1,11 +1,13 @@
 """One ``dlc run`` per campaign folder: a second is refused naming the holder, or waits; a kill frees the folder."""
 
+import contextlib
 import os
 import signal
 import socket
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
 
 import pytest
 from click.testing import CliRunner
@@ -28,30 +30,31 @@ with outdir_lock(sys.argv[1]):
 """
 
 
-def hold(outdir, seconds: float) -> subprocess.Popen:
-    """Another process holding ``outdir``'s lock for ``seconds``, once it says so."""
+@contextlib.contextmanager
+def holding(outdir, seconds: float) -> Iterator[subprocess.Popen]:
+    """Another process holding ``outdir``'s lock for ``seconds`` once it says so; killed (if still alive) on exit."""
     command = [sys.executable, "-c", HOLD, str(outdir), str(seconds)]
     process = subprocess.Popen(command, stdout=subprocess.PIPE, text=True)
-    assert process.stdout.readline().strip() == "held"
-    return process
+    try:
+        assert process.stdout.readline().strip() == "held"
+        yield process
+    finally:
+        process.kill()  # nothing when it has ended
+        process.wait()
+        process.stdout.close()
 
 
 def test_a_second_holder_is_refused_with_the_host_and_pid_of_the_first(tmp_path):
-    holder = hold(tmp_path / "out", 60)
-    try:
-        with pytest.raises(InputError) as raised, outdir_lock(tmp_path / "out"):
-            pass
-    finally:
-        holder.kill()
-        holder.wait()
+    with holding(tmp_path / "out", 60) as holder, pytest.raises(InputError) as raised, outdir_lock(tmp_path / "out"):
+        pass
     assert f"host {socket.gethostname()} pid {holder.pid} since " in str(raised.value)
     assert "--wait" in str(raised.value)
 
 
 def test_a_killed_holder_leaves_no_lock_behind(tmp_path):
-    holder = hold(tmp_path / "out", 60)
-    os.kill(holder.pid, signal.SIGKILL)
-    holder.wait()
+    with holding(tmp_path / "out", 60) as holder:
+        os.kill(holder.pid, signal.SIGKILL)
+        holder.wait()
     assert (tmp_path / "out" / LOCK_FILE).is_file()  # the file stays; the kernel dropped its lock
     with outdir_lock(tmp_path / "out") as path:
         assert f"pid {os.getpid()} " in path.read_text()
@@ -59,12 +62,8 @@ def test_a_killed_holder_leaves_no_lock_behind(tmp_path):
 
 def test_a_dlc_run_on_a_folder_in_use_exits_2_naming_the_holder_and_runs_nothing(tmp_path):
     (tmp_path / "t.csv").write_text(TABLE)
-    holder = hold(tmp_path / "out", 60)
-    try:
+    with holding(tmp_path / "out", 60) as holder:
         result = CliRunner().invoke(main, ["run", str(tmp_path / "t.csv"), "-o", str(tmp_path / "out"), "-j", "1"])
-    finally:
-        holder.kill()
-        holder.wait()
     assert result.exit_code == 2, result.output
     holder_line = (tmp_path / "out" / LOCK_FILE).read_text().strip()
     assert result.output.strip().splitlines() == [
@@ -77,12 +76,12 @@ def test_a_dlc_run_on_a_folder_in_use_exits_2_naming_the_holder_and_runs_nothing
 
 def test_dlc_run_wait_starts_when_the_holder_ends(tmp_path):
     (tmp_path / "t.csv").write_text(TABLE)
-    holder = hold(tmp_path / "out", 2.0)
-    start = time.monotonic()
-    result = CliRunner().invoke(
-        main, ["run", str(tmp_path / "t.csv"), "-o", str(tmp_path / "out"), "-j", "1", "--wait"]
-    )
-    holder.wait()
+    with holding(tmp_path / "out", 2.0) as holder:
+        start = time.monotonic()
+        result = CliRunner().invoke(
+            main, ["run", str(tmp_path / "t.csv"), "-o", str(tmp_path / "out"), "-j", "1", "--wait"]
+        )
+        holder.wait()
     assert result.exit_code == 0, result.output
     assert f"waiting for the other `dlc run` on {tmp_path / 'out'} (host {socket.gethostname()} pid {holder.pid}" in (
         result.output
@@ -107,13 +106,9 @@ def test_a_link_planted_at_the_lock_name_is_refused_and_its_target_left_alone(tm
 def test_a_dlc_tune_on_a_folder_in_use_exits_2_and_touches_no_study(tmp_path):
     """On main a second ``dlc tune`` on one folder ran beside the first and ended in Optuna's
     ``UpdateFinishedTrialError`` traceback (both told the same trials)."""
-    holder = hold(tmp_path / "tune", 60)
-    try:
-        arguments = ["tune", "--controller", "inertial", "--wind-speed", "8", "--trials", "1", "-o"]
+    arguments = ["tune", "--controller", "inertial", "--wind-speed", "8", "--trials", "1", "-o"]
+    with holding(tmp_path / "tune", 60):
         result = CliRunner().invoke(main, [*arguments, str(tmp_path / "tune")])
-    finally:
-        holder.kill()
-        holder.wait()
     assert result.exit_code == 2, result.output
     holder_line = (tmp_path / "tune" / LOCK_FILE).read_text().strip()
     assert result.output.strip().splitlines() == [
@@ -131,18 +126,15 @@ def test_a_lock_won_on_a_file_its_holder_removed_meanwhile_is_taken_again_not_he
     out = tmp_path / "out"
     real_try_lock, third = module._try_lock, []
 
-    def ending_holder_then_third_run(descriptor):
-        if not third:
-            (out / LOCK_FILE).unlink()  # the ending holder removes the file our descriptor names
-            third.append(hold(out, 60))  # a new file at the path, locked by another run
-        return real_try_lock(descriptor)  # our lock on the removed file: it succeeds
+    with contextlib.ExitStack() as processes:
 
-    monkeypatch.setattr(module, "_try_lock", ending_holder_then_third_run)
-    try:
+        def ending_holder_then_third_run(descriptor):
+            if not third:
+                (out / LOCK_FILE).unlink()  # the ending holder removes the file our descriptor names
+                third.append(processes.enter_context(holding(out, 60)))  # a new file at the path, locked by another run
+            return real_try_lock(descriptor)  # our lock on the removed file: it succeeds
+
+        monkeypatch.setattr(module, "_try_lock", ending_holder_then_third_run)
         with pytest.raises(InputError) as raised, outdir_lock(out):
             pass
-    finally:
-        for process in third:
-            process.kill()
-            process.wait()
     assert f"pid {third[0].pid} since " in str(raised.value)
