@@ -48,6 +48,7 @@ nav:
       - The report: report.md
       - Control and aero switches: control-and-aero-switches.md
       - Skewed wake: skewed-wake.md
+      - Tower mode shapes: tower-mode-shapes.md
       - Minimum-pitch schedule: min-pitch-schedule.md
       - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md

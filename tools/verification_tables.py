@@ -122,13 +122,16 @@ Beside it is a fresh dlcrunner run of each case: the mean over 60–120 s of a 1
 without shear (`wind.shear_exponent = 0`, no plant, output every 0.02 s). The 13 m/s case without tower
 influence also sets `aero.tower_shadow = false` (dlcrunner's tower shadow is the potential flow).
 `tests/simulation/test_openfast_reference_loads.py` holds the tolerances. Δ = (dlcrunner − OpenFAST) /
-|OpenFAST|; rows marked with a unit give dlcrunner's value with OpenFAST's in brackets.
+|OpenFAST|; rows marked with a unit give dlcrunner's value with OpenFAST's in brackets. Each table is
+run with one setting of `tower.mode_shapes` ([Tower mode shapes](tower-mode-shapes.md)): the tower
+beam's own modes, or ElastoDyn's polynomial shapes, which make the tower 5.4 % stiffer at the top as it
+is in OpenFAST.
 
 """
 
 
-def openfast_rows() -> list[tuple[str, list[str]]]:
-    """(row label, one cell per case) of the OpenFAST comparison."""
+def openfast_rows(shapes: str = "beam") -> list[tuple[str, list[str]]]:
+    """(row label, one cell per case) of the OpenFAST comparison with ``tower.mode_shapes = shapes``."""
     import csv
 
     from dlcrunner.config import SimulationCase
@@ -139,7 +142,7 @@ def openfast_rows() -> list[tuple[str, list[str]]]:
         reference = {(row["case"], row["channel"]): float(row["mean"]) for row in csv.DictReader(handle)}
     means = {}
     for case, (wind_speed, extra) in OPENFAST_CASES.items():
-        model = load_turbine("nrel_5mw", [*COMMON_OVERRIDES, *extra])
+        model = load_turbine("nrel_5mw", [*COMMON_OVERRIDES, *extra, ("tower.mode_shapes", shapes)])
         run = simulate(model, SimulationCase.from_dict({"wind_speed": wind_speed, "ti": 0.0, "duration": 120.0,
                                                         "event_size": 0.0}))  # fmt: skip
         keep = run.channels["time"] >= 60.0
@@ -156,8 +159,19 @@ def openfast_rows() -> list[tuple[str, list[str]]]:
     return rows
 
 
+OPENFAST_TOWER_SHAPES = {
+    "beam": "## `tower.mode_shapes = \"beam\"` (the default: the tower beam's own modes)",
+    "polynomial": "## `tower.mode_shapes = \"polynomial\"` (ElastoDyn's assumed tower shapes, as OpenFAST)",
+}
+"""The tower's shape functions each table is run with (docs/tower-mode-shapes.md), and the table's heading."""
+
+
 def openfast_markdown() -> str:
-    """The page ``docs/openfast-steady-generated.md``."""
-    lines = ["| channel | 8 m/s Δ | 11.4 m/s Δ | 13 m/s Δ | 13 m/s no tower Δ |", "|---|---|---|---|---|"]
-    lines += [f"| {label} | {' | '.join(cells)} |" for label, cells in openfast_rows()]
-    return OPENFAST_HEADER + "\n".join(lines) + "\n"
+    """The page ``docs/openfast-steady-generated.md``: one table per ``tower.mode_shapes``."""
+    blocks = []
+    for shapes, heading in OPENFAST_TOWER_SHAPES.items():
+        lines = [heading, "", "| channel | 8 m/s Δ | 11.4 m/s Δ | 13 m/s Δ | 13 m/s no tower Δ |",
+                 "|---|---|---|---|---|"]  # fmt: skip
+        lines += [f"| {label} | {' | '.join(cells)} |" for label, cells in openfast_rows(shapes)]
+        blocks.append("\n".join(lines) + "\n")
+    return OPENFAST_HEADER + "\n".join(blocks)

@@ -273,7 +273,7 @@ def _decoupled_modes(model, gearbox):
     from dlcrunner.drivetrain import build_drivetrain
     from dlcrunner.drivetrain import modes as drivetrain_modes
     from dlcrunner.drivetrain.room import drivetrain_parameters
-    from dlcrunner.structure.tower_modes import tower_mode
+    from dlcrunner.structure.tower_shapes import tower_shapes
 
     linear = build_drivetrain(gearbox, drivetrain_parameters(model))
     rows = [
@@ -287,7 +287,7 @@ def _decoupled_modes(model, gearbox):
     ]
     zeta = model.tower.damping_ratio
     for direction, label in (("fore_aft", "fore-aft"), ("side_side", "side-to-side")):
-        f = tower_mode(model.tower, model.tower.top_mass, direction).frequency
+        f = float(tower_shapes(model.tower, model.tower.top_mass, direction).frequency[0])
         rows.append(
             {
                 "mode": f"tower 1st {label} (structural damping only)",

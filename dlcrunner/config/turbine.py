@@ -27,6 +27,12 @@ from dlcrunner.config.support import (
 from dlcrunner.generator.names import DEFAULT_GENERATOR, GENERATOR_NAMES
 from dlcrunner.grid.events import EVENT_KINDS, FREQUENCY_RAMP, FREQUENCY_TRACE, IMPOSED_KINDS, STEP
 from dlcrunner.grid.presets import CUSTOM, GRID_PRESETS, PRIME_MOVERS
+from dlcrunner.structure.tower_shape_names import (
+    DEFAULT_TOWER_MODE_SHAPES,
+    SHAPE_KEYS,
+    SHAPE_SUM_TOLERANCE,
+    TOWER_MODE_SHAPES,
+)
 from dlcrunner.wind.inflow import WIND_MODEL_SUMMARIES
 from dlcrunner.wind.kaimal_box import KAIMAL_SCALINGS
 
@@ -142,6 +148,14 @@ class AirfoilTable:
             yield "alpha", "must increase strictly"
 
 
+def _shape(name: str, elastodyn: str) -> Any:
+    """A ``[tower]`` polynomial shape key: the coefficients of (z/H)² … (z/H)⁶, ElastoDyn's ``<name>(2..6)``."""
+    return parameter(
+        "-", f"{name} shape for mode_shapes = polynomial: coefficients of (z/H)^2 ... (z/H)^6, sum 1 "
+        f"(ElastoDyn {elastodyn}(2..6); omit: none)", default=None, minimum=-1e4, maximum=1e4, length=5,
+    )  # fmt: skip
+
+
 @dataclass(frozen=True)
 class Tower:
     """Tower geometry, mass and stiffness stations."""
@@ -175,6 +189,29 @@ class Tower:
     nacelle_cm_height: float = parameter(
         "m", "nacelle centre of mass above the tower top (ElastoDyn NacCMzn)", default=0.0, minimum=-10, maximum=20
     )
+    mode_shapes: str = parameter(
+        "-", "the tower's shape functions: the beam's own modes or ElastoDyn's polynomials (docs/tower-mode-shapes.md)",
+        default=DEFAULT_TOWER_MODE_SHAPES, choices=tuple(TOWER_MODE_SHAPES),
+    )  # fmt: skip
+    fore_aft_shape_1: tuple[float, ...] | None = _shape("1st fore-aft", "TwFAM1Sh")
+    fore_aft_shape_2: tuple[float, ...] | None = _shape("2nd fore-aft", "TwFAM2Sh")
+    side_side_shape_1: tuple[float, ...] | None = _shape("1st side-to-side", "TwSSM1Sh")
+    side_side_shape_2: tuple[float, ...] | None = _shape("2nd side-to-side", "TwSSM2Sh")
+
+    def validate(self):
+        keys = [key for pair in SHAPE_KEYS.values() for key in pair]
+        for key in keys:
+            value = getattr(self, key)
+            if value is not None and abs(sum(value) - 1.0) > SHAPE_SUM_TOLERANCE:
+                yield (
+                    key,
+                    f"{list(value)!r} sums to {sum(value):.6g}: a shape's coefficients must sum to 1 within "
+                    f"{SHAPE_SUM_TOLERANCE:g} (its top displacement, as ElastoDyn requires)",
+                )
+        if self.mode_shapes == "polynomial":
+            for key in keys:
+                if getattr(self, key) is None:
+                    yield key, "missing: tower.mode_shapes = 'polynomial' needs the coefficients of all four shapes"
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,8 @@
 """Linear full-system modes of the turbine: tower, blades, rotor and drivetrain, parked or rotating.
 
 Degrees of freedom, in the order of :attr:`SystemMatrices.dof_names`: the tower's 1st and 2nd
-fore-aft and side-to-side modes (:mod:`.tower_modes`, unit top displacement), the rotor angle and
+fore-aft and side-to-side coordinates (:mod:`.tower_shapes`, unit top displacement: the beam's
+modes or, with ``tower.mode_shapes = "polynomial"``, ElastoDyn's shapes), the rotor angle and
 the other drivetrain inertias of the ``--gearbox`` model (:mod:`dlcrunner.drivetrain`, each angle
 on its own shaft, relative to the nacelle; the generator's dropped when it is locked), then per
 blade flap 1, flap 2 and edge 1 (:mod:`.blade_modes`, unit tip deflection).
@@ -56,9 +57,10 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 
 from dlcrunner.structure.blade_modes import MODE_NAMES, BladeModes, blade_modes_of, mode_shape_at
-from dlcrunner.structure.tower_modes import tower_mode_pair
+from dlcrunner.structure.tower_shapes import tower_shapes
 
 __all__ = [
     "RotorNacelle",
@@ -181,8 +183,8 @@ class _Kinematics:
     """Positions of the mass particles and their azimuth derivatives as functions of the DOFs."""
 
     def __init__(self, towers, blades: BladeModes, rna: RotorNacelle, n_fixed: int, rotor_index):
-        self.fa_slopes = np.array([towers[0].top_slope, towers[1].top_slope])
-        self.ss_slopes = np.array([towers[2].top_slope, towers[3].top_slope])
+        self.fa_slopes, self.ss_slopes = towers[0].top_slope, towers[1].top_slope
+        self.fa_shapes, self.ss_shapes = towers[0].top_shape, towers[1].top_shape
         self.rna = rna
         self.n_fixed, self.rotor_index = n_fixed, rotor_index
         points, masses = blades.quadrature()
@@ -204,7 +206,7 @@ class _Kinematics:
 
         ``q`` is (batch, n_dof), real or complex; the result (batch, n_particles, 3).
         """
-        translation = np.stack([q[:, 0] + q[:, 1], q[:, 2] + q[:, 3], 0.0 * q[:, 0]], axis=1)
+        translation = np.stack([q[:, 0:2] @ self.fa_shapes, q[:, 2:4] @ self.ss_shapes, 0.0 * q[:, 0]], axis=1)
         top = _rotation_x(-(q[:, 2:4] @ self.ss_slopes)) @ _rotation_y(q[:, 0:2] @ self.fa_slopes)
         theta = q[:, self.rotor_index] if self.rotor_index is not None else 0.0 * q[:, 0]
         rows = []
@@ -236,17 +238,19 @@ class _Kinematics:
 
 
 def _tower_blocks(towers, top_mass, damping_ratio):
-    """Tower-only modal mass (the top mass taken out, unit top displacement), stiffness and damping, 4 × 4.
+    """Tower-only generalised mass (the top mass taken out), stiffness and damping, 4 × 4.
 
-    The modes were computed with ``top_mass`` on the top and are orthogonal with it, so without it
-    ``φ_iᵀ M φ_j = δ_ij m_i − top_mass`` (φ(H) = 1); the particles of the rotor-nacelle assembly
-    put the mass back where it is.
+    ``towers`` holds the fore-aft and the side-to-side :class:`.tower_shapes.TowerShapes`, whose
+    mass has ``top_mass`` on the top: without it ``M_ij − top_mass φ_i(H) φ_j(H)``; the particles of
+    the rotor-nacelle assembly put the mass back where it is. Each coordinate is damped with
+    ``2 ζ √(K_jj M_jj)``, as in the time loop.
     """
-    mass = np.zeros((4, 4))
-    for block in (slice(0, 2), slice(2, 4)):
-        mass[block, block] = np.diag([m.modal_mass for m in towers[block]]) - top_mass
-    stiffness = np.diag([m.modal_stiffness for m in towers])
-    damping = np.diag([2.0 * damping_ratio * math.sqrt(m.modal_stiffness * m.modal_mass) for m in towers])
+    mass, stiffness = np.zeros((4, 4)), np.zeros((4, 4))
+    for block, shapes in zip((slice(0, 2), slice(2, 4)), towers, strict=True):
+        mass[block, block] = shapes.mass - top_mass * np.outer(shapes.top_shape, shapes.top_shape)
+        stiffness[block, block] = shapes.stiffness
+    full_mass = scipy.linalg.block_diag(*[t.mass for t in towers])
+    damping = np.diag(2.0 * damping_ratio * np.sqrt(np.diag(stiffness) * np.diag(full_mass)))
     return mass, stiffness, damping
 
 
@@ -346,7 +350,7 @@ def system_model(turbine, *, gearbox="2dof", locked_generator=False, azimuth=0.0
     blades = blade_modes_of(turbine) if blades is None else blades
     rna = rotor_nacelle(turbine, blades) if rna is None else rna
     tower = turbine.tower
-    towers = [mode for d in ("fore_aft", "side_side") for mode in tower_mode_pair(tower, tower.top_mass, d)]
+    towers = [tower_shapes(tower, tower.top_mass, d) for d in ("fore_aft", "side_side")]
     drive_names, bodies, springs = _drivetrain_layout(turbine, gearbox, locked_generator)
     fixed = list(TOWER_DOFS) + drive_names
     n_fixed = len(fixed)

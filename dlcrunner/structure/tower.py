@@ -5,18 +5,22 @@ Contract (as every kernel room): a parameter record :class:`TowerModel`, its bui
 (steady deflection under the mean loads) and the numba functions :func:`tower_top_motion`,
 :func:`step_tower`, :func:`tower_status` and :func:`write_tower_channels`.
 
-Each direction has the first two modes of :mod:`.tower_modes` (``q_j``, unit top displacement,
-top slope ``φ_j'``), computed with the rotor-nacelle assembly (RNA, :mod:`.rna`) as a point mass
-on top. The RNA is a rigid body on the tower top, so its centre of mass above the top (``S_z``)
-and its rotary inertia (``I``) couple the two modes of a direction::
+Each direction has two generalised coordinates ``q_j`` (unit top displacement, top slope ``φ_j'``)
+of :mod:`.tower_shapes`, by ``tower.mode_shapes``: the first two modes of :mod:`.tower_modes`
+(``beam``, the default), or ElastoDyn's polynomial shapes (``polynomial``), with the tower's
+generalised mass ``m_jk`` and stiffness ``k_jk`` (with gravity) and the rotor-nacelle assembly
+(RNA, :mod:`.rna`) as a point mass on top; ``m_jk``, ``k_jk`` are diagonal for the beam's modes
+and full within a direction for the polynomials. The RNA is a rigid body on the tower top, so its
+centre of mass above the top (``S_z``) and its rotary inertia (``I``) couple the two coordinates
+of a direction::
 
     M q̈ + C q̇ + K q = Q,
-    M_jk = m_j δ_jk + S_z (φ_j' + φ_k') + I φ_j' φ_k',    K_jk = k_j δ_jk − g S_z φ_j' φ_k',
+    M_jk = m_jk + S_z (φ_j' + φ_k') + I φ_j' φ_k',    K_jk = k_jk − g S_z φ_j' φ_k',
 
 ``I`` the RNA's tilt inertia about the top fore-aft (without the blades' own with flexible
 blades, :mod:`.rna`) and its roll inertia (rotor spin left out) side-to-side, ``−g S_z`` the
 weight of the raised centre of mass (P-Δ above the top; the tower's own and the top mass's are
-in ``k_j``), ``C`` the modes' damping. The external loads on the RNA
+in ``k_jk``), ``C`` the damping, ``2 ζ √(k_jj m_jj)`` on each coordinate. The external loads on the RNA
 (the rotor's thrust ``T`` along the tilted shaft, its tilt moment ``M_t`` and lateral force
 ``F_y`` at the apex ``(x_h, z_h)``, the drivetrain's roll reaction ``R`` about the shaft, and the
 weight) give
@@ -67,12 +71,14 @@ import math
 from typing import NamedTuple
 
 import numpy as np
+import scipy.linalg
 from numba import njit
 
 from dlcrunner import status
 from dlcrunner.numerics import step_linear_inputs, zero_order_hold
 from dlcrunner.structure.rna import rotor_nacelle_body
 from dlcrunner.structure.tower_modes import GRAVITY, tower_modes
+from dlcrunner.structure.tower_shapes import beam_shapes, tower_shapes
 
 __all__ = [
     "TowerModel",
@@ -137,9 +143,13 @@ def tower_state_size(tower: TowerModel) -> int:
 
 
 def _rigid_body_matrices(direction, slope, mass, stiffness, body):
-    """``(M, K)`` of the modes with the RNA as a rigid body (module notes) [kg], [N/m]."""
+    """``(M, K)`` of the tower's generalised ``mass`` and ``stiffness`` (n, n) with the RNA as a rigid body [kg], [N/m].
+
+    Module notes; the tower's matrices are diagonal for the beam's modes, full within a direction
+    for ElastoDyn's polynomial shapes (:mod:`.tower_shapes`).
+    """
     n = slope.shape[0]
-    m_matrix, k_matrix = np.diag(mass), np.diag(stiffness)
+    m_matrix, k_matrix = np.array(mass, dtype=float), np.array(stiffness, dtype=float)
     for j in range(n):
         for k in range(n):
             if direction[j] != direction[k]:
@@ -188,23 +198,25 @@ def tower_model(turbine, case, time_step: float, added_roll_inertia: float = 0.0
     rotor-nacelle assembly's roll inertia about the top's x axis.
     """
     tower = turbine.tower
-    modes, direction = [], []
-    for code, stiffness in ((FORE_AFT, tower.fore_aft_stiffness), (SIDE_SIDE, tower.side_side_stiffness)):
-        found = tower_modes(
-            tower.height, tower.station_fraction, tower.mass_density, stiffness, tower.top_mass, n_modes=n_modes
-        )
-        modes += found
-        direction += [code] * len(found)
-    direction = np.array(direction, dtype=np.int64)
+    if tower.mode_shapes == "beam":
+        blocks = [_beam_block(tower, stiffness, n_modes) for stiffness in (tower.fore_aft_stiffness,
+                                                                          tower.side_side_stiffness)]  # fmt: skip
+    else:
+        if n_modes > N_MODES_PER_DIRECTION:
+            raise ValueError(f"tower.mode_shapes = {tower.mode_shapes!r} has {N_MODES_PER_DIRECTION} shapes per "
+                             f"direction; {n_modes} asked")  # fmt: skip
+        blocks = [_truncated(tower_shapes(tower, tower.top_mass, d), n_modes) for d in ("fore_aft", "side_side")]
+    direction = np.array([FORE_AFT] * n_modes + [SIDE_SIDE] * n_modes, dtype=np.int64)
     body = rotor_nacelle_body(turbine)
     if turbine.blade.flexible and turbine.rotor.model == "bem":  # the flap modes carry the blades' own tilt inertia
         body = body._replace(tilt_inertia=body.tilt_inertia - body.blade_tilt_inertia)
     body = body._replace(roll_inertia=body.roll_inertia + added_roll_inertia * math.cos(body.shaft_tilt) ** 2)
-    slope = np.array([m.top_slope for m in modes])
-    mass = np.array([m.modal_mass for m in modes])
-    stiffness = np.array([m.modal_stiffness for m in modes])
+    slope = np.concatenate([b.top_slope for b in blocks])
+    tower_mass = scipy.linalg.block_diag(*[b.mass for b in blocks])
+    tower_stiffness = scipy.linalg.block_diag(*[b.stiffness for b in blocks])
+    mass, stiffness = np.diag(tower_mass).copy(), np.diag(tower_stiffness).copy()
     damping = 2.0 * tower.damping_ratio * np.sqrt(stiffness * mass)
-    mass_matrix, stiffness_matrix = _rigid_body_matrices(direction, slope, mass, stiffness, body)
+    mass_matrix, stiffness_matrix = _rigid_body_matrices(direction, slope, tower_mass, tower_stiffness, body)
     mass_inverse = np.linalg.inv(mass_matrix)
     state_matrix, input_matrix = modal_state_space(mass_inverse, stiffness_matrix, damping)
     transition, input_gain = zero_order_hold(state_matrix, input_matrix, time_step)
@@ -213,7 +225,7 @@ def tower_model(turbine, case, time_step: float, added_roll_inertia: float = 0.0
         transition=np.ascontiguousarray(transition),
         input_gain=np.ascontiguousarray(input_gain),
         direction=direction,
-        top_shape=np.array([m.shape[-1] for m in modes]),
+        top_shape=np.concatenate([b.top_shape for b in blocks]),
         top_slope=slope,
         modal_mass=mass,
         modal_stiffness=stiffness,
@@ -221,9 +233,9 @@ def tower_model(turbine, case, time_step: float, added_roll_inertia: float = 0.0
         mass_matrix=np.ascontiguousarray(mass_matrix),
         mass_inverse=np.ascontiguousarray(mass_inverse),
         stiffness_matrix=np.ascontiguousarray(stiffness_matrix),
-        first_moment=np.array([m.first_moment - tower.top_mass * tower.height * m.shape[-1] for m in modes]),
-        weight_moment=np.array([m.weight_moment - GRAVITY * tower.top_mass * m.shape[-1] for m in modes]),
-        frequency=np.array([m.frequency for m in modes]),
+        first_moment=np.concatenate([b.first_moment for b in blocks]),
+        weight_moment=np.concatenate([b.weight_moment for b in blocks]),
+        frequency=np.concatenate([b.frequency for b in blocks]),
         hub_height=float(turbine.rotor.hub_height),
         shaft_height=float(body.apex[1]),
         apex_downwind=float(body.apex[0]),
@@ -236,6 +248,21 @@ def tower_model(turbine, case, time_step: float, added_roll_inertia: float = 0.0
         rna_roll_inertia=body.roll_inertia,
         height=float(tower.height),
     )
+
+
+def _beam_block(tower, stiffness, n_modes):
+    """The beam's first ``n_modes`` modes of one direction as diagonal generalised matrices (:mod:`.tower_shapes`)."""
+    modes = tower_modes(tower.height, tower.station_fraction, tower.mass_density, stiffness, tower.top_mass,
+                        n_modes=n_modes)  # fmt: skip
+    return beam_shapes(modes, tower.top_mass, tower.height)
+
+
+def _truncated(shapes, n_modes):
+    """The first ``n_modes`` coordinates of ``shapes`` (a :class:`.tower_shapes.TowerShapes`)."""
+    keep = slice(0, n_modes)
+    return shapes.__class__(shapes.mass[keep, keep], shapes.stiffness[keep, keep], shapes.top_shape[keep],
+                            shapes.top_slope[keep], shapes.first_moment[keep], shapes.weight_moment[keep],
+                            shapes.frequency[keep])  # fmt: skip
 
 
 def tower_initial_state(tower: TowerModel, thrust: float, roll_moment: float, tilt_moment: float = 0.0,

@@ -4,7 +4,8 @@ The tower is a clamped Euler–Bernoulli beam with the mass and stiffness distri
 template's ``[tower]`` stations and the rotor-nacelle assembly as a point mass on top. Its modes
 come from cubic-Hermite beam elements (consistent mass) with the geometric stiffness of the
 tower's own weight and the top mass (gravity softening), so they are computed, not taken from the
-ElastoDyn polynomials (which were fitted to another model).
+ElastoDyn polynomials (which were fitted to another model); those are the option
+``tower.mode_shapes = "polynomial"`` of :mod:`.tower_shapes`.
 
 Notes
 -----

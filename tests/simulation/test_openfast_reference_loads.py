@@ -1,10 +1,12 @@
 """The NREL 5 MW's steady loads against OpenFAST v5.0.0 (tests/data/openfast_reference, issue 19).
 
 Steady 8 and 13 m/s, no shear, tower influence (potential flow) on, the mean over the last 60 s of a
-120 s run against OpenFAST's statistics over whole revolutions of its settled run. What this model
-gets within the issue's 3 % is held here at 3 %; the tower-top displacement within its 5 % target
-plus the margin measured today (ElastoDyn's fitted tower shape is 5.4 % stiffer than the beam,
-tests/structure/test_tower_modes.py). TwrBsMxt is within 3 % at 13 m/s since the skewed-wake
+120 s run against OpenFAST's statistics over whole revolutions of its settled run, with each setting
+of ``tower.mode_shapes``: the beam's own modes (the default) and ElastoDyn's polynomial shapes. What
+this model gets within the issue's 3 % is held here at 3 % with both. The tower-top displacement is
+within the issue's 5 % with ElastoDyn's shapes (+0.8 % at 8 m/s, 0.0 % at 13 m/s, held at 1.5 %);
+with the beam's it is +6.3 % / +5.7 %, held at 7 % (ElastoDyn's fitted tower shape is 5.4 % stiffer
+than the beam, tests/structure/test_tower_shapes.py). TwrBsMxt is within 3 % at 13 m/s since the skewed-wake
 model (``aero.skewed_wake``, +1.2 kN of lateral force; it was +4.9 %), and held at its +3.9 % plus a
 margin at 8 m/s, where the rest of OpenFAST's lateral force comes from its structurally twisted
 flap modes under the weight (docs/openfast-reference.md). Not yet within target, and not
@@ -12,7 +14,9 @@ asserted: the 13 m/s TwrBsMyt std (2.8× OpenFAST's, 7.6× before the tower-top 
 the rotor).
 """
 
+import functools
 import pathlib
+from typing import NamedTuple
 
 import pandas as pd
 import pytest
@@ -36,36 +40,60 @@ def reference():
     return pd.read_csv(REFERENCE).set_index(["case", "channel"])
 
 
-def steady_means(runner, wind_speed):
-    overrides = [("wind.shear_exponent", 0.0), ("plant.n_turbines", 0), ("solver.output_step", 0.02)]
+@functools.cache  # one run per case and setting for the whole module
+def steady_means(runner, wind_speed, mode_shapes):
+    overrides = [("wind.shear_exponent", 0.0), ("plant.n_turbines", 0), ("solver.output_step", 0.02),
+                 ("tower.mode_shapes", mode_shapes)]  # fmt: skip
     c = runner("nrel_5mw", overrides, wind_speed=wind_speed, ti=0.0, duration=120.0, event_size=0.0).channels
     keep = c["time"] >= 60.0
     return {name: float(values[keep].mean()) for name, values in c.items()}
 
 
-@pytest.fixture(scope="module", params=[(8.0, "steady_8"), (13.0, "steady_13")], ids=["8 m/s", "13 m/s"])
+class Case(NamedTuple):
+    ours: dict
+    openfast: pd.DataFrame
+    mode_shapes: str
+
+
+CASES = [(v, name, shapes) for shapes in ("beam", "polynomial") for v, name in ((8.0, "steady_8"), (13.0, "steady_13"))]
+
+
+@pytest.fixture(scope="module", params=CASES, ids=[f"{v:g} m/s, {shapes}" for v, _, shapes in CASES])
 def case(request, runner, reference):
-    wind_speed, name = request.param
-    return steady_means(runner, wind_speed), reference.xs(name)
+    wind_speed, name, shapes = request.param
+    return Case(steady_means(runner, wind_speed, shapes), reference.xs(name), shapes)
 
 
 @pytest.mark.parametrize("channel", list(CHANNELS))
 def test_mean_load_within_three_percent_of_openfast(case, channel):
-    ours, openfast = case
+    ours, openfast, _ = case
     name, factor = CHANNELS[channel]
     expected = openfast.loc[name, "mean"] * factor
     assert ours[channel] == pytest.approx(expected, rel=WITHIN)
 
 
-def test_tower_top_fore_aft_displacement_within_eight_percent_of_openfast(case):
-    ours, openfast = case
-    assert ours["tower_top_fa_displacement"] == pytest.approx(openfast.loc["TTDspFA", "mean"], rel=0.08)
+TOWER_TOP_FA_DISPLACEMENT = {"beam": 0.07, "polynomial": 0.015}  # today: +6.3 / +5.7 % and +0.8 / 0.0 %
+
+
+def test_tower_top_fore_aft_displacement_against_openfast(case):
+    ours, openfast, shapes = case
+    allowed = TOWER_TOP_FA_DISPLACEMENT[shapes]
+    assert ours["tower_top_fa_displacement"] == pytest.approx(openfast.loc["TTDspFA", "mean"], rel=allowed)
+
+
+def test_elastodyns_tower_shapes_bring_the_displacement_within_the_issues_five_percent(runner, reference):
+    # the beam's modes are outside the target at 8 m/s, ElastoDyn's shapes within: the tower as stiff as OpenFAST's
+    openfast = reference.xs("steady_8").loc["TTDspFA", "mean"]
+    beam, polynomial = (steady_means(runner, 8.0, shapes)["tower_top_fa_displacement"] / openfast - 1.0
+                        for shapes in ("beam", "polynomial"))  # fmt: skip
+    assert beam > 0.05 > abs(polynomial)
+    assert beam - polynomial == pytest.approx(0.055, abs=0.005)  # the shapes' 5.4 % stiffer top
 
 
 def test_tower_top_tilt_moment_has_openfasts_sign_and_size(case):
     # the rotor-nacelle assembly's weight 0.405 m upwind of the yaw axis (−1.39 MN m) outweighs the thrust's
     # arm: YawBrMyp is negative at 8 and 13 m/s, as in OpenFAST (it was +974 and +1270 kN m as N T_em's twin)
-    ours, openfast = case
+    ours, openfast, _ = case
     expected = openfast.loc["YawBrMyp", "mean"]
     assert ours["tower_top_fa_moment"] < 0.0
     assert ours["tower_top_fa_moment"] == pytest.approx(expected, abs=150.0)  # kN m, of a 1.39 MN m weight moment
@@ -75,6 +103,6 @@ TOWER_BASE_SIDE = {8.0: 0.045, 13.0: 0.03}  # 8 m/s: today +3.9 % (+9.7 % withou
 
 
 def test_tower_base_side_to_side_moment_against_openfast(case):
-    ours, openfast = case
+    ours, openfast, _ = case
     allowed = TOWER_BASE_SIDE[round(ours["wind_speed"])]  # the steady case's wind [m/s]
     assert ours["tower_base_ss_moment"] == pytest.approx(openfast.loc["TwrBsMxt", "mean"], rel=allowed)

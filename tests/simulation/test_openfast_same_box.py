@@ -4,7 +4,8 @@ OpenFAST's ``turbulent_8`` read the Mann box of ``dlc wind --turbine nrel_5mw --
 0.1 --seed 1 --duration 660 --format turbsim`` through InflowWind (DBEMT dynamic inflow, the closest
 to dlcrunner's Øye model); here that box is made again with the same command, checked to be the
 same wind field OpenFAST read (a fingerprint of its grid, to the file's 16-bit resolution), and
-replayed by ``wind.box``. Over 60–660 s the means and
+replayed by ``wind.box``, once with each ``tower.mode_shapes`` (the beam's own modes, the default,
+and ElastoDyn's polynomial shapes). Over 60–660 s the means and
 the 1 Hz damage-equivalent loads (600 equivalent cycles, Wöhler m = 10 for the blade root, 4
 otherwise) are compared with OpenFAST's statistics. Held at the issue's targets (3 % for the
 means, 5 % for the tower-top displacement, 10 % for the DELs) where dlcrunner meets them; the rest
@@ -43,6 +44,11 @@ LIMITS = {
     "tower_top_side_moment": ("YawBrMxp", 0.03, 0.10),
     "tower_top_fa_displacement": ("TTDspFA", 0.075, 0.10),  # today: mean +6.3 % (ElastoDyn's stiffer tower shape)
 }
+POLYNOMIAL = {  # with ElastoDyn's tower shapes, where the limit differs from the beam's
+    "tower_base_ss_moment": ("TwrBsMxt", 0.06, 0.14),  # today: mean +4.6 %, DEL −12.6 % (beam −9.2 %)
+    "tower_top_fa_displacement": ("TTDspFA", 0.015, 0.10),  # today: mean +0.3 % (beam +6.3 %)
+}
+LIMITS_OF = {"beam": LIMITS, "polynomial": LIMITS | POLYNOMIAL}
 
 
 @pytest.fixture(scope="module")
@@ -67,9 +73,15 @@ def box(tmp_path_factory):
     return path
 
 
+@pytest.fixture(scope="module", params=list(LIMITS_OF))
+def mode_shapes(request):
+    return request.param
+
+
 @pytest.fixture(scope="module")
-def ours(runner, box):
-    overrides = [("wind.box", str(box)), ("plant.n_turbines", 0), ("solver.output_step", 0.02)]
+def ours(runner, box, mode_shapes):
+    overrides = [("wind.box", str(box)), ("plant.n_turbines", 0), ("solver.output_step", 0.02),
+                 ("tower.mode_shapes", mode_shapes)]  # fmt: skip
     channels = runner("nrel_5mw", overrides, wind_speed=8.0, ti=0.1, seed=1, duration=WINDOW[1],
                       event_size=0.0).channels  # fmt: skip
     keep = channels["time"] >= WINDOW[0]
@@ -89,14 +101,14 @@ def _reference(openfast, name, column):
 
 
 @pytest.mark.parametrize("name", list(LIMITS))
-def test_mean_in_the_same_box_as_openfast(ours, openfast, name):
-    allowed = LIMITS[name][1]
+def test_mean_in_the_same_box_as_openfast(ours, openfast, mode_shapes, name):
+    allowed = LIMITS_OF[mode_shapes][name][1]
     assert float(ours[name].mean()) == pytest.approx(_reference(openfast, name, "mean"), rel=allowed)
 
 
 @pytest.mark.parametrize("name", [name for name, limit in LIMITS.items() if limit[2] is not None])
-def test_damage_equivalent_load_in_the_same_box_as_openfast(ours, openfast, name):
-    allowed = LIMITS[name][2]
+def test_damage_equivalent_load_in_the_same_box_as_openfast(ours, openfast, mode_shapes, name):
+    allowed = LIMITS_OF[mode_shapes][name][2]
     exponent = _reference(openfast, name, "del_wohler_exponent")
     value = damage_equivalent_load(ours[name], exponent, WINDOW[1] - WINDOW[0])
     assert value == pytest.approx(_reference(openfast, name, "del_1hz"), rel=allowed)

@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from dlcrunner.io.toml_text import fmt
+from dlcrunner.structure.tower_shape_names import ELASTODYN_SHAPE_NAMES
 
 from .part import TemplatePart
 from .sources import TurbineSources
@@ -197,6 +198,7 @@ def tower_part(sources: TurbineSources) -> TemplatePart:
         "damping_ratio": damping[0] / 100.0,
         "base_diameter": float(sources.aerodyn_tower["diameter"][0]),
         "top_diameter": float(sources.aerodyn_tower["diameter"][-1]),
+        **{key: ed_tower["shapes"][name] for key, name in ELASTODYN_SHAPE_NAMES.items()},
     }
     taken = (
         f"- tower: height = TowerHt ({turbine.elastodyn}); station_fraction = HtFract, "
@@ -207,7 +209,10 @@ def tower_part(sources: TurbineSources) -> TemplatePart:
         "nacelle_mass = NacMass, nacelle_cm_downwind = NacCMxn, nacelle_cm_height = NacCMzn; "
         f"damping_ratio = TwrFADmp(1)/100 ({damping[0]} %, "
         "same for all tower modes); base_diameter and top_diameter = the first and last TwrDiam "
-        f"of {turbine.aerodyn} (tower shadow)."
+        f"of {turbine.aerodyn} (tower shadow); fore_aft_shape_1, fore_aft_shape_2, side_side_shape_1, "
+        f"side_side_shape_2 = TwFAM1Sh(2..6), TwFAM2Sh(2..6), TwSSM1Sh(2..6), TwSSM2Sh(2..6) of "
+        f"{turbine.elastodyn_tower} (ElastoDyn's polynomial mode shapes, used with tower.mode_shapes = "
+        "'polynomial'; the default 'beam' computes the modes from the stations)."
     )
     notes = [f"tower damping differs between modes {damping}; first FA value used"] if len(set(damping)) != 1 else []
     return TemplatePart(tables=[("tower", table)], taken=[taken], notes=notes)

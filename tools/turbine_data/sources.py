@@ -157,6 +157,10 @@ def read_elastodyn_tower(path: Path) -> dict[str, object]:
             keyword_floats(lines, ("TwrFADmp(1)", "TwrFADmp(2)", "TwrSSDmp(1)", "TwrSSDmp(2)")).values()
         ),
         **keyword_floats(lines, ("AdjTwMa", "AdjFASt", "AdjSSSt")),
+        "shapes": {
+            name: [float(keyword_value(lines, f"{name}({power})")) for power in range(2, 7)]
+            for name in ("TwFAM1Sh", "TwFAM2Sh", "TwSSM1Sh", "TwSSM2Sh")
+        },
     }
 
 

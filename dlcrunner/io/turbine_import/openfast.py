@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from dlcrunner.errors import InputError
+from dlcrunner.structure.tower_shape_names import ELASTODYN_SHAPE_NAMES
 
 from . import defaults
 from .fast_deck import MAX_NODES, Deck, FastFile
@@ -151,6 +152,8 @@ def tower(deck: Deck, record: Record, rotor_mass: float) -> None:
               "fore_aft_stiffness": (props[:, 2] * tw.number("AdjFASt")).tolist(),
               "side_side_stiffness": (props[:, 3] * tw.number("AdjSSSt")).tolist(),
               "damping_ratio": tw.number("TwrFADmp(1)") / 100.0}  # fmt: skip
+    for key, name in ELASTODYN_SHAPE_NAMES.items():  # ElastoDyn's shapes, for tower.mode_shapes = "polynomial"
+        values[key] = [tw.number(f"{name}({power})") for power in range(2, 7)]
     shadow = deck.aerodyn.get("TowProp")
     if shadow is not None and np.asarray(shadow).ndim == 2:
         shadow = deck.aerodyn.table("TowProp", 2)
@@ -159,6 +162,8 @@ def tower(deck: Deck, record: Record, rotor_mass: float) -> None:
     record.taken.append(
         f"- tower: height = TowerHt - TowerBsHt, NacMass, NacCMxn, NacCMzn of {ed.path.name}; HtFract, TMassDen x "
         f"AdjTwMa, TwFAStif x AdjFASt, TwSSStif x AdjSSSt, damping_ratio = TwrFADmp(1)/100 of {tw.path.name}; "
+        f"fore_aft_shape_1, fore_aft_shape_2, side_side_shape_1, side_side_shape_2 = TwFAM1Sh, TwFAM2Sh, TwSSM1Sh, "
+        f"TwSSM2Sh (2..6) (used with tower.mode_shapes = 'polynomial'); "
         f"mass = sum of mass_density on the TwrNodes elements; top_mass = rotor mass + NacMass + YawBrMass; "
         f"base and top diameter = first and last TwrDiam of {deck.aerodyn.path.name}."
     )

@@ -90,3 +90,12 @@ def test_structural_modes_within_one_percent_of_the_bundled_template():
     assert [m.name for m in deck] == [m.name for m in bundled]
     np.testing.assert_allclose([m.frequency for m in deck], [m.frequency for m in bundled], rtol=0.01)
     np.testing.assert_allclose([m.damping_ratio for m in deck], [m.damping_ratio for m in bundled], rtol=0.01)
+
+
+def test_the_tower_carries_elastodyns_polynomial_mode_shapes():
+    """TwFAM1Sh … TwSSM2Sh of the deck's tower file, for tower.mode_shapes = "polynomial" (the r-test's, bundled)."""
+    deck, bundled = imported().tower, load_turbine("nrel_5mw").tower
+    for key in ("fore_aft_shape_1", "fore_aft_shape_2", "side_side_shape_1", "side_side_shape_2"):
+        assert getattr(deck, key) == getattr(bundled, key), key
+    assert deck.fore_aft_shape_1 == (0.7004, 2.1963, -5.6202, 6.2275, -2.504)
+    assert deck.mode_shapes == "beam"  # the default; the shapes are there to switch to
