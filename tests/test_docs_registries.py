@@ -55,3 +55,11 @@ def test_the_model_page_lists_every_grid_preset_with_its_values():
     for name, (m, d, kp, ki) in table.items():
         values = GRID_PRESETS[name].values
         assert (m, d, kp, ki) == (values["M"], values["D"], values["Kp"], values["Ki"]), name
+
+
+def test_the_tower_mode_shapes_page_lists_every_choice_of_the_registry_in_order():
+    from dlcrunner.structure.tower_shape_names import DEFAULT_TOWER_MODE_SHAPES, TOWER_MODE_SHAPES
+
+    page = (DOCS / "tower-mode-shapes.md").read_text(encoding="utf-8")
+    assert re.findall(r"^\| `([a-z_]+)`", page, flags=re.M) == list(TOWER_MODE_SHAPES)
+    assert f"| `{DEFAULT_TOWER_MODE_SHAPES}` (default) |" in page
