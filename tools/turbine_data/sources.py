@@ -136,6 +136,7 @@ def read_elastodyn_blade(path: Path) -> dict[str, object]:
     table = distributed_properties(lines, "NBlInpSt", "DISTRIBUTED BLADE PROPERTIES")
     return {
         "fraction": table[:, 0],
+        "structural_twist": table[:, 1],
         "mass_density": table[:, 2],
         "flap_stiffness": table[:, 3],
         "edge_stiffness": table[:, 4],
