@@ -14,6 +14,18 @@ import pytest
 
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.structure.system_modes import system_modes
+from dlcrunner.structure.tower import (
+    BASE_MX,
+    BASE_MY,
+    TOP_FX,
+    TOP_FY,
+    TOP_FZ,
+    TOP_MX,
+    TOP_MY,
+    tower_initial_state,
+    tower_model,
+    tower_top_loads,
+)
 from dlcrunner.structure.tower_modes import GRAVITY
 from dlcrunner.structure.tower_shapes import polynomial_shape, polynomial_tower_shapes, tower_shapes
 
@@ -150,3 +162,33 @@ def test_the_polynomial_first_fore_aft_mode_is_3_percent_above_the_beams():
     polynomial = tower_shapes(tower, tower.top_mass, "fore_aft")
     assert polynomial.frequency[0] / beam.frequency[0] - 1.0 == pytest.approx(0.029, abs=0.002)
     assert math.isclose(beam.mass[0, 1], 0.0) and not math.isclose(polynomial.mass[0, 1], 0.0)
+
+
+def test_with_the_polynomials_the_base_moment_is_the_top_load_carried_down_plus_the_towers_weight():
+    # at rest under hub loads: the base moments from the tower room against the statics of the deflected
+    # polynomial shapes (the tower's own displaced weight g ∫ μ u dz by a fine trapezoid)
+    turbine = load_turbine("nrel_5mw", [("tower.mode_shapes", "polynomial")])
+    tower = tower_model(turbine, None, turbine.solver.time_step)
+    thrust, tilt, lateral, roll = 700e3, 1.5e6, 40e3, 4.2e6
+    state = tower_initial_state(tower, thrust, roll, tilt, lateral)
+    loads = tower_top_loads(state, thrust, tilt, lateral, roll, tower, np.empty(4))
+    t = turbine.tower
+    z = np.linspace(0.0, t.height, 20001)
+    mu = np.interp(z, np.asarray(t.station_fraction) * t.height, t.mass_density)
+    q = state[0::2]
+    top, weight = {}, {}
+    for offset, keys in (
+        (0, ("fore_aft_shape_1", "fore_aft_shape_2")),
+        (2, ("side_side_shape_1", "side_side_shape_2")),
+    ):
+        c = [getattr(t, key) for key in keys]
+        u = sum(q[offset + j] * polynomial_shape(c[j], z / t.height) for j in range(2))
+        slope = sum(q[offset + j] * polynomial_shape(c[j], 1.0, 1) / t.height for j in range(2))
+        top[offset], weight[offset] = (u[-1], slope), GRAVITY * np.trapezoid(mu * u, z)
+    (u_fa, theta_y), (u_ss, theta_x) = top[0], top[2]
+    m = tower.rna_mass
+    fx_base, fy_base = loads[TOP_FX] - m * GRAVITY * theta_y, loads[TOP_FY] + m * GRAVITY * theta_x
+    expected_my = loads[TOP_MY] + t.height * fx_base - u_fa * loads[TOP_FZ] + weight[0]
+    expected_mx = loads[TOP_MX] - t.height * fy_base - u_ss * loads[TOP_FZ] + weight[2]
+    assert loads[BASE_MY] == pytest.approx(expected_my, rel=1e-7)
+    assert loads[BASE_MX] == pytest.approx(expected_mx, rel=1e-7)
