@@ -13,19 +13,8 @@ import numpy as np
 import pytest
 
 from dlcrunner.io.templates import load_turbine
+from dlcrunner.structure import tower as room
 from dlcrunner.structure.system_modes import system_modes
-from dlcrunner.structure.tower import (
-    BASE_MX,
-    BASE_MY,
-    TOP_FX,
-    TOP_FY,
-    TOP_FZ,
-    TOP_MX,
-    TOP_MY,
-    tower_initial_state,
-    tower_model,
-    tower_top_loads,
-)
 from dlcrunner.structure.tower_modes import GRAVITY
 from dlcrunner.structure.tower_shapes import polynomial_shape, polynomial_tower_shapes, tower_shapes
 
@@ -168,10 +157,10 @@ def test_with_the_polynomials_the_base_moment_is_the_top_load_carried_down_plus_
     # at rest under hub loads: the base moments from the tower room against the statics of the deflected
     # polynomial shapes (the tower's own displaced weight g ∫ μ u dz by a fine trapezoid)
     turbine = load_turbine("nrel_5mw", [("tower.mode_shapes", "polynomial")])
-    tower = tower_model(turbine, None, turbine.solver.time_step)
+    tower = room.tower_model(turbine, None, turbine.solver.time_step)
     thrust, tilt, lateral, roll = 700e3, 1.5e6, 40e3, 4.2e6
-    state = tower_initial_state(tower, thrust, roll, tilt, lateral)
-    loads = tower_top_loads(state, thrust, tilt, lateral, roll, tower, np.empty(4))
+    state = room.tower_initial_state(tower, thrust, roll, tilt, lateral)
+    loads = room.tower_top_loads(state, thrust, tilt, lateral, roll, tower, np.empty(4))
     t = turbine.tower
     z = np.linspace(0.0, t.height, 20001)
     mu = np.interp(z, np.asarray(t.station_fraction) * t.height, t.mass_density)
@@ -187,8 +176,8 @@ def test_with_the_polynomials_the_base_moment_is_the_top_load_carried_down_plus_
         top[offset], weight[offset] = (u[-1], slope), GRAVITY * np.trapezoid(mu * u, z)
     (u_fa, theta_y), (u_ss, theta_x) = top[0], top[2]
     m = tower.rna_mass
-    fx_base, fy_base = loads[TOP_FX] - m * GRAVITY * theta_y, loads[TOP_FY] + m * GRAVITY * theta_x
-    expected_my = loads[TOP_MY] + t.height * fx_base - u_fa * loads[TOP_FZ] + weight[0]
-    expected_mx = loads[TOP_MX] - t.height * fy_base - u_ss * loads[TOP_FZ] + weight[2]
-    assert loads[BASE_MY] == pytest.approx(expected_my, rel=1e-7)
-    assert loads[BASE_MX] == pytest.approx(expected_mx, rel=1e-7)
+    fx_base, fy_base = loads[room.TOP_FX] - m * GRAVITY * theta_y, loads[room.TOP_FY] + m * GRAVITY * theta_x
+    expected_my = loads[room.TOP_MY] + t.height * fx_base - u_fa * loads[room.TOP_FZ] + weight[0]
+    expected_mx = loads[room.TOP_MX] - t.height * fy_base - u_ss * loads[room.TOP_FZ] + weight[2]
+    assert loads[room.BASE_MY] == pytest.approx(expected_my, rel=1e-7)
+    assert loads[room.BASE_MX] == pytest.approx(expected_mx, rel=1e-7)
