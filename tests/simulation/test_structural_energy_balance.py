@@ -61,9 +61,16 @@ def test_the_record_holds_the_states_the_channels_were_written_from(run_2dof):
     np.testing.assert_array_equal(record[:, layout.azimuth], output[:, CHANNEL_LAYOUT.azimuth])
 
 
-@pytest.mark.parametrize("gearbox", ["rigid", "2dof", "4dof"])
-def test_every_room_balances_its_energy_to_rounding(gearbox, run_2dof):
-    _, inputs, output, record = run_2dof if gearbox == "2dof" else recorded(gearbox)
+ROOM_BALANCE_CASES = [("rigid", "beam"), ("2dof", "beam"), ("4dof", "beam"), ("2dof", "polynomial")]
+"""(gearbox, tower.mode_shapes): with ElastoDyn's polynomial tower shapes the tower's M and K are full 2 × 2."""
+
+
+@pytest.mark.parametrize(("gearbox", "mode_shapes"), ROOM_BALANCE_CASES)
+def test_every_room_balances_its_energy_to_rounding(gearbox, mode_shapes, run_2dof):
+    if (gearbox, mode_shapes) == ("2dof", "beam"):
+        _, inputs, output, record = run_2dof
+    else:
+        _, inputs, output, record = recorded(gearbox, overrides=[("tower.mode_shapes", mode_shapes)])
     book = ledger(inputs, output, record)
     assert book.transition_error < 1e-9  # the states are the rooms' exact steps of the recorded loads
     tolerance = ROUNDING * book.aero
