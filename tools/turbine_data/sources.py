@@ -136,6 +136,7 @@ def read_elastodyn_blade(path: Path) -> dict[str, object]:
     table = distributed_properties(lines, "NBlInpSt", "DISTRIBUTED BLADE PROPERTIES")
     return {
         "fraction": table[:, 0],
+        "structural_twist": table[:, 1],
         "mass_density": table[:, 2],
         "flap_stiffness": table[:, 3],
         "edge_stiffness": table[:, 4],
@@ -157,6 +158,10 @@ def read_elastodyn_tower(path: Path) -> dict[str, object]:
             keyword_floats(lines, ("TwrFADmp(1)", "TwrFADmp(2)", "TwrSSDmp(1)", "TwrSSDmp(2)")).values()
         ),
         **keyword_floats(lines, ("AdjTwMa", "AdjFASt", "AdjSSSt")),
+        "shapes": {
+            name: [float(keyword_value(lines, f"{name}({power})")) for power in range(2, 7)]
+            for name in ("TwFAM1Sh", "TwFAM2Sh", "TwSSM1Sh", "TwSSM2Sh")
+        },
     }
 
 
