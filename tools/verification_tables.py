@@ -33,22 +33,33 @@ what the code gives. The tolerances held are those of `tests/io/turbine_import/t
 Columns: wind speed V [m/s]; rotor speed Ω [rpm]; pitch θ [deg]; electrical power P [kW]; rotor
 thrust T [kN]; "table" is the published value, "dlc" dlcrunner's, Δ the relative deviation [%]
 (for the pitch the difference [deg]). Region: dlcrunner's operating region (1.5 is the 6.9 rpm
-minimum speed with the minimum-pitch schedule, `control.min_pitch_schedule`).
+minimum speed held by the region-1½ PI, with the minimum-pitch schedule `control.min_pitch_schedule`).
 
 """
 
 FOOTER = """
 ## Reading the table
 
-- Region 1.5 (3 to 5.77 m/s): the rotor holds about 6.9 rpm and the minimum-pitch schedule raises the
-  pitch to 3.96 deg at 3 m/s. The electrical power is high below 4.97 m/s because dlcrunner's BEM
-  power coefficient of this rotor is 0.011 to 0.023 above the table's at the table's own tip-speed
-  ratio and pitch. That is the same offset as the +2.5 % of region 2, but it is large against the
-  small C_P at 3 m/s. The cause is in the rotor aerodynamics, not in the control.
-- 9.81 m/s is the rated knee: the table drops the pitch to 0 deg there, while dlcrunner's fine pitch
-  stays at 1 deg.
-- Above rated, the pitch runs 0.2 to 0.3 deg above the table's, and the rotor speed is the deck's
-  PC_RefSpd (+0.66 %).
+- Region 1.5 (3 to 5.77 m/s): the minimum-speed PI (`control.region15_control = "pi"`, ROSCO's
+  `VS_MinOMSpd`) holds 669.27 rpm / 97 = 6.8997 rpm, and the minimum-pitch schedule (the pitch of
+  maximum C_P of the BEM at that speed) raises the pitch to 3.94 deg at 3 m/s.
+- The electrical power at 3 m/s is 4.5 % high (2.3 kW). CCBlade, run on this template's rotor at the
+  table's own rotor speed and pitch, gives a C_P 4.2 % above the table with the template's polars
+  interpolated linearly (dlcrunner's BEM gives the same within 2e-4), and 1.6 % above it with CCBlade's
+  own smoothing spline of the same polars, which is how WISDEM made the table
+  (`tests/data/iea_3.4mw/ccblade_template_rotor.csv`). The rest is in the polars and the blade the
+  table was made from.
+- The steady tables solve the rotor with its 3 deg precone, 5 deg shaft tilt and the wind's shear
+  exponent 0.2, averaged over 8 azimuths, as CCBlade made the table (`aero.steady_rotor = "coned"`).
+  The planar rotor's C_P is 2.4 to 9 % higher.
+- Region 2 holds the table's tip-speed ratio 8.006 with k = ρπR⁵C_P/(2λ³N³) = 2.2277 N m/(rad/s)²,
+  computed from the coned C_P = 0.4706 at 1 deg. The deck's `VS_Rgn2K`/`GBoxEff` = 2.4146 ran the
+  rotor 1.7 % slow on the planar tables and 2.8 % slow on the coned ones.
+- 9.81 m/s is the rated knee. The table's pitch is 0 deg there, and the schedule ends with 1 deg at
+  9.57 m/s and 0 deg at 9.81 m/s. The table has no peak shaving: its thrust peaks at the knee
+  (627 kN).
+- Above rated, the pitch is within 0.07 deg of the table's. The rotor speed is the deck's PC_RefSpd
+  (+0.66 %).
 """
 
 
@@ -74,17 +85,20 @@ def performance_markdown() -> str:
         "| V | Ω table | Ω dlc | Δ | θ table | θ dlc | Δθ | P table | P dlc | Δ | T table | T dlc | Δ | region |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
-    worst = {"speed": 0.0, "thrust": 0.0}
+    worst = {"speed": 0.0, "thrust": 0.0, "power": 0.0}
     for v, w0, w1, p0, p1, e0, e1, t0, t1, region in comparison_rows():
         dw, de, dt = 100 * (w1 / w0 - 1), 100 * (e1 / e0 - 1), 100 * (t1 / t0 - 1)
         worst["speed"] = max(worst["speed"], abs(dw))
         worst["thrust"] = max(worst["thrust"], abs(dt))
+        if v > 3.2:  # from the second row: the cut-in row is discussed below
+            worst["power"] = max(worst["power"], abs(de))
         lines.append(
             f"| {v:.2f} | {w0:.3f} | {w1:.3f} | {dw:+.2f} | {p0:.2f} | {p1:.2f} | {p1 - p0:+.2f} | {e0 / 1e3:.1f} | "
             f"{e1 / 1e3:.1f} | {de:+.2f} | {t0 / 1e3:.1f} | {t1 / 1e3:.1f} | {dt:+.2f} | {region} |"
         )
     summary = (f"\nLargest deviations from 3 to 20 m/s: rotor speed {worst['speed']:.2f} %, thrust "
-               f"{worst['thrust']:.2f} % (the rated knee included).\n")  # fmt: skip
+               f"{worst['thrust']:.2f} % (the rated knee included), electrical power {worst['power']:.2f} % from "
+               "3.54 m/s.\n")  # fmt: skip
     return HEADER + "\n".join(lines) + "\n" + summary + FOOTER
 
 

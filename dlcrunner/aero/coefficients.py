@@ -17,6 +17,7 @@ from numba import njit
 from dlcrunner.aero.airfoil import interpolate_polar
 from dlcrunner.aero.bem import blade_arrays, coefficient_table, options_tuple, rotor_tuple, steady_bem
 from dlcrunner.aero.blade import BladeAerodynamics
+from dlcrunner.aero.coned_bem import RotorGeometry, coned_coefficient_table
 
 __all__ = [
     "RotorCoefficients",
@@ -104,6 +105,7 @@ def rotor_coefficients(
     hub_loss: bool = True,
     tangential_induction: bool = True,
     include_drag_in_induction: bool = False,
+    geometry: RotorGeometry | None = None,
 ) -> RotorCoefficients:
     """Tabulate the power and thrust coefficients on uniform grids.
 
@@ -117,6 +119,11 @@ def rotor_coefficients(
         Uniform, increasing collective pitch angles, e.g. -5 to 90 deg in radians [rad].
     tip_loss, hub_loss, tangential_induction, include_drag_in_induction : bool, optional
         Model switches as in :func:`steady_bem` [-].
+    geometry : RotorGeometry, optional
+        Cone [rad], tilt [rad], shear exponent [-] and hub height [m] of the rotor
+        (:func:`dlcrunner.aero.coned_bem.rotor_geometry`): the azimuth-averaged solution of
+        :func:`dlcrunner.aero.coned_bem.coned_coefficient_table`; None (default): the planar rotor
+        in uniform wind [-].
 
     Returns
     -------
@@ -149,10 +156,14 @@ def rotor_coefficients(
     options = options_tuple(tip_loss, hub_loss, tangential_induction, include_drag_in_induction)
 
     def solve():
-        power, thrust, converged = coefficient_table(arrays, rotor, tsr, pitch, options)
+        if geometry is None:
+            power, thrust, converged = coefficient_table(arrays, rotor, tsr, pitch, options)
+        else:
+            power, thrust, converged = coned_coefficient_table(arrays, rotor, tsr, pitch, options, tuple(geometry))
         return {"power": power, "thrust": thrust, "converged": converged}
 
-    table = cached_arrays(digest_of("rotor_coefficients", *arrays, rotor, tsr, pitch, options), solve)
+    parts = (options,) if geometry is None else (options, "coned", tuple(float(g) for g in geometry))
+    table = cached_arrays(digest_of("rotor_coefficients", *arrays, rotor, tsr, pitch, *parts), solve)
     return RotorCoefficients(
         tip_speed_ratio=tsr, pitch=pitch, power=table["power"], thrust=table["thrust"], converged=table["converged"]
     )

@@ -18,6 +18,7 @@ from numba import njit
 
 from dlcrunner.aero.blade import blade_aerodynamics
 from dlcrunner.aero.coefficients import bilinear_lookup, rotor_coefficients
+from dlcrunner.aero.coned_bem import RotorGeometry, rotor_geometry
 
 __all__ = [
     "PITCH_GRID",
@@ -68,7 +69,10 @@ def _rotor_model_cached(rotor_json: str) -> RotorModel:
         data["tip_radius"],
         data["hub_radius"],
     )
-    table = rotor_coefficients(blade, TIP_SPEED_RATIO_GRID, PITCH_GRID)
+    geometry = data.get("geometry")
+    table = rotor_coefficients(
+        blade, TIP_SPEED_RATIO_GRID, PITCH_GRID, geometry=None if geometry is None else RotorGeometry(*geometry)
+    )
     return RotorModel(
         tsr_start=float(table.tip_speed_ratio[0]),
         tsr_step=float(table.tip_speed_ratio[1] - table.tip_speed_ratio[0]),
@@ -94,6 +98,7 @@ def rotor_model(turbine, case=None, time_step=None) -> RotorModel:
         Unused [s].
     """
     blade = turbine.blade
+    geometry = rotor_geometry(turbine)
     key = json.dumps(
         {
             "span": blade.span,
@@ -107,7 +112,8 @@ def rotor_model(turbine, case=None, time_step=None) -> RotorModel:
             "tip_radius": turbine.rotor.tip_radius,
             "hub_radius": turbine.rotor.hub_radius,
             "air_density": turbine.wind.air_density,
-        },
+        }
+        | ({} if geometry is None else {"geometry": list(geometry)}),
         sort_keys=True,
     )
     return _rotor_model_cached(key)

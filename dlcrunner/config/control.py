@@ -11,7 +11,11 @@ from dataclasses import dataclass
 from dlcrunner.config import support as laws
 from dlcrunner.config.fields import parameter
 
-__all__ = ["Control"]
+__all__ = ["REGION15_CONTROL_NAMES", "Control"]
+
+REGION15_CONTROL_NAMES = ("ramp", "pi")
+"""Region-1½ torque control (``control.region15_control``): Jonkman's linear ramp, or ROSCO's minimum-speed PI
+(:mod:`dlcrunner.control.min_speed`)."""
 
 
 @dataclass(frozen=True)
@@ -65,6 +69,18 @@ class Control:
         exclusive_minimum=True,
     )
     rated_wind_speed_hint: float = parameter("m/s", "published rated wind speed (informative)", default=0.0, minimum=0)
+    region15_control: str = parameter(
+        "-", "region 1½: ramp (Jonkman's linear torque from region15 to region2_generator_speed) or pi (ROSCO's "
+        "VS_MinOMSpd: a PI on the generator speed holds region2_generator_speed, up to k ω_2²)", default="ramp",
+        choices=REGION15_CONTROL_NAMES,
+    )  # fmt: skip
+    min_speed_frequency: float = parameter(
+        "rad/s", "natural frequency of the region-1½ PI loop (ROSCO omega_vs)", default=0.2, minimum=0,
+        exclusive_minimum=True,
+    )  # fmt: skip
+    min_speed_damping: float = parameter(
+        "-", "damping ratio of the region-1½ PI loop (ROSCO zeta_vs)", default=0.7, minimum=0, exclusive_minimum=True
+    )
     inertial: laws.InertialControl = parameter("-", "inertial response", default=laws.InertialControl())
     inertial_comp: laws.InertialCompensationControl = parameter(
         "-", "inertial response, compensation element", default=laws.InertialCompensationControl()

@@ -52,6 +52,10 @@ class Meta:
 ROTOR_MODEL_NAMES = ("bem", "table")
 """Rotor aerodynamic models (``rotor.model``): the per-blade unsteady BEM or the quasi-steady tables."""
 
+STEADY_ROTOR_NAMES = ("planar", "coned")
+"""Steady rotor tables (``aero.steady_rotor``): the planar rotor in uniform wind, or the coned, tilted rotor in the
+wind's shear, averaged over the azimuth (:mod:`dlcrunner.aero.coned_bem`)."""
+
 
 @dataclass(frozen=True)
 class Rotor:
@@ -453,6 +457,11 @@ class Aero:
     tower_shadow: bool = parameter(
         "-", "potential-flow tower shadow upwind of the tower (needs rotor.overhang and the tower diameters)",
         default=True,
+    )  # fmt: skip
+    steady_rotor: str = parameter(
+        "-", "steady rotor tables (dlc steady, rotor.model = table): planar (rotor normal to a uniform wind) or "
+        "coned (rotor.precone, rotor.shaft_tilt and wind.shear_exponent, averaged over 8 azimuths as CCBlade)",
+        default="planar", choices=STEADY_ROTOR_NAMES,
     )  # fmt: skip
 
 

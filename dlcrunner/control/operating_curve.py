@@ -22,6 +22,7 @@ from dlcrunner._kernel_cache import cached_arrays, digest_of
 from dlcrunner.aero.coefficients import pitch_sensitivity
 from dlcrunner.aero.rotor import rotor_coefficients_at, rotor_loads, rotor_model
 from dlcrunner.control.controllers import BASELINE, controller
+from dlcrunner.control.min_speed import INACTIVE, min_speed_limits
 from dlcrunner.control.torque import torque_demand, torque_law_from_control
 
 
@@ -70,8 +71,9 @@ def torque_law_region(generator_speed: float, law) -> str:
 
 
 def operating_point(
-    wind_speed, rotor, law, gear_ratio, regulated_speed, min_pitch, max_pitch, torque_scale=1.0, min_pitch_table=None
-) -> OperatingPoint:
+    wind_speed, rotor, law, gear_ratio, regulated_speed, min_pitch, max_pitch, torque_scale=1.0, min_pitch_table=None,
+    min_speed=INACTIVE,
+) -> OperatingPoint:  # fmt: skip
     """Steady operating point at ``wind_speed``.
 
     Parameters
@@ -93,6 +95,8 @@ def operating_point(
     min_pitch_table : tuple of numpy.ndarray, optional
         ``(T_k [N m], θ_k [rad])``: the lowest pitch against the torque law's demand
         (:func:`min_pitch_torques`); default: ``min_pitch`` at every torque.
+    min_speed : MinSpeedControl, optional
+        The region-1½ PI (:mod:`dlcrunner.control.min_speed`); default: none, Jonkman's ramp.
 
     Returns
     -------
@@ -112,7 +116,9 @@ def operating_point(
     region 3: ``ω`` = the pitch controller's reference and the smallest pitch with ``T_aero(θ) = N s T_law(ω_g,rated)``.
     With a minimum-pitch schedule the pitch below rated is ``θ_min(T_law(N ω))`` (the kernel's
     :func:`dlcrunner.control.pitch.scheduled_min_pitch`), and region 3 starts from ``θ_min`` at
-    the region-3 torque.
+    the region-3 torque. With the region-1½ PI the rotor is held at ``Ω_2 = ω_2/N`` while the torque that
+    balances it there, ``T_aero(Ω_2, θ_min(T)) = N s T``, is below the PI's limit ``k ω_2²``
+    (region 1½, the integral action leaves no speed error); otherwise the ``k ω²`` root above it.
     """
 
     from scipy import optimize  # here: a cached point (steady_point) needs no root finder
@@ -135,6 +141,10 @@ def operating_point(
         aero, _, _ = rotor_loads(wind_speed, rotor_speed, pitch, rotor)
         return aero - gear_ratio * torque_scale * below_rated_torque(rotor_speed)
 
+    if min_speed.active:
+        held = _held_at_minimum_speed(wind_speed, rotor, gear_ratio, torque_scale, lowest_pitch, min_speed)
+        if held is not None:
+            return held
     rated_rotor_speed = law.rated_speed / gear_ratio
     regulated_rotor_speed = regulated_speed / gear_ratio
     speeds = np.linspace(0.02 * rated_rotor_speed, rated_rotor_speed * (1.0 - 1e-9), 400)
@@ -163,6 +173,11 @@ def operating_point(
             + 1e-9
         )
         region = "3"
+    return _point(wind_speed, rotor_speed, pitch, rotor, gear_ratio, region)
+
+
+def _point(wind_speed, rotor_speed, pitch, rotor, gear_ratio, region) -> OperatingPoint:
+    """The operating point at a solved rotor speed [rad/s] and pitch [rad]: the rotor's loads there."""
     aero, thrust, tsr = rotor_loads(wind_speed, rotor_speed, pitch, rotor)
     cp, ct = rotor_coefficients_at(tsr, pitch, rotor)
     return OperatingPoint(
@@ -177,6 +192,24 @@ def operating_point(
         tip_speed_ratio=float(tsr),
         region=region,
     )
+
+
+def _held_at_minimum_speed(wind_speed, rotor, gear_ratio, torque_scale, lowest_pitch, min_speed):
+    """The region-1½ point held by the PI at ``min_speed.reference_speed``, or None when the PI saturates."""
+    from scipy import optimize
+
+    rotor_speed = min_speed.reference_speed / gear_ratio
+
+    def balance(torque):  # the law's (PI) torque at the held speed
+        aero, _, _ = rotor_loads(wind_speed, rotor_speed, lowest_pitch(torque), rotor)
+        return aero - gear_ratio * torque_scale * torque
+
+    if balance(min_speed.max_torque) >= 0.0:
+        return None  # the wind turns the rotor faster than the PI's limit allows: region 2
+    if balance(0.0) <= 0.0:
+        raise ValueError(f"no steady operating point at {wind_speed:g} m/s: the rotor cannot turn at its minimum speed")
+    torque = optimize.brentq(balance, 0.0, min_speed.max_torque, xtol=1e-9)
+    return _point(wind_speed, rotor_speed, lowest_pitch(torque), rotor, gear_ratio, "1.5")
 
 
 def power_pitch_sensitivity(point: OperatingPoint, blade, air_density: float) -> float:
@@ -247,6 +280,7 @@ def solve_steady_point(turbine, wind_speed: float, controller_name: str = BASELI
         math.radians(c.max_pitch),
         controller(controller_name).torque_scale(c),
         min_pitch_torques(turbine),
+        min_speed_limits(c),
     )
 
 
@@ -293,18 +327,22 @@ def _min_pitch_torques_cached(turbine_json: str) -> tuple[np.ndarray, np.ndarray
     rotor = rotor_model(turbine)
     law = torque_law_from_control(c, turbine.pitch_reference_speed)
     ratio = turbine.drivetrain.gear_ratio
+    min_speed = min_speed_limits(c)
     torques = []
     for wind_speed, pitch in zip(c.min_pitch_wind_speeds, c.min_pitch_schedule, strict=True):
         key = "control.min_pitch_wind_speeds"
         try:
             point = operating_point(wind_speed, rotor, law, ratio, turbine.pitch_reference_speed,
-                                    math.radians(pitch), math.radians(c.max_pitch))  # fmt: skip
+                                    math.radians(pitch), math.radians(c.max_pitch), min_speed=min_speed)  # fmt: skip
         except ValueError as error:
             raise InputError("template", key, f"{wind_speed!r} m/s at {pitch!r} deg: {error}") from None
         if point.region == "3":
             raise InputError("template", key, f"{wind_speed!r} m/s at {pitch!r} deg is above rated: the schedule "
                              "is a below-rated one (region 3 is the pitch controller's)")  # fmt: skip
-        torques.append(torque_demand(ratio * point.rotor_speed, -math.inf, law))
+        if min_speed.active and point.region == "1.5":
+            torques.append(point.generator_torque)  # the PI's torque at the held speed
+        else:
+            torques.append(torque_demand(ratio * point.rotor_speed, -math.inf, law))
     if any(b <= a for a, b in zip(torques, torques[1:], strict=False)):
         raise InputError("template", "control.min_pitch_wind_speeds", f"steady generator torques {torques!r} N m do "
                          "not increase with the wind speed: the torque cannot follow the schedule")  # fmt: skip
@@ -335,13 +373,15 @@ def max_power_pitch(turbine, wind_speeds, rotor_speed: float, step: float = 0.02
     """
     from dlcrunner.aero.blade_rotor import turbine_blade_aerodynamics
     from dlcrunner.aero.coefficients import rotor_coefficients
+    from dlcrunner.aero.coned_bem import rotor_geometry
 
     blade = turbine_blade_aerodynamics(turbine)
+    geometry = rotor_geometry(turbine)  # the steady tables' rotor (aero.steady_rotor)
     grid = np.radians(np.arange(-2.0, 12.0 + 1e-9, step))
     result = []
     for wind_speed in wind_speeds:
         tsr = rotor_speed * turbine.rotor.tip_radius / float(wind_speed)
-        cp = rotor_coefficients(blade, np.array([tsr, tsr + 1e-3]), grid).power[0]
+        cp = rotor_coefficients(blade, np.array([tsr, tsr + 1e-3]), grid, geometry=geometry).power[0]
         i = int(np.clip(np.argmax(cp), 1, grid.size - 2))
         a, b, c = cp[i - 1 : i + 2]
         shift = 0.5 * (a - c) / (a - 2.0 * b + c) if a - 2.0 * b + c < 0.0 else 0.0

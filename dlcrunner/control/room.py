@@ -11,7 +11,8 @@ One controller step at the start of a mechanical step (non-iterative coupling, s
 1. first-order low-pass of the measured generator speed (Jonkman 2009, §7.1);
 2. the support filter stepped from the previous grid-frequency sample to this one (first-order
    hold) and its signal;
-3. the torque law (:mod:`.torque`) with its rate and magnitude limits, then the support action
+3. the region-1½ PI (:mod:`.min_speed`, when the template selects it), the torque law
+   (:mod:`.torque`) with its rate and magnitude limits, then the support action
    (:mod:`.frequency_support`) added after it as in the study's Fig. 7, limited by the generator
    torque and the converter power (``[control.support]``; ``rate_limited = true`` sends the sum
    through the law's rate limit instead);
@@ -28,6 +29,7 @@ import numpy as np
 from numba import njit
 
 from dlcrunner import status
+from dlcrunner.aero.rotor import rotor_model
 from dlcrunner.control.controllers import ACTION_DELOAD, ACTION_NONE
 from dlcrunner.control.frequency_support import (
     SupportModel,
@@ -36,6 +38,12 @@ from dlcrunner.control.frequency_support import (
     support_demand,
     support_model,
     support_signal,
+)
+from dlcrunner.control.min_speed import (
+    MinSpeedControl,
+    min_speed_control,
+    min_speed_initial_integral,
+    step_min_speed,
 )
 from dlcrunner.control.pitch import (
     PitchController,
@@ -46,6 +54,7 @@ from dlcrunner.control.pitch import (
 )
 from dlcrunner.control.schedule import pitch_controller
 from dlcrunner.control.torque import TorqueLaw, limit_torque, torque_demand, torque_law_from_control
+from dlcrunner.drivetrain.room import drivetrain_parameters
 
 __all__ = [
     "CONTROL_STATE_SIZE",
@@ -67,7 +76,8 @@ PITCH = 2  # [rad] blade pitch
 PITCH_INTEGRAL = 3  # [rad] integrated generator-speed error of the PI ([rad/s] × [s])
 POWER_SUPPORT = 4  # [pu] power set-point addition of the power action
 PITCH_NEXT = 5  # [rad] pitch at the end of the step (set by step_control)
-CONTROL_STATE_SIZE = 6
+MIN_SPEED_INTEGRAL = 6  # [N m] integral term of the region-1½ PI (control.region15_control = "pi")
+CONTROL_STATE_SIZE = 7
 
 
 class ControlModel(NamedTuple):
@@ -76,6 +86,7 @@ class ControlModel(NamedTuple):
     law: TorqueLaw  # generator torque law (HSS)
     pitch: PitchController  # gain-scheduled PI and servo
     support: SupportModel  # frequency-support controller
+    min_speed: MinSpeedControl  # region-1½ PI (inactive: Jonkman's ramp)
     speed_filter_factor: float  # [-] exp(−2π f_c Δt) of the generator-speed low-pass
     time_step: float  # [s] controller step (the mechanical step)
 
@@ -86,6 +97,7 @@ def control_model(turbine, case, time_step: float) -> ControlModel:
         law=torque_law_from_control(turbine.control, turbine.pitch_reference_speed),
         pitch=pitch_controller(turbine),
         support=support_model(turbine, case, time_step),
+        min_speed=min_speed_control(turbine, rotor_model(turbine), drivetrain_parameters(turbine).rigid_inertia),
         speed_filter_factor=math.exp(-2.0 * math.pi * turbine.control.speed_filter_frequency * time_step),
         time_step=time_step,
     )
@@ -102,6 +114,8 @@ def control_initial_state(control: ControlModel, point, generator_speed: float) 
     state[PITCH] = point.pitch
     state[PITCH_INTEGRAL] = point.pitch / integral_gain
     state[PITCH_NEXT] = point.pitch
+    law_torque = point.generator_torque / scale
+    state[MIN_SPEED_INTEGRAL] = min_speed_initial_integral(control.min_speed, law_torque, point.region)
     return state
 
 
@@ -155,7 +169,12 @@ def step_control(state, filter_state, generator_speed, deviation, previous_devia
     signal = support_signal(filter_state, deviation, support)
     # the below-rated minimum-pitch schedule on the law's own (rate-limited) torque of the previous step
     min_pitch = scheduled_min_pitch(state[DEMAND_PREVIOUS], pitch)
-    law_torque = torque_demand(speed, state[PITCH], law, min_pitch - pitch.min_pitch)
+    region15_torque = -1.0  # Jonkman's ramp
+    if control.min_speed.active:
+        region15_torque, state[MIN_SPEED_INTEGRAL] = step_min_speed(
+            state[MIN_SPEED_INTEGRAL], speed, dt, control.min_speed
+        )
+    law_torque = torque_demand(speed, state[PITCH], law, min_pitch - pitch.min_pitch, region15_torque)
     if support.rate_limited:
         # the sum through the law's rate limit (dlcrunner <= 0.1)
         demand, power_support = support_demand(law_torque, signal, speed, state[POWER_SUPPORT], support, dt)

@@ -88,7 +88,7 @@ def torque_law_from_control(control, pitch_reference_speed: float | None = None)
 
 
 @njit(cache=True, inline="always")
-def torque_demand(generator_speed, pitch, law, min_pitch_raise=0.0):
+def torque_demand(generator_speed, pitch, law, min_pitch_raise=0.0, region15_torque=-1.0):
     """Generator torque demand of the torque–speed law.
 
     Parameters
@@ -102,6 +102,9 @@ def torque_demand(generator_speed, pitch, law, min_pitch_raise=0.0):
     min_pitch_raise : float
         How far the below-rated minimum-pitch schedule raises the lowest pitch above ``min_pitch`` now
         (:func:`dlcrunner.control.pitch.scheduled_min_pitch` minus ``min_pitch``) [rad].
+    region15_torque : float
+        Output of the region-1½ PI (:func:`dlcrunner.control.min_speed.step_min_speed`) [N m];
+        negative (default): no PI, Jonkman's ramp.
 
     Returns
     -------
@@ -113,13 +116,21 @@ def torque_demand(generator_speed, pitch, law, min_pitch_raise=0.0):
     Region 3 when ``ω_g ≥ ω_rated`` or ``θ − Δθ_min ≥ θ_min + 1°`` (``Δθ_min`` the schedule's
     raise: a pitch held up by the schedule is not the pitch controller's): ``T = P_rated/ω_g`` (constant power)
     or ``T_rated``. Otherwise 0 below ``ω_1½``, linear to ``k ω_2²`` up to ``ω_2``, ``k ω_g²`` up
-    to ``ω_tr``, then ``s (ω_g − ω_sync)``.
+    to ``ω_tr``, then ``s (ω_g − ω_sync)``. With the region-1½ PI, its output ``T_PI`` replaces the
+    first two segments while ``T_PI < k ω_2²`` (ROSCO's ``VS_State`` 1); once it saturates there,
+    ``k ω_g²`` and the region-2½ line follow.
     """
     w = generator_speed
     if w >= law.rated_speed or pitch - min_pitch_raise >= law.region3_min_pitch:
         if law.constant_power > 0.5:
             return law.rated_power / max(w, 1e-3)
         return law.rated_torque
+    if region15_torque >= 0.0:
+        if region15_torque < law.gain * law.region2_speed * law.region2_speed:
+            return region15_torque
+        if w < law.transition_speed:
+            return law.gain * w * w
+        return law.region25_slope * (w - law.synchronous_speed)
     if w <= law.region15_speed:
         return 0.0
     if w < law.region2_speed:

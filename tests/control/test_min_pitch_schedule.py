@@ -31,10 +31,10 @@ def iea():
 
 def test_steady_pitch_at_each_scheduled_wind_speed_is_the_scheduled_pitch(iea):
     c = iea.control
-    assert len(c.min_pitch_wind_speeds) == 7
+    assert len(c.min_pitch_wind_speeds) == 9  # region 1.5, then the 1 deg of region 2 to the 0 deg rated knee
     for wind_speed, pitch in zip(c.min_pitch_wind_speeds, c.min_pitch_schedule, strict=True):
         point = steady_point(iea, wind_speed)
-        assert point.region == "1.5"
+        assert point.region == ("1.5" if wind_speed < 6.0 else "2")
         assert math.degrees(point.pitch) == pytest.approx(pitch, abs=1e-9)
 
 
@@ -79,11 +79,12 @@ def test_design_is_the_maximum_of_the_bem_power_coefficient(iea):
 
 
 def test_bundled_schedule_is_the_design(iea):
-    """The iea_3.4mw values are max_power_pitch at 6.9 rpm, held at min_pitch (its provenance)."""
+    """The iea_3.4mw region-1½ values are max_power_pitch at 6.9 rpm, held at the 1 deg fine pitch (its provenance)."""
     c = iea.control
     rotor_speed = c.region2_generator_speed * math.pi / 30.0 / iea.drivetrain.gear_ratio
-    design = np.maximum(max_power_pitch(iea, c.min_pitch_wind_speeds, rotor_speed), c.min_pitch)
-    np.testing.assert_allclose(c.min_pitch_schedule, design, atol=6e-4)
+    design = np.maximum(max_power_pitch(iea, c.min_pitch_wind_speeds[:7], rotor_speed), 1.0)
+    np.testing.assert_allclose(c.min_pitch_schedule[:7], design, atol=6e-4)
+    assert c.min_pitch_schedule[7:] == (1.0, 0.0)  # the table's region 2 and its rated knee
 
 
 def without_schedule_error(**control):
@@ -97,9 +98,13 @@ def without_schedule_error(**control):
 @pytest.mark.parametrize(
     ("control", "key", "text"),
     [
-        ({"min_pitch_schedule": [3.0, 2.0]}, "control.min_pitch_schedule", "2 values for 7"),
-        ({"min_pitch_wind_speeds": [3.0, 3.0, 4, 4.5, 5, 5.3, 5.7]}, "control.min_pitch_wind_speeds", "increase"),
-        ({"min_pitch_schedule": [3.0, 2.0, 2, 2, 2, 2, 0.5]}, "control.min_pitch_schedule", "at least min_pitch"),
+        ({"min_pitch_schedule": [3.0, 2.0]}, "control.min_pitch_schedule", "2 values for 9"),
+        (
+            {"min_pitch_wind_speeds": [3.0, 3.0, 4, 4.5, 5, 5.3, 5.7, 9.5, 9.8]},
+            "control.min_pitch_wind_speeds",
+            "increase",
+        ),
+        ({"min_pitch_schedule": [3, 2, 2, 2, 2, 2, 1, 1, -0.5]}, "control.min_pitch_schedule", "at least min_pitch"),
     ],
 )
 def test_bad_schedule_is_refused_naming_the_key(control, key, text):
@@ -108,19 +113,19 @@ def test_bad_schedule_is_refused_naming_the_key(control, key, text):
 
 
 def test_schedule_above_rated_is_refused():
-    message = without_schedule_error(min_pitch_wind_speeds=[3.0, 3.5, 4.0, 4.5, 5.0, 5.4, 15.0])
+    message = without_schedule_error(min_pitch_wind_speeds=[3.0, 3.5, 4.0, 4.5, 5.0, 5.4, 5.7, 9.5, 15.0])
     assert "control.min_pitch_wind_speeds" in message and "above rated" in message
 
 
 @pytest.mark.parametrize("wind_speed", [3.5, 4.5])
 def test_time_loop_holds_the_scheduled_pitch(runner, iea, wind_speed):
     """Started at the steady point, 60 s of steady wind keep its pitch and speed: the kernel follows the schedule
-    (without it the PI's lower limit would pull the pitch to min_pitch, 1 deg, within seconds)."""
+    (without it the PI's lower limit would pull the pitch to the 1 deg fine pitch within seconds)."""
     point = steady_point(iea, wind_speed)
     channels = runner("iea_3.4mw", [("wind.shear_exponent", 0.0)], wind_speed=wind_speed, ti=0.0, duration=60.0,
                       event_size=0.0).channels  # fmt: skip
     late = channels["time"] >= 30.0
     pitch = channels["pitch"][late]  # [deg]
     assert pitch.mean() == pytest.approx(math.degrees(point.pitch), abs=0.05)
-    assert pitch.min() > iea.control.min_pitch + 1.0
+    assert pitch.min() > 2.0  # above the 1 deg fine pitch
     assert channels["rotor_speed"][late].mean() == pytest.approx(point.rotor_speed * 30.0 / math.pi, rel=0.005)

@@ -8,10 +8,12 @@ blended by thickness here, the deck's by WISDEM; the torque law is designed here
 file's TSR, the deck's by ROSCO from CCBlade; the tower's mass and stiffness are computed here from
 the tube, the deck's by WISDEM.
 
-Tolerances (the measured differences): steady rotor speed within 2.1 % (region 2: k from dlcrunner's
-C_P at tsr 8.02 is 6 % below ROSCO's VS_Rgn2K; region 3: maxTS / R = 11.77 rpm against PC_RefSpd 11.63
-rpm), electrical power within 0.7 % and thrust within 1.5 % outside the rated knee (9.8 to 10.4 m/s,
-where the two rated speeds put the knee at different wind speeds), pitch above rated within 0.25 deg;
+Tolerances (the measured differences): steady rotor speed within 1.2 % (region 2 +0.39 %: k from
+dlcrunner's coned C_P at the file's tsr 8.02, 2.1926 against the bundled 2.2277 at the table's 8.006;
+region 3 +1.16 %: maxTS / R = 11.77 rpm against PC_RefSpd 11.63 rpm; region 1.5 both held at 6.9 rpm by
+the PI), electrical power within 0.75 % (-0.70 % at 3 m/s) and thrust within 0.5 % outside the rated
+knee (9.8 to 10.4 m/s, where the two rated speeds put the knee at different wind speeds), pitch above
+rated within 0.25 deg;
 parked modes within 1 % for the first tower and every blade and drivetrain mode, 2 % for the second
 tower modes (the tube against WISDEM's tower beam above 80 % of the height).
 """
@@ -73,10 +75,10 @@ def test_steady_curve_against_the_deck_import(pair):
     for wind_speed in WIND_SPEEDS:
         p, q = steady_point(deck, wind_speed), steady_point(windio, wind_speed)
         assert q.region == p.region
-        assert q.rotor_speed == pytest.approx(p.rotor_speed, rel=0.021)
+        assert q.rotor_speed == pytest.approx(p.rotor_speed, rel=0.012)
         power = q.aero_power * windio.generator.efficiency, p.aero_power * deck.generator.efficiency
-        assert power[0] == pytest.approx(power[1], rel=0.007)
-        assert q.thrust == pytest.approx(p.thrust, rel=0.015)
+        assert power[0] == pytest.approx(power[1], rel=0.0075)
+        assert q.thrust == pytest.approx(p.thrust, rel=0.005)
         if p.region == "3":
             assert math.degrees(q.pitch) == pytest.approx(math.degrees(p.pitch), abs=0.25)
 
