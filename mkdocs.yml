@@ -49,6 +49,7 @@ nav:
       - Control and aero switches: control-and-aero-switches.md
       - Skewed wake: skewed-wake.md
       - Minimum-pitch schedule: min-pitch-schedule.md
+      - Low-wind operation: low-wind-operation.md
       - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md
   - Reference:
