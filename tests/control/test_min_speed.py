@@ -13,6 +13,7 @@ import pytest
 from dlcrunner.config import SimulationCase
 from dlcrunner.control.min_speed import MinSpeedControl, min_speed_gains, step_min_speed
 from dlcrunner.control.operating_curve import steady_point
+from dlcrunner.control.torque import torque_demand, torque_law_from_control
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.simulation.run import simulate
 
@@ -63,6 +64,19 @@ def test_output_saturates_without_wind_up():
     assert torque == integral == 1.0e4
     torque, integral = step_min_speed(integral, 69.0, 0.01, pi)  # back below: it leaves the limit at once
     assert torque < 1.0e4
+
+
+def test_torque_law_takes_the_pi_output_while_it_is_below_its_limit():
+    law = torque_law_from_control(load_turbine("iea_3.4mw").control)
+    limit = law.gain * law.region2_speed**2
+    below = 0.5 * law.region2_speed  # far under the held speed: the ramp would give 0 there
+    assert torque_demand(below, 0.0, law) == 0.0
+    assert torque_demand(below, 0.0, law, 0.0, 0.3 * limit) == 0.3 * limit  # region 1.5: the PI's torque
+    speed = 1.2 * law.region2_speed  # the PI saturated: k w^2, as without it
+    assert torque_demand(speed, 0.0, law, 0.0, limit) == torque_demand(speed, 0.0, law)
+    assert torque_demand(speed, 0.0, law) == pytest.approx(law.gain * speed**2, rel=1e-12)
+    region3 = torque_demand(law.rated_speed * 1.01, 0.0, law)
+    assert torque_demand(law.rated_speed * 1.01, 0.0, law, 0.0, 0.3 * limit) == region3  # region 3 comes first
 
 
 @pytest.fixture(scope="module")
