@@ -118,7 +118,9 @@ def operating_point(
     :func:`dlcrunner.control.pitch.scheduled_min_pitch`), and region 3 starts from ``θ_min`` at
     the region-3 torque. With the region-1½ PI the rotor is held at ``Ω_2 = ω_2/N`` while the torque that
     balances it there, ``T_aero(Ω_2, θ_min(T)) = N s T``, is below the PI's limit ``k ω_2²``
-    (region 1½, the integral action leaves no speed error); otherwise the ``k ω²`` root above it.
+    (region 1½, the integral action leaves no speed error); otherwise the ``k ω²`` root above it. When
+    the rotor's torque at ``Ω_2`` is not positive, the PI's output stays at zero and the rotor idles
+    below ``Ω_2`` where its torque vanishes.
     """
 
     from scipy import optimize  # here: a cached point (steady_point) needs no root finder
@@ -206,10 +208,24 @@ def _held_at_minimum_speed(wind_speed, rotor, gear_ratio, torque_scale, lowest_p
 
     if balance(min_speed.max_torque) >= 0.0:
         return None  # the wind turns the rotor faster than the PI's limit allows: region 2
-    if balance(0.0) <= 0.0:
+    if balance(0.0) > 0.0:
+        torque = optimize.brentq(balance, 0.0, min_speed.max_torque, xtol=1e-9)
+        return _point(wind_speed, rotor_speed, lowest_pitch(torque), rotor, gear_ratio, "1.5")
+    # too little wind to hold the speed: the PI's output stays at zero and the rotor idles below it,
+    # where its own torque vanishes (the stable root: the torque falls through zero as the speed rises)
+    pitch = lowest_pitch(0.0)
+
+    def idle(speed):
+        return rotor_loads(wind_speed, speed, pitch, rotor)[0]
+
+    speeds = np.linspace(0.02 * rotor_speed, rotor_speed, 200)
+    torques = np.array([idle(w) for w in speeds])
+    crossings = np.nonzero((torques[:-1] > 0.0) & (torques[1:] <= 0.0))[0]
+    if crossings.size == 0:
         raise ValueError(f"no steady operating point at {wind_speed:g} m/s: the rotor cannot turn at its minimum speed")
-    torque = optimize.brentq(balance, 0.0, min_speed.max_torque, xtol=1e-9)
-    return _point(wind_speed, rotor_speed, lowest_pitch(torque), rotor, gear_ratio, "1.5")
+    i = crossings[-1]
+    idling = optimize.brentq(idle, speeds[i], speeds[i + 1], xtol=1e-12)
+    return _point(wind_speed, idling, pitch, rotor, gear_ratio, "1.5")
 
 
 def power_pitch_sensitivity(point: OperatingPoint, blade, air_density: float) -> float:

@@ -106,3 +106,18 @@ def test_time_loop_holds_the_minimum_speed_as_the_steady_solver(turbine, wind_sp
 def test_ramp_templates_do_not_select_it():
     for name in ("nrel_5mw", "windpact_1.5mw"):
         assert load_turbine(name).control.region15_control == "ramp"
+
+
+def test_too_little_wind_to_hold_the_speed_idles_the_rotor_at_zero_torque():
+    """NREL 5 MW with the PI at 3 m/s: 9 rpm needs more than the wind gives; the output stays at zero (no wind-up)
+    and the rotor idles where its torque vanishes, in the steady solver and in the time loop."""
+    turbine = load_turbine("nrel_5mw", [("control.region15_control", "pi")])
+    held = turbine.control.region2_generator_speed / turbine.drivetrain.gear_ratio  # [rpm]
+    point = steady_point(turbine, 3.0)
+    assert point.region == "1.5"
+    assert point.generator_torque == pytest.approx(0.0, abs=1e-6)
+    assert 0.8 * held < point.rotor_speed * 30.0 / math.pi < 0.95 * held  # 8.04 of 8.98 rpm
+    channels = simulate(turbine, SimulationCase(wind_speed=3.0, ti=0.0, duration=120.0)).channels
+    settled = channels["time"] > 90.0
+    assert np.max(np.abs(channels["gen_torque"][settled])) < 1e-6  # [kN m]
+    assert np.mean(channels["rotor_speed"][settled]) == pytest.approx(point.rotor_speed * 30.0 / math.pi, rel=0.01)
