@@ -50,6 +50,7 @@ nav:
       - Skewed wake: skewed-wake.md
       - Tower mode shapes: tower-mode-shapes.md
       - Minimum-pitch schedule: min-pitch-schedule.md
+      - Low-wind operation: low-wind-operation.md
       - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md
   - Reference:
