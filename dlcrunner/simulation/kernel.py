@@ -24,7 +24,10 @@ at the start of the step, as in the study's co-simulation, Sec. II). For every t
    angular-momentum balance of everything turning relative to the nacelle,
    :func:`dlcrunner.drivetrain.room.nacelle_roll_moment`); its top velocities enter the rotor's
    relative wind at the next step (aerodynamic damping);
-7. **blades** (:mod:`dlcrunner.structure.blades`): their modes under the rotor's loads;
+7. **blades** (:mod:`dlcrunner.structure.blades`): their modes under the rotor's loads and the
+   tower top's motion; blades and tower are coupled through the mass matrix and solved together
+   once per step (:func:`dlcrunner.structure.blade_tower.solve_interface`: the blades' impulse on
+   the hub, held over the tower's step, and the interface's velocity change the blades receive);
 8. the new pitch and azimuth take effect; the rooms' divergence checks.
 
 Then, once per step, the **grid** (:mod:`dlcrunner.grid.power_system`): the plant's power from
@@ -67,8 +70,8 @@ from dlcrunner.generator import (
 )
 from dlcrunner.grid.power_system import frequency_deviation, grid_status, plant_power, step_grid, write_grid_channels
 from dlcrunner.simulation.recording import record_step, record_width
+from dlcrunner.structure.blade_tower import solve_interface
 from dlcrunner.structure.blades import (
-    blade_hub_reactions,
     blade_rates_of,
     blade_status,
     collective_edge_force,
@@ -213,6 +216,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
     # the blocks and records as locals, once: the loop below then works on plain arrays
     wind, rotor, control, generator = models.wind, models.rotor, models.control, models.generator
     drivetrain, tower, blades, grid, plant = models.drivetrain, models.tower, models.blades, models.grid, models.plant
+    coupling = models.coupling
     rotor_state, control_state, support_state = state.rotor, state.control, state.support
     generator_state, drivetrain_state, grid_state = state.generator, state.drivetrain, state.grid
     tower_state, blade_state = state.tower, state.blades
@@ -248,12 +252,6 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                 dt,
                 rotor_scratch,
             )
-            # hub loads on the tower: the rotor's aerodynamics and the blades' modal inertia
-            downwind_inertia, lateral_inertia = blade_hub_reactions(
-                blade_state[k], azimuth, accelerations[k, 1], blades
-            )
-            thrust = loads[LOAD_THRUST] + downwind_inertia
-            tilt, lateral = loads[LOAD_TILT], loads[LOAD_LATERAL] + lateral_inertia
             demand, support_torque = step_control(
                 control_state[k],
                 support_state[k],
@@ -270,10 +268,18 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             u[1] = step_generator(generator_state[k], demand, generator_speed, deviation, generator)
             u[2] = collective_edge_force(loads, azimuth, blades)
             roll_moment = nacelle_roll_moment(x, u, drivetrain)
+            # hub loads on the tower: the rotor's aerodynamics and the blades' modal inertia, solved
+            # with the blades' response to the tower top's motion over the step (implicit)
+            aero_hub = (loads[LOAD_THRUST], loads[LOAD_TILT], loads[LOAD_LATERAL], roll_moment)
+            f_s, m_b, f_l, d_s, d_t, d_l = solve_interface(
+                tower_state[k], blade_state[k], aero_hub, loads, azimuth, rotor_speed, (tower, blades, coupling),
+                tower_forces, dt,
+            )  # fmt: skip
+            thrust, tilt, lateral = loads[LOAD_THRUST] + f_s, loads[LOAD_TILT] + m_b, loads[LOAD_LATERAL] - f_l
+            interface_change = (d_s, d_t, d_l)
             top_fa, top_ss, top_roll = tower_top_acceleration(
                 tower_state[k], thrust, tilt, lateral, roll_moment, tower, tower_forces
             )
-            hub_acceleration = (top_fa, top_ss)
             u[3] = top_roll * tower.shaft_cos  # the nacelle's roll about the shaft turns the drivetrain in space
 
             if k == 0 and write:
@@ -293,20 +299,20 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                     azimuth,
                     (edge_deflection, accelerations[k, 1]),
                     (rotor_speed, accelerations[k, 0]),
-                    hub_acceleration,
+                    (d_s / dt, d_t / dt, d_l / dt),  # the interface's mean acceleration over the step
                     blades,
                 )
                 for i in range(drivetrain.n_mechanical):
                     drivetrain_states[sample, i] = x[i]
                 if work.record.shape[0] > 0:
                     record_step(work.record[sample], x, tower_state[k], blade_state[k], azimuth, accelerations[k],
-                                loads, u, (thrust, tilt, lateral, roll_moment), hub_acceleration)  # fmt: skip
+                                loads, u, (thrust, tilt, lateral, roll_moment), interface_change)  # fmt: skip
 
             step_drivetrain(x, u, drivetrain, scratch_drive)
             accelerations[k, 0] = (rotor_speed_of(x, drivetrain) - rotor_speed) / dt
             accelerations[k, 1] = (collective_edge_of(x, drivetrain)[1] - edge_rate) / dt
             step_tower(tower_state[k], thrust, tilt, lateral, roll_moment, tower, tower_inputs, scratch_tower)
-            step_blades(blade_state[k], loads, azimuth, rotor_speed, hub_acceleration, blades, dt)
+            step_blades(blade_state[k], loads, azimuth, rotor_speed, interface_change, blades, dt)
             advance_control(control_state[k])
             step_azimuth(rotor_state[k], rotor_speed, dt)
             # the first failure among the rooms of this instance after its step

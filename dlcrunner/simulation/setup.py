@@ -23,6 +23,7 @@ from dlcrunner.errors import InputError
 from dlcrunner.generator import electrical_power, generator_initial_state, generator_model
 from dlcrunner.grid.power_system import grid_initial_state, grid_model, plant_model
 from dlcrunner.simulation.state import KernelState, LoopSettings, Subsystems, stack_instances
+from dlcrunner.structure.blade_tower import blade_tower_coupling
 from dlcrunner.structure.blades import blade_initial_state, blade_model, collective_edge, collective_edge_force
 from dlcrunner.structure.tower import tower_initial_state, tower_model
 from dlcrunner.wind.inflow import wind_model
@@ -132,6 +133,7 @@ def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
         blades=blades,
         grid=grid,
         plant=plant,
+        coupling=blade_tower_coupling(tower),
     )
 
     settle = turbine.solver.settle_time if rotor.model == ROTOR_BEM else 0.0  # the table rotor starts in equilibrium

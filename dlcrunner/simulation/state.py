@@ -17,6 +17,7 @@ from dlcrunner.control.room import ControlModel
 from dlcrunner.drivetrain.room import DrivetrainModel
 from dlcrunner.generator import GeneratorModel
 from dlcrunner.grid.power_system import GridModel, PlantModel
+from dlcrunner.structure.blade_tower import BladeTowerCoupling
 from dlcrunner.structure.blades import BladeModel
 from dlcrunner.structure.tower import TowerModel
 from dlcrunner.wind.inflow import WindModel
@@ -36,6 +37,7 @@ class Subsystems(NamedTuple):
     blades: BladeModel
     grid: GridModel
     plant: PlantModel
+    coupling: BladeTowerCoupling  # the blades' and the tower's modes through the mass matrix (structure.blade_tower)
 
 
 class KernelState(NamedTuple):

@@ -3,8 +3,9 @@
 Contract (as every kernel room): the parameter record :class:`BladeModel`, its builder
 :func:`blade_model` from the validated turbine, the initial state :func:`blade_initial_state`,
 and the numba functions :func:`blade_rates_of` (modal velocities the rotor sees),
-:func:`collective_edge_force` (the drivetrain's third input), :func:`blade_hub_reactions` (the
-blades' inertia on the tower top), :func:`step_blades` and :func:`write_blade_channels`.
+:func:`collective_edge_force` (the drivetrain's third input), :func:`blade_interface_response`
+(the blades' inertia on the tower top, for the implicit coupling of :mod:`.blade_tower`),
+:func:`step_blades` and :func:`write_blade_channels`.
 
 Modes (:mod:`.blade_modes`, fixed shapes, unit tip deflection): flap 1, flap 2 and edge 1 of each
 blade, as ElastoDyn. The **collective** edge mode ``q_c`` (the blades' mean) is mass-coupled to the
@@ -13,18 +14,20 @@ here each blade carries its flap modes and the **asymmetric** part ``a_b = q_edg
 edge mode. Each is a damped oscillator in the rotating blade frame, stepped by Newmark's average
 acceleration rule (unconditionally stable, second order) with the loads held over the step::
 
-    m_j q̈ + c_j q̇ + (k0_j + Ω² k_cf,j − Ω² m_j [edge]) q = Q_j − s_j a_hub,j,
+    m_j q̈ + c_j q̇ + (k0_j + Ω² k_cf,j − Ω² m_j [edge]) q = Q_j − g_bj · ÿ,
 
 ``Q_j = Σ p φ_j dr`` from the rotor room, gravity ``g s_e sin ψ_b cos τ`` on the edge and
 ``s_j g·n`` on the flaps (the weight along the coned blade's flap direction ``n``), and the
-tower top's acceleration along the mode (``a_hub``, of the step start: the blade–tower coupling
-is exchanged once per step; its mass ratio is a few per cent).
+tower top's motion through the mass matrix: ``ÿ`` the hub's acceleration along the shaft, the
+top's tilt acceleration and the hub's lateral acceleration, ``g_bj = (s_j, S_j cos ψ_b, 0)`` for
+the flaps and ``(0, 0, s_e cos ψ_b)`` for the edge. The same coupling loads the tower with the
+blades' inertia; both sides are solved together once per step (:mod:`.blade_tower`).
 
 Root moments in the coned, unpitched blade frame (OpenFAST ``RootMyc``/``RootMxc``), by force
 summation (aerodynamic + gravity + d'Alembert):
 
-* out-of-plane ``M_flap = Σ p_n x dr − Σ_j h_j q̈_j − S_b ẍ_fa``;
-* in-plane ``M_edge = Σ p_t x dr + g S_b sin ψ_b cos τ − h_e q̈_edge − I_xr Ω̇ − S_b a_ss,b``,
+* out-of-plane ``M_flap = Σ p_n x dr − Σ_j h_j q̈_j − S_b ÿ_s − I_xr cos ψ_b ÿ_t``;
+* in-plane ``M_edge = Σ p_t x dr + g S_b sin ψ_b cos τ − h_e q̈_edge − I_xr Ω̇ − S_b ÿ_l cos ψ_b``,
 
 with ``h_j = ∫ μ x φ_j dx``, ``S_b = ∫ μ x dx`` (the 1P gravity amplitude ``g S_b``),
 ``I_xr = ∫ μ x r dx`` (``x`` from the root, ``r`` from the axis). With rigid blades (or the table
@@ -57,7 +60,7 @@ __all__ = [
     "blade_dissipation_power",
     "blade_energy",
     "blade_gravity_potential",
-    "blade_hub_reactions",
+    "blade_interface_response",
     "blade_initial_state",
     "blade_model",
     "blade_rates_of",
@@ -275,65 +278,111 @@ def blade_rates_of(state, collective_rate, blades, out):
 
 
 @njit(cache=True, inline="always")
-def blade_hub_reactions(state, azimuth, collective_acceleration, blades):
-    """Inertial forces of the blades' modal accelerations on the hub [N]: (downwind, lateral +y)."""
-    downwind = 0.0
-    lateral = 0.0
-    if not blades.flexible:
-        return downwind, lateral
-    for b in range(blades.n_blades):
-        c = math.cos(_blade_azimuth(azimuth, b, blades))
-        downwind -= blades.mass_participation[0] * state[_index(b, 0, ACCELERATION)]
-        downwind -= blades.mass_participation[1] * state[_index(b, 1, ACCELERATION)]
-        edge = state[_index(b, EDGE, ACCELERATION)] + collective_acceleration
-        lateral += blades.mass_participation[EDGE] * edge * c  # t_b · y = −cos ψ_b, reaction −m a
-    return downwind, lateral
+def _interface_row(blade, mode, azimuth, blades):
+    """``g_bj``: how ``mode`` of ``blade`` moves with the hub along the shaft [kg], the tilt [kg m] and laterally [kg].
+
+    The flap modes with the hub's motion along the shaft (``s_j``) and the top's tilt (``S_j cos ψ_b``:
+    the blade's points at ``r cos ψ_b`` above the apex), the edge mode with the hub's lateral motion
+    towards −y (``s_e cos ψ_b``, the tangent's share); :mod:`.blade_tower`.
+    """
+    c = math.cos(_blade_azimuth(azimuth, blade, blades))
+    if mode == EDGE:
+        return 0.0, 0.0, blades.mass_participation[EDGE] * c
+    return blades.mass_participation[mode], blades.axis_participation[mode] * c, 0.0
 
 
 @njit(cache=True, inline="always")
-def _newmark(state, blade, mode, force, mass, damping, stiffness, dt):
+def _mode_terms(state, blade, mode, loads, azimuth, rotor_speed, mean_edge, blades, dt):
+    """``(R, D, c + ½Δt k)`` of one mode's step without the tower's motion (Newmark, average acceleration).
+
+    ``R = F − c (q̇ + ½Δt a) − k (q + Δt q̇ + ¼Δt² a)``, ``D = m + ½Δt c + ¼Δt² k``, so that the
+    step's end acceleration is ``R / D``; ``F`` the aerodynamic and weight forces, the weight at
+    the step's end azimuth ``ψ + Ω Δt`` (:func:`step_blades`); the asymmetric edge's less the
+    blades' mean ``mean_edge``.
+    """
+    end = azimuth + rotor_speed * dt
+    if mode == EDGE:
+        force = loads[blade_load_index(blade, BLADE_Q_EDGE1)] + _edge_gravity(end, blade, blades) - mean_edge
+    else:
+        force = (loads[blade_load_index(blade, BLADE_Q_FLAP1) + mode]
+                 + blades.mass_participation[mode] * _flap_gravity(end, blade, blades))  # fmt: skip
+    stiffness = blades.stiffness[mode] + rotor_speed * rotor_speed * blades.centrifugal[mode]
+    damping = blades.damping[mode]
     q = state[_index(blade, mode, DISPLACEMENT)]
     v = state[_index(blade, mode, VELOCITY)]
     a = state[_index(blade, mode, ACCELERATION)]
     h = 0.5 * dt
-    a_new = (force - damping * (v + h * a) - stiffness * (q + dt * v + h * h * a)) / (
-        mass + damping * h + stiffness * h * h
-    )
-    state[_index(blade, mode, DISPLACEMENT)] = q + dt * v + h * h * (a + a_new)
-    state[_index(blade, mode, VELOCITY)] = v + h * (a + a_new)
-    state[_index(blade, mode, ACCELERATION)] = a_new
+    residual = force - damping * (v + h * a) - stiffness * (q + dt * v + h * h * a)
+    return residual, blades.modal_mass[mode] + damping * h + stiffness * h * h, damping + h * stiffness
 
 
 @njit(cache=True, inline="always")
-def step_blades(state, loads, azimuth, rotor_speed, hub_acceleration, blades, dt):
+def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
+    """The blades' loads on the hub over the next step as an affine function of the interface's velocity change.
+
+    Returns ``(f_0, P)`` (a 3-tuple and a 3 × 3 nested tuple) with the hub loads held over the
+    step ``f = f_0 + P Δẏ``: force along the shaft [N], tilt moment [N m], lateral force towards −y
+    [N], the impulse of the modes' momentum change, ``f = −Σ_bj g_bj Δq̇_bj / Δt``, when each mode
+    receives the interface's impulse ``−g_bj · Δẏ`` (:func:`step_blades`, :mod:`.blade_tower`).
+    Rigid blades: zeros.
+    """
+    f_s = f_t = f_l = p_ss = p_st = p_tt = p_ll = 0.0
+    if blades.flexible:
+        mean_edge = collective_edge_force(loads, azimuth, blades)
+        h = 0.5 * dt
+        for b in range(blades.n_blades):
+            for mode in range(N_BLADE_MODES):
+                residual, pivot, _ = _mode_terms(state, b, mode, loads, azimuth, rotor_speed, mean_edge, blades, dt)
+                g_s, g_t, g_l = _interface_row(b, mode, azimuth, blades)
+                change = h * (state[_index(b, mode, ACCELERATION)] + residual / pivot) / dt  # Δq̇ / Δt, uncoupled
+                f_s -= g_s * change
+                f_t -= g_t * change
+                f_l -= g_l * change
+                w = 1.0 / (pivot * dt)
+                p_ss += w * g_s * g_s
+                p_st += w * g_s * g_t
+                p_tt += w * g_t * g_t
+                p_ll += w * g_l * g_l
+    return (f_s, f_t, f_l), ((p_ss, p_st, 0.0), (p_st, p_tt, 0.0), (0.0, 0.0, p_ll))
+
+
+@njit(cache=True, inline="always")
+def step_blades(state, loads, azimuth, rotor_speed, interface_change, blades, dt):
     """Advance every blade's flap modes and asymmetric edge mode over ``dt`` [s].
 
-    ``hub_acceleration`` = tower-top (fore-aft downwind, side-to-side towards −y) accelerations
-    [m/s^2] at the step start. The weight on each edge mode is taken at the step's end azimuth
-    ``ψ + Ω Δt``, where Newmark's rule sets the equilibrium: a known force evaluated at the start
-    lags one step, and the weight then does a first-order spurious work on the 1P edge motion
-    (330 W on the 5 MW at 11 m/s and Δt = 0.01 s, against 0.4 W now; the energy balance test).
+    The trapezoidal rule (Newmark's average acceleration) in momentum form::
+
+        m (q̇_n+1 − q̇_n) = ½Δt (R_n + R_n+1) − g_bj · Δẏ,    q_n+1 − q_n = ½Δt (q̇_n + q̇_n+1),
+
+    ``R = F − c q̇ − k q`` the mode's own forces, ``Δẏ = interface_change`` the change over the step
+    of the hub's velocity along the shaft [m/s], the tower top's tilt rate [rad/s] and the hub's
+    lateral velocity towards −y [m/s], as :func:`dlcrunner.structure.blade_tower.solve_interface`
+    makes it consistent with the blades' impulse on the tower. The state's third entry per mode
+    is ``R / m``, the acceleration without the tower's motion (the mode's own equilibrium).
+    The weight on each mode is taken at the step's end azimuth ``ψ + Ω Δt``, where the rule sets
+    the equilibrium: a known force evaluated at the start lags one step, and the weight then does
+    a first-order spurious work on the 1P edge motion (330 W on the 5 MW at 11 m/s and
+    Δt = 0.01 s, against 0.4 W so; the energy balance test).
     """
     if not blades.flexible:
         return
-    fa_acceleration, ss_acceleration = hub_acceleration
+    d_s, d_t, d_l = interface_change
     mean_edge = collective_edge_force(loads, azimuth, blades)
-    omega_squared = rotor_speed * rotor_speed
+    h = 0.5 * dt
     for b in range(blades.n_blades):
-        psi = _blade_azimuth(azimuth, b, blades)
-        base = blade_load_index(b, BLADE_Q_FLAP1)
-        weight = _flap_gravity(azimuth + rotor_speed * dt, b, blades)  # at the step's end, as the edge's
-        for j in range(2):
-            force = loads[base + j] + blades.mass_participation[j] * (weight - fa_acceleration)
-            stiffness = blades.stiffness[j] + omega_squared * blades.centrifugal[j]
-            _newmark(state, b, j, force, blades.modal_mass[j], blades.damping[j], stiffness, dt)
-        # a_hub · t_b = s̈ cos ψ_b for the side-to-side coordinate towards −y
-        force = (
-            loads[blade_load_index(b, BLADE_Q_EDGE1)] + _edge_gravity(azimuth + rotor_speed * dt, b, blades) - mean_edge
-            - blades.mass_participation[EDGE] * ss_acceleration * math.cos(psi)
-        )  # fmt: skip
-        stiffness = blades.stiffness[EDGE] + omega_squared * blades.centrifugal[EDGE]
-        _newmark(state, b, EDGE, force, blades.modal_mass[EDGE], blades.damping[EDGE], stiffness, dt)
+        for mode in range(N_BLADE_MODES):
+            residual, pivot, spring_rate = _mode_terms(state, b, mode, loads, azimuth, rotor_speed, mean_edge, blades,
+                                                       dt)  # fmt: skip
+            g_s, g_t, g_l = _interface_row(b, mode, azimuth, blades)
+            kick = (g_s * d_s + g_t * d_t + g_l * d_l) / pivot  # the interface impulse's share of Δq̇
+            a_free = residual / pivot
+            q = state[_index(b, mode, DISPLACEMENT)]
+            v = state[_index(b, mode, VELOCITY)]
+            a = state[_index(b, mode, ACCELERATION)]
+            v_new = v + h * (a + a_free) - kick
+            state[_index(b, mode, DISPLACEMENT)] = q + h * (v + v_new)
+            state[_index(b, mode, VELOCITY)] = v_new
+            state[_index(b, mode, ACCELERATION)] = a_free + kick * spring_rate / blades.modal_mass[mode]
 
 
 @njit(cache=True, inline="always")
@@ -353,12 +402,23 @@ def blade_status(state, collective_deflection, blades):
 
 
 @njit(cache=True, inline="always")
+def _modal_acceleration(state, blade, mode, azimuth, interface_acceleration, blades):
+    """``q̈_bj = R/m − g_bj · ÿ / m_j`` [m/s^2]: the mode's own acceleration less the tower's share."""
+    g_s, g_t, g_l = _interface_row(blade, mode, azimuth, blades)
+    y_s, y_t, y_l = interface_acceleration
+    own = state[_index(blade, mode, ACCELERATION)]
+    return own - (g_s * y_s + g_t * y_t + g_l * y_l) / blades.modal_mass[mode]
+
+
+@njit(cache=True, inline="always")
 def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor_motion, hub_acceleration,
                          blades):  # fmt: skip
     """Write the blade root moments [N m] and blade 1's tip deflections [m] into one output ``row``.
 
     ``collective`` = (q_c [m], q̈_c [m/s^2]) of the drivetrain, ``rotor_motion`` = (Ω [rad/s],
-    Ω̇ [rad/s^2]), ``hub_acceleration`` as in :func:`step_blades`.
+    Ω̇ [rad/s^2]), ``hub_acceleration`` the interface accelerations ``ÿ`` (the hub's along the
+    shaft [m/s^2], the top's tilt [rad/s^2], the hub's lateral towards −y [m/s^2]) at the sample;
+    each mode's acceleration is its own less the tower's share, ``q̈ = R/m − g · ÿ / m``.
 
     Notes
     -----
@@ -374,7 +434,7 @@ def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor
     """
     q_c, collective_acceleration = collective
     rotor_speed, rotor_acceleration = rotor_motion
-    fa_acceleration, ss_acceleration = hub_acceleration
+    shaft_acceleration, tilt_acceleration, lateral_acceleration = hub_acceleration
     n = blades.n_blades
     spin = rotor_speed * rotor_speed * blades.cone_cos
     for b in range(3):
@@ -382,14 +442,18 @@ def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor
         edge = 0.0
         if b < n and blades.root_loads:
             psi = _blade_azimuth(azimuth, b, blades)
-            edge_acceleration = state[_index(b, EDGE, ACCELERATION)] + collective_acceleration
+            flap1 = _modal_acceleration(state, b, 0, azimuth, hub_acceleration, blades)
+            flap2 = _modal_acceleration(state, b, 1, azimuth, hub_acceleration, blades)
+            edge_acceleration = _modal_acceleration(state, b, EDGE, azimuth, hub_acceleration, blades)
+            edge_acceleration += collective_acceleration
             deflection = (blades.axis_participation[0] * state[_index(b, 0, DISPLACEMENT)]
                           + blades.axis_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
             flap = (
                 loads[blade_load_index(b, BLADE_FLAP)]
-                - blades.root_participation[0] * state[_index(b, 0, ACCELERATION)]
-                - blades.root_participation[1] * state[_index(b, 1, ACCELERATION)]
-                - blades.first_moment * fa_acceleration
+                - blades.root_participation[0] * flap1
+                - blades.root_participation[1] * flap2
+                - blades.first_moment * shaft_acceleration
+                - blades.axis_moment * math.cos(psi) * tilt_acceleration
                 - spin * (blades.cone_sin * blades.axis_moment + blades.cone_cos * deflection)
                 + blades.first_moment * _flap_gravity(azimuth, b, blades)
             )
@@ -398,7 +462,7 @@ def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor
                 + blades.gravity_factor * blades.first_moment * math.sin(psi)
                 - blades.root_participation[EDGE] * edge_acceleration
                 - blades.axis_moment * rotor_acceleration
-                - blades.first_moment * ss_acceleration * math.cos(psi)
+                - blades.first_moment * lateral_acceleration * math.cos(psi)
             )
         if b == 0:
             row[channels.blade1_root_flap_moment] = flap
@@ -481,16 +545,19 @@ def blade_gravity_potential(state, collective_deflection, azimuth, blades: Blade
                    axis=-1)  # fmt: skip
 
 
-def blade_tower_kinetic_coupling(state, collective_rate, azimuth, top_velocity, blades: BladeModel):
-    """Cross kinetic energy of the blade modes and the tower top's translation [J].
+def blade_tower_kinetic_coupling(state, collective_rate, azimuth, interface_rate, blades: BladeModel):
+    """Cross kinetic energy of the blade modes and the tower top [J].
 
-    ``Σ_b (s_1 q̇_b1 + s_2 q̇_b2) v_fa + s_e (q̇_c + ȧ_b) cos ψ_b v_ss`` with ``top_velocity =
-    (v_fa, v_ss)`` (downwind; towards −y) [m/s]: the mass-matrix coupling that the time loop
-    exchanges once per step (the blades' base excitation and their inertia on the hub).
+    ``Σ_b Σ_j q̇_bj g_bj · ẏ`` (:mod:`.blade_tower`) with ``interface_rate = (ẏ_s, ẏ_t, ẏ_l)``: the
+    hub's velocity along the shaft [m/s], the top's tilt rate [rad/s] and the hub's lateral
+    velocity towards −y [m/s]: ``Σ_b (s_1 q̇_b1 + s_2 q̇_b2) ẏ_s + (S_1 q̇_b1 + S_2 q̇_b2) cos ψ_b ẏ_t
+    + s_e (q̇_c + ȧ_b) cos ψ_b ẏ_l``.
     """
     _, rate = _modal_arrays(state, blades)
-    v_fa, v_ss = (np.asarray(v, dtype=float) for v in top_velocity)
-    psi = np.asarray(azimuth, dtype=float)[..., None] + 2.0 * math.pi * np.arange(blades.n_blades) / blades.n_blades
+    v_s, w_t, v_l = (np.asarray(v, dtype=float) for v in interface_rate)
+    cos = np.cos(np.asarray(azimuth, dtype=float)[..., None] + 2.0 * math.pi * np.arange(blades.n_blades)
+                 / blades.n_blades)  # fmt: skip
     flap = np.sum(blades.mass_participation[:2] * rate[..., :2], axis=(-2, -1))
+    tilt = np.sum(np.sum(blades.axis_participation[:2] * rate[..., :2], axis=-1) * cos, axis=-1)
     edge = rate[..., EDGE] + np.asarray(collective_rate, dtype=float)[..., None]
-    return flap * v_fa + blades.mass_participation[EDGE] * np.sum(edge * np.cos(psi), axis=-1) * v_ss
+    return flap * v_s + tilt * w_t + blades.mass_participation[EDGE] * np.sum(edge * cos, axis=-1) * v_l

@@ -13,8 +13,9 @@ and its rotary inertia (``I``) couple the two modes of a direction::
     M q̈ + C q̇ + K q = Q,
     M_jk = m_j δ_jk + S_z (φ_j' + φ_k') + I φ_j' φ_k',    K_jk = k_j δ_jk − g S_z φ_j' φ_k',
 
-``I`` the RNA's tilt inertia about the top fore-aft (without the blades' own with flexible
-blades, :mod:`.rna`) and its roll inertia (rotor spin left out) side-to-side, ``−g S_z`` the
+``I`` the RNA's tilt inertia about the top fore-aft (the rigid blades' included: their flap modes
+couple to the tilt through the mass matrix, :mod:`.blade_tower`) and its roll inertia (rotor spin
+left out) side-to-side, ``−g S_z`` the
 weight of the raised centre of mass (P-Δ above the top; the tower's own and the top mass's are
 in ``k_j``), ``C`` the modes' damping. The external loads on the RNA
 (the rotor's thrust ``T`` along the tilted shaft, its tilt moment ``M_t`` and lateral force
@@ -196,9 +197,7 @@ def tower_model(turbine, case, time_step: float, added_roll_inertia: float = 0.0
         modes += found
         direction += [code] * len(found)
     direction = np.array(direction, dtype=np.int64)
-    body = rotor_nacelle_body(turbine)
-    if turbine.blade.flexible and turbine.rotor.model == "bem":  # the flap modes carry the blades' own tilt inertia
-        body = body._replace(tilt_inertia=body.tilt_inertia - body.blade_tilt_inertia)
+    body = rotor_nacelle_body(turbine)  # the blades' rigid tilt inertia with it: their modes couple to the tilt
     body = body._replace(roll_inertia=body.roll_inertia + added_roll_inertia * math.cos(body.shaft_tilt) ** 2)
     slope = np.array([m.top_slope for m in modes])
     mass = np.array([m.modal_mass for m in modes])

@@ -195,7 +195,7 @@ def _tower_terms(inputs, r, dt):
     fore_aft = tower.direction == FORE_AFT
     translation = np.where(fore_aft, tower.top_shape * tower.shaft_cos * loads[:, LOAD_THRUST, None],
                            -tower.top_shape * loads[:, LOAD_LATERAL, None])  # fmt: skip
-    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], zero,
+    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], hub[:, TILT] - loads[:, LOAD_TILT],
                             hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero) - weight  # fmt: skip
     roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL]) - weight
     s = SimpleNamespace(
@@ -234,13 +234,19 @@ def _blade_terms(inputs, r, rotor_speed, dt):
         flap_weight = blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * np.cos(psi_end)
         for j in range(2):
             gravity[..., j] = blades.mass_participation[j] * flap_weight
-    base = np.zeros_like(aero)
-    for j in range(2):
-        base[..., j] = -blades.mass_participation[j] * r.hub_acceleration[:, 0, None]
-    base[..., EDGE] = -blades.mass_participation[EDGE] * r.hub_acceleration[:, 1, None] * np.cos(psi)
-    (w_aero, w_gravity, w_base), dissipation, centrifugal = newmark_step_terms(
-        (modal_aero, gravity, base), q, v, stiffness, blades.damping, dt
+    (w_aero, w_gravity), dissipation, centrifugal = newmark_step_terms(
+        (modal_aero, gravity), q, v, stiffness, blades.damping, dt
     )
+    # the tower's motion reaches each mode as the impulse −g_bj · Δẏ of the interface's velocity
+    # change over the step (structure.blades.step_blades): its work is −q̄̇ g · Δẏ
+    change = r.hub_acceleration[STEPS]  # Δẏ of steps 1 … N − 2
+    cos = np.cos(psi[STEPS])
+    kick = np.zeros_like(aero[STEPS])
+    for j in range(2):
+        kick[..., j] = (blades.mass_participation[j] * change[:, 0, None]
+                        + blades.axis_participation[j] * cos * change[:, 1, None])  # fmt: skip
+    kick[..., EDGE] = blades.mass_participation[EDGE] * cos * change[:, 2, None]
+    w_base = -0.5 * (v[1:-1] + v[2:]) * kick
     energy = blade_energy(r.blades, rotor_speed, blades)
     total = np.sum(w_aero + w_gravity + w_base - dissipation + centrifugal)
     return SimpleNamespace(
@@ -284,7 +290,8 @@ def ledger(inputs, output, record) -> Ledger:
     spin_inertia -= inputs.models.drivetrain.added_roll_inertia
     roll = roll_rate * tower.shaft_cos
     roll_coupling = roll * d.momentum + 0.5 * spin_inertia * roll**2
-    coupling = blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth, (v_fa, v_ss), blades)
+    interface = r.tower[:, 1::2] @ inputs.models.coupling.interface_gain.T  # ẏ: along the shaft, tilt, lateral
+    coupling = blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth, interface.T, blades)
     potential = blade_gravity_potential(r.blades, d.q_c, r.azimuth, blades)
     sampled = (
         np.trapezoid(tower_dissipation_power(r.tower, tower)[1:], dx=dt),

@@ -34,10 +34,10 @@ MODE_INDEX = {"flap1": 0, "flap2": 1, "edge1": 2}
 DURATION = 300.0
 
 
-def run_free_decay():
-    """Channels [SI] of the parked, locked, still-air free decay."""
+def parked_in_still_air(duration=DURATION):
+    """Kernel inputs of the parked, locked turbine in still air, at rest: drivetrain, tower and generator zeroed."""
     turbine = load_turbine("nrel_5mw", RUN + LOCKED)
-    case = SimulationCase.from_dict({"wind_speed": 8.0, "ti": 0.0, "duration": DURATION, "event_size": 0.0})
+    case = SimulationCase.from_dict({"wind_speed": 8.0, "ti": 0.0, "duration": duration, "event_size": 0.0})
     inputs = kernel_inputs(turbine, case)
     models = inputs.models
     still_air = models.rotor._replace(blades=with_air_density(models.rotor.blades, 1e-9))
@@ -46,6 +46,13 @@ def run_free_decay():
     state.drivetrain[:] = 0.0  # parked: no speed, no twist, no collective edge deflection
     state.tower[:] = 0.0
     state.generator[:] = generator_initial_state(models.generator, 0.0, 0.0)
+    return inputs
+
+
+def run_free_decay():
+    """Channels [SI] of the parked, locked, still-air free decay."""
+    inputs = parked_in_still_air()
+    models, state = inputs.models, inputs.initial_state
     # released from the kick about the flap modes' static deflection under their weight (blade 1 up)
     at_rest = blade_initial_state(models.blades, np.zeros(models.rotor.n_loads), 0.0, 0.0)
     blades = np.zeros(state.blades.shape[1])
@@ -125,15 +132,16 @@ def test_root_moment_spectrum_peaks_at_the_reported_mode(free_decay, reported, k
     assert measured == pytest.approx(reported[name], rel=0.02), name
 
 
-def test_second_asymmetric_pitch_flap_misses_the_tilt_coupling_of_the_full_system(free_decay, reported):
-    # `dlc modes` tilts the tower top with the blades' root flap moments (1.901 Hz); the time loop
-    # passes their shear (hub force) to the tower but not their moment, so the cosine (pitch)
-    # component rings where the yaw one does, at the blade's own frequency (1.948 Hz): +2.4 %
+def test_second_asymmetric_pitch_flap_tilts_the_tower_top_as_in_the_full_system(free_decay, reported):
+    # `dlc modes` tilts the tower top with the blades' root flap moments (1.901 Hz); since the flap
+    # modes and the tower are coupled through the mass matrix (structure.blade_tower) the time loop
+    # does too, so the cosine (pitch) component rings below the yaw one (1.948 Hz, which the fixed
+    # yaw does not couple). Before, it rang at the yaw one's frequency: +2.4 %
     c = free_decay
     pitch, _ = spectral_peak(c["time"], multi_blade(c, "flap")["cos"], reported["blade 2nd flap (asymmetric, pitch)"])
     yaw, _ = spectral_peak(c["time"], multi_blade(c, "flap")["sin"], reported["blade 2nd flap (asymmetric, yaw)"])
-    assert pitch == pytest.approx(yaw, rel=2e-3)
-    assert pitch == pytest.approx(reported["blade 2nd flap (asymmetric, pitch)"], rel=0.03)
+    assert pitch == pytest.approx(reported["blade 2nd flap (asymmetric, pitch)"], rel=3e-3)
+    assert yaw - pitch > 0.03
 
 
 def test_tip_deflections_and_shaft_ring_at_the_reported_modes(free_decay, reported):

@@ -76,8 +76,9 @@ def test_every_room_balances_its_energy_to_rounding(gearbox, run_2dof):
     assert book.drivetrain_from_roll_gross > 1e3 * tolerance  # the nacelle's roll turned the drivetrain
     # the structure really moved and dissipated; the rooms' damping power at the samples, integrated
     # by the trapezoid, is the integrators' exact dissipation to second order in the step
-    # (J over 100 s; the tower's is smaller since the rotor sees the top's rotation: more aerodynamic damping)
-    assert book.dissipation_tower > 3e3 and book.dissipation_blades > 1e4
+    # (J over 100 s; the tower's is smaller since the rotor sees the top's rotation: more aerodynamic
+    # damping, and since the flap modes are coupled to its tilt: 2.8 kJ)
+    assert book.dissipation_tower > 2e3 and book.dissipation_blades > 1e4
     for exact, sampled in zip((book.dissipation_tower, book.dissipation_blades), book.dissipation_sampled, strict=True):
         assert sampled == pytest.approx(exact, rel=3e-3)
 

@@ -3,6 +3,8 @@ along the shaft): each against a hand calculation, and the lateral one against t
 
 * the hub accelerating downwind at ``a``: every element lags, ``M_flap = −a ∫ μ x dx``;
 * the rotor accelerating at ``Ω̇`` in its direction of rotation: ``M_edge = −Ω̇ ∫ μ x r dx``;
+* the tower top tilting at ``α``: a blade at azimuth ψ accelerates along the shaft by ``α r cos ψ``,
+  ``M_flap = −α cos ψ ∫ μ x r dx`` (full upright, none horizontal);
 * the hub accelerating sideways: the blade upright (ψ = 0) takes it across its span, the full
   ``∓ a ∫ μ x dx`` in the edge direction; horizontal (ψ = 90°) it is along the span: no edge moment.
 
@@ -23,7 +25,7 @@ from dlcrunner.structure.blades import blade_initial_state, blade_model, write_b
 TURBINE = load_turbine("nrel_5mw", [("blade.flexible", False), ("rotor.precone", 0.0), ("rotor.shaft_tilt", 0.0)])
 
 
-def root_moments(azimuth=0.0, rotor_acceleration=0.0, hub_acceleration=(0.0, 0.0)):
+def root_moments(azimuth=0.0, rotor_acceleration=0.0, hub_acceleration=(0.0, 0.0, 0.0)):
     """Blade 1's (flap, edge) root moments [N m]: at rest, no air, the given accelerations."""
     blades, _ = blade_model(TURBINE)
     state = blade_initial_state(blades, np.zeros(rotor_load_size(blades.n_blades)), 0.0, 0.0)
@@ -45,7 +47,7 @@ def integrals():
 def test_a_hub_accelerating_downwind_bends_the_blade_upwind():
     first, _ = integrals()
     weight_free = root_moments(azimuth=math.pi / 2)[0]  # the blade horizontal: no weight in flap
-    flap, _ = root_moments(azimuth=math.pi / 2, hub_acceleration=(0.5, 0.0))
+    flap, _ = root_moments(azimuth=math.pi / 2, hub_acceleration=(0.5, 0.0, 0.0))
     assert flap - weight_free == pytest.approx(-0.5 * first, rel=1e-12)
 
 
@@ -58,8 +60,9 @@ def test_a_rotor_accelerating_holds_the_blade_back_in_its_edge_direction():
 
 def test_a_sideways_hub_acceleration_loads_an_upright_blade_in_edge_and_a_horizontal_one_not():
     first, _ = integrals()
-    upright = root_moments(azimuth=0.0, hub_acceleration=(0.0, 0.5))[1] - root_moments(azimuth=0.0)[1]
-    across = root_moments(azimuth=math.pi / 2, hub_acceleration=(0.0, 0.5))[1] - root_moments(azimuth=math.pi / 2)[1]
+    sideways = (0.0, 0.0, 0.5)
+    upright = root_moments(azimuth=0.0, hub_acceleration=sideways)[1] - root_moments(azimuth=0.0)[1]
+    across = root_moments(azimuth=math.pi / 2, hub_acceleration=sideways)[1] - root_moments(azimuth=math.pi / 2)[1]
     assert abs(upright) == pytest.approx(0.5 * first, rel=1e-12)
     assert across == pytest.approx(0.0, abs=1e-9 * abs(upright))
 
@@ -71,3 +74,11 @@ def test_the_weight_of_a_descending_blade_pulls_it_forward_as_a_decelerating_rot
     weight = root_moments(azimuth=math.pi / 2)[1] - root_moments(azimuth=0.0)[1]
     forward = root_moments(azimuth=0.0, rotor_acceleration=0.2)[1] - root_moments(azimuth=0.0)[1]
     assert weight == pytest.approx(-np.sign(forward) * 9.80665 * first, rel=1e-3)
+
+
+@pytest.mark.parametrize("azimuth, share", [(0.0, 1.0), (math.pi, -1.0), (math.pi / 2, 0.0)])
+def test_a_tilting_tower_top_bends_an_upright_blade_by_its_distance_from_the_axis(azimuth, share):
+    _, second = integrals()
+    still = root_moments(azimuth=azimuth)[0]
+    flap, _ = root_moments(azimuth=azimuth, hub_acceleration=(0.0, 0.3, 0.0))
+    assert flap - still == pytest.approx(-0.3 * share * second, rel=1e-12, abs=1e-6 * second)
