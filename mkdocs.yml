@@ -53,6 +53,7 @@ nav:
   - Tutorial (the study): tutorial-study.md
   - Reference:
       - Model: model.md
+      - Blades and tower coupling: blade-tower-coupling.md
       - Channel glossary: channels.md
       - Architecture: architecture.md
       - Performance: performance.md

@@ -22,11 +22,11 @@ For particles ``m_i`` at ``r_i = (x_i, y_i, z_i)`` from the tower top,
   relative to the nacelle and is the drivetrain's (:mod:`dlcrunner.drivetrain.room`), which passes
   its roll reaction to the tower top instead;
 * of ``I_y``, the blades' own inertia about their common centre of mass (``≈ J/2``,
-  ``blade_tilt_inertia``): with flexible blades the time loop leaves it out, because above the
-  blades' flap frequency their mass does not follow the hub's rotation, and their flap modes
-  are coupled to the hub's translation only. With it, the NREL 5 MW's 2nd tower fore-aft mode
-  would fall to 2.42 Hz; without it, it is 2.82 Hz against the full-system model's 2.90 Hz and
-  Jonkman's 2.90 Hz (Table 9-1).
+  ``blade_tilt_inertia``), which stays in the body: the flap modes are coupled to the top's tilt
+  through the mass matrix (:mod:`.blade_tower`), so above the blades' flap frequency their mass
+  lags the hub's rotation by itself. The NREL 5 MW's 2nd tower fore-aft mode is then 2.88 Hz
+  against the full-system model's 2.90 Hz and Jonkman's 2.90 Hz (Table 9-1); with the rigid
+  blades' tilt inertia and no coupling it would be 2.42 Hz.
 
 References
 ----------
