@@ -7,9 +7,9 @@ plus the margin measured today (ElastoDyn's fitted tower shape is 5.4 % stiffer 
 tests/structure/test_tower_modes.py). TwrBsMxt is within 3 % at 13 m/s since the skewed-wake
 model (``aero.skewed_wake``, +1.2 kN of lateral force; it was +4.9 %), and held at its +3.9 % plus a
 margin at 8 m/s, where the rest of OpenFAST's lateral force comes from its structurally twisted
-flap modes under the weight (docs/openfast-reference.md). Not yet within target, and not
-asserted: the 13 m/s TwrBsMyt std (2.8× OpenFAST's, 7.6× before the tower-top rotation reached
-the rotor).
+flap modes under the weight (docs/openfast-reference.md). The tower-base fore-aft std, within
+the issue's 2× since the blades' flap modes are coupled to the tower top's tilt
+(structure.blade_tower), is held at today's ratio to OpenFAST's ± 8 %.
 """
 
 import pathlib
@@ -40,7 +40,8 @@ def steady_means(runner, wind_speed):
     overrides = [("wind.shear_exponent", 0.0), ("plant.n_turbines", 0), ("solver.output_step", 0.02)]
     c = runner("nrel_5mw", overrides, wind_speed=wind_speed, ti=0.0, duration=120.0, event_size=0.0).channels
     keep = c["time"] >= 60.0
-    return {name: float(values[keep].mean()) for name, values in c.items()}
+    means = {name: float(values[keep].mean()) for name, values in c.items()}
+    return means | {f"std {name}": float(values[keep].std()) for name, values in c.items()}
 
 
 @pytest.fixture(scope="module", params=[(8.0, "steady_8"), (13.0, "steady_13")], ids=["8 m/s", "13 m/s"])
@@ -78,3 +79,16 @@ def test_tower_base_side_to_side_moment_against_openfast(case):
     ours, openfast = case
     allowed = TOWER_BASE_SIDE[round(ours["wind_speed"])]  # the steady case's wind [m/s]
     assert ours["tower_base_ss_moment"] == pytest.approx(openfast.loc["TwrBsMxt", "mean"], rel=allowed)
+
+
+# the tower-base fore-aft std against OpenFAST's, the (lowest, highest) ratio allowed: today 0.96 at
+# 13 m/s (136 against 142 kN m; 2.8x before the flap modes were coupled to the top's tilt, 7.6x before
+# the rotor saw the top's rotation) and 0.80 at 8 m/s (123 against 154 kN m; it was 1.5x)
+TOWER_BASE_FA_STD = {8.0: (0.74, 0.87), 13.0: (0.88, 1.04)}
+
+
+def test_tower_base_fore_aft_std_against_openfast(case):
+    ours, openfast = case
+    low, high = TOWER_BASE_FA_STD[round(ours["wind_speed"])]
+    ratio = ours["std tower_base_fa_moment"] / openfast.loc["TwrBsMyt", "std"]
+    assert low < ratio < high, ratio
