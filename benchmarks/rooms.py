@@ -31,6 +31,7 @@ from dlcrunner.generator import step_generator  # noqa: E402
 from dlcrunner.io.templates import load_turbine  # noqa: E402
 from dlcrunner.simulation.kernel import CONTRACT  # noqa: E402
 from dlcrunner.simulation.setup import kernel_inputs  # noqa: E402
+from dlcrunner.structure.blade_tower import solve_interface  # noqa: E402
 from dlcrunner.structure.blades import step_blades  # noqa: E402
 from dlcrunner.structure.tower import step_tower  # noqa: E402
 from dlcrunner.wind.inflow import wind_velocity_at  # noqa: E402
@@ -39,10 +40,14 @@ N_CALLS = 20_000
 REPEATS = 5
 
 
+STILL_TOP = (0.0, 0.0, 0.0, 0.0, 0.0)
+"""The tower top's motion as the rotor sees it (aero.room): at rest."""
+
+
 @njit(_nrt=False, fastmath=CONTRACT)
 def _rotor_loop(rotor, state, wind, instance, rotor_speed, pitch, rates, loads, dt, scratch, n_calls):
     for n in range(n_calls):
-        step_aero(rotor, state, wind, n, instance, rotor_speed, pitch, (0.0, 0.0, 0.0, 0.0), rates, loads, dt, scratch)
+        step_aero(rotor, state, wind, n, instance, rotor_speed, pitch, STILL_TOP, rates, loads, dt, scratch)
         state[0] = (state[0] + rotor_speed * dt) % (2.0 * math.pi)
     return loads[0]
 
@@ -52,7 +57,7 @@ def _pass_loop(which, rotor, state, wind, instance, rotor_speed, pitch, rates, l
     # one of the rotor step's passes alone, on the scratch of a full step (blade_rotor.step_blade_rotor)
     for n in range(n_calls):
         if which == 0:
-            blade_rotor._inflow_pass(rotor, state, wind, n, instance, rotor_speed, (0.0, 0.0, 0.0, 0.0), rates, scratch)
+            blade_rotor._inflow_pass(rotor, state, wind, n, instance, rotor_speed, STILL_TOP, rates, scratch)
         elif which == 1:
             blade_rotor._angle_pass(rotor, pitch, scratch)
         elif which == 2:
@@ -86,8 +91,17 @@ def _wind_loop(wind, radius, n_blades, rotor_speed, dt, n_calls):
 @njit(_nrt=False, fastmath=CONTRACT)
 def _blades_loop(state, loads, rotor_speed, blades, dt, n_calls):
     for n in range(n_calls):
-        step_blades(state, loads, rotor_speed * dt * n, rotor_speed, (0.0, 0.0), blades, dt)
+        step_blades(state, loads, rotor_speed * dt * n, rotor_speed, (0.0, 0.0, 0.0), blades, dt)
     return state[0]
+
+
+@njit(_nrt=False, fastmath=CONTRACT)
+def _interface_loop(tower_state, blade_state, loads, rotor_speed, models, forces, dt, n_calls):
+    total = 0.0
+    for n in range(n_calls):
+        total += solve_interface(tower_state, blade_state, (7e5, 0.0, 0.0, 4e6), loads, rotor_speed * dt * n,
+                                 rotor_speed, models, forces, dt)[0]  # fmt: skip
+    return total
 
 
 @njit(_nrt=False, fastmath=CONTRACT)
@@ -158,6 +172,9 @@ def main():
                                                                omega, dt, n)),
         ("blades (flap 1, 2, asymmetric edge)",
          lambda: _blades_loop(s0.blades[0].copy(), loads, omega, m.blades, dt, n)),
+        ("blade-tower interface (3 x 3 solve)",
+         lambda: _interface_loop(s0.tower[0].copy(), s0.blades[0].copy(), loads, omega, (m.tower, m.blades, m.coupling),
+                                 np.empty(4), dt, n)),
         ("tower (4 modes)",
          lambda: _tower_loop(s0.tower[0].copy(), 7e5, m.tower, np.empty(4), np.empty(s0.tower.shape[1]), n)),
         ("drivetrain (4dof + collective edge)",
@@ -171,7 +188,7 @@ def main():
     ]  # fmt: skip
     for instance, label in ((0, "turbulent"), (1, "companion")):
         state = s0.rotor[0].copy()
-        step_aero(m.rotor, state, m.wind, 0, instance, omega, pitch, (0.0, 0.0, 0.0, 0.0), rates, loads, dt, scratch)
+        step_aero(m.rotor, state, m.wind, 0, instance, omega, pitch, STILL_TOP, rates, loads, dt, scratch)
         for which, name in enumerate(ROTOR_PASSES):
             rows.append((f"  {label}: {name}", lambda which=which, state=state, instance=instance: _pass_loop(
                 which, m.rotor.blades, state, m.wind, instance, omega, pitch, rates, loads, dt, scratch, n)))

@@ -83,6 +83,7 @@ class Ledger:
     tower_from_blade_inertia: float  # the blades' modal inertia on the hub, on the tower modes
     blades_from_tower_motion: float  # the tower top's acceleration on the blade modes
     kinetic_coupling: float  # Δ cross kinetic energy blades × tower top
+    kinetic_coupling_turn: float  # of it, the coupling's turn with the azimuth, Σ ∂T_c/∂ψ Ω Δt (the rotor's, unpaid)
     tower_from_roll: float  # the drivetrain's roll reaction on the tower modes
     drivetrain_from_roll: float  # the nacelle's roll acceleration on the drivetrain (d'Alembert, relative speeds)
     drivetrain_from_roll_gross: float  # Σ |its work per step|: it oscillates, so its net over a run can be small
@@ -292,6 +293,9 @@ def ledger(inputs, output, record) -> Ledger:
     roll_coupling = roll * d.momentum + 0.5 * spin_inertia * roll**2
     interface = r.tower[:, 1::2] @ inputs.models.coupling.interface_gain.T  # ẏ: along the shaft, tilt, lateral
     coupling = blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth, interface.T, blades)
+    # ∂/∂ψ of the cos ψ_b terms (tilt, lateral) is the same terms a quarter turn on: cos(ψ + π/2) = −sin ψ
+    turning = interface.T * np.array([[0.0], [1.0], [1.0]])
+    turn_power = omega * blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth + 0.5 * math.pi, turning, blades)
     potential = blade_gravity_potential(r.blades, d.q_c, r.azimuth, blades)
     sampled = (
         np.trapezoid(tower_dissipation_power(r.tower, tower)[1:], dx=dt),
@@ -326,6 +330,7 @@ def ledger(inputs, output, record) -> Ledger:
         tower_from_blade_inertia=total(t.inertia),
         blades_from_tower_motion=float(b.base),
         kinetic_coupling=float(coupling[-1] - coupling[1]),
+        kinetic_coupling_turn=total(turn_power) * dt,
         tower_from_roll=total(t.roll),
         drivetrain_from_roll=total(d.roll),
         drivetrain_from_roll_gross=total(np.abs(d.roll)),

@@ -83,6 +83,20 @@ def test_every_room_balances_its_energy_to_rounding(gearbox, run_2dof):
         assert sampled == pytest.approx(exact, rel=3e-3)
 
 
+def test_the_blade_tower_exchange_conserves_their_cross_kinetic_energy(run_2dof):
+    # the tower's work from the blades' impulse, the blades' from the interface's and the change of
+    # their cross kinetic energy sum to the coupling's turn with the azimuth (the rotor's share, which
+    # the reduced model does not pay): 0.8 J of 6.4 kJ exchanged at 10 ms, 0.1 J at 5 ms
+    books = [ledger(*run_2dof[1:]), ledger(*recorded("2dof", time_step=0.005)[1:])]
+    left = [b.tower_from_blade_inertia + b.blades_from_tower_motion + b.kinetic_coupling - b.kinetic_coupling_turn
+            for b in books]  # fmt: skip
+    exchanged = abs(books[0].tower_from_blade_inertia)
+    assert exchanged > 1e3
+    assert abs(left[0]) < 1e-3 * exchanged
+    assert abs(left[0]) > 2.0 * abs(left[1])  # and it vanishes with the step
+    assert abs(books[0].kinetic_coupling_turn) < 0.1 * exchanged
+
+
 def physical_residual(book):
     """Air's work on the moving structure − (generator + dissipation + Δ(kinetic + strain + gravity)) [J]."""
     coupling = book.kinetic_coupling + book.roll_kinetic_coupling

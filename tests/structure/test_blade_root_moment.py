@@ -25,7 +25,8 @@ def root_flap(turbine, azimuth=0.0, rotor_speed=0.0, flap1=0.0):
         state[0] = flap1  # blade 1, flap 1, displacement
     row = np.zeros(len(CHANNEL_NAMES))
     loads = np.zeros(ROTOR_LOAD_SIZE + 5 * blades.n_blades)
-    write_blade_channels(row, CHANNEL_LAYOUT, state, loads, azimuth, (0.0, 0.0), (rotor_speed, 0.0), (0.0, 0.0), blades)
+    still = (0.0, 0.0, 0.0)  # the hub's and the tower top's accelerations
+    write_blade_channels(row, CHANNEL_LAYOUT, state, loads, azimuth, (0.0, 0.0), (rotor_speed, 0.0), still, blades)
     return row[CHANNEL_LAYOUT.blade1_root_flap_moment], blades
 
 
