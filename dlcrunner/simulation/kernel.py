@@ -72,6 +72,7 @@ from dlcrunner.grid.power_system import frequency_deviation, grid_status, plant_
 from dlcrunner.simulation.recording import record_step, record_width
 from dlcrunner.structure.blade_tower import solve_interface
 from dlcrunner.structure.blades import (
+    blade_centrifugal_tilt,
     blade_rates_of,
     blade_status,
     collective_edge_force,
@@ -270,12 +271,13 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             roll_moment = nacelle_roll_moment(x, u, drivetrain)
             # hub loads on the tower: the rotor's aerodynamics and the blades' modal inertia, solved
             # with the blades' response to the tower top's motion over the step (implicit)
-            aero_hub = (loads[LOAD_THRUST], loads[LOAD_TILT], loads[LOAD_LATERAL], roll_moment)
+            tilt_load = loads[LOAD_TILT] + blade_centrifugal_tilt(blade_state[k], azimuth, rotor_speed, blades)
+            aero_hub = (loads[LOAD_THRUST], tilt_load, loads[LOAD_LATERAL], roll_moment)
             f_s, m_b, f_l, d_s, d_t, d_l = solve_interface(
                 tower_state[k], blade_state[k], aero_hub, loads, azimuth, rotor_speed, (tower, blades, coupling),
                 tower_forces, dt,
             )  # fmt: skip
-            thrust, tilt, lateral = loads[LOAD_THRUST] + f_s, loads[LOAD_TILT] + m_b, loads[LOAD_LATERAL] - f_l
+            thrust, tilt, lateral = loads[LOAD_THRUST] + f_s, tilt_load + m_b, loads[LOAD_LATERAL] - f_l
             interface_change = (d_s, d_t, d_l)
             top_fa, top_ss, top_roll = tower_top_acceleration(
                 tower_state[k], thrust, tilt, lateral, roll_moment, tower, tower_forces

@@ -60,6 +60,7 @@ __all__ = [
     "blade_dissipation_power",
     "blade_energy",
     "blade_gravity_potential",
+    "blade_centrifugal_tilt",
     "blade_interface_response",
     "blade_initial_state",
     "blade_model",
@@ -314,6 +315,26 @@ def _mode_terms(state, blade, mode, loads, azimuth, rotor_speed, mean_edge, blad
     h = 0.5 * dt
     residual = force - damping * (v + h * a) - stiffness * (q + dt * v + h * h * a)
     return residual, blades.modal_mass[mode] + damping * h + stiffness * h * h, damping + h * stiffness
+
+
+@njit(cache=True, inline="always")
+def blade_centrifugal_tilt(state, azimuth, rotor_speed, blades):
+    """The tilt moment of the deflected blades' centrifugal forces on the hub [N m].
+
+    ``−Ω² cos²β Σ_b cos ψ_b Σ_j S_j q_bj``: each blade's centrifugal root moment (as in
+    :func:`write_blade_channels`) about the hub's horizontal axis. With the d'Alembert moment of
+    the modes' shaft-wise acceleration (:mod:`.blade_tower`) it makes the moment of a steadily
+    turning deflection pattern vanish (a tilted disk: every particle on a circle about the axis);
+    without it a 1P flap pattern under the weight left a mean tilt moment (−14 kN m at 8 m/s on
+    the NREL 5 MW). A force of the rotation: the rotor, not the tower, pays for its work.
+    """
+    total = 0.0
+    if blades.flexible:
+        for b in range(blades.n_blades):
+            deflection = (blades.axis_participation[0] * state[_index(b, 0, DISPLACEMENT)]
+                          + blades.axis_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
+            total += math.cos(_blade_azimuth(azimuth, b, blades)) * deflection
+    return -rotor_speed * rotor_speed * blades.cone_cos * blades.cone_cos * total
 
 
 @njit(cache=True, inline="always")

@@ -30,6 +30,7 @@ from dlcrunner.drivetrain.room import ROLL_INPUT, angular_momentum_row
 from dlcrunner.simulation.recording import record_layout
 from dlcrunner.simulation.run import run_kernel_recording
 from dlcrunner.structure.blades import (
+    blade_centrifugal_tilt,
     blade_dissipation_power,
     blade_energy,
     blade_gravity_potential,
@@ -51,7 +52,7 @@ THRUST, TILT, LATERAL, ROLL = range(4)
 EDGE = 2
 STEPS = slice(1, -1)  # per-step arrays of the ZOH rooms: steps n = 1 … N − 2
 INTERNAL = ("gravity_edges", "gravity_rotor", "tower_from_blade_inertia", "blades_from_tower_motion",
-            "tower_from_roll", "centrifugal")  # fmt: skip
+            "tower_from_roll", "centrifugal", "tower_from_blade_centrifugal")  # fmt: skip
 """The exchanges inside the turbine: each is work one room receives that no other room's loads account for."""
 
 
@@ -81,6 +82,7 @@ class Ledger:
     gravity_potential: float  # Δ of the deflections' weight potential
     gravity_tower: float  # the rotor-nacelle assembly's weight offset moment on the tower modes (conservative)
     tower_from_blade_inertia: float  # the blades' modal inertia on the hub, on the tower modes
+    tower_from_blade_centrifugal: float  # the deflected blades' centrifugal tilt moment on the tower modes
     blades_from_tower_motion: float  # the tower top's acceleration on the blade modes
     kinetic_coupling: float  # Δ cross kinetic energy blades × tower top
     kinetic_coupling_turn: float  # of it, the coupling's turn with the azimuth, Σ ∂T_c/∂ψ Ω Δt (the rotor's, unpaid)
@@ -196,20 +198,25 @@ def _tower_terms(inputs, r, dt):
     fore_aft = tower.direction == FORE_AFT
     translation = np.where(fore_aft, tower.top_shape * tower.shaft_cos * loads[:, LOAD_THRUST, None],
                            -tower.top_shape * loads[:, LOAD_LATERAL, None])  # fmt: skip
-    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], hub[:, TILT] - loads[:, LOAD_TILT],
+    omega = r.drivetrain[:, inputs.models.drivetrain.rotor_speed_index]
+    spun = np.array([blade_centrifugal_tilt(b, a, w, inputs.models.blades)
+                     for b, a, w in zip(r.blades, r.azimuth, omega, strict=True)])  # fmt: skip
+    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], hub[:, TILT] - loads[:, LOAD_TILT] - spun,
                             hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero) - weight  # fmt: skip
+    centrifugal = _tower_forces(tower, zero, spun, zero, zero) - weight
     roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL]) - weight
     s = SimpleNamespace(
         weight=np.sum(weight * step, axis=1),
         aero=np.sum(aero * step, axis=1),
         rotation=np.sum((aero - translation) * step, axis=1),  # the slope terms: the top's rotation
         inertia=np.sum(inertia * step, axis=1),
+        centrifugal=np.sum(centrifugal * step, axis=1),
         roll=np.sum(roll * step, axis=1),
         dissipation=np.einsum("ni,ij,nj->n", z, quadratic, z),
         energy=tower_energy(t, tower),
         transition_error=np.max(np.abs(t[1:] - (t[:-1] @ tower.transition.T + total[:-1] @ tower.input_gain.T))),
     )
-    works = s.aero + s.weight + s.inertia + s.roll - s.dissipation
+    works = s.aero + s.weight + s.inertia + s.centrifugal + s.roll - s.dissipation
     s.residual = (s.energy[-1] - s.energy[1]) - np.sum(works[STEPS])
     return s
 
@@ -328,6 +335,7 @@ def ledger(inputs, output, record) -> Ledger:
         gravity_potential=float(potential[-1] - potential[1]),
         gravity_tower=total(t.weight),
         tower_from_blade_inertia=total(t.inertia),
+        tower_from_blade_centrifugal=total(t.centrifugal),
         blades_from_tower_motion=float(b.base),
         kinetic_coupling=float(coupling[-1] - coupling[1]),
         kinetic_coupling_turn=total(turn_power) * dt,

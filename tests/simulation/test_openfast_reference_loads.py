@@ -81,10 +81,10 @@ def test_tower_base_side_to_side_moment_against_openfast(case):
     assert ours["tower_base_ss_moment"] == pytest.approx(openfast.loc["TwrBsMxt", "mean"], rel=allowed)
 
 
-# the tower-base fore-aft std against OpenFAST's, the (lowest, highest) ratio allowed: today 0.96 at
-# 13 m/s (136 against 142 kN m; 2.8x before the flap modes were coupled to the top's tilt, 7.6x before
-# the rotor saw the top's rotation) and 0.80 at 8 m/s (123 against 154 kN m; it was 1.5x)
-TOWER_BASE_FA_STD = {8.0: (0.74, 0.87), 13.0: (0.88, 1.04)}
+# the tower-base fore-aft std against OpenFAST's, the (lowest, highest) ratio allowed: today 0.92 at
+# 13 m/s (131 against 142 kN m; 2.8x before the flap modes were coupled to the top's tilt, 7.6x before
+# the rotor saw the top's rotation) and 0.81 at 8 m/s (124 against 154 kN m; it was 1.5x)
+TOWER_BASE_FA_STD = {8.0: (0.74, 0.88), 13.0: (0.85, 1.0)}
 
 
 def test_tower_base_fore_aft_std_against_openfast(case):

@@ -110,11 +110,12 @@ def one_way(book):
     What the tower's rotation receives from the rotor's loads beyond what the rotor sees of it (the
     apex's vertical motion under the tilted thrust, the coned elements' tilt arm), the roll reaction's
     work beyond the rotor's torque on the roll rate (the drivetrain does not see the nacelle's roll),
-    and the centrifugal stiffening the rotor does not pay for.
+    and the centrifugal stiffening and the deflected blades' centrifugal tilt moment on the tower,
+    which the rotor does not pay for.
     """
     rotation = book.aero_tower_rotation - book.aero_rotor_view_rotation
     roll = book.tower_from_roll + book.drivetrain_from_roll + book.roll_kinetic_coupling - book.aero_rotor_view_roll
-    return rotation - roll - book.centrifugal
+    return rotation - roll - book.centrifugal - book.tower_from_blade_centrifugal
 
 
 @pytest.mark.slow
