@@ -39,7 +39,7 @@ LIMITS = {
     "lss_torque": ("RotTorq", 0.03, 0.10),
     "blade1_root_flap_moment": ("RootMyc1", 0.03, 0.10),
     "tower_base_fa_moment": ("TwrBsMyt", 0.03, 0.10),
-    # today: mean +4.5 % (no structural twist), DEL −11.0 % (−9.2 % before the edge modes felt the top's
+    # today: mean +4.5 % (no structural twist), DEL −10.9 % (−9.2 % before the edge modes felt the top's
     # roll at the hub, z_h θ_x, and the flap modes its tilt: −11.2 % at 5 ms, so not the step)
     "tower_base_ss_moment": ("TwrBsMxt", 0.06, 0.13),
     "tower_top_side_moment": ("YawBrMxp", 0.03, 0.10),
