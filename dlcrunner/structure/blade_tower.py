@@ -84,10 +84,24 @@ class BladeTowerCoupling(NamedTuple):
 
 
 def blade_tower_coupling(tower: TowerModel) -> BladeTowerCoupling:
-    """The interface matrices of the tower room's record ``tower`` [SI] (module notes).
+    """The interface matrices of the tower room's record (module notes).
 
+    Parameters
+    ----------
+    tower : TowerModel
+        The tower room's record for the loop's time step [SI].
+
+    Returns
+    -------
+    BladeTowerCoupling
+        ``L``, ``Φ_v``, ``Γ_v`` and ``T = L Γ_v Lᵀ`` [SI].
+
+    Notes
+    -----
     The modal velocities at the end of the exact zero-order-hold step are
-    ``q̇_n+1 = Φ_v x_n + Γ_v Q`` (the velocity rows of ``x_n+1 = Φ x_n + Γ Q``).
+    ``q̇_n+1 = Φ_v x_n + Γ_v Q``, the velocity rows of ``x_n+1 = Φ x_n + Γ Q``; so the interface's
+    velocity change is ``Δẏ = L (Φ_v x_n + Γ_v Q − q̇_n)``, and the blades' held loads ``f`` enter
+    as ``Q = Q_ext + Lᵀ f``.
     """
     n = tower.modal_mass.shape[0]
     fore_aft = tower.direction == FORE_AFT

@@ -327,6 +327,22 @@ def blade_centrifugal_tilt(state, azimuth, rotor_speed, blades):
     turning deflection pattern vanish (a tilted disk: every particle on a circle about the axis);
     without it a 1P flap pattern under the weight left a mean tilt moment (−14 kN m at 8 m/s on
     the NREL 5 MW). A force of the rotation: the rotor, not the tower, pays for its work.
+
+    Parameters
+    ----------
+    state : ndarray
+        One instance's blade state (the room's layout) [m, m/s, m/s^2].
+    azimuth : float
+        Blade 1's azimuth [rad].
+    rotor_speed : float
+        Ω [rad/s].
+    blades : BladeModel
+        The record [SI].
+
+    Returns
+    -------
+    float
+        The tilt moment on the hub [N m], the sign of the rotor's aerodynamic tilt moment.
     """
     total = 0.0
     if blades.flexible:
@@ -346,6 +362,26 @@ def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
     [N], the impulse of the modes' momentum change, ``f = −Σ_bj g_bj Δq̇_bj / Δt``, when each mode
     receives the interface's impulse ``−g_bj · Δẏ`` (:func:`step_blades`, :mod:`.blade_tower`).
     Rigid blades: zeros.
+
+    Parameters
+    ----------
+    state : ndarray
+        One instance's blade state at the step start [m, m/s, m/s^2].
+    loads : ndarray
+        The rotor room's loads (the modes' aerodynamic forces) [N].
+    azimuth, rotor_speed : float
+        Blade 1's azimuth [rad] and Ω [rad/s] at the step start.
+    blades : BladeModel
+        The record [SI].
+    dt : float
+        Time step [s].
+
+    Returns
+    -------
+    f_0 : tuple of float
+        [N, N m, N] the loads without the interface's motion.
+    P : tuple of tuple of float
+        [kg/s, kg m/s, kg m^2/s] their change per unit ``Δẏ`` (symmetric, ``Σ g gᵀ / (D Δt)``).
     """
     f_s = f_t = f_l = p_ss = p_st = p_tt = p_ll = 0.0
     if blades.flexible:
