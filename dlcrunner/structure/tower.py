@@ -17,8 +17,9 @@ of a direction::
     M q̈ + C q̇ + K q = Q,
     M_jk = m_jk + S_z (φ_j' + φ_k') + I φ_j' φ_k',    K_jk = k_jk − g S_z φ_j' φ_k',
 
-``I`` the RNA's tilt inertia about the top fore-aft (without the blades' own with flexible
-blades, :mod:`.rna`) and its roll inertia (rotor spin left out) side-to-side, ``−g S_z`` the
+``I`` the RNA's tilt inertia about the top fore-aft (the rigid blades' included: their flap modes
+couple to the tilt through the mass matrix, :mod:`.blade_tower`) and its roll inertia (rotor spin
+left out) side-to-side, ``−g S_z`` the
 weight of the raised centre of mass (P-Δ above the top; the tower's own and the top mass's are
 in ``k_jk``), ``C`` the damping, ``2 ζ √(k_jj m_jj)`` on each coordinate. The external loads on the RNA
 (the rotor's thrust ``T`` along the tilted shaft, its tilt moment ``M_t`` and lateral force
@@ -207,9 +208,7 @@ def tower_model(turbine, case, time_step: float, added_roll_inertia: float = 0.0
                              f"direction; {n_modes} asked")  # fmt: skip
         blocks = [_truncated(tower_shapes(tower, tower.top_mass, d), n_modes) for d in ("fore_aft", "side_side")]
     direction = np.array([FORE_AFT] * n_modes + [SIDE_SIDE] * n_modes, dtype=np.int64)
-    body = rotor_nacelle_body(turbine)
-    if turbine.blade.flexible and turbine.rotor.model == "bem":  # the flap modes carry the blades' own tilt inertia
-        body = body._replace(tilt_inertia=body.tilt_inertia - body.blade_tilt_inertia)
+    body = rotor_nacelle_body(turbine)  # the blades' rigid tilt inertia with it: their modes couple to the tilt
     body = body._replace(roll_inertia=body.roll_inertia + added_roll_inertia * math.cos(body.shaft_tilt) ** 2)
     slope = np.concatenate([b.top_slope for b in blocks])
     tower_mass = scipy.linalg.block_diag(*[b.mass for b in blocks])

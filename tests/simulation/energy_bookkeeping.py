@@ -30,6 +30,7 @@ from dlcrunner.drivetrain.room import ROLL_INPUT, angular_momentum_row
 from dlcrunner.simulation.recording import record_layout
 from dlcrunner.simulation.run import run_kernel_recording
 from dlcrunner.structure.blades import (
+    blade_centrifugal_tilt,
     blade_dissipation_power,
     blade_energy,
     blade_gravity_potential,
@@ -51,7 +52,7 @@ THRUST, TILT, LATERAL, ROLL = range(4)
 EDGE = 2
 STEPS = slice(1, -1)  # per-step arrays of the ZOH rooms: steps n = 1 … N − 2
 INTERNAL = ("gravity_edges", "gravity_rotor", "tower_from_blade_inertia", "blades_from_tower_motion",
-            "tower_from_roll", "centrifugal")  # fmt: skip
+            "tower_from_roll", "centrifugal", "tower_from_blade_centrifugal")  # fmt: skip
 """The exchanges inside the turbine: each is work one room receives that no other room's loads account for."""
 
 
@@ -81,8 +82,10 @@ class Ledger:
     gravity_potential: float  # Δ of the deflections' weight potential
     gravity_tower: float  # the rotor-nacelle assembly's weight offset moment on the tower modes (conservative)
     tower_from_blade_inertia: float  # the blades' modal inertia on the hub, on the tower modes
+    tower_from_blade_centrifugal: float  # the deflected blades' centrifugal tilt moment on the tower modes
     blades_from_tower_motion: float  # the tower top's acceleration on the blade modes
     kinetic_coupling: float  # Δ cross kinetic energy blades × tower top
+    kinetic_coupling_turn: float  # of it, the coupling's turn with the azimuth, Σ ∂T_c/∂ψ Ω Δt (the rotor's, unpaid)
     tower_from_roll: float  # the drivetrain's roll reaction on the tower modes
     drivetrain_from_roll: float  # the nacelle's roll acceleration on the drivetrain (d'Alembert, relative speeds)
     drivetrain_from_roll_gross: float  # Σ |its work per step|: it oscillates, so its net over a run can be small
@@ -195,20 +198,25 @@ def _tower_terms(inputs, r, dt):
     fore_aft = tower.direction == FORE_AFT
     translation = np.where(fore_aft, tower.top_shape * tower.shaft_cos * loads[:, LOAD_THRUST, None],
                            -tower.top_shape * loads[:, LOAD_LATERAL, None])  # fmt: skip
-    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], zero,
+    omega = r.drivetrain[:, inputs.models.drivetrain.rotor_speed_index]
+    spun = np.array([blade_centrifugal_tilt(b, a, w, inputs.models.blades)
+                     for b, a, w in zip(r.blades, r.azimuth, omega, strict=True)])  # fmt: skip
+    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], hub[:, TILT] - loads[:, LOAD_TILT] - spun,
                             hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero) - weight  # fmt: skip
+    centrifugal = _tower_forces(tower, zero, spun, zero, zero) - weight
     roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL]) - weight
     s = SimpleNamespace(
         weight=np.sum(weight * step, axis=1),
         aero=np.sum(aero * step, axis=1),
         rotation=np.sum((aero - translation) * step, axis=1),  # the slope terms: the top's rotation
         inertia=np.sum(inertia * step, axis=1),
+        centrifugal=np.sum(centrifugal * step, axis=1),
         roll=np.sum(roll * step, axis=1),
         dissipation=np.einsum("ni,ij,nj->n", z, quadratic, z),
         energy=tower_energy(t, tower),
         transition_error=np.max(np.abs(t[1:] - (t[:-1] @ tower.transition.T + total[:-1] @ tower.input_gain.T))),
     )
-    works = s.aero + s.weight + s.inertia + s.roll - s.dissipation
+    works = s.aero + s.weight + s.inertia + s.centrifugal + s.roll - s.dissipation
     s.residual = (s.energy[-1] - s.energy[1]) - np.sum(works[STEPS])
     return s
 
@@ -234,13 +242,19 @@ def _blade_terms(inputs, r, rotor_speed, dt):
         flap_weight = blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * np.cos(psi_end)
         for j in range(2):
             gravity[..., j] = blades.mass_participation[j] * flap_weight
-    base = np.zeros_like(aero)
-    for j in range(2):
-        base[..., j] = -blades.mass_participation[j] * r.hub_acceleration[:, 0, None]
-    base[..., EDGE] = -blades.mass_participation[EDGE] * r.hub_acceleration[:, 1, None] * np.cos(psi)
-    (w_aero, w_gravity, w_base), dissipation, centrifugal = newmark_step_terms(
-        (modal_aero, gravity, base), q, v, stiffness, blades.damping, dt
+    (w_aero, w_gravity), dissipation, centrifugal = newmark_step_terms(
+        (modal_aero, gravity), q, v, stiffness, blades.damping, dt
     )
+    # the tower's motion reaches each mode as the impulse −g_bj · Δẏ of the interface's velocity
+    # change over the step (structure.blades.step_blades): its work is −q̄̇ g · Δẏ
+    change = r.hub_acceleration[STEPS]  # Δẏ of steps 1 … N − 2
+    cos = np.cos(psi[STEPS])
+    kick = np.zeros_like(aero[STEPS])
+    for j in range(2):
+        kick[..., j] = (blades.mass_participation[j] * change[:, 0, None]
+                        + blades.axis_participation[j] * cos * change[:, 1, None])  # fmt: skip
+    kick[..., EDGE] = blades.mass_participation[EDGE] * cos * change[:, 2, None]
+    w_base = -0.5 * (v[1:-1] + v[2:]) * kick
     energy = blade_energy(r.blades, rotor_speed, blades)
     total = np.sum(w_aero + w_gravity + w_base - dissipation + centrifugal)
     return SimpleNamespace(
@@ -284,7 +298,11 @@ def ledger(inputs, output, record) -> Ledger:
     spin_inertia -= inputs.models.drivetrain.added_roll_inertia
     roll = roll_rate * tower.shaft_cos
     roll_coupling = roll * d.momentum + 0.5 * spin_inertia * roll**2
-    coupling = blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth, (v_fa, v_ss), blades)
+    interface = r.tower[:, 1::2] @ inputs.models.coupling.interface_gain.T  # ẏ: along the shaft, tilt, lateral
+    coupling = blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth, interface.T, blades)
+    # ∂/∂ψ of the cos ψ_b terms (tilt, lateral) is the same terms a quarter turn on: cos(ψ + π/2) = −sin ψ
+    turning = interface.T * np.array([[0.0], [1.0], [1.0]])
+    turn_power = omega * blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth + 0.5 * math.pi, turning, blades)
     potential = blade_gravity_potential(r.blades, d.q_c, r.azimuth, blades)
     sampled = (
         np.trapezoid(tower_dissipation_power(r.tower, tower)[1:], dx=dt),
@@ -317,8 +335,10 @@ def ledger(inputs, output, record) -> Ledger:
         gravity_potential=float(potential[-1] - potential[1]),
         gravity_tower=total(t.weight),
         tower_from_blade_inertia=total(t.inertia),
+        tower_from_blade_centrifugal=total(t.centrifugal),
         blades_from_tower_motion=float(b.base),
         kinetic_coupling=float(coupling[-1] - coupling[1]),
+        kinetic_coupling_turn=total(turn_power) * dt,
         tower_from_roll=total(t.roll),
         drivetrain_from_roll=total(d.roll),
         drivetrain_from_roll_gross=total(np.abs(d.roll)),

@@ -83,10 +83,25 @@ def test_every_room_balances_its_energy_to_rounding(gearbox, mode_shapes, run_2d
     assert book.drivetrain_from_roll_gross > 1e3 * tolerance  # the nacelle's roll turned the drivetrain
     # the structure really moved and dissipated; the rooms' damping power at the samples, integrated
     # by the trapezoid, is the integrators' exact dissipation to second order in the step
-    # (J over 100 s; the tower's is smaller since the rotor sees the top's rotation: more aerodynamic damping)
-    assert book.dissipation_tower > 3e3 and book.dissipation_blades > 1e4
+    # (J over 100 s; the tower's is smaller since the rotor sees the top's rotation: more aerodynamic
+    # damping, and since the flap modes are coupled to its tilt: 2.8 kJ)
+    assert book.dissipation_tower > 2e3 and book.dissipation_blades > 1e4
     for exact, sampled in zip((book.dissipation_tower, book.dissipation_blades), book.dissipation_sampled, strict=True):
         assert sampled == pytest.approx(exact, rel=3e-3)
+
+
+def test_the_blade_tower_exchange_conserves_their_cross_kinetic_energy(run_2dof):
+    # the tower's work from the blades' impulse, the blades' from the interface's and the change of
+    # their cross kinetic energy sum to the coupling's turn with the azimuth (the rotor's share, which
+    # the reduced model does not pay): 0.8 J of 6.4 kJ exchanged at 10 ms, 0.1 J at 5 ms
+    books = [ledger(*run_2dof[1:]), ledger(*recorded("2dof", time_step=0.005)[1:])]
+    left = [b.tower_from_blade_inertia + b.blades_from_tower_motion + b.kinetic_coupling - b.kinetic_coupling_turn
+            for b in books]  # fmt: skip
+    exchanged = abs(books[0].tower_from_blade_inertia)
+    assert exchanged > 1e3
+    assert abs(left[0]) < 1e-3 * exchanged
+    assert abs(left[0]) > 2.0 * abs(left[1])  # and it vanishes with the step
+    assert abs(books[0].kinetic_coupling_turn) < 0.1 * exchanged
 
 
 def physical_residual(book):
@@ -102,11 +117,12 @@ def one_way(book):
     What the tower's rotation receives from the rotor's loads beyond what the rotor sees of it (the
     apex's vertical motion under the tilted thrust, the coned elements' tilt arm), the roll reaction's
     work beyond the rotor's torque on the roll rate (the drivetrain does not see the nacelle's roll),
-    and the centrifugal stiffening the rotor does not pay for.
+    and the centrifugal stiffening and the deflected blades' centrifugal tilt moment on the tower,
+    which the rotor does not pay for.
     """
     rotation = book.aero_tower_rotation - book.aero_rotor_view_rotation
     roll = book.tower_from_roll + book.drivetrain_from_roll + book.roll_kinetic_coupling - book.aero_rotor_view_roll
-    return rotation - roll - book.centrifugal
+    return rotation - roll - book.centrifugal - book.tower_from_blade_centrifugal
 
 
 @pytest.mark.slow
