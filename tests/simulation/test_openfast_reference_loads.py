@@ -111,12 +111,16 @@ def test_tower_base_side_to_side_moment_against_openfast(case):
 
 # the tower-base fore-aft std against OpenFAST's, the (lowest, highest) ratio allowed: today 0.92 at
 # 13 m/s (131 against 142 kN m; 2.8x before the flap modes were coupled to the top's tilt, 7.6x before
-# the rotor saw the top's rotation) and 0.81 at 8 m/s (124 against 154 kN m; it was 1.5x)
-TOWER_BASE_FA_STD = {8.0: (0.74, 0.88), 13.0: (0.85, 1.0)}
+# the rotor saw the top's rotation) and 0.81 at 8 m/s (124 against 154 kN m; it was 1.5x); with ElastoDyn's
+# tower shapes 1.02 and 1.01 (the stiffer 1st fore-aft mode, 0.325 against the beam's 0.315 Hz)
+TOWER_BASE_FA_STD = {
+    "beam": {8.0: (0.74, 0.88), 13.0: (0.85, 1.0)},
+    "polynomial": {8.0: (0.93, 1.09), 13.0: (0.94, 1.10)},
+}
 
 
 def test_tower_base_fore_aft_std_against_openfast(case):
-    ours, openfast = case
-    low, high = TOWER_BASE_FA_STD[round(ours["wind_speed"])]
+    ours, openfast, shapes = case
+    low, high = TOWER_BASE_FA_STD[shapes][round(ours["wind_speed"])]
     ratio = ours["std tower_base_fa_moment"] / openfast.loc["TwrBsMyt", "std"]
     assert low < ratio < high, ratio

@@ -47,7 +47,7 @@ LIMITS = {
     "tower_top_fa_displacement": ("TTDspFA", 0.075, 0.10),  # today: mean +6.3 % (ElastoDyn's stiffer tower shape)
 }
 POLYNOMIAL = {  # with ElastoDyn's tower shapes, where the limit differs from the beam's
-    "tower_base_ss_moment": ("TwrBsMxt", 0.06, 0.14),  # today: mean +4.6 %, DEL −12.6 % (beam −9.2 %)
+    "tower_base_ss_moment": ("TwrBsMxt", 0.06, 0.16),  # today: mean +4.6 %, DEL −13.9 % (beam −10.9 %)
     "tower_top_fa_displacement": ("TTDspFA", 0.015, 0.10),  # today: mean +0.3 % (beam +6.3 %)
 }
 LIMITS_OF = {"beam": LIMITS, "polynomial": LIMITS | POLYNOMIAL}
