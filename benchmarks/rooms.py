@@ -61,7 +61,7 @@ def _pass_loop(which, rotor, state, wind, instance, rotor_speed, pitch, rates, l
         elif which == 1:
             blade_rotor._angle_pass(rotor, pitch, scratch)
         elif which == 2:
-            blade_rotor._lift_pass(rotor, state, dt, scratch)
+            blade_rotor._lift_pass(rotor, state, dt, scratch, True)  # advance the stall states, as without the skew
         elif which == 3:
             blade_rotor._quasi_steady_pass(rotor, state, scratch)
         elif which == 4:
