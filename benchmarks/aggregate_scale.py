@@ -24,13 +24,15 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+from child import ChildFailed, child_measurement  # noqa: E402
+
 OVERRIDES = (("rotor.model", "table"),)
 """Template overrides of :mod:`scale`'s campaigns [-]."""
 
 
 def source_campaign(folder: Path) -> Path:
     """A finished 16-job campaign of :func:`scale.scale_table` under ``folder`` (run here)."""
-    sys.path.insert(0, str(HERE))
     from scale import scale_table
 
     table = folder / "source.csv"
@@ -50,7 +52,6 @@ def job_key(job, seeds: int) -> tuple:
 
 def write_synthetic(n_jobs: int, source: Path, folder: Path) -> None:
     """``n_jobs`` parts under ``folder`` from the real parts of ``source`` (see the module)."""
-    sys.path.insert(0, str(HERE))
     from scale import scale_table
 
     from dlcrunner.campaign.tables import expand_tables
@@ -123,10 +124,10 @@ def main() -> None:
         write_synthetic(n_jobs, source, campaign)
         size = sum(p.stat().st_size for p in (campaign / "parts").iterdir())
         print(f"{n_jobs} parts written in {time.perf_counter() - start:.0f} s, {size / n_jobs / 1e3:.1f} kB a part")
-        done = subprocess.run([sys.executable, __file__, "aggregate", str(campaign)], capture_output=True, text=True)
-        if done.returncode != 0:
-            raise SystemExit(done.stderr.strip())
-        row = json.loads(done.stdout.strip().splitlines()[-1])
+        try:
+            row = child_measurement(__file__, "aggregate", str(campaign))
+        except ChildFailed as failure:
+            raise SystemExit(str(failure)) from None
         print(f"aggregation of {row['jobs']} parts: {row['wall']:.1f} s, peak RSS {row['peak'] / 1e6:.0f} MB")
     finally:
         shutil.rmtree(folder, ignore_errors=True)

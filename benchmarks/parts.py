@@ -27,7 +27,6 @@ import json
 import os
 import resource
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
@@ -35,6 +34,9 @@ import types
 from pathlib import Path
 
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from child import ChildFailed, child_measurement  # noqa: E402
 
 
 def synthetic_reductions() -> list[dict]:
@@ -209,12 +211,11 @@ def main() -> None:
         print(f"{n_jobs} parts written in {time.perf_counter() - start:.1f} s, {size / n_jobs / 1e3:.1f} kB a part")
         print(f"{'engine':>8}{'wall [s]':>10}{'peak RSS [MB]':>15}  rows")
         for engine in ENGINES:
-            command = [sys.executable, __file__, "measure", engine, str(folder)]
-            done = subprocess.run(command, capture_output=True, text=True)
-            if done.returncode != 0:
-                print(f"{engine:>8}  failed: {done.stderr.strip().splitlines()[-1]}")
+            try:
+                row = child_measurement(__file__, "measure", engine, str(folder))
+            except ChildFailed as failure:
+                print(f"{engine:>8}  failed: {(str(failure).splitlines() or [''])[-1]}")
                 continue
-            row = json.loads(done.stdout.strip().splitlines()[-1])
             print(f"{engine:>8}{row['wall']:>10.1f}{row['peak'] / 1e6:>15.0f}  {row['rows']}")
     finally:
         shutil.rmtree(folder, ignore_errors=True)

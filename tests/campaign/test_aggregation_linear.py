@@ -10,26 +10,15 @@ classic ``frame = pd.concat([frame, rows])`` in the loop) makes the concatenated
 times for 4 times the jobs, and the frame count grow with N.
 """
 
-import types
-
 import numpy as np
 import pandas as pd
 import pytest
 
 from dlcrunner.campaign import aggregate
-from dlcrunner.campaign.reduce import reduce_simulation
 from dlcrunner.campaign.tables import expand_tables
-from dlcrunner.channels import CHANNELS
 from dlcrunner.io.campaign import job_record_path, read_job_record, write_job_record
 from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, job_contents, part_path, write_part
 from dlcrunner.io.templates import load_turbine
-
-TABLE = (
-    "dlc,description,wind_speed,seeds,duration,transient,event_time,event_size,controller,gearbox,analysis,"
-    "probability\n"
-    "1.2,linearity,8;12,{seeds},120,10,60,0.08,baseline;inertial,2dof,ultimate,1/year\n"
-    "1.2-NP,linearity,8;12,{seeds},120,10,60,0,baseline,2dof,fatigue,1\n"
-)
 
 
 class CountingRecord(dict):
@@ -46,37 +35,9 @@ class CountingRecord(dict):
         return super().get(key, default)
 
 
-def synthetic_result(seed: int, event: bool):
-    """Every glossary channel at 10 Hz for 120 s: a sine, seeded noise and a step at 60 s with an event."""
-    rng = np.random.default_rng(seed)
-    time = np.arange(0.0, 120.0 + 1e-9, 0.1)
-    channels = {"time": time}
-    for index, channel in enumerate(c for c in CHANNELS if c.name != "time"):
-        values = 100.0 + index + 10.0 * np.sin(0.3 * time + index) + rng.normal(0.0, 1.0, time.size)
-        channels[channel.name] = values + (5.0 * (time >= 60.0) if event else 0.0)
-    channels["grid_frequency"] = 50.0 - (0.2 * (time >= 60.0) if event else 0.0) + 0.001 * rng.normal(size=time.size)
-    units = {c.name: c.unit for c in CHANNELS}
-    return types.SimpleNamespace(channels=channels, units=units, derived={"turbulence_sigma": 1.0},
-                                 case={"wind_speed": 8.0})  # fmt: skip
-
-
-@pytest.fixture(scope="module")
-def reductions():
-    """One worker reduction per (seed index, event or not): the records of N jobs reuse them."""
-    turbine = load_turbine("windpact_1.5mw")
-    exponents = dict(turbine.fatigue.wohler_exponents)
-    return {
-        (seed, event): reduce_simulation(
-            synthetic_result(seed, event), 10.0, 60.0, 0.08 if event else 0.0, exponents, 50.0
-        )  # fmt: skip
-        for seed in (1, 2)
-        for event in (False, True)
-    }
-
-
-def aggregated_work(tmp_path, seeds: int, reductions, monkeypatch) -> dict[str, int]:
+def aggregated_work(tmp_path, seeds: int, synthetic_table, reductions, monkeypatch) -> dict[str, int]:
     table = tmp_path / f"linear_{seeds}.csv"
-    table.write_text(TABLE.format(seeds=seeds))
+    table.write_text(synthetic_table.format(seeds=seeds))
     jobs = expand_tables([table])
     outdir = tmp_path / f"out_{seeds}"
     (outdir / "jobs").mkdir(parents=True)
@@ -122,9 +83,9 @@ def aggregated_work(tmp_path, seeds: int, reductions, monkeypatch) -> dict[str, 
     return counts
 
 
-def test_four_times_the_jobs_is_four_times_the_work(tmp_path, reductions, monkeypatch):
-    small = aggregated_work(tmp_path, 2, reductions, monkeypatch)
-    large = aggregated_work(tmp_path, 8, reductions, monkeypatch)
+def test_four_times_the_jobs_is_four_times_the_work(tmp_path, synthetic_table, reductions, monkeypatch):
+    small = aggregated_work(tmp_path, 2, synthetic_table, reductions, monkeypatch)
+    large = aggregated_work(tmp_path, 8, synthetic_table, reductions, monkeypatch)
     assert large["jobs"] == 4 * small["jobs"]
     assert large["record_reads"] == 4 * small["record_reads"]  # each record read the same number of times
     assert large["long_rows"] == 4 * small["long_rows"]
@@ -146,9 +107,11 @@ def test_the_long_tables_are_built_once_per_kind_from_one_append_per_job_and_row
 
 
 @pytest.mark.parametrize("batch_jobs", [1, 7])
-def test_tables_streamed_in_batches_of_jobs_are_the_tables_of_one_batch(tmp_path, reductions, batch_jobs):
+def test_tables_streamed_in_batches_of_jobs_are_the_tables_of_one_batch(
+    tmp_path, synthetic_table, reductions, batch_jobs
+):
     table = tmp_path / "batches.csv"
-    table.write_text(TABLE.format(seeds=3))
+    table.write_text(synthetic_table.format(seeds=3))
     jobs = expand_tables([table])
     records = []
     for index, job in enumerate(jobs):

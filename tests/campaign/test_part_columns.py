@@ -16,13 +16,12 @@ from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, TABLE_KEY, job_conten
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.post.extreme_events import extreme_event_table
 from dlcrunner.results import REDUCTION_COLUMNS
-from tests.campaign.test_aggregation_linear import TABLE, reductions  # noqa: F401 (the fixture)
 
 
 @pytest.mark.parametrize("batch_jobs", [3, 500])
-def test_arrow_flattened_tables_equal_the_row_by_row_frames(tmp_path, reductions, batch_jobs):  # noqa: F811
+def test_arrow_flattened_tables_equal_the_row_by_row_frames(tmp_path, synthetic_table, reductions, batch_jobs):
     table = tmp_path / "flat.csv"
-    table.write_text(TABLE.format(seeds=3))
+    table.write_text(synthetic_table.format(seeds=3))
     jobs = expand_tables([table])
     small, full = [], []
     for index, job in enumerate(jobs):
