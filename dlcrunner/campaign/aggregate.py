@@ -14,7 +14,15 @@ from typing import Any
 import pandas as pd
 
 from dlcrunner import __version__
-from dlcrunner.campaign.part_columns import EXTREME_KEYS, batch_tables, extreme_frame, part_table, tables_frame
+from dlcrunner.campaign.part_columns import (
+    EXTREME_KEYS,
+    NESTED_PREFIX,
+    batch_tables,
+    channel_slices,
+    extreme_frame,
+    part_table,
+    tables_frame,
+)
 from dlcrunner.campaign.runner import is_representative
 from dlcrunner.campaign.tables import Job, jobs_frame
 from dlcrunner.channels import CHANNEL_UNITS
@@ -163,10 +171,17 @@ def extreme_rows_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=["job_id", "channel", "extreme", "time", *channels])
 
 
-STREAMED_KINDS = ("ldd", "event_ldd", "markov")
-"""Kinds written :data:`BATCH_JOBS` jobs at a time (:func:`campaign_tables`), never whole in memory: the
-load-duration tables and the Markov cells are most of a campaign's rows (2 × 50 levels a channel, and
-the cells), and no other table is built from them."""
+STREAMED_KINDS = tuple(kind for kind in REDUCTION_COLUMNS if kind != "kpi")
+"""Kinds written :data:`BATCH_JOBS` jobs at a time (:func:`campaign_tables`), never whole in memory: every
+per-job table but ``kpi`` (one row per event job, kept for the paired KPIs)."""
+
+CHANNEL_KINDS = ("stats", "event_stats", "del", "event_del", "damage")
+"""Streamed kinds the final reductions read back one channel at a time (:data:`CHANNEL_REDUCTIONS`), from
+the aggregation's spool (:class:`dlcrunner.io.spool.TableSpool`) [-]."""
+
+LRD_KIND = "lrd"
+"""The kind spooled as the parts hold it, one row per job and channel pair with its levels as arrays
+(:func:`dlcrunner.post.lifetime_spectra.lifetime_lrd_table` takes either form): 2 rows a job, not 100 [-]."""
 
 BATCH_JOBS = 500
 """Jobs per batch of the streamed kinds: a row group of their Parquet files holds at most this many jobs [-]."""
@@ -191,6 +206,9 @@ def campaign_tables(
     The kinds of :data:`STREAMED_KINDS` come batch by batch as the pass reaches them (a kind given
     again is more rows of the same table, in job order); every other kind comes once, at the end.
     Within a batch only its extreme events that can govern (:func:`extreme_event_candidates`) are kept.
+    The rows the final reductions need (:data:`CHANNEL_KINDS`, the LRDs, the compact series) are set
+    aside on disk as the pass goes (:mod:`dlcrunner.io.spool`) and read back a channel, or a job's
+    series, at a time: memory does not grow with the rows.
 
     Parameters
     ----------
@@ -205,18 +223,48 @@ def campaign_tables(
     batch_jobs : int, optional
         Jobs per batch of the streamed kinds; None: :data:`BATCH_JOBS` [-].
     """
-    batch_jobs = batch_jobs or BATCH_JOBS
+    from dlcrunner.io.spool import SeriesSpool, TableSpool
+
+    tables, series, loads = TableSpool(), SeriesSpool(), SeriesSpool()
+    try:
+        yield from _campaign_tables(jobs, records, turbine, batch_jobs or BATCH_JOBS, (tables, series, loads))
+    finally:
+        for spool in (tables, series, loads):
+            spool.close()
+
+
+def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
+    tables, series, loads = spools
     job_table = jobs_frame(jobs)
     job_table["seed_index"] = [job.seed_index for job in jobs]
     job_table["representative"] = [is_representative(job) for job in jobs]
     lookup = job_table[["job_id", "name", "dlc"]].assign(status="done")
-    kept: dict[str, list] = {kind: [] for kind in REDUCTION_COLUMNS if kind not in STREAMED_KINDS}
+    kpi: list = []  # the batches' kpi tables (one row per event job)
     done_ids, done_tables = [], []  # the batch's done jobs and their one-row part tables
     scalars: dict[str, list] = {name: [] for name in JOB_SCALARS}
     candidates: list[pd.DataFrame] = []  # the extreme events that govern within their batch
-    series, loads = {}, {}
     written = set()
     start = 0
+
+    def batch(end: int) -> Iterator[tuple[str, pd.DataFrame]]:
+        flat = batch_tables(done_ids, done_tables, nested=(LRD_KIND,))
+        events = batch_extreme_events(done_ids, done_tables)
+        done_ids.clear()
+        done_tables.clear()
+        for kind in CHANNEL_KINDS:
+            for channel, rows in channel_slices(flat[kind]) if kind in flat else ():
+                tables.append((kind, channel), rows)
+        nested = flat.pop(f"{NESTED_PREFIX}{LRD_KIND}", None)
+        for channel, rows in channel_slices(nested) if nested is not None else ():
+            tables.append((LRD_KIND, channel), rows)
+        if "kpi" in flat:
+            kpi.append(flat.pop("kpi"))
+        for kind in STREAMED_KINDS:
+            if kind in flat:
+                yield kind, flat.pop(kind).to_pandas()
+                written.add(kind)
+        candidates.append(extreme_event_candidates(lookup.iloc[start:end], events))
+
     for index, record in enumerate(records):  # one pass
         bounds = record.get("event_window") or (float("nan"), float("nan"))
         scalars["window_start"].append(float(bounds[0]))
@@ -229,61 +277,127 @@ def campaign_tables(
             done_ids.append(record["job_id"])
             done_tables.append(part_table(record))
         if record.get("kpi_series"):
-            series[record["job_id"]] = record["kpi_series"]
+            series.put(record["job_id"], record["kpi_series"])
         if record.get("load_series"):
-            loads[record["job_id"]] = record["load_series"]
+            loads.put(record["job_id"], record["load_series"])
         if index + 1 - start == batch_jobs:
-            flat = batch_tables(done_ids, done_tables)
-            events = batch_extreme_events(done_ids, done_tables)
-            done_ids, done_tables = [], []
-            for kind in STREAMED_KINDS:
-                if kind in flat:
-                    yield kind, flat.pop(kind).to_pandas()
-                    written.add(kind)
-            for kind, table in flat.items():
-                kept[kind].append(table)
-            candidates.append(extreme_event_candidates(lookup.iloc[start : index + 1], events))
+            yield from batch(index + 1)
             start = index + 1
-    flat = batch_tables(done_ids, done_tables)
-    candidates.append(batch_extreme_events(done_ids, done_tables))
+    yield from batch(len(scalars["status"]))
     for kind in STREAMED_KINDS:
-        if kind in flat or kind not in written:
-            yield kind, tables_frame(kind, [flat.pop(kind)] if kind in flat else [])
-    for kind, table in flat.items():
-        kept[kind].append(table)
+        if kind not in written:
+            yield kind, tables_frame(kind, [])
     candidates = [frame for frame in candidates if len(frame)]
     for name, values in scalars.items():
         job_table[name] = values
 
-    # each kind's Arrow tables freed once it is a frame (popped), so the two copies never coexist for all kinds
-    frames = {"jobs": job_table, **{kind: tables_frame(kind, kept.pop(kind)) for kind in list(kept)}}
-    frames["extremes"] = characteristic_extremes(job_table, frames["stats"])
-    frames["event_extremes"] = characteristic_extremes(job_table, frames["event_stats"])
+    frames = {"jobs": job_table, "kpi": tables_frame("kpi", kpi)}
+    frames.update(channel_reductions(job_table, tables, turbine))
     events = pd.concat(candidates, ignore_index=True) if candidates else extreme_rows_frame([])
     frames["extreme_events"] = extreme_event_table(job_table, events)
+    frames["paired_kpi"] = paired_kpi_table(job_table, frames["kpi"], series)
+    frames["paired_loads"] = paired_load_table(job_table, loads)
+    frames["campbell"] = campbell_frame(turbine, sorted({job.case["gearbox"] for job in jobs}))
+    yield from frames.items()
+
+
+def channel_reductions(
+    job_table: pd.DataFrame, spool, turbine, chunk_rows: int | None = None
+) -> dict[str, pd.DataFrame]:
+    """The reductions over all jobs of the spooled per-job tables, computed a few channels at a time.
+
+    Every one of them groups by channel first and sorts its groups (``extremes``, ``event_extremes``,
+    ``lifetime``, ``lifetime_damage``, ``lifetime_lrd``, ``comparison`` of each window), so it is the
+    concatenation, over consecutive runs of channels in sorted order (:func:`channel_chunks`), of the
+    same function of each run's rows: the same frame as of all rows at once
+    (``tests/campaign/test_channel_reductions.py``), with about ``chunk_rows`` rows in memory at a time.
+
+    Parameters
+    ----------
+    job_table : pandas.DataFrame
+        The ``jobs`` table [column units].
+    spool : TableSpool
+        The per-job tables of :data:`CHANNEL_KINDS` and :data:`LRD_KIND` under ``(kind, channel)`` [-].
+    turbine : Turbine
+        The campaign's base turbine, for the fatigue assumptions [-].
+    chunk_rows : int, optional
+        Spooled rows per run of channels; None: :data:`CHUNK_ROWS` [-].
+    """
     lifetime = {
         "mean_speed": wind_class_mean_speed(turbine.fatigue.wind_class),
         "lifetime_years": turbine.fatigue.lifetime_years,
         "combine_with_normal_production": True,
         "event_analyses": EVENT_ANALYSES,
     }
-    equivalent_cycles = turbine.fatigue.lifetime_equivalent_cycles
-    frames["lifetime"] = lifetime_table(
-        job_table, frames["del"], lifetime_equivalent_cycles=equivalent_cycles, **lifetime
-    )
-    frames["lifetime_damage"] = lifetime_damage_table(job_table, frames["damage"], **lifetime)
-    frames["lifetime_lrd"] = lifetime_lrd_table(job_table, frames["lrd"], **lifetime)
-    frames["paired_kpi"] = paired_kpi_table(job_table, frames["kpi"], series)
-    frames["paired_loads"] = paired_load_table(job_table, loads)
-    comparisons = [
-        comparison_table(job_table, frames["stats"], frames["del"], frames["extremes"], window="run"),
-        comparison_table(
-            job_table, frames["event_stats"], frames["event_del"], frames["event_extremes"], window="event"
-        ),
-    ]
-    frames["comparison"] = pd.concat([c for c in comparisons if not c.empty] or comparisons[:1], ignore_index=True)
-    frames["campbell"] = campbell_frame(turbine, sorted({job.case["gearbox"] for job in jobs}))
-    yield from frames.items()
+    cycles = turbine.fatigue.lifetime_equivalent_cycles
+
+    def reductions(of):
+        """The reductions of one channel's frames (``of(kind)``), in the order of their result kinds."""
+        extremes = characteristic_extremes(job_table, of("stats"))
+        event_extremes = characteristic_extremes(job_table, of("event_stats"))
+        return {
+            "extremes": extremes,
+            "event_extremes": event_extremes,
+            "lifetime": lifetime_table(job_table, of("del"), lifetime_equivalent_cycles=cycles, **lifetime),
+            "lifetime_damage": lifetime_damage_table(job_table, of("damage"), **lifetime),
+            "lifetime_lrd": lifetime_lrd_table(job_table, of(LRD_KIND), **lifetime),
+            "run": comparison_table(job_table, of("stats"), of("del"), extremes, window="run"),
+            "event": comparison_table(job_table, of("event_stats"), of("event_del"), event_extremes, window="event"),
+        }
+
+    kinds = (*CHANNEL_KINDS, LRD_KIND)
+    empty = {kind: tables_frame(kind, []) for kind in kinds}
+    parts: dict[str, list[pd.DataFrame]] = {}
+    for chunk in channel_chunks(spool, kinds, chunk_rows or CHUNK_ROWS):
+        frames = {kind: tables_frame(kind, chunk.pop(kind)) for kind in kinds}  # the Arrow tables freed
+        for name, frame in reductions(frames.__getitem__).items():
+            parts.setdefault(name, []).append(frame)
+    if not parts:  # no channel of any job: the reductions of the empty tables
+        parts = {name: [frame] for name, frame in reductions(empty.__getitem__).items()}
+    out = {name: _joined(frames) for name, frames in parts.items()}
+    comparisons = [out.pop("run"), out.pop("event")]
+    out["comparison"] = pd.concat([c for c in comparisons if not c.empty] or comparisons[:1], ignore_index=True)
+    return out
+
+
+CHUNK_ROWS = 1_000_000
+"""Spooled rows (of every kind of :data:`CHANNEL_KINDS` and the LRDs together) the final reductions take
+at once, a run of whole channels (:func:`channel_chunks`): all channels of a 10 000-job campaign of the
+table rotor (845 000 rows), a tenth of them at 100 000 jobs. Fewer calls of the reductions cost less
+(each merges the job table); fewer rows, less memory [-]."""
+
+
+def channel_chunks(spool, kinds: Sequence[str], chunk_rows: int) -> Iterator[dict[str, list]]:
+    """The spooled tables of runs of consecutive channels (sorted), each run about ``chunk_rows`` rows.
+
+    A channel is never split; a run ends at the first channel that takes it to ``chunk_rows`` rows or more.
+
+    Yields
+    ------
+    dict of list of pyarrow.Table
+        Per kind, the run's channels' tables in channel order (those with rows) [-].
+    """
+    chunk: dict[str, list] = {kind: [] for kind in kinds}
+    rows = 0
+    for channel in sorted({channel for _, channel in spool.keys()}):
+        for kind in kinds:
+            table = spool.read((kind, channel))
+            if table is not None:
+                chunk[kind].append(table)
+                rows += table.num_rows
+        if rows >= chunk_rows:
+            yield chunk
+            chunk, rows = {kind: [] for kind in kinds}, 0
+    if any(chunk.values()):
+        yield chunk
+
+
+def _joined(frames: list[pd.DataFrame]) -> pd.DataFrame:
+    """The channels' frames of one reduction, one after the other (the first when none has rows)."""
+    full = [frame for frame in frames if not frame.empty]
+    if not full:
+        return frames[0]
+    return full[0] if len(full) == 1 else pd.concat(full, ignore_index=True)
 
 
 def batch_extreme_events(job_ids: Sequence[str], tables: Sequence) -> pd.DataFrame:

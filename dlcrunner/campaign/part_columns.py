@@ -57,7 +57,7 @@ def part_table(record: dict[str, Any]):
     return table
 
 
-def batch_tables(job_ids: Sequence[str], tables: Sequence) -> dict[str, Any]:
+def batch_tables(job_ids: Sequence[str], tables: Sequence, nested: Sequence[str] = ()) -> dict[str, Any]:
     """The long tables of every kind of :data:`FLAT_KINDS` of a batch of done jobs, as Arrow tables.
 
     Parameters
@@ -66,6 +66,9 @@ def batch_tables(job_ids: Sequence[str], tables: Sequence) -> dict[str, Any]:
         The batch's done jobs, in job order [-].
     tables : sequence of pyarrow.Table
         Their one-row part tables (:func:`part_table`), same order [-].
+    nested : sequence of str
+        Kinds of :data:`LEVEL_KINDS` also given as they are in the part, one row per job and channel
+        with the list fields as lists, under ``"nested_<kind>"`` [-].
 
     Returns
     -------
@@ -77,29 +80,69 @@ def batch_tables(job_ids: Sequence[str], tables: Sequence) -> dict[str, Any]:
     ids = pa.array(list(job_ids), pa.string())
     out = {}
     for kind in FLAT_KINDS:
-        chunks, owners = [], []
-        for index, table in enumerate(tables):
-            if kind not in table.column_names:
-                continue
-            column = table.column(kind)
-            if column.null_count == len(column) or pa.types.is_null(_item_type(column.type)):
-                continue  # no rows (a fatigue job's event kinds, an empty list)
-            chunks.append(column.chunk(0) if column.num_chunks == 1 else column.combine_chunks())
-            owners.append(index)
-        if not chunks:
+        column, owners = _batch_column(kind, tables)
+        if column is None:
             continue
-        if len({chunk.type for chunk in chunks}) > 1:  # parts of differing types: unify them as Arrow would
-            merged = pa.concat_tables(
-                [pa.table({kind: chunk}) for chunk in chunks], promote_options="permissive"
-            ).column(kind)
-            chunks = [merged.combine_chunks()]
-            column = chunks[0]
-        else:
-            column = pa.concat_arrays(chunks)
-        flat = _flat(kind, column, ids.take(pa.array(owners, pa.int64())))
+        owner_ids = ids.take(pa.array(owners, pa.int64()))
+        flat = _flat(kind, column, owner_ids)
         if flat is not None and flat.num_rows:
             out[kind] = flat
+            if kind in nested:
+                out[f"{NESTED_PREFIX}{kind}"] = _flat(NESTED_PREFIX, column, owner_ids, REDUCTION_COLUMNS[kind])
     return out
+
+
+NESTED_PREFIX = "nested_"
+"""Prefix of the kinds :func:`batch_tables` gives as the part holds them (one row per job and channel) [-]."""
+
+
+def _batch_column(kind: str, tables: Sequence):
+    """The column ``kind`` of the batch's part tables concatenated (one item per job with rows) and the
+    indices of those jobs; ``(None, [])`` when no job has rows of it."""
+    import pyarrow as pa
+
+    chunks, owners = [], []
+    for index, table in enumerate(tables):
+        if kind not in table.column_names:
+            continue
+        column = table.column(kind)
+        if column.null_count == len(column) or pa.types.is_null(_item_type(column.type)):
+            continue  # no rows (a fatigue job's event kinds, an empty list)
+        chunks.append(column.chunk(0) if column.num_chunks == 1 else column.combine_chunks())
+        owners.append(index)
+    if not chunks:
+        return None, []
+    first = chunks[0].type
+    if any(chunk.type != first for chunk in chunks[1:]):  # parts of differing types: unify them as Arrow would
+        merged = pa.concat_tables([pa.table({kind: chunk}) for chunk in chunks], promote_options="permissive")
+        return merged.column(kind).combine_chunks(), owners
+    return pa.concat_arrays(chunks), owners
+
+
+def channel_slices(table) -> list[tuple[str, Any]]:
+    """The rows of each channel of a long Arrow table, in their order, channels in order of first row.
+
+    Parameters
+    ----------
+    table : pyarrow.Table
+        A long table with a ``channel`` column [-].
+
+    Returns
+    -------
+    list of (str, pyarrow.Table)
+        Each channel and its rows (the rows' order kept) [-].
+    """
+    import pyarrow as pa
+
+    encoded = table.column("channel").combine_chunks().dictionary_encode()
+    codes = encoded.indices.to_numpy(zero_copy_only=False)
+    names = encoded.dictionary.to_pylist()  # in order of first appearance
+    if len(names) == 1:
+        return [(names[0], table)]
+    order = np.argsort(codes, kind="stable")
+    ordered = table.take(pa.array(order))
+    bounds = np.concatenate(([0], np.cumsum(np.bincount(codes, minlength=len(names)))))
+    return [(name, ordered.slice(bounds[i], bounds[i + 1] - bounds[i])) for i, name in enumerate(names)]
 
 
 def _item_type(type_):
@@ -108,12 +151,15 @@ def _item_type(type_):
     return type_.value_type if pa.types.is_list(type_) or pa.types.is_large_list(type_) else type_
 
 
-def _flat(kind: str, column, ids):
-    """The long table of ``kind`` of the concatenated column (one item per job) and its jobs' ids."""
+def _flat(kind: str, column, ids, names: Sequence[str] | None = None):
+    """The long table of ``kind`` of the concatenated column (one item per job) and its jobs' ids.
+
+    ``kind`` :data:`NESTED_PREFIX`: one row per struct item, the columns ``names``, lists kept.
+    """
     import pyarrow as pa
     import pyarrow.compute as pc
 
-    names = REDUCTION_COLUMNS[kind]
+    names = names or REDUCTION_COLUMNS[kind]
     if kind == KPI_KIND:  # one struct per job or null
         keep = pc.is_valid(column)
         items, jobs = column.filter(keep), ids.filter(keep)
@@ -122,6 +168,8 @@ def _flat(kind: str, column, ids):
     jobs = ids.take(pc.list_parent_indices(column))
     if kind == MARKOV_KIND:
         return _markov(names, items, jobs)
+    if kind == NESTED_PREFIX:
+        return _assemble(names, {"job_id": jobs}, items, len(items))
     if kind in LEVEL_KINDS:
         lists = LEVEL_KINDS[kind]
         first = items.field(lists[0])

@@ -95,7 +95,8 @@ def lifetime_lrd_table(
         One row per job [column units].
     lrd : pandas.DataFrame
         Per-job LRDs, the ``lrd`` kind (job_id, channel, speed_channel, level, revolutions,
-        record_time) [-, -, -, channel unit, -, s].
+        record_time) [-, -, -, channel unit, -, s]: one row per level, or one row per job and channel
+        pair with ``level`` and ``revolutions`` arrays, as a part file holds them (the same table).
     mean_speed : str or float
         Wind class or V_ave [- or m/s].
     lifetime_years, shape, combine_with_normal_production, event_analyses
@@ -154,11 +155,16 @@ def per_job_distributions(group: pd.DataFrame) -> tuple[list[tuple[np.ndarray, n
     Parameters
     ----------
     group : pandas.DataFrame
-        ``job_id``, ``level`` [channel unit], ``revolutions`` [-], ``occurrences`` [-] rows.
+        ``job_id``, ``level`` [channel unit], ``revolutions`` [-], ``occurrences`` [-] rows: one per
+        level, or one per job with ``level`` and ``revolutions`` arrays.
     """
     codes, uniques = pd.factorize(group["job_id"], sort=False)
     if not len(uniques):
         return [], []
+    if group["level"].dtype == object:  # one row per job of arrays: each job's distribution as it is
+        pairs = zip(group["level"], group["revolutions"], strict=True)
+        distributions = [(np.asarray(levels, float), np.asarray(revolutions, float)) for levels, revolutions in pairs]
+        return distributions, [float(value) for value in group["occurrences"].to_numpy(float)]
     order = np.argsort(codes, kind="stable")
     bounds = np.cumsum(np.bincount(codes, minlength=len(uniques)))[:-1]
     levels = np.split(group["level"].to_numpy(float)[order], bounds)

@@ -129,6 +129,7 @@ def test_tables_streamed_in_batches_of_jobs_are_the_tables_of_one_batch(
         batches.setdefault(kind, []).append(frame)
     assert set(batches) == set(whole)
     for kind, frames in batches.items():  # a batch without rows of a kind (no event, failed) gives no frame
-        assert len(frames) >= 2 if kind in aggregate.STREAMED_KINDS else len(frames) == 1, kind
+        streamed = kind in aggregate.STREAMED_KINDS and len(whole[kind])  # a kind without rows: one empty frame
+        assert len(frames) >= 2 if streamed else len(frames) == 1, kind
         pd.testing.assert_frame_equal(pd.concat(frames, ignore_index=True), whole[kind], check_exact=True)
     assert len(whole["extreme_events"]) > 0

@@ -1,0 +1,143 @@
+"""The aggregation's scratch files: per-job tables and series set aside on disk until the final reductions.
+
+The aggregation (:func:`dlcrunner.campaign.aggregate.campaign_tables`) makes one pass over the part
+files in job order and writes every per-job table to the result set batch by batch. The reductions over
+all jobs (characteristic extremes, lifetime tables, comparison, paired tables) need a channel's rows of
+every job, or a pair's two series, only at the end. Rather than keeping them in memory (6.5 GB at
+100 000 jobs), the pass appends them here, to files in a temporary folder, and the reductions read back
+one channel (:class:`TableSpool`) or one job's series (:class:`SeriesSpool`) at a time. The folder is
+removed when the spool is closed (the aggregation's end, or its generator closed by an error or kill
+signal; a ``kill -9`` leaves it in the system's temporary folder).
+"""
+
+from __future__ import annotations
+
+import pickle
+import shutil
+import tempfile
+from collections.abc import Hashable, Iterator, Mapping
+from pathlib import Path
+from typing import Any
+
+SPOOL_PREFIX = "dlc-aggregate-"
+"""Prefix of the spool's temporary folder [-]."""
+
+SPOOL_COMPRESSION = "lz4"
+"""Compression of the spooled Arrow buffers: fast enough to cost little against the pass, and the
+tables of a batch are large buffers (tens of thousands of rows) [-]."""
+
+
+class TableSpool:
+    """Arrow tables appended under a key and read back, concatenated in the order appended, per key.
+
+    Each key's tables go to Arrow IPC stream files (one per run of equal schemas: a table of another
+    schema starts a new file, and :meth:`read` unifies them as ``pyarrow.concat_tables`` with permissive
+    promotion does).
+
+    Parameters
+    ----------
+    folder : Path, optional
+        Where the temporary folder is made; None: the system's temporary folder [-].
+    """
+
+    def __init__(self, folder: Path | None = None):
+        self.path = Path(tempfile.mkdtemp(prefix=SPOOL_PREFIX, dir=folder))
+        self._files: dict[Hashable, list[Path]] = {}
+        self._open: dict[Hashable, tuple[Any, Any, Any]] = {}  # key -> (stream, writer, schema) of its last file
+
+    def append(self, key: Hashable, table) -> None:
+        """Append the Arrow ``table`` to the tables of ``key``."""
+        import pyarrow as pa
+        import pyarrow.ipc
+
+        current = self._open.get(key)
+        if current is not None and not current[2].equals(table.schema):
+            self._finish(key)
+            current = None
+        if current is None:
+            files = self._files.setdefault(key, [])
+            path = self.path / f"{len(self._files)}-{len(files)}.arrows"
+            stream = pa.OSFile(str(path), "wb")
+            options = pa.ipc.IpcWriteOptions(compression=SPOOL_COMPRESSION)
+            current = (stream, pa.ipc.new_stream(stream, table.schema, options=options), table.schema)
+            files.append(path)
+            self._open[key] = current
+        current[1].write_table(table)
+
+    def keys(self) -> list[Hashable]:
+        """The keys appended to, in the order of their first table."""
+        return list(self._files)
+
+    def read(self, key: Hashable):
+        """The tables of ``key`` as one Arrow table, or None when none was appended."""
+        import pyarrow as pa
+        import pyarrow.ipc
+
+        if key not in self._files:
+            return None
+        self._finish(key)
+        tables = []
+        for path in self._files[key]:
+            with pa.OSFile(str(path), "rb") as stream:
+                tables.append(pa.ipc.open_stream(stream).read_all())
+        return tables[0] if len(tables) == 1 else pa.concat_tables(tables, promote_options="permissive")
+
+    def _finish(self, key: Hashable) -> None:
+        current = self._open.pop(key, None)
+        if current is not None:
+            current[1].close()
+            current[0].close()
+
+    def close(self) -> None:
+        """Close every file and remove the folder."""
+        for key in list(self._open):
+            self._finish(key)
+        shutil.rmtree(self.path, ignore_errors=True)
+
+
+class SeriesSpool(Mapping):
+    """A mapping of job id to a job's compact series (JSON-like values), kept in one file, not in memory.
+
+    :meth:`put` appends the value's pickle to the file and remembers its place; reading a key reads
+    that value back. Only this process writes and reads the file (a temporary one of its own).
+
+    Parameters
+    ----------
+    folder : Path, optional
+        Where the temporary file is made; None: the system's temporary folder [-].
+    """
+
+    def __init__(self, folder: Path | None = None):
+        handle, name = tempfile.mkstemp(prefix=SPOOL_PREFIX, suffix=".series", dir=folder)
+        self.path = Path(name)
+        self._file = open(handle, "w+b")  # noqa: SIM115 (closed by close())
+        self._places: dict[str, tuple[int, int]] = {}
+
+    def put(self, key: str, value: Any) -> None:
+        """Set ``key`` to ``value`` (a later put of the same key replaces it)."""
+        data = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+        self._file.seek(0, 2)
+        self._places[key] = (self._file.tell(), len(data))
+        self._file.write(data)
+
+    def __getitem__(self, key: str) -> Any:
+        offset, length = self._places[key]
+        self._file.seek(offset)
+        return pickle.loads(self._file.read(length))  # noqa: S301 (this process's own file)
+
+    def __contains__(self, key: object) -> bool:
+        return key in self._places
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._places)
+
+    def __len__(self) -> int:
+        return len(self._places)
+
+    def __bool__(self) -> bool:
+        return bool(self._places)
+
+    def close(self) -> None:
+        """Close and remove the file."""
+        self._file.close()
+        self.path.unlink(missing_ok=True)
