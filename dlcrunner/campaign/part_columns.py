@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from dlcrunner.post.markov import cell_edges
+from dlcrunner.post.markov import batch_cell_edges
 from dlcrunner.results import REDUCTION_COLUMNS
 
 LEVEL_KINDS = {
@@ -201,33 +201,22 @@ def _assemble(names, fixed, items, n_rows):
 
 
 def _markov(names, items, jobs):
-    """The Markov cells' long table: each channel row's cells made edges by :func:`cell_edges`, as before."""
+    """The Markov cells' long table: every channel row's cells with their class edges at once
+    (:func:`dlcrunner.post.markov.batch_cell_edges`: the edges of :func:`cell_edges`, bit for bit)."""
     import pyarrow as pa
     import pyarrow.compute as pc
 
-    n_rows = len(items)
-    if not n_rows:
+    if not len(items):
         return None
-    lists = {}
-    for name in ("spans", "first", "second", "cycles"):
-        field = items.field(name)
-        offsets = field.offsets.to_numpy(zero_copy_only=False)
-        start = offsets[0]
-        lists[name] = (pc.list_flatten(field).to_numpy(zero_copy_only=False), offsets - start)
-    n_bins = items.field("n_bins").to_numpy(zero_copy_only=False)
-    blocks: dict[str, list] = {}
-    counts = np.empty(n_rows, dtype=np.int64)
-    for row in range(n_rows):
-        cells = {name: values[offsets[row] : offsets[row + 1]] for name, (values, offsets) in lists.items()}
-        cells["n_bins"] = n_bins[row]
-        edges = cell_edges(cells)
-        counts[row] = len(edges["cycles"])
-        for name, values in edges.items():
-            blocks.setdefault(name, []).append(values)
-    parents = pa.array(np.repeat(np.arange(n_rows), counts))
+    cells = {name: pc.list_flatten(items.field(name)).to_numpy(zero_copy_only=False)
+             for name in ("spans", "first", "second", "cycles")}  # fmt: skip
+    cells["n_bins"] = items.field("n_bins").to_numpy(zero_copy_only=False)
+    cells["parents"] = pc.list_parent_indices(items.field("cycles")).to_numpy(zero_copy_only=False)
+    edges = batch_cell_edges(cells)
+    parents = pa.array(cells["parents"])
     columns = {"job_id": jobs.take(parents), "channel": items.field("channel").take(parents)}
-    for name, values in blocks.items():
-        columns[name] = pa.array(np.concatenate(values).astype(float, copy=False))
+    for name, values in edges.items():
+        columns[name] = pa.array(values.astype(float, copy=False))
     return pa.table({name: columns[name] for name in names})
 
 

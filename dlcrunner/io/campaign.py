@@ -205,23 +205,57 @@ def write_result_set(outdir: Path, frames, metadata: dict[str, Any]) -> list[Pat
     _remove_staging(staging)
     staging.mkdir(parents=True)
     writers: dict[str, tuple[Any, pq.ParquetWriter]] = {}
-    try:  # no atomic writes needed inside the staging folder: nothing of it is used before COMMIT
-        for kind, frame in frames.items() if isinstance(frames, dict) else frames:
-            table = frame_table(frame, metadata)
-            if kind not in writers:
-                # a Python file, not the path: Arrow cannot encode a file name that is not UTF-8 (surrogates)
-                stream = open(staging / result_path(outdir, kind).name, "wb")  # noqa: SIM115 (closed below)
-                writers[kind] = (stream, pq.ParquetWriter(stream, table.schema, compression="zstd"))
-            writer = writers[kind][1]
-            writer.write_table(table.cast(writer.schema))
-    finally:
-        for stream, writer in writers.values():
-            writer.close()
-            stream.close()
+    with _BackgroundWrites() as background:  # the compression and writing overlap the next table's making
+        try:  # no atomic writes needed inside the staging folder: nothing of it is used before COMMIT
+            for kind, frame in frames.items() if isinstance(frames, dict) else frames:
+                table = frame_table(frame, metadata)
+                if kind not in writers:
+                    # a Python file, not the path: Arrow cannot encode a file name that is not UTF-8 (surrogates)
+                    stream = open(staging / result_path(outdir, kind).name, "wb")  # noqa: SIM115 (closed below)
+                    writers[kind] = (stream, pq.ParquetWriter(stream, table.schema, compression="zstd"))
+                writer = writers[kind][1]
+                background.submit(writer.write_table, table.cast(writer.schema))
+        finally:
+            try:
+                background.wait()
+            finally:
+                for stream, writer in writers.values():
+                    writer.close()
+                    stream.close()
     names = [result_path(outdir, kind).name for kind in writers]
     with replacing(staging / COMMIT_FILE) as temporary:
         temporary.write_text(json.dumps({CAMPAIGN_ID_KEY: metadata[CAMPAIGN_ID_KEY], "files": names}))
     return commit_staged(outdir)
+
+
+WRITES_AHEAD = 2
+"""Tables :func:`write_result_set` hands to its writer thread before it waits for it [-]."""
+
+
+class _BackgroundWrites:
+    """One thread that runs the submitted writes in order; the first error is raised by :meth:`wait`."""
+
+    def __init__(self):
+        from concurrent.futures import ThreadPoolExecutor
+
+        self._pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="dlc-parquet")
+        self._pending: list = []
+
+    def submit(self, function, *arguments) -> None:
+        self._pending.append(self._pool.submit(function, *arguments))
+        while len(self._pending) > WRITES_AHEAD:  # a bounded queue: the tables waiting stay few
+            self._pending.pop(0).result()
+
+    def wait(self) -> None:
+        pending, self._pending = self._pending, []
+        for future in pending:
+            future.result()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc_info) -> None:
+        self._pool.shutdown(wait=True)
 
 
 def commit_staged(outdir: Path) -> list[Path]:

@@ -141,11 +141,20 @@ def part_problem(outdir: Path, record: dict[str, Any]) -> str | None:
     return record_part(outdir, record)[1]
 
 
-def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[str, Any]]:
-    """Each job record with, for a finished job, its part's reductions, read one at a time in the records' order.
+PREFETCH_PARTS = 16
+"""Parts read ahead of the aggregation by :func:`job_contents`' reader threads (reading, the checksum and
+the decompression release the GIL, so they overlap the aggregation's own work) [-]."""
 
-    The aggregation's one pass over a campaign: only one part is in memory at a time. The part's bytes
-    are checked against the record's checksum; its values are not checked again (the worker checked
+READER_THREADS = 2
+"""Threads that read parts ahead (:data:`PREFETCH_PARTS`) [-]."""
+
+
+def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[str, Any]]:
+    """Each job record with, for a finished job, its part's reductions, read in the records' order.
+
+    The aggregation's one pass over a campaign: at most :data:`PREFETCH_PARTS` parts are in memory at a
+    time, read ahead by :data:`READER_THREADS` threads and handed on in the records' order. The part's
+    bytes are checked against the record's checksum; its values are not checked again (the worker checked
     them before writing it, :func:`record_part` on resume, and the checksum tells they are those).
     With ``tables``, the reduction tables and extreme events (:data:`TABLE_COLUMNS`) stay the part's
     one Arrow row under :data:`TABLE_KEY` (the aggregation flattens them in Arrow), the rest are values.
@@ -155,19 +164,33 @@ def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[s
     InputError
         A finished job's part that no longer matches its record (changed since the run checked it).
     """
+    from collections import deque
+    from concurrent.futures import ThreadPoolExecutor
+
     from dlcrunner.errors import InputError
 
-    for record in records:
-        if record["status"] != "done" or PART_KEY not in record:
-            yield record
-            continue
-        path = Path(outdir) / PARTS_FOLDER / record[PART_KEY]
-        table, problem = read_part_table(path, record[CHECKSUM_KEY])
+    def content(record, future):
+        if future is None:
+            return record
+        table, problem = future.result()
         if problem is not None:
+            path = Path(outdir) / PARTS_FOLDER / record[PART_KEY]
             raise InputError(str(path), "", f"{problem}: run dlc run again")
         if not tables:
-            yield {**record, **table.to_pylist()[0]}
-            continue
+            return {**record, **table.to_pylist()[0]}
         flat = [name for name in table.column_names if name in TABLE_COLUMNS]
         rest = [name for name in table.column_names if name not in TABLE_COLUMNS]
-        yield {**record, **table.select(rest).to_pylist()[0], TABLE_KEY: table.select(flat)}
+        return {**record, **table.select(rest).to_pylist()[0], TABLE_KEY: table.select(flat)}
+
+    with ThreadPoolExecutor(max_workers=READER_THREADS, thread_name_prefix="dlc-parts") as pool:
+        pending: deque = deque()
+        for record in records:
+            future = None
+            if record["status"] == "done" and PART_KEY in record:
+                path = Path(outdir) / PARTS_FOLDER / record[PART_KEY]
+                future = pool.submit(read_part_table, path, record[CHECKSUM_KEY])
+            pending.append((record, future))
+            if len(pending) > PREFETCH_PARTS:
+                yield content(*pending.popleft())
+        while pending:
+            yield content(*pending.popleft())

@@ -138,6 +138,77 @@ def cell_edges(cells: dict, kind: str = "range_mean") -> dict[str, np.ndarray]:
     }
 
 
+def class_edges(lows: np.ndarray, highs: np.ndarray, n_edges: int) -> np.ndarray:
+    """``np.linspace(low, high, n_edges)`` of each row at once, bit for bit, one row per (low, high).
+
+    ``np.linspace`` of arrays evaluates ``start + i · (stop − start)/(n − 1)`` per element as it does for
+    scalars, unless any step is zero, when it switches every row to ``(i/(n − 1)) · delta``; the rows
+    with a zero step are therefore made one at a time, so each row is what :func:`cell_edges` makes.
+
+    Parameters
+    ----------
+    lows, highs : numpy.ndarray
+        The first and last edge of each row [channel unit].
+    n_edges : int
+        Edges per row [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``(len(lows), n_edges)`` edges [channel unit].
+    """
+    lows, highs = np.asarray(lows, dtype=float), np.asarray(highs, dtype=float)
+    edges = np.empty((lows.size, n_edges))
+    zero = (highs - lows) / max(n_edges - 1, 1) == 0.0
+    if (~zero).any():
+        edges[~zero] = np.linspace(lows[~zero], highs[~zero], n_edges, axis=1)
+    for row in np.flatnonzero(zero):
+        edges[row] = np.linspace(lows[row], highs[row], n_edges)
+    return edges
+
+
+def batch_cell_edges(cells: dict, kind: str = "range_mean") -> dict[str, np.ndarray]:
+    """:func:`cell_edges` of many channel rows' cells at once, one after the other, bit for bit.
+
+    Parameters
+    ----------
+    cells : dict
+        ``spans`` ``(n_rows, 4)``, ``n_bins`` ``(n_rows,)``; ``first``, ``second``, ``cycles`` of every
+        row's cells one after the other and ``parents``, the row of each cell [channel unit, -].
+    kind : str
+        ``"range_mean"`` or ``"from_to"`` [-].
+
+    Returns
+    -------
+    dict of numpy.ndarray
+        The columns of :func:`cell_edges`, the rows' cells one after the other [channel unit, -].
+
+    Notes
+    -----
+    The class edges of a row with ``n`` bins are ``linspace(low, high, n + 1)`` of each axis
+    (:func:`class_edges`); a cell in classes ``(i, j)`` has the edges ``i``, ``i + 1`` and ``j``, ``j + 1``.
+    """
+    first_name, second_name = MARKOV_AXES[kind]
+    spans = np.asarray(cells["spans"], dtype=float).reshape(-1, 4)
+    n_bins = np.asarray(cells["n_bins"], dtype=int)
+    first, second = np.asarray(cells["first"], dtype=int), np.asarray(cells["second"], dtype=int)
+    parents = np.asarray(cells["parents"], dtype=int)
+    columns = [f"{first_name}_low", f"{first_name}_high", f"{second_name}_low", f"{second_name}_high"]
+    out = {name: np.empty(parents.size) for name in columns}
+    for bins in np.unique(n_bins):
+        rows = np.flatnonzero(n_bins == bins)
+        local = np.zeros(n_bins.size, dtype=int)
+        local[rows] = np.arange(rows.size)
+        mask = n_bins[parents] == bins
+        at = local[parents[mask]]
+        for axis, (index, low, high) in enumerate(((first, 0, 1), (second, 2, 3))):
+            edges = class_edges(spans[rows, low], spans[rows, high], int(bins) + 1)
+            out[columns[2 * axis]][mask] = edges[at, index[mask]]
+            out[columns[2 * axis + 1]][mask] = edges[at, index[mask] + 1]
+    out["cycles"] = np.asarray(cells["cycles"], dtype=float)
+    return out
+
+
 def markov_matrix(values, n_bins: int = 32, kind: str = "range_mean") -> dict[str, np.ndarray]:
     """Rainflow Markov matrix of one signal, as the list of its non-empty cells with their class edges.
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from dlcrunner.post.fatigue import rainflow_ranges
-from dlcrunner.post.markov import markov_matrix
+from dlcrunner.post.markov import batch_cell_edges, cell_edges, markov_cells, markov_matrix
 
 ASTM = np.array([-2.0, 1.0, -3.0, 5.0, -1.0, 3.0, -4.0, 4.0, -2.0])
 
@@ -58,3 +58,26 @@ def test_a_constant_signal_has_an_empty_matrix():
 def test_an_unknown_matrix_is_refused():
     with pytest.raises(ValueError, match="range_mean, from_to"):
         markov_matrix(ASTM, kind="mean_range")
+
+
+def test_the_cells_of_many_rows_at_once_have_the_edges_of_each_row_bit_for_bit():
+    rng = np.random.default_rng(7)
+    signals = [rng.normal(size=400).cumsum() for _ in range(6)] + [np.full(50, 2.5), np.r_[0.0, 1e-300, 0.0]]
+    rows = [markov_cells(values, n_bins, kind) for values in signals for n_bins in (9, 32)
+            for kind in ("range_mean",)]  # fmt: skip
+    rows.append({**rows[0], "spans": [1.0, 1.0, -2.0, 3.0]})  # a zero span on one axis only
+    batch = {
+        "spans": np.array([row["spans"] for row in rows]),
+        "n_bins": np.array([row["n_bins"] for row in rows]),
+        "first": np.concatenate([row["first"] for row in rows]),
+        "second": np.concatenate([row["second"] for row in rows]),
+        "cycles": np.concatenate([row["cycles"] for row in rows]),
+        "parents": np.concatenate([np.full(len(row["cycles"]), index) for index, row in enumerate(rows)]),
+    }
+    got = batch_cell_edges(batch)
+    expected = [cell_edges(row) for row in rows]
+    assert sum(len(row["cycles"]) for row in expected) > 100
+    for name in got:
+        want = np.concatenate([row[name] for row in expected])
+        assert got[name].dtype == want.dtype
+        assert np.array_equal(got[name].view(np.int64), want.view(np.int64)), name  # the same bits
