@@ -191,11 +191,17 @@ def campaign_frames(jobs: Sequence[Job], records: Iterable[dict[str, Any]], turb
     """All result tables of a campaign in memory, keyed by kind (:func:`campaign_tables`' batches joined)."""
     batches: dict[str, list[pd.DataFrame]] = {}
     for kind, frame in campaign_tables(jobs, records, turbine):
-        batches.setdefault(kind, []).append(frame)
+        batches.setdefault(kind, []).append(batch_frame(frame))
     return {
         kind: frames[0] if len(frames) == 1 else pd.concat(frames, ignore_index=True)
         for kind, frames in batches.items()
     }
+
+
+def batch_frame(table) -> pd.DataFrame:
+    """A value of :func:`campaign_tables`' pairs as a pandas frame (a streamed kind's later batches are
+    Arrow tables: the frame ``Table.to_pandas`` gives, as the first batch's)."""
+    return table if isinstance(table, pd.DataFrame) else table.to_pandas()
 
 
 def campaign_tables(
@@ -204,7 +210,9 @@ def campaign_tables(
     """All result tables of a campaign as ``(kind, frame)`` pairs, from one pass over the records.
 
     The kinds of :data:`STREAMED_KINDS` come batch by batch as the pass reaches them (a kind given
-    again is more rows of the same table, in job order); every other kind comes once, at the end.
+    again is more rows of the same table, in job order; its first batch a pandas frame, the later ones,
+    without nulls, the Arrow tables that frame was made of, written with the first one's schema: no
+    round trip through pandas, :func:`batch_frame`); every other kind comes once, at the end.
     Within a batch only its extreme events that can govern (:func:`extreme_event_candidates`) are kept.
     The rows the final reductions need (:data:`CHANNEL_KINDS`, the LRDs, the compact series) are set
     aside on disk as the pass goes (:mod:`dlcrunner.io.spool`) and read back a channel, or a job's
@@ -261,7 +269,10 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
             kpi.append(flat.pop("kpi"))
         for kind in STREAMED_KINDS:
             if kind in flat:
-                yield kind, flat.pop(kind).to_pandas()
+                table = flat.pop(kind)
+                # the first batch as a frame (it gives the file its schema, as before); later ones as they are
+                arrow = kind in written and not any(column.null_count for column in table.columns)
+                yield kind, table if arrow else table.to_pandas()
                 written.add(kind)
         candidates.append(extreme_event_candidates(lookup.iloc[start:end], events))
 
@@ -360,11 +371,12 @@ def channel_reductions(
     return out
 
 
-CHUNK_ROWS = 1_000_000
+CHUNK_ROWS = 250_000
 """Spooled rows (of every kind of :data:`CHANNEL_KINDS` and the LRDs together) the final reductions take
-at once, a run of whole channels (:func:`channel_chunks`): all channels of a 10 000-job campaign of the
-table rotor (845 000 rows), a tenth of them at 100 000 jobs. Fewer calls of the reductions cost less
-(each merges the job table); fewer rows, less memory [-]."""
+at once, a run of whole channels (:func:`channel_chunks`): a 10 000-job campaign of the table rotor has
+845 000 (4 runs), one of 100 000 jobs 8.45 million (34 runs). Fewer calls of the reductions cost less
+(each merges the job table); fewer rows, less memory (at 100 000 jobs, runs of 1 000 000 rows peaked
+at 1.35 GB, 450 MB above the pass) [-]."""
 
 
 def channel_chunks(spool, kinds: Sequence[str], chunk_rows: int) -> Iterator[dict[str, list]]:

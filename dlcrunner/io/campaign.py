@@ -194,7 +194,8 @@ def write_result_set(outdir: Path, frames, metadata: dict[str, Any]) -> list[Pat
         Campaign folder [-].
     frames : dict of pandas.DataFrame, or iterable of (str, pandas.DataFrame)
         Tables by kind, written in this order; as pairs, a kind given again is more rows of the same
-        table (the row groups of a table streamed in batches of jobs; the first batch's schema) [-].
+        table (the row groups of a table streamed in batches of jobs; the first batch's schema: a later
+        batch may be a ``pyarrow.Table`` of the same columns, cast to it) [-].
     metadata : dict
         The dlcrunner metadata of every file; must hold :data:`CAMPAIGN_ID_KEY` [-].
     """
@@ -208,7 +209,10 @@ def write_result_set(outdir: Path, frames, metadata: dict[str, Any]) -> list[Pat
     with _BackgroundWrites() as background:  # the compression and writing overlap the next table's making
         try:  # no atomic writes needed inside the staging folder: nothing of it is used before COMMIT
             for kind, frame in frames.items() if isinstance(frames, dict) else frames:
-                table = frame_table(frame, metadata)
+                if isinstance(frame, pa.Table) and kind in writers:
+                    table = frame  # a later batch of a streamed table: the first one's schema, below
+                else:
+                    table = frame_table(frame if not isinstance(frame, pa.Table) else frame.to_pandas(), metadata)
                 if kind not in writers:
                     # a Python file, not the path: Arrow cannot encode a file name that is not UTF-8 (surrogates)
                     stream = open(staging / result_path(outdir, kind).name, "wb")  # noqa: SIM115 (closed below)

@@ -126,7 +126,7 @@ def test_tables_streamed_in_batches_of_jobs_are_the_tables_of_one_batch(
     whole = dict(aggregate.campaign_tables(jobs, records, turbine, batch_jobs=len(jobs)))
     batches: dict[str, list] = {}
     for kind, frame in aggregate.campaign_tables(jobs, records, turbine, batch_jobs=batch_jobs):
-        batches.setdefault(kind, []).append(frame)
+        batches.setdefault(kind, []).append(aggregate.batch_frame(frame))
     assert set(batches) == set(whole)
     for kind, frames in batches.items():  # a batch without rows of a kind (no event, failed) gives no frame
         streamed = kind in aggregate.STREAMED_KINDS and len(whole[kind])  # a kind without rows: one empty frame

@@ -69,7 +69,7 @@ def test_reductions_of_runs_of_channels_equal_those_of_all_rows(
     got = aggregate.campaign_frames(jobs, records, turbine)  # batches of BATCH_JOBS: one here
     streamed: dict[str, list] = {}
     for kind, frame in aggregate.campaign_tables(jobs, records, turbine, batch_jobs=3):
-        streamed.setdefault(kind, []).append(frame)
+        streamed.setdefault(kind, []).append(aggregate.batch_frame(frame))
     frames = {"jobs": got["jobs"], **aggregate.record_frames(records)}
     expected = whole_reductions(frames, turbine)
     for kind in REDUCED:

@@ -43,7 +43,7 @@ def test_arrow_flattened_tables_equal_the_row_by_row_frames(tmp_path, synthetic_
     turbine = load_turbine("windpact_1.5mw")
     batches: dict[str, list] = {}
     for kind, frame in aggregate.campaign_tables(jobs, contents, turbine, batch_jobs=batch_jobs):
-        batches.setdefault(kind, []).append(frame)
+        batches.setdefault(kind, []).append(aggregate.batch_frame(frame))
     for kind in REDUCTION_COLUMNS:
         got = pd.concat(batches[kind], ignore_index=True) if len(batches[kind]) > 1 else batches[kind][0]
         assert len(got) > 0, kind
