@@ -11,6 +11,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from dlcrunner import __version__
@@ -435,7 +436,8 @@ def extreme_event_candidates(jobs: pd.DataFrame, rows: pd.DataFrame) -> pd.DataF
     The governing extreme of a (channel, extreme, DLC) over the campaign is the governing one over the
     batches' governing ones (:func:`dlcrunner.post.extreme_events.extreme_event_table`: the largest
     maximum, the smallest minimum, the first in job order on a tie; batches in job order), so only
-    these rows are kept from a batch.
+    these rows are kept from a batch. Picked here with numpy, the same rule (``np.argmax``/``np.argmin``
+    of each group's own-channel values in job order): the table's pandas loop cost 0.1 s a batch.
 
     Parameters
     ----------
@@ -446,9 +448,25 @@ def extreme_event_candidates(jobs: pd.DataFrame, rows: pd.DataFrame) -> pd.DataF
     """
     if rows.empty:
         return rows
-    governing = extreme_event_table(jobs, rows)
-    keys = ["job_id", "channel", "extreme"]
-    return rows[pd.MultiIndex.from_frame(rows[keys]).isin(pd.MultiIndex.from_frame(governing[keys]))]
+    values = [name for name in rows.columns if name not in ("job_id", "channel", "extreme", "time")]
+    position = rows["job_id"].map({job: index for index, job in enumerate(jobs["job_id"])})
+    rows = rows[position.notna().to_numpy()]  # the batch's jobs only, as the table's merge keeps them
+    if rows.empty:
+        return rows
+    position = position.dropna().to_numpy(int)
+    own = rows[values].to_numpy(float)[np.arange(len(rows)), pd.Index(values).get_indexer(rows["channel"])]
+    dlc = jobs["dlc"].to_numpy(object)[position]
+    groups, _ = pd.factorize(pd.MultiIndex.from_arrays([rows["channel"].to_numpy(object), rows["extreme"], dlc]))
+    order = np.lexsort((position, groups))  # each group's rows in job order
+    bounds = np.flatnonzero(np.diff(groups[order])) + 1
+    is_max = (rows["extreme"].to_numpy(object) == "max")[order]
+    picked = [
+        rows_of[int(np.argmax(own[rows_of]) if is_max[first] else np.argmin(own[rows_of]))]
+        for rows_of, first in zip(np.split(order, bounds), np.concatenate(([0], bounds)), strict=True)
+    ]
+    keep = np.zeros(len(rows), dtype=bool)
+    keep[picked] = True
+    return rows[keep]
 
 
 CAMPBELL_COLUMNS = ("gearbox", "wind_speed", "rotor_speed", "mode", "frequency")

@@ -112,11 +112,11 @@ def _batch_column(kind: str, tables: Sequence):
         owners.append(index)
     if not chunks:
         return None, []
-    first = chunks[0].type
-    if any(chunk.type != first for chunk in chunks[1:]):  # parts of differing types: unify them as Arrow would
+    try:  # one type in every part (comparing nested types part by part cost 10 s at 100 000 jobs)
+        return pa.concat_arrays(chunks), owners
+    except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError):  # differing types: unify them
         merged = pa.concat_tables([pa.table({kind: chunk}) for chunk in chunks], promote_options="permissive")
         return merged.column(kind).combine_chunks(), owners
-    return pa.concat_arrays(chunks), owners
 
 
 def channel_slices(table) -> list[tuple[str, Any]]:

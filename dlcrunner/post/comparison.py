@@ -150,7 +150,8 @@ def comparison_table(
     templates = template_key_columns(jobs)
     summary_keys = ["channel", *COMPARISON_COLUMNS, *templates]
     columns = [*summary_keys, "window", *COMPARISON_FIGURE_COLUMNS]
-    units = {**CHANNEL_UNITS, **dict(zip(stats["channel"], stats["unit"], strict=True))}
+    named = stats[["channel", "unit"]].drop_duplicates(keep="last")  # the last unit of a channel, as a dict of all rows
+    units = {**CHANNEL_UNITS, **dict(zip(named["channel"], named["unit"], strict=True))}
     pairs = pair_with_baseline(jobs, baseline_controller)
     load_columns = ["job_id", "channel", "min", "max"]
     paired_stats = pairs.merge(stats[load_columns], on="job_id").merge(
