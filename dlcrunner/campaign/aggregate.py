@@ -232,8 +232,9 @@ def campaign_tables(
     batch_jobs : int, optional
         Jobs per batch of the streamed kinds; None: :data:`BATCH_JOBS` [-].
     """
-    from dlcrunner.io.spool import SeriesSpool, TableSpool
+    from dlcrunner.io.spool import SeriesSpool, TableSpool, sweep_stale
 
+    sweep_stale()  # what a killed aggregation left
     tables, series, loads = TableSpool(), SeriesSpool(), SeriesSpool()
     try:
         yield from _campaign_tables(jobs, records, turbine, batch_jobs or BATCH_JOBS, (tables, series, loads))

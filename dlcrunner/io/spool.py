@@ -6,12 +6,14 @@ all jobs (characteristic extremes, lifetime tables, comparison, paired tables) n
 every job, or a pair's two series, only at the end. Rather than keeping them in memory (6.5 GB at
 100 000 jobs), the pass appends them here, to files in a temporary folder, and the reductions read back
 one channel (:class:`TableSpool`) or one job's series (:class:`SeriesSpool`) at a time. The folder is
-removed when the spool is closed (the aggregation's end, or its generator closed by an error or kill
-signal; a ``kill -9`` leaves it in the system's temporary folder).
+removed when the spool is closed (the aggregation's end, or its generator closed by an error or a
+signal); one a ``kill -9`` left behind is removed by the next aggregation on the machine
+(:func:`sweep_stale`: the spool's name holds its process id).
 """
 
 from __future__ import annotations
 
+import os
 import pickle
 import shutil
 import tempfile
@@ -25,6 +27,47 @@ SPOOL_PREFIX = "dlc-aggregate-"
 SPOOL_COMPRESSION = "lz4"
 """Compression of the spooled Arrow buffers: fast enough to cost little against the pass, and the
 tables of a batch are large buffers (tens of thousands of rows) [-]."""
+
+
+def spool_prefix() -> str:
+    """The name prefix of this process's spool files: :data:`SPOOL_PREFIX` and the process id [-]."""
+    return f"{SPOOL_PREFIX}{os.getpid()}-"
+
+
+def sweep_stale(folder: Path | None = None) -> list[Path]:
+    """Remove the spool files of processes that no longer run (a ``kill -9`` during an aggregation).
+
+    Parameters
+    ----------
+    folder : Path, optional
+        Where the spools are made; None: the system's temporary folder [-].
+
+    Returns
+    -------
+    list of Path
+        What was removed [-].
+    """
+    removed = []
+    for path in Path(folder or tempfile.gettempdir()).glob(f"{SPOOL_PREFIX}*"):
+        pid = path.name[len(SPOOL_PREFIX) :].partition("-")[0]
+        if not pid.isdigit() or _running(int(pid)):
+            continue
+        if path.is_dir():
+            shutil.rmtree(path, ignore_errors=True)
+        else:
+            path.unlink(missing_ok=True)
+        removed.append(path)
+    return removed
+
+
+def _running(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's process
+        return True
+    return True
 
 
 class TableSpool:
@@ -41,7 +84,7 @@ class TableSpool:
     """
 
     def __init__(self, folder: Path | None = None):
-        self.path = Path(tempfile.mkdtemp(prefix=SPOOL_PREFIX, dir=folder))
+        self.path = Path(tempfile.mkdtemp(prefix=spool_prefix(), dir=folder))
         self._files: dict[Hashable, list[Path]] = {}
         self._open: dict[Hashable, tuple[Any, Any, Any]] = {}  # key -> (stream, writer, schema) of its last file
 
@@ -108,7 +151,7 @@ class SeriesSpool(Mapping):
     """
 
     def __init__(self, folder: Path | None = None):
-        handle, name = tempfile.mkstemp(prefix=SPOOL_PREFIX, suffix=".series", dir=folder)
+        handle, name = tempfile.mkstemp(prefix=spool_prefix(), suffix=".series", dir=folder)
         self.path = Path(name)
         self._file = open(handle, "w+b")  # noqa: SIM115 (closed by close())
         self._places: dict[str, tuple[int, int]] = {}
