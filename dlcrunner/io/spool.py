@@ -21,6 +21,8 @@ from collections.abc import Hashable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
+from dlcrunner.io.wind_cache import process_alive
+
 SPOOL_PREFIX = "dlc-aggregate-"
 """Prefix of the spool's temporary folder [-]."""
 
@@ -50,7 +52,7 @@ def sweep_stale(folder: Path | None = None) -> list[Path]:
     removed = []
     for path in Path(folder or tempfile.gettempdir()).glob(f"{SPOOL_PREFIX}*"):
         pid = path.name[len(SPOOL_PREFIX) :].partition("-")[0]
-        if not pid.isdigit() or _running(int(pid)):
+        if not pid.isdigit() or process_alive(int(pid)):
             continue
         if path.is_dir():
             shutil.rmtree(path, ignore_errors=True)
@@ -58,16 +60,6 @@ def sweep_stale(folder: Path | None = None) -> list[Path]:
             path.unlink(missing_ok=True)
         removed.append(path)
     return removed
-
-
-def _running(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:  # another user's process
-        return True
-    return True
 
 
 class TableSpool:

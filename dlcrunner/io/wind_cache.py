@@ -171,7 +171,7 @@ def _claim_ended(claim: Path, deadline: float) -> bool:
             return True
         except (OSError, ValueError):  # not a claim this code wrote: only its age tells
             host, pid = "", ""
-        dead = host == socket.gethostname() and pid.isdigit() and not _alive(int(pid))
+        dead = host == socket.gethostname() and pid.isdigit() and not process_alive(int(pid))
         if dead or time.time() - status.st_mtime > CLAIM_WAIT:
             return _remove_if_same(claim, status)
         if time.monotonic() >= deadline:
@@ -191,7 +191,8 @@ def _remove_if_same(claim: Path, status: os.stat_result) -> bool:
     return True
 
 
-def _alive(pid: int) -> bool:
+def process_alive(pid: int) -> bool:
+    """Whether a process of this id runs on this machine (another user's counts) [-]."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
