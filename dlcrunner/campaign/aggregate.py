@@ -244,6 +244,7 @@ def campaign_tables(
 
 
 def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
+    """:func:`campaign_tables` with its spools (per-job tables, KPI series, load series) open."""
     tables, series, loads = spools
     job_table = jobs_frame(jobs)
     job_table["seed_index"] = [job.seed_index for job in jobs]
