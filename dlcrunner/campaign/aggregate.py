@@ -17,6 +17,7 @@ import pandas as pd
 from dlcrunner import __version__
 from dlcrunner.campaign.part_columns import (
     EXTREME_KEYS,
+    FLAT_KINDS,
     NESTED_PREFIX,
     batch_tables,
     channel_slices,
@@ -176,6 +177,9 @@ STREAMED_KINDS = tuple(kind for kind in REDUCTION_COLUMNS if kind != "kpi")
 """Kinds written :data:`BATCH_JOBS` jobs at a time (:func:`campaign_tables`), never whole in memory: every
 per-job table but ``kpi`` (one row per event job, kept for the paired KPIs)."""
 
+LARGE_KINDS = ("ldd", "event_ldd", "markov")
+"""The streamed kinds with most rows (50 levels a channel, the Markov cells), flattened one at a time per batch [-]."""
+
 CHANNEL_KINDS = ("stats", "event_stats", "del", "event_del", "damage")
 """Streamed kinds the final reductions read back one channel at a time (:data:`CHANNEL_REDUCTIONS`), from
 the aggregation's spool (:class:`dlcrunner.io.spool.TableSpool`) [-]."""
@@ -258,10 +262,9 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
     start = 0
 
     def batch(end: int) -> Iterator[tuple[str, pd.DataFrame]]:
-        flat = batch_tables(done_ids, done_tables, nested=(LRD_KIND,))
-        events = batch_extreme_events(done_ids, done_tables)
-        done_ids.clear()
-        done_tables.clear()
+        candidates.append(extreme_event_candidates(lookup.iloc[start:end], batch_extreme_events(done_ids, done_tables)))
+        small = [kind for kind in FLAT_KINDS if kind not in LARGE_KINDS]
+        flat = batch_tables(done_ids, done_tables, nested=(LRD_KIND,), kinds=small)
         for kind in CHANNEL_KINDS:
             for channel, rows in channel_slices(flat[kind]) if kind in flat else ():
                 tables.append((kind, channel), rows)
@@ -270,6 +273,13 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
             tables.append((LRD_KIND, channel), rows)
         if "kpi" in flat:
             kpi.append(flat.pop("kpi"))
+        yield from streamed(flat)
+        for kind in LARGE_KINDS:  # one at a time: only one of them flattened in memory (the writer has the last)
+            yield from streamed(batch_tables(done_ids, done_tables, kinds=(kind,)))
+        done_ids.clear()
+        done_tables.clear()
+
+    def streamed(flat: dict) -> Iterator[tuple[str, pd.DataFrame]]:
         for kind in STREAMED_KINDS:
             if kind in flat:
                 table = flat.pop(kind)
@@ -277,7 +287,6 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
                 arrow = kind in written and not any(column.null_count for column in table.columns)
                 yield kind, table if arrow else table.to_pandas()
                 written.add(kind)
-        candidates.append(extreme_event_candidates(lookup.iloc[start:end], events))
 
     for index, record in enumerate(records):  # one pass
         bounds = record.get("event_window") or (float("nan"), float("nan"))

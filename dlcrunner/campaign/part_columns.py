@@ -57,8 +57,10 @@ def part_table(record: dict[str, Any]):
     return table
 
 
-def batch_tables(job_ids: Sequence[str], tables: Sequence, nested: Sequence[str] = ()) -> dict[str, Any]:
-    """The long tables of every kind of :data:`FLAT_KINDS` of a batch of done jobs, as Arrow tables.
+def batch_tables(
+    job_ids: Sequence[str], tables: Sequence, nested: Sequence[str] = (), kinds: Sequence[str] = FLAT_KINDS
+) -> dict[str, Any]:
+    """The long tables of the kinds ``kinds`` (all of :data:`FLAT_KINDS`) of a batch of done jobs, as Arrow tables.
 
     Parameters
     ----------
@@ -69,6 +71,8 @@ def batch_tables(job_ids: Sequence[str], tables: Sequence, nested: Sequence[str]
     nested : sequence of str
         Kinds of :data:`LEVEL_KINDS` also given as they are in the part, one row per job and channel
         with the list fields as lists, under ``"nested_<kind>"`` [-].
+    kinds : sequence of str
+        The kinds made [-].
 
     Returns
     -------
@@ -79,7 +83,7 @@ def batch_tables(job_ids: Sequence[str], tables: Sequence, nested: Sequence[str]
 
     ids = pa.array(list(job_ids), pa.string())
     out = {}
-    for kind in FLAT_KINDS:
+    for kind in kinds:
         column, owners = _batch_column(kind, tables)
         if column is None:
             continue

@@ -232,7 +232,7 @@ def write_result_set(outdir: Path, frames, metadata: dict[str, Any]) -> list[Pat
     return commit_staged(outdir)
 
 
-WRITES_AHEAD = 2
+WRITES_AHEAD = 1
 """Tables :func:`write_result_set` hands to its writer thread before it waits for it [-]."""
 
 
