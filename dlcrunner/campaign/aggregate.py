@@ -315,6 +315,7 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
         job_table[name] = values
 
     frames = {"jobs": job_table, "kpi": tables_frame("kpi", kpi)}
+    release_free_memory()  # the pass's freed memory, before the reductions make their own peak
     frames.update(channel_reductions(job_table, tables, turbine))
     events = pd.concat(candidates, ignore_index=True) if candidates else extreme_rows_frame([])
     frames["extreme_events"] = extreme_event_table(job_table, events)
@@ -322,6 +323,23 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
     frames["paired_loads"] = paired_load_table(job_table, loads)
     frames["campbell"] = campbell_frame(turbine, sorted({job.case["gearbox"] for job in jobs}))
     yield from frames.items()
+
+
+def release_free_memory() -> None:
+    """Hand the memory freed by the pass back to the system: Arrow's pool and, on glibc, ``malloc_trim``.
+
+    Both allocators keep freed pages for reuse; at 100 000 jobs the final reductions then peaked on
+    top of the pass's 840 MB of mostly freed memory (1 059 MB), and after this at 979 MB.
+    """
+    import ctypes
+
+    import pyarrow as pa
+
+    pa.default_memory_pool().release_unused()
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):  # not glibc (macOS, musl): nothing to trim
+        pass
 
 
 def channel_reductions(
