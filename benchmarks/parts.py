@@ -96,7 +96,7 @@ def engine_python(folder: Path) -> dict[str, int]:
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    from dlcrunner.campaign.aggregate import STREAMED_KINDS, _Columns, add_reductions
+    from dlcrunner.campaign.aggregate import LARGE_KINDS, _Columns, add_reductions
     from dlcrunner.io.job_parts import job_contents
     from dlcrunner.results import REDUCTION_COLUMNS
 
@@ -110,7 +110,7 @@ def engine_python(folder: Path) -> dict[str, int]:
             writer = writer or pq.ParquetWriter(folder / "ldd-python.parquet", table.schema, compression="zstd")
             writer.write_table(table)
             rows += table.num_rows
-            for kind in STREAMED_KINDS:  # as the aggregation: the streamed kinds never held whole
+            for kind in LARGE_KINDS:  # the largest streamed kinds never held whole (stats is counted whole)
                 kinds[kind] = _Columns(REDUCTION_COLUMNS[kind])
     writer.close()
     return {"stats": len(kinds["stats"].frame()), "ldd": rows}
