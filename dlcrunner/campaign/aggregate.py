@@ -210,7 +210,11 @@ def batch_frame(table) -> pd.DataFrame:
 
 
 def campaign_tables(
-    jobs: Sequence[Job], records: Iterable[dict[str, Any]], turbine, batch_jobs: int | None = None
+    jobs: Sequence[Job],
+    records: Iterable[dict[str, Any]],
+    turbine,
+    batch_jobs: int | None = None,
+    scratch: Path | None = None,
 ) -> Iterator[tuple[str, pd.DataFrame]]:
     """All result tables of a campaign as ``(kind, frame)`` pairs, from one pass over the records.
 
@@ -235,11 +239,14 @@ def campaign_tables(
         The campaign's base turbine, for the fatigue assumptions and the Campbell diagram [-].
     batch_jobs : int, optional
         Jobs per batch of the streamed kinds; None: :data:`BATCH_JOBS` [-].
+    scratch : Path, optional
+        Folder of the spool (the campaign's output folder: on the disk the results go to, not a
+        cluster node's small or memory-backed temporary folder); None: the system's temporary folder [-].
     """
     from dlcrunner.io.spool import SeriesSpool, TableSpool, sweep_stale
 
-    sweep_stale()  # what a killed aggregation left
-    tables, series, loads = TableSpool(), SeriesSpool(), SeriesSpool()
+    sweep_stale(scratch)  # what a killed aggregation left
+    tables, series, loads = TableSpool(scratch), SeriesSpool(scratch), SeriesSpool(scratch)
     try:
         yield from _campaign_tables(jobs, records, turbine, batch_jobs or BATCH_JOBS, (tables, series, loads))
     finally:

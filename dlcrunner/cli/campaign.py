@@ -304,7 +304,7 @@ def run(
         context["overrides"] = [list(o) for o in parsed]
         # one part at a time, its tables as Arrow; the largest tables written batch by batch as the pass reaches them
         contents = job_contents(outdir, records, tables=True)
-        write_campaign(outdir, campaign_tables(jobs, contents, base), context, records)
+        write_campaign(outdir, campaign_tables(jobs, contents, base, scratch=outdir), context, records)
     failed = [(job, record) for job, record in zip(jobs, records, strict=True) if record["status"] != "done"]
     skipped = sum(1 for record in records if record.get("skipped"))
     click.echo(

@@ -23,8 +23,8 @@ from typing import Any
 
 from dlcrunner.io.wind_cache import process_alive
 
-SPOOL_PREFIX = "dlc-aggregate-"
-"""Prefix of the spool's temporary folder [-]."""
+SPOOL_PREFIX = ".dlc-aggregate-"
+"""Prefix of the spool's folder and files (hidden in the campaign's output folder) [-]."""
 
 SPOOL_COMPRESSION = "lz4"
 """Compression of the spooled Arrow buffers: fast enough to cost little against the pass, and the
