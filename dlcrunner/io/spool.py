@@ -92,7 +92,7 @@ class TableSpool:
         if current is None:
             files = self._files.setdefault(key, [])
             path = self.path / f"{len(self._files)}-{len(files)}.arrows"
-            stream = pa.OSFile(str(path), "wb")
+            stream = open(path, "wb")  # noqa: SIM115 (closed by _finish); pyarrow's OSFile takes UTF-8 paths only
             options = pa.ipc.IpcWriteOptions(compression=SPOOL_COMPRESSION)
             current = (stream, pa.ipc.new_stream(stream, table.schema, options=options), table.schema)
             files.append(path)
@@ -113,7 +113,7 @@ class TableSpool:
         self._finish(key)
         tables = []
         for path in self._files[key]:
-            with pa.OSFile(str(path), "rb") as stream:
+            with open(path, "rb") as stream:  # a folder whose name is not UTF-8 (pyarrow's OSFile refuses it)
                 tables.append(pa.ipc.open_stream(stream).read_all())
         return tables[0] if len(tables) == 1 else pa.concat_tables(tables, promote_options="permissive")
 
