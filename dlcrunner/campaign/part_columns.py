@@ -16,15 +16,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from dlcrunner.post.markov import batch_cell_edges
+from dlcrunner.io.job_parts import LEVEL_KINDS, LEVEL_RANGE  # the kinds whose rows hold lists of levels
+from dlcrunner.post.markov import batch_cell_edges, class_edges
 from dlcrunner.results import REDUCTION_COLUMNS
-
-LEVEL_KINDS = {
-    "ldd": ("level", "time_at_or_above"),
-    "event_ldd": ("level", "time_at_or_above"),
-    "lrd": ("level", "revolutions"),
-}
-"""Kinds whose rows (one per channel) hold lists, one long-table row per list item: the list fields [-]."""
 
 MARKOV_KIND = "markov"
 """The kind whose rows hold compact cells (:func:`dlcrunner.post.markov.cell_edges`) [-]."""
@@ -87,6 +81,8 @@ def batch_tables(
         column, owners = _batch_column(kind, tables)
         if column is None:
             continue
+        if kind in LEVEL_KINDS:
+            column = _full_levels(column, *LEVEL_KINDS[kind])
         owner_ids = ids.take(pa.array(owners, pa.int64()))
         flat = _flat(kind, column, owner_ids)
         if flat is not None and flat.num_rows:
@@ -121,6 +117,37 @@ def _batch_column(kind: str, tables: Sequence):
     except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError):  # differing types: unify them
         merged = pa.concat_tables([pa.table({kind: chunk}) for chunk in chunks], promote_options="permissive")
         return merged.column(kind).combine_chunks(), owners
+
+
+def _full_levels(column, field: str, counted: str):
+    """The list-of-struct ``column`` with the levels of its ranged rows (:data:`LEVEL_RANGE`, written by
+    :func:`dlcrunner.io.job_parts.ranged_levels`) rebuilt as ``field``: ``np.linspace`` of each row's first and
+    last level (:func:`dlcrunner.post.markov.class_edges`, bit for bit), as many as its ``counted`` values."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    items = pc.list_flatten(column)
+    names = [items.type.field(i).name for i in range(items.type.num_fields)]
+    low, high = LEVEL_RANGE
+    if low not in names:
+        return column  # every level in the part (a part of format 6, a record in memory)
+    counts = pc.list_value_length(items.field(counted)).to_numpy(zero_copy_only=False).astype(np.int64)
+    offsets = np.concatenate(([0], np.cumsum(counts)))
+    ranged = pc.is_valid(items.field(low)).to_numpy(zero_copy_only=False)
+    lows = items.field(low).to_numpy(zero_copy_only=False)
+    highs = items.field(high).to_numpy(zero_copy_only=False)
+    values = np.empty(int(offsets[-1]))
+    for n in np.unique(counts[ranged]):
+        rows = np.flatnonzero(ranged & (counts == n))
+        values[offsets[rows][:, None] + np.arange(n)] = class_edges(lows[rows], highs[rows], int(n))
+    for row in np.flatnonzero(~ranged):  # rows whose levels np.linspace does not rebuild: stored whole
+        values[offsets[row] : offsets[row + 1]] = items.field(field)[int(row)].values.to_numpy(zero_copy_only=False)
+    levels = pa.ListArray.from_arrays(pa.array(offsets.astype(np.int32)), pa.array(values))
+    fields = {name: items.field(name) for name in names if name not in LEVEL_RANGE}
+    fields[field] = levels
+    rebuilt = pa.StructArray.from_arrays(list(fields.values()), names=list(fields))
+    first = column.offsets[0].as_py()
+    return pa.ListArray.from_arrays(pc.subtract(column.offsets, first), rebuilt)
 
 
 def channel_slices(table) -> list[tuple[str, Any]]:

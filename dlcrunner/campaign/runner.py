@@ -409,7 +409,7 @@ def run_campaign(
     }
     records: dict[str, dict[str, Any]] = {}
     pending = []
-    older = 0  # finished records of a dlcrunner before part files
+    older = 0  # finished records of an older result format
     for job in jobs:
         existing, problem = read_job_record(job_record_path(outdir, job.job_id)) if resume else (None, None)
         reusable = (
@@ -431,7 +431,7 @@ def run_campaign(
             pending.append(job)
     if older and on_warning:
         folder = job_record_path(outdir, jobs[0].job_id).parent
-        old = f"{older} records from an older dlcrunner version (before part files)"
+        old = f"{older} records from an older dlcrunner version (an older result format)"
         on_warning(f"{folder}: {old}: rerun, their jobs run again")
     start = time.perf_counter()
     done = failed = 0

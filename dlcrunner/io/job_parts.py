@@ -11,6 +11,12 @@ The part is binary (float64 values as their 8 bytes, never as decimal text; the 
 columnar: one
 column per reduction, each a list of structs (one per channel) as the worker's record holds it, so
 reading it gives back exactly the record the worker reduced (:func:`read_part`).
+
+The levels of a load-duration or load-revolution row (:data:`LEVEL_KINDS`) are ``np.linspace`` of their
+first and last: a part holds only those two (:data:`LEVEL_RANGE`) when ``np.linspace`` rebuilds every level
+bit for bit (:func:`ranged_levels`), the whole list otherwise; the reader rebuilds them (:func:`full_levels`,
+and :mod:`dlcrunner.campaign.part_columns` for a batch in Arrow). An event job's part of the full model:
+109 kB before, a fifth less after (docs/campaigns-at-scale.md).
 """
 
 from __future__ import annotations
@@ -20,7 +26,10 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from dlcrunner.io.atomic import replacing
+from dlcrunner.post.markov import class_edges
 from dlcrunner.results import PARTS_FOLDER, REDUCTION_COLUMNS
 
 PART_SUFFIX = ".arrow.zst"
@@ -46,6 +55,52 @@ TABLE_COLUMNS = frozenset((*REDUCTION_COLUMNS, "extreme_events", "extreme_event_
 """The columns of a part kept as Arrow under :data:`TABLE_KEY`: the reduction tables and the extreme events [-]."""
 
 
+LEVEL_KINDS = {
+    "ldd": ("level", "time_at_or_above"),
+    "event_ldd": ("level", "time_at_or_above"),
+    "lrd": ("level", "revolutions"),
+}
+"""Kinds whose rows (one per channel) hold lists: the levels' field and the field of one value per level [-]."""
+
+LEVEL_RANGE = ("level_low", "level_high")
+"""Fields of a part's row holding its first and last level in place of its levels (:func:`ranged_levels`)
+[channel unit]."""
+
+
+def ranged_levels(content: dict[str, Any]) -> dict[str, Any]:
+    """``content`` with each row of :data:`LEVEL_KINDS` whose levels ``np.linspace`` rebuilds bit for bit
+    (:func:`dlcrunner.post.markov.class_edges` of its first and last) holding those two instead."""
+    out = dict(content)
+    for kind, (field, counted) in LEVEL_KINDS.items():
+        if content.get(kind):
+            out[kind] = [_ranged_row(row, field, counted) for row in content[kind]]
+    return out
+
+
+def _ranged_row(row: dict[str, Any], field: str, counted: str) -> dict[str, Any]:
+    levels = np.asarray(row.get(field, ()), dtype=float)
+    if levels.size < 2 or len(row.get(counted, ())) != levels.size:
+        return row
+    rebuilt = class_edges(levels[:1], levels[-1:], levels.size)[0]
+    if not np.array_equal(rebuilt.view(np.int64), levels.view(np.int64)):  # bits, so -0.0 and 0.0 differ
+        return row
+    low, high = LEVEL_RANGE
+    ranged = {key: value for key, value in row.items() if key != field}
+    return {**ranged, low: float(levels[0]), high: float(levels[-1])}
+
+
+def full_levels(content: dict[str, Any]) -> dict[str, Any]:
+    """``content`` read from a part (Python values) with the levels of its ranged rows rebuilt
+    (the inverse of :func:`ranged_levels`), the range fields removed: the worker's reductions."""
+    low, high = LEVEL_RANGE
+    for kind, (field, counted) in LEVEL_KINDS.items():
+        for row in content.get(kind) or ():
+            first, last = row.pop(low, None), row.pop(high, None)
+            if first is not None:
+                row[field] = class_edges(np.array([first]), np.array([last]), len(row[counted]))[0].tolist()
+    return content
+
+
 def part_path(outdir: Path, job_id: str) -> Path:
     """Where the part file of ``job_id`` lives in the campaign folder ``outdir``."""
     return Path(outdir) / PARTS_FOLDER / f"{job_id}{PART_SUFFIX}"
@@ -56,7 +111,7 @@ def part_bytes(content: dict[str, Any]) -> bytes:
     import pyarrow as pa
     import pyarrow.ipc
 
-    table = pa.Table.from_pylist([content])
+    table = pa.Table.from_pylist([ranged_levels(content)])
     sink = pa.BufferOutputStream()
     with pa.CompressedOutputStream(sink, PART_COMPRESSION) as stream, pa.ipc.new_file(stream, table.schema) as writer:
         writer.write_table(table)
@@ -94,7 +149,7 @@ def read_part(path: Path, checksum: str) -> tuple[dict[str, Any] | None, str | N
         match ``checksum`` (cut short by a kill, altered, another run's) or it is not an Arrow IPC file.
     """
     table, problem = read_part_table(path, checksum)
-    return (None, problem) if problem is not None else (table.to_pylist()[0], None)
+    return (None, problem) if problem is not None else (full_levels(table.to_pylist()[0]), None)
 
 
 def read_part_table(path: Path, checksum: str):
@@ -177,7 +232,7 @@ def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[s
             path = Path(outdir) / PARTS_FOLDER / record[PART_KEY]
             raise InputError(str(path), "", f"{problem}: run dlc run again")
         if not tables:
-            return {**record, **table.to_pylist()[0]}
+            return {**record, **full_levels(table.to_pylist()[0])}
         flat = [name for name in table.column_names if name in TABLE_COLUMNS]
         rest = [name for name in table.column_names if name not in TABLE_COLUMNS]
         return {**record, **table.select(rest).to_pylist()[0], TABLE_KEY: table.select(flat)}

@@ -43,9 +43,14 @@ FINISHED_RECORD_KEYS = ("part", "part_sha256")
 PART_FILES_VERSION = 6
 """The first result format (a record's ``version``) whose finished records name a part file [-]."""
 
-OLDER_VERSION = "a finished job record of an older dlcrunner version (no part file)"
-"""The problem :func:`read_job_record` gives for a finished record written before part files: the
-runner counts them and says so once for the folder, not once per job."""
+RANGED_LEVELS_VERSION = 7
+"""The first result format whose parts hold a row's levels as their range
+(:func:`dlcrunner.io.job_parts.ranged_levels`); a finished record of an older one is run again [-]."""
+
+OLDER_VERSION = "a finished job record of an older dlcrunner version (an older result format)"
+"""The problem :func:`read_job_record` gives for a finished record of a format before
+:data:`RANGED_LEVELS_VERSION` (its reductions inline, or a part of format 6): the runner counts them
+and says so once for the folder, not once per job."""
 
 _JSON_TYPES = {list: "array", str: "string", int: "number", float: "number", bool: "true/false", type(None): "null"}
 
@@ -78,11 +83,14 @@ def read_job_record(path: Path) -> tuple[dict[str, Any] | None, str | None]:
         return None, f"not a job record: status {record.get('status')!r}, expected 'done' or 'failed'"
     if record["status"] == "done":
         missing = [key for key in FINISHED_RECORD_KEYS if not isinstance(record.get(key), str)]
+        version = record.get("version")
+        number = isinstance(version, int) and not isinstance(version, bool)
         if missing:
-            version = record.get("version")
-            if not isinstance(version, int) or isinstance(version, bool) or version < PART_FILES_VERSION:
+            if not number or version < PART_FILES_VERSION:
                 return None, OLDER_VERSION
             return None, "a finished job record without " + ", ".join(map(repr, missing))
+        if number and version < RANGED_LEVELS_VERSION:  # a part of format 6: every level in full
+            return None, OLDER_VERSION
     return record, None
 
 

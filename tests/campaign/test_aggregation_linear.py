@@ -15,6 +15,7 @@ import pandas as pd
 import pytest
 
 from dlcrunner.campaign import aggregate
+from dlcrunner.campaign.records import RESULT_VERSION
 from dlcrunner.campaign.tables import expand_tables
 from dlcrunner.io.campaign import job_record_path, read_job_record, write_job_record
 from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, job_contents, part_path, write_part
@@ -44,7 +45,7 @@ def aggregated_work(tmp_path, seeds: int, synthetic_table, reductions, monkeypat
     for job in jobs:
         reduced = reductions[(1 + job.seed_index % 2, job.case["event_size"] != 0.0)]
         path = part_path(outdir, job.job_id)
-        record = {"version": 6, "job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None,
+        record = {"version": RESULT_VERSION, "job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None,
                   "wall_time": 0.1, PART_KEY: path.name, CHECKSUM_KEY: write_part(path, reduced)}  # fmt: skip
         write_job_record(job_record_path(outdir, job.job_id), record)
     small = [read_job_record(job_record_path(outdir, job.job_id))[0] for job in jobs]

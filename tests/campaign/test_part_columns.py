@@ -7,6 +7,7 @@ read back as one-row Arrow tables, flattened batch by batch with Arrow compute,
 :mod:`dlcrunner.campaign.part_columns`). Every table must be equal: columns, dtypes, values bit for bit.
 """
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -34,6 +35,10 @@ def test_arrow_flattened_tables_equal_the_row_by_row_frames(tmp_path, synthetic_
         reduced = {"job_id": job.job_id, **reductions[(1 + job.seed_index % 2, job.case["event_size"] != 0.0)]}
         # this template has no S-N curves: damage rows as the worker gives them with one
         reduced["damage"] = [{"channel": "lss_torque", "damage": 1e-3 * (index + 1) / 3, "record_time": 110.0}]
+        if index == 2:  # a row whose levels np.linspace does not rebuild: the part keeps them whole
+            ldd = [dict(row) for row in reduced["ldd"]]
+            ldd[0]["level"] = [*ldd[0]["level"][:2], float(np.nextafter(ldd[0]["level"][2], 0)), *ldd[0]["level"][3:]]
+            reduced["ldd"] = ldd
         path = part_path(tmp_path, job.job_id)
         small.append({**record, PART_KEY: path.name, CHECKSUM_KEY: write_part(path, reduced)})
         full.append({**record, **reduced})

@@ -245,7 +245,7 @@ def test_a_folder_of_an_older_version_gets_one_warning_line_not_one_per_job(seri
     assert result.exit_code == 0, result.output
     warnings = [line for line in result.output.splitlines() if line.startswith("warning:")]
     assert warnings == [
-        f"warning: {out / 'jobs'}: {len(records)} records from an older dlcrunner version (before part files): "
+        f"warning: {out / 'jobs'}: {len(records)} records from an older dlcrunner version (an older result format): "
         "rerun, their jobs run again"
     ]
     assert "skipped 0" in result.output

@@ -94,3 +94,30 @@ def test_a_part_whose_checksum_matches_but_holds_nan_is_refused_naming_the_value
         f"a finished job record the tables cannot use: stats[0] (channel {content['stats'][0]['channel']!r}) "
         "max: nan, expected a finite number",
     )
+
+
+def part_schema(path):
+    import pyarrow as pa
+    import pyarrow.ipc
+
+    data = pa.CompressedInputStream(pa.BufferReader(path.read_bytes()), "zstd").read()
+    return pa.ipc.open_file(data).schema
+
+
+def test_a_part_holds_linspace_levels_as_their_range_and_other_levels_whole(reduced_records, tmp_path):
+    import numpy as np
+
+    event = next(record for record in reduced_records if record.get("event_ldd"))
+    content = {key: value for key, value in event.items() if key not in REDUCTION_SKIP}
+    path = part_path(tmp_path, event["job_id"])
+    read_back = read_part(path, write_part(path, content))[0]
+    same(content, read_back)
+    for kind in ("ldd", "event_ldd", "lrd"):  # every level rebuilt by np.linspace: only the range is stored
+        fields = [field.name for field in part_schema(path).field(kind).type.value_type]
+        assert "level" not in fields and {"level_low", "level_high"} <= set(fields), (kind, fields)
+    # a row whose levels are not np.linspace of their ends (one level one ulp off) keeps them all
+    levels = content["ldd"][1]["level"]
+    levels[3] = float(np.nextafter(levels[3], np.inf))
+    checksum = write_part(path, content)
+    assert "level" in [field.name for field in part_schema(path).field("ldd").type.value_type]
+    same(content, read_part(path, checksum)[0])

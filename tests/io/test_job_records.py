@@ -73,3 +73,12 @@ def test_a_finished_record_of_a_version_before_part_files_is_named_as_such(tmp_p
     record = dict(GOOD) if version is None else {**GOOD, "version": version}
     path.write_text(json.dumps(record))  # the reductions inline, as dlcrunner wrote them before part files
     assert read_job_record(path) == (None, OLDER_VERSION)
+
+
+def test_a_finished_record_of_format_6_whose_part_holds_every_level_is_named_as_older(tmp_path):
+    path = tmp_path / "record.json"
+    small = {"status": "done", "part": "x.arrow.zst", "part_sha256": "0" * 64}
+    path.write_text(json.dumps({**small, "version": 6}))
+    assert read_job_record(path) == (None, OLDER_VERSION)
+    path.write_text(json.dumps({**small, "version": 7}))
+    assert read_job_record(path) == ({**small, "version": 7}, None)
