@@ -121,7 +121,7 @@ def _batch_column(kind: str, tables: Sequence):
 
 def _full_levels(column, field: str, counted: str):
     """The list-of-struct ``column`` with the levels of its ranged rows (:data:`LEVEL_RANGE`, written by
-    :func:`dlcrunner.io.job_parts.ranged_levels`) rebuilt as ``field``: ``np.linspace`` of each row's first and
+    :func:`dlcrunner.io.job_parts.compact_content`) rebuilt as ``field``: ``np.linspace`` of each row's first and
     last level (:func:`dlcrunner.post.markov.class_edges`, bit for bit), as many as its ``counted`` values."""
     import pyarrow as pa
     import pyarrow.compute as pc

@@ -14,7 +14,7 @@ reading it gives back exactly the record the worker reduced (:func:`read_part`).
 
 The levels of a load-duration or load-revolution row (:data:`LEVEL_KINDS`) are ``np.linspace`` of their
 first and last: a part holds only those two (:data:`LEVEL_RANGE`) when ``np.linspace`` rebuilds every level
-bit for bit (:func:`ranged_levels`), the whole list otherwise; the reader rebuilds them (:func:`full_levels`,
+bit for bit (:func:`compact_content`), the whole list otherwise; the reader rebuilds them (:func:`full_content`,
 and :mod:`dlcrunner.campaign.part_columns` for a batch in Arrow). An event job's part of the full model:
 109 kB before, a fifth less after (docs/campaigns-at-scale.md).
 """
@@ -30,6 +30,7 @@ import numpy as np
 
 from dlcrunner.io.atomic import replacing
 from dlcrunner.post.markov import class_edges
+from dlcrunner.post.paired_kpi import byte_planes, series_text
 from dlcrunner.results import PARTS_FOLDER, REDUCTION_COLUMNS
 
 PART_SUFFIX = ".arrow.zst"
@@ -63,17 +64,27 @@ LEVEL_KINDS = {
 """Kinds whose rows (one per channel) hold lists: the levels' field and the field of one value per level [-]."""
 
 LEVEL_RANGE = ("level_low", "level_high")
-"""Fields of a part's row holding its first and last level in place of its levels (:func:`ranged_levels`)
+"""Fields of a part's row holding its first and last level in place of its levels (:func:`compact_content`)
 [channel unit]."""
 
 
-def ranged_levels(content: dict[str, Any]) -> dict[str, Any]:
-    """``content`` with each row of :data:`LEVEL_KINDS` whose levels ``np.linspace`` rebuilds bit for bit
-    (:func:`dlcrunner.post.markov.class_edges` of its first and last) holding those two instead."""
+SERIES_KEYS = ("kpi_series", "load_series")
+"""Keys of the compact series (:func:`dlcrunner.post.paired_kpi.compact_series`), whose channels a part holds
+as the bytes of :func:`dlcrunner.post.paired_kpi.byte_planes`, not as base64 text [-]."""
+
+
+def compact_content(content: dict[str, Any]) -> dict[str, Any]:
+    """``content`` as a part holds it: each row of :data:`LEVEL_KINDS` whose levels ``np.linspace`` rebuilds
+    bit for bit (:func:`dlcrunner.post.markov.class_edges` of its first and last) holding those two instead,
+    the compact series' channels (:data:`SERIES_KEYS`) as byte planes."""
     out = dict(content)
     for kind, (field, counted) in LEVEL_KINDS.items():
         if content.get(kind):
             out[kind] = [_ranged_row(row, field, counted) for row in content[kind]]
+    for key in SERIES_KEYS:
+        if isinstance(content.get(key), dict):
+            channels = {name: byte_planes(text) for name, text in content[key]["channels"].items()}
+            out[key] = {**content[key], "channels": channels}
     return out
 
 
@@ -89,15 +100,20 @@ def _ranged_row(row: dict[str, Any], field: str, counted: str) -> dict[str, Any]
     return {**ranged, low: float(levels[0]), high: float(levels[-1])}
 
 
-def full_levels(content: dict[str, Any]) -> dict[str, Any]:
+def full_content(content: dict[str, Any]) -> dict[str, Any]:
     """``content`` read from a part (Python values) with the levels of its ranged rows rebuilt
-    (the inverse of :func:`ranged_levels`), the range fields removed: the worker's reductions."""
+    and its series' channels as base64 text (the inverse of :func:`compact_content`): the worker's reductions."""
     low, high = LEVEL_RANGE
     for kind, (field, counted) in LEVEL_KINDS.items():
         for row in content.get(kind) or ():
             first, last = row.pop(low, None), row.pop(high, None)
             if first is not None:
                 row[field] = class_edges(np.array([first]), np.array([last]), len(row[counted]))[0].tolist()
+    for key in SERIES_KEYS:
+        channels = content[key]["channels"] if isinstance(content.get(key), dict) else {}
+        for name, value in channels.items():
+            if isinstance(value, bytes):
+                channels[name] = series_text(value)
     return content
 
 
@@ -111,7 +127,7 @@ def part_bytes(content: dict[str, Any]) -> bytes:
     import pyarrow as pa
     import pyarrow.ipc
 
-    table = pa.Table.from_pylist([ranged_levels(content)])
+    table = pa.Table.from_pylist([compact_content(content)])
     sink = pa.BufferOutputStream()
     with pa.CompressedOutputStream(sink, PART_COMPRESSION) as stream, pa.ipc.new_file(stream, table.schema) as writer:
         writer.write_table(table)
@@ -149,7 +165,7 @@ def read_part(path: Path, checksum: str) -> tuple[dict[str, Any] | None, str | N
         match ``checksum`` (cut short by a kill, altered, another run's) or it is not an Arrow IPC file.
     """
     table, problem = read_part_table(path, checksum)
-    return (None, problem) if problem is not None else (full_levels(table.to_pylist()[0]), None)
+    return (None, problem) if problem is not None else (full_content(table.to_pylist()[0]), None)
 
 
 def read_part_table(path: Path, checksum: str):
@@ -212,7 +228,9 @@ def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[s
     bytes are checked against the record's checksum; its values are not checked again (the worker checked
     them before writing it, :func:`record_part` on resume, and the checksum tells they are those).
     With ``tables``, the reduction tables and extreme events (:data:`TABLE_COLUMNS`) stay the part's
-    one Arrow row under :data:`TABLE_KEY` (the aggregation flattens them in Arrow), the rest are values.
+    one Arrow row under :data:`TABLE_KEY` (the aggregation flattens them in Arrow), the rest are values,
+    the compact series' channels left as the part's byte planes (:func:`dlcrunner.post.paired_kpi.decode_series`
+    reads both).
 
     Raises
     ------
@@ -232,7 +250,7 @@ def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[s
             path = Path(outdir) / PARTS_FOLDER / record[PART_KEY]
             raise InputError(str(path), "", f"{problem}: run dlc run again")
         if not tables:
-            return {**record, **full_levels(table.to_pylist()[0])}
+            return {**record, **full_content(table.to_pylist()[0])}
         flat = [name for name in table.column_names if name in TABLE_COLUMNS]
         rest = [name for name in table.column_names if name not in TABLE_COLUMNS]
         return {**record, **table.select(rest).to_pylist()[0], TABLE_KEY: table.select(flat)}

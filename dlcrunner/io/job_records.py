@@ -45,7 +45,7 @@ PART_FILES_VERSION = 6
 
 RANGED_LEVELS_VERSION = 7
 """The first result format whose parts hold a row's levels as their range
-(:func:`dlcrunner.io.job_parts.ranged_levels`); a finished record of an older one is run again [-]."""
+(:func:`dlcrunner.io.job_parts.compact_content`); a finished record of an older one is run again [-]."""
 
 OLDER_VERSION = "a finished job record of an older dlcrunner version (an older result format)"
 """The problem :func:`read_job_record` gives for a finished record of a format before

@@ -121,3 +121,28 @@ def test_a_part_holds_linspace_levels_as_their_range_and_other_levels_whole(redu
     checksum = write_part(path, content)
     assert "level" in [field.name for field in part_schema(path).field("ldd").type.value_type]
     same(content, read_part(path, checksum)[0])
+
+
+def test_a_part_holds_the_compact_series_as_byte_planes_decoded_to_the_same_samples(reduced_records, tmp_path):
+    import numpy as np
+
+    from dlcrunner.io.job_parts import TABLE_KEY, job_contents
+    from dlcrunner.post.paired_kpi import decode_series
+
+    event = next(record for record in reduced_records if record.get("load_series"))
+    content = {key: value for key, value in event.items() if key not in REDUCTION_SKIP}
+    path = part_path(tmp_path, event["job_id"])
+    small = {"status": "done", PART_KEY: path.name, CHECKSUM_KEY: write_part(path, content)}
+    for key in ("kpi_series", "load_series"):
+        channels = part_schema(path).field(key).type.field("channels").type
+        assert all(str(field.type) == "binary" for field in channels), channels
+    (read,) = job_contents(tmp_path, [small], tables=True)  # the aggregation's path: the bytes kept
+    assert TABLE_KEY in read and isinstance(next(iter(read["load_series"]["channels"].values())), bytes)
+    for key in ("kpi_series", "load_series"):
+        time, channels = decode_series(content[key])
+        time_read, channels_read = decode_series(read[key])
+        assert time.tobytes() == time_read.tobytes()
+        assert sorted(channels) == sorted(channels_read)
+        for name, values in channels.items():
+            assert values.dtype == channels_read[name].dtype == np.float64
+            assert values.tobytes() == channels_read[name].tobytes(), (key, name)
