@@ -143,7 +143,8 @@ def class_edges(lows: np.ndarray, highs: np.ndarray, n_edges: int) -> np.ndarray
 
     ``np.linspace`` of arrays evaluates ``start + i · (stop − start)/(n − 1)`` per element as it does for
     scalars, unless any step is zero, when it switches every row to ``(i/(n − 1)) · delta``; the rows
-    with a zero step are therefore made one at a time, so each row is what :func:`cell_edges` makes.
+    with a zero step are therefore made apart, so each row is what :func:`cell_edges` makes: those of no
+    span (``delta = 0``, a constant channel: ``start + 0`` then ``stop``) at once, others one at a time.
 
     Parameters
     ----------
@@ -159,10 +160,17 @@ def class_edges(lows: np.ndarray, highs: np.ndarray, n_edges: int) -> np.ndarray
     """
     lows, highs = np.asarray(lows, dtype=float), np.asarray(highs, dtype=float)
     edges = np.empty((lows.size, n_edges))
-    zero = (highs - lows) / max(n_edges - 1, 1) == 0.0
+    delta = highs - lows
+    zero = delta / max(n_edges - 1, 1) == 0.0
     if (~zero).any():
         edges[~zero] = np.linspace(lows[~zero], highs[~zero], n_edges, axis=1)
-    for row in np.flatnonzero(zero):
+    span = zero & (delta == 0.0)  # no span (a constant channel): np.linspace gives start + (i/(n-1))·0, then stop
+    if span.any() and n_edges > 1:
+        edges[span] = lows[span, None] + np.zeros(n_edges)
+        edges[span, -1] = highs[span]
+    elif span.any():
+        edges[span] = np.linspace(lows[span], highs[span], n_edges, axis=1)
+    for row in np.flatnonzero(zero & ~span):  # a step below the smallest float of a non-zero span
         edges[row] = np.linspace(lows[row], highs[row], n_edges)
     return edges
 

@@ -81,3 +81,15 @@ def test_the_cells_of_many_rows_at_once_have_the_edges_of_each_row_bit_for_bit()
         want = np.concatenate([row[name] for row in expected])
         assert got[name].dtype == want.dtype
         assert np.array_equal(got[name].view(np.int64), want.view(np.int64)), name  # the same bits
+
+
+@pytest.mark.parametrize("n_edges", [1, 2, 3, 50])
+def test_class_edges_are_np_linspace_of_each_row_bit_for_bit_zero_spans_and_tiny_steps_included(n_edges):
+    from dlcrunner.post.markov import class_edges
+
+    ends = [0.0, -0.0, 1.5, -2.25, 1e-300, 5e-324, -5e-324, 3.0, float(np.nextafter(3.0, 4.0))]
+    pairs = [(low, high) for low in ends for high in ends if high >= low]  # constant channels, subnormal steps
+    pairs += list(zip(*np.sort(np.random.default_rng(1).normal(size=(2, 200)), axis=0), strict=True))
+    lows, highs = np.array([p[0] for p in pairs]), np.array([p[1] for p in pairs])
+    expected = np.array([np.linspace(low, high, n_edges) for low, high in pairs])
+    assert np.array_equal(class_edges(lows, highs, n_edges).view(np.int64), expected.view(np.int64))
