@@ -22,6 +22,7 @@ from dlcrunner.campaign.part_columns import (
     batch_tables,
     channel_slices,
     extreme_frame,
+    merged_parts,
     part_table,
     tables_frame,
 )
@@ -271,7 +272,9 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
     def batch(end: int) -> Iterator[tuple[str, pd.DataFrame]]:
         candidates.append(extreme_event_candidates(lookup.iloc[start:end], batch_extreme_events(done_ids, done_tables)))
         small = [kind for kind in FLAT_KINDS if kind not in LARGE_KINDS]
-        flat = batch_tables(done_ids, done_tables, nested=(LRD_KIND,), kinds=small)
+        merged = merged_parts(done_tables) if done_tables else None
+        parts = done_tables if merged is None else merged  # one table for the batch's calls of batch_tables
+        flat = batch_tables(done_ids, parts, nested=(LRD_KIND,), kinds=small)
         for kind in CHANNEL_KINDS:
             for channel, rows in channel_slices(flat[kind]) if kind in flat else ():
                 tables.append((kind, channel), rows)
@@ -282,7 +285,7 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
             kpi.append(flat.pop("kpi"))
         yield from streamed(flat)
         for kind in LARGE_KINDS:  # one at a time: only one of them flattened in memory (the writer has the last)
-            yield from streamed(batch_tables(done_ids, done_tables, kinds=(kind,)))
+            yield from streamed(batch_tables(done_ids, parts, kinds=(kind,)))
         done_ids.clear()
         done_tables.clear()
 

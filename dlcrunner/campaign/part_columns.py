@@ -60,8 +60,9 @@ def batch_tables(
     ----------
     job_ids : sequence of str
         The batch's done jobs, in job order [-].
-    tables : sequence of pyarrow.Table
-        Their one-row part tables (:func:`part_table`), same order [-].
+    tables : sequence of pyarrow.Table, or pyarrow.Table
+        Their one-row part tables (:func:`part_table`), same order, or those tables as one
+        (:func:`merged_parts`: made once for the calls of a batch) [-].
     nested : sequence of str
         Kinds of :data:`LEVEL_KINDS` also given as they are in the part, one row per job and channel
         with the list fields as lists, under ``"nested_<kind>"`` [-].
@@ -78,7 +79,7 @@ def batch_tables(
     ids = pa.array(list(job_ids), pa.string())
     out = {}
     for kind in kinds:
-        column, owners = _batch_column(kind, tables)
+        column, owners = _merged_column(kind, tables) if isinstance(tables, pa.Table) else _batch_column(kind, tables)
         if column is None:
             continue
         if kind in LEVEL_KINDS:
@@ -94,6 +95,35 @@ def batch_tables(
 
 NESTED_PREFIX = "nested_"
 """Prefix of the kinds :func:`batch_tables` gives as the part holds them (one row per job and channel) [-]."""
+
+
+def merged_parts(tables: Sequence):
+    """The one-row part tables of a batch as one table, one row per job (a column a part lacks, or a fatigue
+    job's empty event lists of no type, made null or typed by ``promote_options="permissive"``); None when
+    their types cannot be unified (:func:`batch_tables` then takes them part by part).
+
+    One ``concat_tables`` per batch in place of, for every kind, a look at each part's column (about a
+    third of :func:`batch_tables`' time, 28 µs a part and kind, in the Python wrappers of nested types).
+    """
+    import pyarrow as pa
+
+    try:
+        return pa.concat_tables(tables, promote_options="permissive")
+    except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError):
+        return None
+
+
+def _merged_column(kind: str, merged):
+    """:func:`_batch_column` of the batch's :func:`merged_parts`: every job's row (a null or empty list has no
+    items), ``(None, [])`` when no job has rows of ``kind``."""
+    import pyarrow as pa
+
+    if kind not in merged.column_names:
+        return None, []
+    column = merged.column(kind).combine_chunks()
+    if column.null_count == len(column) or pa.types.is_null(_item_type(column.type)):
+        return None, []
+    return column, np.arange(len(column))
 
 
 def _batch_column(kind: str, tables: Sequence):
