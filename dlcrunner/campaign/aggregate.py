@@ -469,6 +469,16 @@ def batch_extreme_events(job_ids: Sequence[str], tables: Sequence) -> pd.DataFra
     return extreme_rows_frame(rows)
 
 
+def _group_codes(*keys: np.ndarray) -> np.ndarray:
+    """The group of each row of the key columns ``keys``, numbered in order of first appearance: the codes of
+    ``pd.factorize`` of their tuples (a MultiIndex: 70 ms a batch building tuples), from each column's codes."""
+    combined = np.zeros(len(keys[0]), dtype=np.int64)
+    for key in keys:
+        codes, uniques = pd.factorize(key, use_na_sentinel=False)
+        combined = combined * len(uniques) + codes
+    return pd.factorize(combined)[0]
+
+
 def extreme_event_candidates(jobs: pd.DataFrame, rows: pd.DataFrame) -> pd.DataFrame:
     """The rows of a batch's extreme events (:func:`batch_extreme_events`) that govern within the batch.
 
@@ -495,7 +505,7 @@ def extreme_event_candidates(jobs: pd.DataFrame, rows: pd.DataFrame) -> pd.DataF
     position = position.dropna().to_numpy(int)
     own = rows[values].to_numpy(float)[np.arange(len(rows)), pd.Index(values).get_indexer(rows["channel"])]
     dlc = jobs["dlc"].to_numpy(object)[position]
-    groups, _ = pd.factorize(pd.MultiIndex.from_arrays([rows["channel"].to_numpy(object), rows["extreme"], dlc]))
+    groups = _group_codes(rows["channel"].to_numpy(object), rows["extreme"].to_numpy(object), dlc)
     order = np.lexsort((position, groups))  # each group's rows in job order
     bounds = np.flatnonzero(np.diff(groups[order])) + 1
     is_max = (rows["extreme"].to_numpy(object) == "max")[order]

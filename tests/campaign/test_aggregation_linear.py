@@ -134,3 +134,13 @@ def test_tables_streamed_in_batches_of_jobs_are_the_tables_of_one_batch(
         assert len(frames) >= 2 if streamed else len(frames) == 1, kind
         pd.testing.assert_frame_equal(pd.concat(frames, ignore_index=True), whole[kind], check_exact=True)
     assert len(whole["extreme_events"]) > 0
+
+
+def test_the_extreme_event_groups_are_numbered_as_the_factorized_tuples():
+    from dlcrunner.campaign.aggregate import _group_codes
+
+    rng = np.random.default_rng(0)
+    for n in (1, 7, 5000):
+        keys = [rng.choice(names, n).astype(object) for names in (["a", "b", "cc"], ["max", "min"], ["1.2", "2.1"])]
+        expected, _ = pd.factorize(pd.MultiIndex.from_arrays(keys))
+        assert np.array_equal(_group_codes(*keys), expected)
