@@ -15,6 +15,7 @@ import pandas as pd
 import pytest
 
 from dlcrunner.campaign import aggregate
+from dlcrunner.campaign.records import RESULT_VERSION
 from dlcrunner.campaign.tables import expand_tables
 from dlcrunner.io.campaign import job_record_path, read_job_record, write_job_record
 from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, job_contents, part_path, write_part
@@ -44,7 +45,7 @@ def aggregated_work(tmp_path, seeds: int, synthetic_table, reductions, monkeypat
     for job in jobs:
         reduced = reductions[(1 + job.seed_index % 2, job.case["event_size"] != 0.0)]
         path = part_path(outdir, job.job_id)
-        record = {"version": 6, "job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None,
+        record = {"version": RESULT_VERSION, "job_id": job.job_id, "fingerprint": "f", "status": "done", "error": None,
                   "wall_time": 0.1, PART_KEY: path.name, CHECKSUM_KEY: write_part(path, reduced)}  # fmt: skip
         write_job_record(job_record_path(outdir, job.job_id), record)
     small = [read_job_record(job_record_path(outdir, job.job_id))[0] for job in jobs]
@@ -133,3 +134,13 @@ def test_tables_streamed_in_batches_of_jobs_are_the_tables_of_one_batch(
         assert len(frames) >= 2 if streamed else len(frames) == 1, kind
         pd.testing.assert_frame_equal(pd.concat(frames, ignore_index=True), whole[kind], check_exact=True)
     assert len(whole["extreme_events"]) > 0
+
+
+def test_the_extreme_event_groups_are_numbered_as_the_factorized_tuples():
+    from dlcrunner.campaign.aggregate import _group_codes
+
+    rng = np.random.default_rng(0)
+    for n in (1, 7, 5000):
+        keys = [rng.choice(names, n).astype(object) for names in (["a", "b", "cc"], ["max", "min"], ["1.2", "2.1"])]
+        expected, _ = pd.factorize(pd.MultiIndex.from_arrays(keys))
+        assert np.array_equal(_group_codes(*keys), expected)
