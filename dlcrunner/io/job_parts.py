@@ -15,8 +15,9 @@ reading it gives back exactly the record the worker reduced (:func:`read_part`).
 The levels of a load-duration or load-revolution row (:data:`LEVEL_KINDS`) are ``np.linspace`` of their
 first and last: a part holds only those two (:data:`LEVEL_RANGE`) when ``np.linspace`` rebuilds every level
 bit for bit (:func:`compact_content`), the whole list otherwise; the reader rebuilds them (:func:`full_content`,
-and :mod:`dlcrunner.campaign.part_columns` for a batch in Arrow). An event job's part of the full model:
-109 kB before, a fifth less after (docs/campaigns-at-scale.md).
+and :mod:`dlcrunner.campaign.part_columns` for a batch in Arrow). With the compact series as byte planes
+(:func:`dlcrunner.post.paired_kpi.byte_planes`), an event job's part of the full model is 68.6 kB, was
+108.8 kB (docs/campaigns-at-scale.md).
 """
 
 from __future__ import annotations
