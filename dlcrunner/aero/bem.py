@@ -43,7 +43,7 @@ from dlcrunner.aero.airfoil import interpolate_polar
 from dlcrunner.aero.blade import BladeAerodynamics
 from dlcrunner.numerics.roots import BRENT_F_CURRENT, BRENT_STATE_SIZE, BRENT_X_CURRENT, brent_advance, brent_start
 
-__all__ = ["BemSolution", "steady_bem"]
+__all__ = ["BemSolution", "solve_blade", "solve_element", "steady_bem"]
 
 #: Smallest inflow angle magnitude of the bracketing intervals of Ning's residual [rad].
 _INFLOW_ANGLE_EPSILON = 1e-6
@@ -226,14 +226,43 @@ def _residual(inflow, section, polar, options):
 
 
 @njit(cache=True)
-def _solve_element(radius, chord, twist, pitch, tip_speed_ratio, rotor, polar, options):
-    """Solve one blade element.
+def solve_element(radius, chord, twist, pitch, tip_speed_ratio, rotor, polar, options):
+    """Solve one blade element of the planar rotor in uniform inflow (the element of :func:`steady_bem`).
 
-    ``rotor`` = (number of blades, hub radius [m], tip radius [m]); ``polar`` = (angle-of-attack
-    grid [rad], this element's lift, drag); ``options`` as in :func:`_residual`.
+    The planar blade (:func:`solve_blade`) and the coned, tilted rotor in shear
+    (:func:`dlcrunner.aero.coned_bem.solve_blade_coned`, which passes the element's local speed
+    ratio as ``tip_speed_ratio`` R / r) both solve their elements here.
 
-    Returns (inflow, a, a', F, cl, cd, W/V, normal force, tangential force, converged), forces
-    per unit span divided by the free-stream dynamic pressure [m].
+    Parameters
+    ----------
+    radius : float
+        Distance of the element from the rotor centre along the blade [m].
+    chord : float
+        Chord [m].
+    twist : float
+        Twist, positive towards feather [rad].
+    pitch : float
+        Collective pitch, positive towards feather [rad].
+    tip_speed_ratio : float
+        Tip-speed ratio Omega R / V the element sees; its local speed ratio is this times r / R [-].
+    rotor : tuple
+        (number of blades [-], hub radius [m], tip radius [m]) of :func:`rotor_tuple` [-].
+    polar : tuple
+        (angle-of-attack grid [rad], this element's lift [-], drag [-]) [-].
+    options : tuple
+        (tip loss, hub loss, tangential induction, drag in induction) flags of :func:`options_tuple` [-].
+
+    Returns
+    -------
+    tuple
+        (inflow angle [rad], a [-], a' [-], F [-], cl [-], cd [-], W/V [-], normal force [m],
+        tangential force [m], converged [bool]); the forces are per unit span over the free-stream
+        dynamic pressure ½ρV².
+
+    Notes
+    -----
+    Ning's residual in the inflow angle, bracketed and solved by Brent's method; the equations are
+    in :func:`steady_bem`'s Notes [1]_.
     """
     n_blades, hub_radius, tip_radius = rotor
     alpha_grid, lift, drag = polar
@@ -329,11 +358,33 @@ def options_tuple(tip_loss, hub_loss, tangential_induction, drag_in_induction):
 
 
 @njit(cache=True)
-def _solve_blade(blade, rotor, tip_speed_ratio, pitch, options, element_results, converged):
-    """Solve all elements, fill element_results (n_element, 9) and converged; return Cp, Ct.
+def solve_blade(blade, rotor, tip_speed_ratio, pitch, options, element_results, converged):
+    """Cp and Ct of the planar rotor in uniform wind; fills each element's solution.
 
-    ``blade`` = (radius, element width, chord, twist, angle-of-attack grid, lift, drag) arrays
-    [m, m, m, rad, rad, -, -]; ``rotor`` and ``options`` as in :func:`_solve_element`.
+    Parameters
+    ----------
+    blade : tuple
+        (radius [m], element width [m], chord [m], twist [rad], angle-of-attack grid [rad], lift [-],
+        drag [-]) arrays of :func:`blade_arrays` [-].
+    rotor, options : tuple
+        As in :func:`solve_element` [-].
+    tip_speed_ratio : float
+        Omega R / V [-].
+    pitch : float
+        Collective pitch [rad].
+    element_results : numpy.ndarray
+        Work array (n_element, 9), filled with :func:`solve_element`'s first nine results [-].
+    converged : numpy.ndarray
+        Work array (n_element,), filled with each element's convergence flag (bool) [-].
+
+    Returns
+    -------
+    power_coefficient, thrust_coefficient : float
+        Cp = P / (½ ρ π R² V³) and Ct = T / (½ ρ π R² V²) [-].
+
+    Notes
+    -----
+    The trapezoidal sums of :func:`steady_bem`'s Notes [1]_.
     """
     radius, element_width, chord, twist, alpha_grid, lift, drag = blade
     n_blades, _, tip_radius = rotor
@@ -341,7 +392,7 @@ def _solve_blade(blade, rotor, tip_speed_ratio, pitch, options, element_results,
     thrust_sum = 0.0
     for element in range(radius.size):
         (inflow, a, a_tangential, loss, cl, cd, speed_ratio, normal_force, tangential_force, element_converged) = (
-            _solve_element(
+            solve_element(
                 radius[element],
                 chord[element],
                 twist[element],
@@ -368,28 +419,6 @@ def _solve_blade(blade, rotor, tip_speed_ratio, pitch, options, element_results,
     thrust_coefficient = n_blades * thrust_sum / area
     power_coefficient = n_blades * tip_speed_ratio * torque_sum / (area * tip_radius)
     return power_coefficient, thrust_coefficient
-
-
-@njit(cache=True)
-def coefficient_table(blade, rotor, tip_speed_ratio_grid, pitch_grid, options):
-    """Cp, Ct and convergence flags on the tensor grid of tip-speed ratio and pitch."""
-    n_tsr = tip_speed_ratio_grid.size
-    n_pitch = pitch_grid.size
-    power = np.empty((n_tsr, n_pitch))
-    thrust = np.empty((n_tsr, n_pitch))
-    all_converged = np.empty((n_tsr, n_pitch), dtype=np.bool_)
-    n_element = blade[0].size
-    element_results = np.empty((n_element, 9))
-    converged = np.empty(n_element, dtype=np.bool_)
-    for i in range(n_tsr):
-        for j in range(n_pitch):
-            cp, ct = _solve_blade(
-                blade, rotor, tip_speed_ratio_grid[i], pitch_grid[j], options, element_results, converged
-            )
-            power[i, j] = cp
-            thrust[i, j] = ct
-            all_converged[i, j] = np.all(converged)
-    return power, thrust, all_converged
 
 
 # --------------------------------------------------------------------------------------------
@@ -505,7 +534,7 @@ def steady_bem(
     n_element = blade.radius.size
     element_results = np.empty((n_element, 9))
     converged = np.empty(n_element, dtype=np.bool_)
-    power_coefficient, thrust_coefficient = _solve_blade(
+    power_coefficient, thrust_coefficient = solve_blade(
         blade_arrays(blade),
         rotor_tuple(blade),
         float(tip_speed_ratio),

@@ -15,13 +15,14 @@ import numpy as np
 from numba import njit
 
 from dlcrunner.aero.airfoil import interpolate_polar
-from dlcrunner.aero.bem import blade_arrays, coefficient_table, options_tuple, rotor_tuple, steady_bem
+from dlcrunner.aero.bem import blade_arrays, options_tuple, rotor_tuple, solve_blade, steady_bem
 from dlcrunner.aero.blade import BladeAerodynamics
-from dlcrunner.aero.coned_bem import RotorGeometry, coned_coefficient_table
+from dlcrunner.aero.coned_bem import RotorGeometry, solve_blade_coned
 
 __all__ = [
     "RotorCoefficients",
     "bilinear_lookup",
+    "coefficient_table",
     "interpolate_coefficients",
     "pitch_sensitivity",
     "rotor_coefficients",
@@ -122,7 +123,7 @@ def rotor_coefficients(
     geometry : RotorGeometry, optional
         Cone [rad], tilt [rad], shear exponent [-] and hub height [m] of the rotor
         (:func:`dlcrunner.aero.coned_bem.rotor_geometry`): the azimuth-averaged solution of
-        :func:`dlcrunner.aero.coned_bem.coned_coefficient_table`; None (default): the planar rotor
+        :func:`dlcrunner.aero.coned_bem.solve_blade_coned`; None (default): the planar rotor
         in uniform wind [-].
 
     Returns
@@ -156,10 +157,9 @@ def rotor_coefficients(
     options = options_tuple(tip_loss, hub_loss, tangential_induction, include_drag_in_induction)
 
     def solve():
-        if geometry is None:
-            power, thrust, converged = coefficient_table(arrays, rotor, tsr, pitch, options)
-        else:
-            power, thrust, converged = coned_coefficient_table(arrays, rotor, tsr, pitch, options, tuple(geometry))
+        power, thrust, converged = coefficient_table(
+            arrays, rotor, tsr, pitch, options, None if geometry is None else tuple(geometry)
+        )
         return {"power": power, "thrust": thrust, "converged": converged}
 
     parts = (options,) if geometry is None else (options, "coned", tuple(float(g) for g in geometry))
@@ -167,6 +167,62 @@ def rotor_coefficients(
     return RotorCoefficients(
         tip_speed_ratio=tsr, pitch=pitch, power=table["power"], thrust=table["thrust"], converged=table["converged"]
     )
+
+
+@njit(cache=True)
+def coefficient_table(blade, rotor, tip_speed_ratio_grid, pitch_grid, options, geometry):
+    """Cp, Ct and convergence flags on the tensor grid of tip-speed ratio and pitch.
+
+    Parameters
+    ----------
+    blade, rotor, options : tuple
+        The blade's arrays (:func:`dlcrunner.aero.bem.blade_arrays`), the rotor
+        (:func:`dlcrunner.aero.bem.rotor_tuple`) and the BEM switches
+        (:func:`dlcrunner.aero.bem.options_tuple`) [-].
+    tip_speed_ratio_grid : numpy.ndarray
+        Tip-speed ratios Omega R / V [-].
+    pitch_grid : numpy.ndarray
+        Collective pitch angles [rad].
+    geometry : tuple or None
+        None: the planar rotor in uniform wind (:func:`dlcrunner.aero.bem.solve_blade`); (cone [rad],
+        tilt [rad], shear exponent [-], hub height [m]): the coned, tilted rotor in shear, averaged
+        over the azimuth (:func:`dlcrunner.aero.coned_bem.solve_blade_coned`) [-].
+
+    Returns
+    -------
+    power, thrust : numpy.ndarray
+        Cp = P / (½ ρ π R² V³) and Ct = T / (½ ρ π R² V²), shape (n_tsr, n_pitch) [-].
+    converged : numpy.ndarray
+        True where every element (at every azimuth) converged (bool) [-].
+
+    Notes
+    -----
+    Every grid point (λ_i, θ_j) is an independent steady solution of the blade solver (the equations
+    are in :func:`dlcrunner.aero.bem.steady_bem` and :func:`dlcrunner.aero.coned_bem.solve_blade_coned`;
+    Ning 2014). ``geometry is None`` is decided when numba compiles, so each rotor has its own
+    machine code and no branch per point.
+    """
+    n_tsr = tip_speed_ratio_grid.size
+    n_pitch = pitch_grid.size
+    power = np.empty((n_tsr, n_pitch))
+    thrust = np.empty((n_tsr, n_pitch))
+    all_converged = np.empty((n_tsr, n_pitch), dtype=np.bool_)
+    n_element = blade[0].size
+    element_results = np.empty((n_element, 9))
+    converged = np.empty(n_element, dtype=np.bool_)
+    for i in range(n_tsr):
+        for j in range(n_pitch):
+            if geometry is None:
+                cp, ct = solve_blade(
+                    blade, rotor, tip_speed_ratio_grid[i], pitch_grid[j], options, element_results, converged
+                )
+                ok = np.all(converged)
+            else:
+                cp, ct, ok = solve_blade_coned(blade, rotor, tip_speed_ratio_grid[i], pitch_grid[j], options, geometry)
+            power[i, j] = cp
+            thrust[i, j] = ct
+            all_converged[i, j] = ok
+    return power, thrust, all_converged
 
 
 @njit(cache=True, inline="always")

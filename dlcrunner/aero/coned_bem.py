@@ -1,11 +1,12 @@
 """Steady BEM of a coned, tilted rotor in sheared wind, averaged over the azimuth.
 
 The planar steady BEM of :mod:`.bem` puts the rotor plane normal to a uniform wind. A real rotor
-is coned (precone), its shaft is tilted, and the wind grows with height. :func:`coned_coefficient_table`
-solves every blade element of :mod:`.bem` (:func:`dlcrunner.aero.bem.steady_bem`'s element
-solution, unchanged) in the local inflow of a blade at ``AZIMUTH_SECTORS`` azimuths and averages the
-rotor's thrust and torque over them, as CCBlade does (Ning 2014; WISDEM's rotor performance
-tables). It is selected per template by ``aero.steady_rotor = "coned"``
+is coned (precone), its shaft is tilted, and the wind grows with height. :func:`solve_blade_coned`
+solves every blade element with :func:`dlcrunner.aero.bem.solve_element` (the element solution of
+:func:`dlcrunner.aero.bem.steady_bem`, unchanged) in the local inflow of a blade at
+``AZIMUTH_SECTORS`` azimuths and averages the rotor's thrust and torque over them, as CCBlade does
+(Ning 2014; WISDEM's rotor performance tables); :func:`dlcrunner.aero.coefficients.coefficient_table`
+tabulates it. It is selected per template by ``aero.steady_rotor = "coned"``
 (:data:`dlcrunner.config.turbine.STEADY_ROTOR_NAMES`); the default ``"planar"`` keeps the planar tables.
 
 References
@@ -21,12 +22,11 @@ from __future__ import annotations
 import math
 from typing import NamedTuple
 
-import numpy as np
 from numba import njit
 
-from dlcrunner.aero.bem import _solve_element
+from dlcrunner.aero.bem import solve_element
 
-__all__ = ["AZIMUTH_SECTORS", "RotorGeometry", "coned_coefficient_table", "rotor_geometry"]
+__all__ = ["AZIMUTH_SECTORS", "RotorGeometry", "rotor_geometry", "solve_blade_coned"]
 
 #: Azimuths the coned, tilted, sheared solution is averaged over (CCBlade's default ``nSector``) [-].
 AZIMUTH_SECTORS = 8
@@ -62,8 +62,50 @@ def rotor_geometry(turbine) -> RotorGeometry | None:
 
 
 @njit(cache=True)
-def _solve_blade_coned(blade, rotor, tip_speed_ratio, pitch, options, geometry):
-    """Azimuth-averaged (Cp, Ct, all converged) of the coned, tilted rotor in sheared wind."""
+def solve_blade_coned(blade, rotor, tip_speed_ratio, pitch, options, geometry):
+    """Azimuth-averaged Cp and Ct of the coned, tilted rotor in sheared wind.
+
+    Parameters
+    ----------
+    blade, rotor, options : tuple
+        The blade's arrays, the rotor and the BEM switches, as :func:`dlcrunner.aero.bem.solve_blade`
+        takes them [-].
+    tip_speed_ratio : float
+        Omega R / V, R the tip radius along the blade, V the hub-height wind [-].
+    pitch : float
+        Collective pitch [rad].
+    geometry : RotorGeometry
+        Cone [rad], tilt [rad], shear exponent [-], hub height [m].
+
+    Returns
+    -------
+    power_coefficient, thrust_coefficient : float
+        Cp = P / (½ ρ π R² V³) and Ct = T / (½ ρ π R² V²), T along the shaft [-].
+    converged : bool
+        True where every element at every azimuth converged [-].
+
+    Notes
+    -----
+    A blade element at distance r from the hub centre along the blade, at azimuth ψ (0 up) of a rotor
+    coned upwind by γ and tilted nose-up by δ, lies h = r (cos γ cos ψ cos δ + sin γ sin δ) above the
+    hub, where the wind is V (1 + h/H)^α. Its components normal to the blade in the rotor's axial
+    direction and in the direction of rotation are [2]_
+
+    .. math::
+        V_x = V (1 + h/H)^α (\\cos δ \\cos γ + \\sin δ \\cos ψ \\sin γ),\\qquad
+        V_y = Ω r \\cos γ + V (1 + h/H)^α \\sin δ \\sin ψ .
+
+    The element is solved by :func:`dlcrunner.aero.bem.solve_element` [1]_ at the
+    local speed ratio :math:`V_y/V_x` (tip and hub loss with r along the blade), its loads per span
+    scale with :math:`V_x^2`, and the rotor sums, with the trapezoidal weights Δr,
+
+    .. math::
+        T = \\frac{B}{N}\\sum_{k=1}^{N}\\sum_i f_n \\cos γ\\,Δr_i,\\qquad
+        Q = \\frac{B}{N}\\sum_{k=1}^{N}\\sum_i f_t\\, r_i \\cos γ\\,Δr_i,
+
+    over N = ``AZIMUTH_SECTORS`` equally spaced azimuths. With γ = δ = α = 0 this is the planar
+    rotor of :func:`dlcrunner.aero.bem.solve_blade`.
+    """
     radius, element_width, chord, twist, alpha_grid, lift, drag = blade
     n_blades, _, tip_radius = rotor
     cone, tilt, shear_exponent, hub_height = geometry
@@ -83,7 +125,7 @@ def _solve_blade_coned(blade, rotor, tip_speed_ratio, pitch, options, geometry):
             tangential = tip_speed_ratio * r * cos_cone / tip_radius + speed * sin_tilt * sin_azimuth
             # the element solution in its own inflow: local speed ratio tangential / axial, loads x axial^2
             local_tsr = tangential / axial * tip_radius / r
-            result = _solve_element(
+            result = solve_element(
                 r, chord[element], twist[element], pitch, local_tsr, rotor, (alpha_grid, lift[element], drag[element]),
                 options,
             )  # fmt: skip
@@ -95,66 +137,3 @@ def _solve_blade_coned(blade, rotor, tip_speed_ratio, pitch, options, geometry):
     thrust_coefficient = n_blades * thrust_sum / (AZIMUTH_SECTORS * area)
     power_coefficient = n_blades * tip_speed_ratio * torque_sum / (AZIMUTH_SECTORS * area * tip_radius)
     return power_coefficient, thrust_coefficient, converged
-
-
-@njit(cache=True)
-def coned_coefficient_table(blade, rotor, tip_speed_ratio_grid, pitch_grid, options, geometry):
-    """Cp, Ct and convergence flags of the coned, tilted rotor in sheared wind on the tensor grid.
-
-    Parameters
-    ----------
-    blade : tuple
-        (radius [m], element width [m], chord [m], twist [rad], angle-of-attack grid [rad], lift [-],
-        drag [-]) of :func:`dlcrunner.aero.bem.blade_arrays` [-].
-    rotor : tuple
-        (number of blades [-], hub radius [m], tip radius [m]) [-].
-    tip_speed_ratio_grid : numpy.ndarray
-        Tip-speed ratios Ω R / V, R the tip radius along the blade, V the hub-height wind [-].
-    pitch_grid : numpy.ndarray
-        Collective pitch angles [rad].
-    options : tuple
-        BEM switches of :func:`dlcrunner.aero.bem.options_tuple` [-].
-    geometry : RotorGeometry
-        Cone [rad], tilt [rad], shear exponent [-], hub height [m].
-
-    Returns
-    -------
-    power, thrust : numpy.ndarray
-        Cp = P / (½ ρ π R² V³) and Ct = T / (½ ρ π R² V²), T along the shaft, shape (n_tsr, n_pitch) [-].
-    converged : numpy.ndarray
-        True where every element at every azimuth converged (bool) [-].
-
-    Notes
-    -----
-    A blade element at distance r from the hub centre along the blade, at azimuth ψ (0 up) of a rotor
-    coned upwind by γ and tilted nose-up by δ, lies h = r (cos γ cos ψ cos δ + sin γ sin δ) above the
-    hub, where the wind is V (1 + h/H)^α. Its components normal to the blade in the rotor's axial
-    direction and in the direction of rotation are [2]_
-
-    .. math::
-        V_x = V (1 + h/H)^α (\\cos δ \\cos γ + \\sin δ \\cos ψ \\sin γ),\\qquad
-        V_y = Ω r \\cos γ + V (1 + h/H)^α \\sin δ \\sin ψ .
-
-    The element is solved by :func:`dlcrunner.aero.bem.steady_bem`'s element solution [1]_ at the
-    local speed ratio :math:`V_y/V_x` (tip and hub loss with r along the blade), its loads per span
-    scale with :math:`V_x^2`, and the rotor sums, with the trapezoidal weights Δr,
-
-    .. math::
-        T = \\frac{B}{N}\\sum_{k=1}^{N}\\sum_i f_n \\cos γ\\,Δr_i,\\qquad
-        Q = \\frac{B}{N}\\sum_{k=1}^{N}\\sum_i f_t\\, r_i \\cos γ\\,Δr_i,
-
-    over N = ``AZIMUTH_SECTORS`` equally spaced azimuths. With γ = δ = α = 0 this is the planar
-    table of :func:`dlcrunner.aero.bem.coefficient_table`.
-    """
-    n_tsr = tip_speed_ratio_grid.size
-    n_pitch = pitch_grid.size
-    power = np.empty((n_tsr, n_pitch))
-    thrust = np.empty((n_tsr, n_pitch))
-    all_converged = np.empty((n_tsr, n_pitch), dtype=np.bool_)
-    for i in range(n_tsr):
-        for j in range(n_pitch):
-            cp, ct, ok = _solve_blade_coned(blade, rotor, tip_speed_ratio_grid[i], pitch_grid[j], options, geometry)
-            power[i, j] = cp
-            thrust[i, j] = ct
-            all_converged[i, j] = ok
-    return power, thrust, all_converged
