@@ -14,7 +14,10 @@ IEA-3.4 template tests. It reads the template TOML itself (no dlcrunner import) 
   root and tip stations (where Prandtl's factor is zero) left out, so that CCBlade's quadrature over
   [Rhub, r_1 … r_n−1, Rtip] with zero end loads is the trapezoidal rule on the template's stations;
 - ``spline``: CCBlade's own CCAirfoil (a smoothing bicubic spline, s = 0.01 on cl, 0.001 on cd) and
-  all stations (CCBlade moves the first and last inward), as WISDEM made the published table.
+  all stations (CCBlade moves the first and last inward), as WISDEM made the published table;
+- ``curved``: the coned rotor with the blade's prebend, CCBlade's ``precurve`` = the template's
+  blade.precurve (AeroDyn BlCrvAC, positive downwind; ``precurveTip`` its tip value), as WISDEM passes
+  the blade reference axis' x to CCBlade.
 
 Run it in a scratch environment (CCBlade is not a dependency of dlcrunner)::
 
@@ -82,10 +85,14 @@ def main() -> None:
     planar = dict(precone=0.0, tilt=0.0, shearExp=0.0)
     inner = slice(1, -1)
 
-    def model(airfoils, stations, geometry):
+    precurve = np.asarray(blade.get("precurve", np.zeros(radius.size)), dtype=float)
+
+    def model(airfoils, stations, geometry, curved=False):
+        curve = dict(precurve=precurve[stations], precurveTip=precurve[-1]) if curved else {}
         return ccblade.CCBlade(
             radius[stations], chord[stations], twist[stations], airfoils[stations], hub, tip, B=rotor["n_blades"],
             rho=rho, hubHt=rotor["hub_height"], nSector=8, usecd=False, tiploss=True, hubloss=True, **geometry,
+            **curve,
         )  # fmt: skip
 
     models = {
@@ -93,6 +100,8 @@ def main() -> None:
         "coned_linear": model(linear, inner, coned),
         "planar_spline": model(spline, slice(None), planar),
         "coned_spline": model(spline, slice(None), coned),
+        "curved_linear": model(linear, inner, coned, curved=True),
+        "curved_spline": model(spline, slice(None), coned, curved=True),
     }
     area = math.pi * tip**2
     columns = ["wind_speed", "rotor_speed", "pitch", "tip_speed_ratio"]

@@ -42,24 +42,32 @@ FOOTER = """
 
 - Region 1.5 (3 to 5.77 m/s): the minimum-speed PI (`control.region15_control = "pi"`, ROSCO's
   `VS_MinOMSpd`) holds 669.27 rpm / 97 = 6.8997 rpm, and the minimum-pitch schedule (the pitch of
-  maximum C_P of the BEM at that speed) raises the pitch to 3.94 deg at 3 m/s.
-- The electrical power at 3 m/s is 4.5 % high (2.3 kW). CCBlade, run on this template's rotor at the
-  table's own rotor speed and pitch, gives a C_P 4.2 % above the table with the template's polars
-  interpolated linearly (dlcrunner's BEM gives the same within 2e-4), and 1.6 % above it with CCBlade's
-  own smoothing spline of the same polars, which is how WISDEM made the table
-  (`tests/data/iea_3.4mw/ccblade_template_rotor.csv`). The rest is in the polars and the blade the
-  table was made from.
-- The steady tables solve the rotor with its 3 deg precone, 5 deg shaft tilt and the wind's shear
-  exponent 0.2, averaged over 8 azimuths, as CCBlade made the table (`aero.steady_rotor = "coned"`).
-  The planar rotor's C_P is 2.4 to 9 % higher.
-- Region 2 holds the table's tip-speed ratio 8.006 with k = ρπR⁵C_P/(2λ³N³) = 2.2277 N m/(rad/s)²,
-  computed from the coned C_P = 0.4706 at 1 deg. The deck's `VS_Rgn2K`/`GBoxEff` = 2.4146 ran the
-  rotor 1.7 % slow on the planar tables and 2.8 % slow on the coned ones.
+  maximum C_P of the BEM at that speed) raises the pitch to 3.95 deg at 3 m/s. There,
+  dC_P/dθ = 0.0011 /deg: the 0.03 deg above the table's pitch are worth +0.01 % power.
+- The steady tables solve the rotor with its 3 deg precone, 5 deg shaft tilt, the blade's prebend
+  (`blade.precurve`, the deck's `BlCrvAC`: 2.5 m upwind at the tip) and the wind's shear exponent 0.2,
+  averaged over 8 azimuths, as CCBlade made the table (`aero.steady_rotor = "coned"`). The planar rotor's
+  C_P is 2.4 to 9 % higher; the prebend takes 0.9 to 2.0 % off the coned rotor's.
+- The electrical power at 3 m/s (tip-speed ratio 15.6, where seven outer elements are in the
+  high-induction state, a up to 0.58) is 2.3 % high (1.2 kW). CCBlade on this template's rotor at the
+  table's own rotor speed and pitch gives +2.5 % with the template's polars interpolated linearly
+  (dlcrunner's BEM gives the same within 0.06 %; the steady tables' bilinear interpolation another
+  −0.17 %), and −0.2 % with CCBlade's own smoothing spline of the same polars, which is how WISDEM made
+  the table (`tests/data/iea_3.4mw/ccblade_template_rotor.csv`). The smoothing is in the reference code,
+  not in the turbine's polars, and is not represented. Without the prebend the 3 m/s power was +4.5 %.
+- The table's electrical power is its aerodynamic power × 0.936664 at every row (a constant fraction,
+  no fixed loss); `generator.efficiency` is the same 0.936664 (GenEff × GBoxEff of the deck).
+- Region 2 holds the table's tip-speed ratio 8.006 with k = ρπR⁵C_P/(2λ³N³) = 2.2045 N m/(rad/s)²,
+  computed from the coned C_P = 0.4657 of the prebent blade at 1 deg. Its power is 1.5 % under the
+  table's: CCBlade on the same prebent rotor gives −1.6 % (−1.3 % with its smoothing spline). The table's
+  C_P is normalised with R = 64.78 m = 65 m cos 3° − 2.5 m sin 3°, CCBlade's rotor radius of a prebent
+  blade, so its rotor was prebent; it was made in September 2020 from the blade of that time (TipRad 65 m,
+  other polars), and CCBlade on that deck with its prebend is 1.4 % under the table in region 2 too.
 - 9.81 m/s is the rated knee. The table's pitch is 0 deg there, and the schedule ends with 1 deg at
   9.57 m/s and 0 deg at 9.81 m/s. The table has no peak shaving: its thrust peaks at the knee
   (627 kN).
-- Above rated, the pitch is within 0.07 deg of the table's. The rotor speed is the deck's PC_RefSpd
-  (+0.66 %).
+- Above rated, the pitch is 0.02 to 0.20 deg under the table's (the prebent rotor sheds its power with
+  less pitch). The rotor speed is the deck's PC_RefSpd (+0.66 %).
 """
 
 
@@ -92,13 +100,15 @@ def performance_markdown() -> str:
         worst["thrust"] = max(worst["thrust"], abs(dt))
         if v > 3.2:  # from the second row: the cut-in row is discussed below
             worst["power"] = max(worst["power"], abs(de))
+        else:
+            worst["cut-in"] = de
         lines.append(
             f"| {v:.2f} | {w0:.3f} | {w1:.3f} | {dw:+.2f} | {p0:.2f} | {p1:.2f} | {p1 - p0:+.2f} | {e0 / 1e3:.1f} | "
             f"{e1 / 1e3:.1f} | {de:+.2f} | {t0 / 1e3:.1f} | {t1 / 1e3:.1f} | {dt:+.2f} | {region} |"
         )
     summary = (f"\nLargest deviations from 3 to 20 m/s: rotor speed {worst['speed']:.2f} %, thrust "
-               f"{worst['thrust']:.2f} % (the rated knee included), electrical power {worst['power']:.2f} % from "
-               "3.54 m/s.\n")  # fmt: skip
+               f"{worst['thrust']:.2f} % (the rated knee included), electrical power {worst['cut-in']:+.2f} % at "
+               f"cut-in (3 m/s) and {worst['power']:.2f} % from 3.54 m/s.\n")  # fmt: skip
     return HEADER + "\n".join(lines) + "\n" + summary + FOOTER
 
 

@@ -17,7 +17,7 @@ from numba import njit
 from dlcrunner.aero.airfoil import interpolate_polar
 from dlcrunner.aero.bem import blade_arrays, options_tuple, rotor_tuple, solve_blade, steady_bem
 from dlcrunner.aero.blade import BladeAerodynamics
-from dlcrunner.aero.coned_bem import RotorGeometry, solve_blade_coned
+from dlcrunner.aero.coned_bem import RotorGeometry, compiled_geometry, solve_blade_coned
 
 __all__ = [
     "RotorCoefficients",
@@ -121,7 +121,7 @@ def rotor_coefficients(
     tip_loss, hub_loss, tangential_induction, include_drag_in_induction : bool, optional
         Model switches as in :func:`steady_bem` [-].
     geometry : RotorGeometry, optional
-        Cone [rad], tilt [rad], shear exponent [-] and hub height [m] of the rotor
+        Cone [rad], tilt [rad], shear exponent [-], hub height [m] and blade precurve [m] of the rotor
         (:func:`dlcrunner.aero.coned_bem.rotor_geometry`): the azimuth-averaged solution of
         :func:`dlcrunner.aero.coned_bem.solve_blade_coned`; None (default): the planar rotor
         in uniform wind [-].
@@ -158,11 +158,11 @@ def rotor_coefficients(
 
     def solve():
         power, thrust, converged = coefficient_table(
-            arrays, rotor, tsr, pitch, options, None if geometry is None else tuple(geometry)
+            arrays, rotor, tsr, pitch, options, None if geometry is None else compiled_geometry(geometry)
         )
         return {"power": power, "thrust": thrust, "converged": converged}
 
-    parts = (options,) if geometry is None else (options, "coned", tuple(float(g) for g in geometry))
+    parts = (options,) if geometry is None else (options, "coned", *compiled_geometry(geometry))
     table = cached_arrays(digest_of("rotor_coefficients", *arrays, rotor, tsr, pitch, *parts), solve)
     return RotorCoefficients(
         tip_speed_ratio=tsr, pitch=pitch, power=table["power"], thrust=table["thrust"], converged=table["converged"]
@@ -185,8 +185,9 @@ def coefficient_table(blade, rotor, tip_speed_ratio_grid, pitch_grid, options, g
         Collective pitch angles [rad].
     geometry : tuple or None
         None: the planar rotor in uniform wind (:func:`dlcrunner.aero.bem.solve_blade`); (cone [rad],
-        tilt [rad], shear exponent [-], hub height [m]): the coned, tilted rotor in shear, averaged
-        over the azimuth (:func:`dlcrunner.aero.coned_bem.solve_blade_coned`) [-].
+        tilt [rad], shear exponent [-], hub height [m], precurve [m] array) of
+        :func:`dlcrunner.aero.coned_bem.compiled_geometry`: the coned, tilted, prebent rotor in shear,
+        averaged over the azimuth (:func:`dlcrunner.aero.coned_bem.solve_blade_coned`) [-].
 
     Returns
     -------

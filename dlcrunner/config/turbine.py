@@ -114,12 +114,19 @@ class Blade:
     flexible: bool = parameter(
         "-", "flap 1, flap 2 and edge 1 modes of every blade in the time loop (per-blade rotor only)", default=False
     )
+    precurve: tuple[float, ...] = parameter(
+        "m", "prebend: out-of-plane offset of the blade axis at each station, positive downwind (AeroDyn BlCrvAC; "
+        "in the steady tables of aero.steady_rotor = coned); empty: a straight blade", default=(), minimum=-20,
+        maximum=20,
+    )  # fmt: skip
 
     def validate(self):
         n = len(self.span)
         for name in ("chord", "twist", "airfoil"):
             if len(getattr(self, name)) != n:
                 yield name, f"has {len(getattr(self, name))} values; span has {n}: they must match"
+        if self.precurve and len(self.precurve) != n:
+            yield "precurve", f"has {len(self.precurve)} values; span has {n}: they must match (or omit it)"
         if any(b <= a for a, b in zip(self.span, self.span[1:], strict=False)):
             yield "span", "must increase strictly from root to tip"
         m = len(self.structure_fraction)

@@ -108,9 +108,13 @@ def rotor_and_blade(deck: Deck, record: Record) -> dict[str, float]:
              "flap_stiffness": (props[:, 4] * bl.number("AdjFlSt")).tolist(),
              "edge_stiffness": (props[:, 5] * bl.number("AdjEdSt")).tolist(),
              "damping_ratio": bl.number("BldFlDmp(1)") / 100.0, "flexible": True}  # fmt: skip
+    prebent = bool(np.any(stations[:, 1] != 0.0))
+    if prebent:  # the prebend of the steady tables (aero.steady_rotor = coned); a straight blade has no key
+        blade["precurve"] = stations[:, 1].tolist()
     record.update("blade", blade)
     record.taken.append(
-        f"- blade aerodynamics: BlSpn, BlChord, BlTwist, BlAFID of {adb.path.name} (BlAFID in the AFNames order of "
+        f"- blade aerodynamics: BlSpn, BlChord, BlTwist, BlAFID{', BlCrvAC (precurve)' if prebent else ''} of "
+        f"{adb.path.name} (BlAFID in the AFNames order of "
         f"{deck.aerodyn.path.name}); structure: BlFract, BMassDen x AdjBlMs, FlpStff x AdjFlSt, EdgStff x AdjEdSt "
         f"of {bl.path.name}; damping_ratio = BldFlDmp(1)/100; mass = sum of mass_density on the BldNodes "
         f"elements = {blade_mass:.9g} kg."

@@ -174,12 +174,17 @@ def rotor_and_blade(o: Ontology, record: Record) -> dict[str, float]:
     span = fraction * (tip_radius - hub_radius)
     record.update("blade", {"span": span.tolist(), "chord": chord.tolist(), "twist": twist.tolist(),
                             "airfoil": names})  # fmt: skip
+    has_prebend = o.get("components.blade.reference_axis.x", None) is not None
+    prebend = np.interp(fraction, *o.curve("components.blade.reference_axis.x")) if has_prebend else fraction * 0.0
+    if np.any(prebend != 0.0):  # [m] positive downwind
+        record.update("blade", {"precurve": prebend.tolist()})
     for name, polar in zip(names, polars, strict=True):
         record.tables[f"airfoils.{name}"] = polar
     record.taken.append(
         f"- blade aerodynamics: {AERODYNAMIC_STATIONS} stations equally spaced from root to tip (span = fraction x "
-        "(tip_radius - hub_radius)); chord, twist [deg] and rthick of components.blade.outer_shape interpolated "
-        "linearly on their grids. airfoils.S00 ... : at each station the polars (first polar, first re_set: cl, cd, "
+        "(tip_radius - hub_radius)); chord, twist [deg] and rthick of components.blade.outer_shape and precurve = "
+        "components.blade.reference_axis.x (prebend, as WISDEM gives CCBlade) interpolated linearly on their grids. "
+        "airfoils.S00 ... : at each station the polars (first polar, first re_set: cl, cd, "
         "cm against alpha [deg]) of the two airfoils of components.blade.outer_shape.airfoils around it in "
         "span, blended linearly by relative thickness, w = (t - t_a)/(t_b - t_a) clipped to [0, 1], on the union of "
         "their angles of attack."

@@ -99,3 +99,12 @@ def test_the_tower_carries_elastodyns_polynomial_mode_shapes():
         assert getattr(deck, key) == getattr(bundled, key), key
     assert deck.fore_aft_shape_1 == (0.7004, 2.1963, -5.6202, 6.2275, -2.504)
     assert deck.mode_shapes == "beam"  # the default; the shapes are there to switch to
+
+
+def test_the_blade_axis_offsets_blcrvac_become_the_precurve():
+    """AeroDyn places each node BlCrvAC downwind of the pitch axis; the import keeps it as blade.precurve."""
+    columns = np.loadtxt(DECK.with_name("NRELOffshrBsline5MW_AeroDyn_blade.dat"), skiprows=6, max_rows=19)
+    turbine = imported()
+    np.testing.assert_array_equal(turbine.blade.span, columns[:, 0])
+    np.testing.assert_array_equal(turbine.blade.precurve, columns[:, 1])  # -0.116 m at 14.35 m
+    assert "BlCrvAC (precurve)" in turbine.meta.provenance

@@ -13,7 +13,8 @@ dlcrunner's coned C_P at the file's tsr 8.02, 2.1926 against the bundled 2.2277 
 region 3 +1.16 %: maxTS / R = 11.77 rpm against PC_RefSpd 11.63 rpm; region 1.5 both held at 6.9 rpm by
 the PI), electrical power within 0.75 % (-0.70 % at 3 m/s) and thrust within 0.5 % outside the rated
 knee (9.8 to 10.4 m/s, where the two rated speeds put the knee at different wind speeds), pitch above
-rated within 0.25 deg;
+rated within 0.27 deg (-0.02 to -0.25 deg, both blades prebent: reference_axis.x here, BlCrvAC there, within
+0.07 m of each other);
 parked modes within 1 % for the first tower and every blade and drivetrain mode, 2 % for the second
 tower modes (the tube against WISDEM's tower beam above 80 % of the height).
 """
@@ -51,6 +52,11 @@ def test_what_the_file_gives(pair):
     assert windio.control.max_torque_rate == pytest.approx(deck.control.max_torque_rate, rel=1e-9)
     assert windio.generator.rated_power == deck.generator.rated_power == 3.37e6
     assert len(windio.airfoils) == 30 and len(windio.blade.span) == 30
+    # the prebend, components.blade.reference_axis.x, against the deck's BlCrvAC: 2.5 m upwind at the tip
+    assert windio.blade.precurve[-1] == deck.blade.precurve[-1] == -2.5
+    span = np.array(windio.blade.span) / windio.blade.span[-1]
+    deck_curve = np.interp(span, np.array(deck.blade.span) / deck.blade.span[-1], deck.blade.precurve)
+    np.testing.assert_allclose(windio.blade.precurve, deck_curve, atol=0.07)  # 0.06 m at 10 % span
 
 
 def test_tower_mass_and_stiffness_from_the_tube(pair):
@@ -80,7 +86,7 @@ def test_steady_curve_against_the_deck_import(pair):
         assert power[0] == pytest.approx(power[1], rel=0.0075)
         assert q.thrust == pytest.approx(p.thrust, rel=0.005)
         if p.region == "3":
-            assert math.degrees(q.pitch) == pytest.approx(math.degrees(p.pitch), abs=0.25)
+            assert math.degrees(q.pitch) == pytest.approx(math.degrees(p.pitch), abs=0.27)
 
 
 def test_parked_modes_against_the_deck_import(pair):
