@@ -22,6 +22,7 @@ from dlcrunner.io.templates import load_turbine
 
 TABLE = Path(__file__).parents[2] / "data" / "iea_3.4mw" / "performance_ccblade.dat"
 CCBLADE = TABLE.with_name("ccblade_template_rotor.csv")
+PUBLISHED = TABLE.with_name("ccblade_published_decks.csv")
 
 
 @pytest.fixture(scope="module")
@@ -88,6 +89,31 @@ def test_cut_in_power_is_ccblade_on_the_same_prebent_rotor(comparison):
     assert smoothed == pytest.approx(-0.002, abs=0.001)
     assert excess - curved == pytest.approx(-0.0022, abs=0.0005)  # tables -0.17 %, BEM -0.06 %, pitch +0.01 %
     assert turbine.generator.efficiency == pytest.approx(rows[0, 3] / rows[0, 4], rel=1e-6)  # no loss difference
+
+
+def test_the_table_at_cut_in_is_ccblade_on_the_prebent_deck_and_region_2_is_not():
+    """CCBlade with WISDEM's RotorSE settings on the deck of the table's commit (2020) and on today's (2023).
+
+    ccblade_published_decks.csv (tools/ccblade_published_table.py): with the decks' prebend (BlCrvAC) the
+    table's 3 m/s aerodynamic power is reproduced within 0.25 %, without it CCBlade is 2.0 % above; in
+    region 2 it is the other way round: the prebent rotor is 1.3 to 1.5 % under the table, the straight
+    0.3 to 0.45 %. The table's C_P is normalised with R = 64.78 m = 65 m cos 3° − 2.5 m sin 3°, CCBlade's
+    radius of the prebent rotor, so the prebend was in its geometry; what else differed in region 2 (the
+    blade and polars WISDEM held in September 2020, its settings) is not known: the script is not published.
+    """
+    table = np.loadtxt(TABLE)
+    ccblade = np.genfromtxt(PUBLISHED, delimiter=",", names=True, skip_header=2)
+    np.testing.assert_allclose(ccblade["wind_speed"], table[:, 0], rtol=1e-8)
+    ratio = {name: ccblade[f"P_{name}"] / table[:, 4] - 1.0 for name in ("2020_curved", "2020_straight",
+                                                                           "2023_curved", "2023_straight")}  # fmt: skip
+    for year in ("2020", "2023"):
+        assert abs(ratio[f"{year}_curved"][0]) < 0.0025  # -0.22 %, -0.13 %
+        assert ratio[f"{year}_straight"][0] == pytest.approx(0.020, abs=0.001)  # +1.99 %, +2.07 %
+        region2 = (table[:, 0] > 6.0) & (table[:, 0] < 9.6)
+        assert np.all((ratio[f"{year}_curved"][region2] > -0.0150) & (ratio[f"{year}_curved"][region2] < -0.0125))
+        assert np.all((ratio[f"{year}_straight"][region2] > -0.0045) & (ratio[f"{year}_straight"][region2] < -0.0025))
+    radius = math.sqrt(table[0, 4] / (0.5 * 1.225 * math.pi * table[0, 0] ** 3 * table[0, 9]))
+    assert radius == pytest.approx(65.0 * math.cos(math.radians(3.0)) - 2.5 * math.sin(math.radians(3.0)), abs=1e-3)
 
 
 def test_pitch(comparison):
