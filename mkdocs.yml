@@ -51,6 +51,7 @@ nav:
       - Tower mode shapes: tower-mode-shapes.md
       - Minimum-pitch schedule: min-pitch-schedule.md
       - Low-wind operation: low-wind-operation.md
+      - Blade prebend: blade-prebend.md
       - Paired statistics: paired-statistics.md
   - Tutorial (the study): tutorial-study.md
   - Reference:

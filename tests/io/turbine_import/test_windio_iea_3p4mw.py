@@ -8,13 +8,13 @@ blended by thickness here, the deck's by WISDEM; the torque law is designed here
 file's TSR, the deck's by ROSCO from CCBlade; the tower's mass and stiffness are computed here from
 the tube, the deck's by WISDEM.
 
-Tolerances (the measured differences): steady rotor speed within 1.2 % (region 2 +0.39 %: k from
-dlcrunner's coned C_P at the file's tsr 8.02, 2.1926 against the bundled 2.2277 at the table's 8.006;
-region 3 +1.16 %: maxTS / R = 11.77 rpm against PC_RefSpd 11.63 rpm; region 1.5 both held at 6.9 rpm by
-the PI), electrical power within 0.75 % (-0.70 % at 3 m/s) and thrust within 0.5 % outside the rated
-knee (9.8 to 10.4 m/s, where the two rated speeds put the knee at different wind speeds), pitch above
-rated within 0.27 deg (-0.02 to -0.25 deg, both blades prebent: reference_axis.x here, BlCrvAC there, within
-0.07 m of each other);
+Tolerances (the measured differences): steady rotor speed within 1.2 % (region 2 +0.40 %: k from
+dlcrunner's coned C_P of the prebent blade at the file's tsr 8.02, 2.1683 against the bundled 2.2045 at
+the table's 8.006; region 3 +1.16 %: maxTS / R = 11.77 rpm against PC_RefSpd 11.63 rpm; region 1.5 both
+held at 6.9 rpm by the PI), electrical power within 0.75 % (-0.73 % at 3 m/s) and thrust within 0.5 %
+outside the rated knee (9.8 to 10.4 m/s, where the two rated speeds put the knee at different wind
+speeds), pitch above rated within 0.27 deg (-0.02 to -0.25 deg, both blades prebent: reference_axis.x
+here, BlCrvAC there, within 0.07 m of each other);
 parked modes within 1 % for the first tower and every blade and drivetrain mode, 2 % for the second
 tower modes (the tube against WISDEM's tower beam above 80 % of the height).
 """
