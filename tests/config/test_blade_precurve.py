@@ -16,5 +16,5 @@ def test_a_precurve_of_another_length_than_the_span_is_refused_with_both_lengths
 
 
 def test_a_precurve_beyond_20_m_is_refused():
-    with pytest.raises(InputError, match=r"blade\.precurve"):
+    with pytest.raises(InputError, match=r"blade\.precurve\[29\]: -25.0 is out of range; must be >= -20 m"):
         load_turbine("iea_3.4mw", [("blade.precurve", [0.0] * 29 + [-25.0])])
