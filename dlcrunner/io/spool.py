@@ -134,7 +134,10 @@ class SeriesSpool(Mapping):
     """A mapping of job id to a job's compact series (JSON-like values), kept in one file, not in memory.
 
     :meth:`put` appends the value's pickle to the file and remembers its place; reading a key reads
-    that value back. Only this process writes and reads the file (a temporary one of its own).
+    that value back (``os.pread`` at its place, after a flush of what is buffered). Only this process
+    writes and reads the file (a temporary one of its own). The end is counted here, not asked of the
+    file: a ``seek`` to the end and a ``tell`` per put flushed the buffer each time (60 µs a put, 6 s at
+    100 000 jobs for the two series spools).
 
     Parameters
     ----------
@@ -145,20 +148,25 @@ class SeriesSpool(Mapping):
     def __init__(self, folder: Path | None = None):
         handle, name = tempfile.mkstemp(prefix=spool_prefix(), suffix=".series", dir=folder)
         self.path = Path(name)
-        self._file = open(handle, "w+b")  # noqa: SIM115 (closed by close())
+        self._file = open(handle, "wb")  # noqa: SIM115 (closed by close()); only appended to
         self._places: dict[str, tuple[int, int]] = {}
+        self._end = 0  # bytes written (buffered or not)
+        self._flushed = True
 
     def put(self, key: str, value: Any) -> None:
         """Set ``key`` to ``value`` (a later put of the same key replaces it)."""
         data = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
-        self._file.seek(0, 2)
-        self._places[key] = (self._file.tell(), len(data))
+        self._places[key] = (self._end, len(data))
         self._file.write(data)
+        self._end += len(data)
+        self._flushed = False
 
     def __getitem__(self, key: str) -> Any:
         offset, length = self._places[key]
-        self._file.seek(offset)
-        return pickle.loads(self._file.read(length))  # noqa: S301 (this process's own file)
+        if not self._flushed:
+            self._file.flush()
+            self._flushed = True
+        return pickle.loads(os.pread(self._file.fileno(), length, offset))  # noqa: S301 (this process's own file)
 
     def __contains__(self, key: object) -> bool:
         return key in self._places
