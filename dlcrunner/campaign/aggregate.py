@@ -22,7 +22,7 @@ from dlcrunner.campaign.part_columns import (
     batch_tables,
     channel_slices,
     extreme_frame,
-    merged_parts,
+    merged_batch,
     part_table,
     tables_frame,
 )
@@ -270,9 +270,10 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
     start = 0
 
     def batch(end: int) -> Iterator[tuple[str, pd.DataFrame]]:
-        candidates.append(extreme_event_candidates(lookup.iloc[start:end], batch_extreme_events(done_ids, done_tables)))
+        merged, uniform = merged_batch(done_tables) if done_tables else (None, False)
+        events = batch_extreme_events(done_ids, done_tables, merged if uniform else None)
+        candidates.append(extreme_event_candidates(lookup.iloc[start:end], events))
         small = [kind for kind in FLAT_KINDS if kind not in LARGE_KINDS]
-        merged = merged_parts(done_tables) if done_tables else None
         parts = done_tables if merged is None else merged  # one table for the batch's calls of batch_tables
         flat = batch_tables(done_ids, parts, nested=(LRD_KIND,), kinds=small)
         for kind in CHANNEL_KINDS:
@@ -452,14 +453,14 @@ def _joined(frames: list[pd.DataFrame]) -> pd.DataFrame:
     return full[0] if len(full) == 1 else pd.concat(full, ignore_index=True)
 
 
-def batch_extreme_events(job_ids: Sequence[str], tables: Sequence) -> pd.DataFrame:
+def batch_extreme_events(job_ids: Sequence[str], tables: Sequence, merged=None) -> pd.DataFrame:
     """The frame of :func:`extreme_event_rows` of a batch of done jobs from their part tables.
 
-    In Arrow (:func:`dlcrunner.campaign.part_columns.extreme_frame`) when the jobs name the same channels;
-    row by row otherwise.
+    In Arrow (:func:`dlcrunner.campaign.part_columns.extreme_frame`, from ``merged``, the batch's parts of
+    one schema concatenated, when given) when the jobs name the same channels; row by row otherwise.
     """
     channels = [name for name in CHANNEL_UNITS if name != "time"]
-    frame = extreme_frame(job_ids, tables, channels)
+    frame = extreme_frame(job_ids, tables, channels, merged)
     if frame is not None:
         return frame
     rows = []

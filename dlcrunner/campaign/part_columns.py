@@ -104,13 +104,40 @@ def merged_parts(tables: Sequence):
 
     One ``concat_tables`` per batch in place of, for every kind, a look at each part's column (about a
     third of :func:`batch_tables`' time, 28 µs a part and kind, in the Python wrappers of nested types).
+    The parts of one schema are concatenated as they are (0.6 ms for 500 parts), and only the few tables of
+    distinct schemas with promotion, their rows then put back in job order (``take``): promotion part by
+    part unified the schemas 500 times (6 to 40 ms a batch). The same rows, values and schema as the
+    permissive concatenation of every part (``tests/campaign/test_part_columns.py``, event and fatigue jobs
+    in one batch); only the chunks differ, which :func:`_merged_column` combines.
+    """
+    return merged_batch(tables)[0]
+
+
+def merged_batch(tables: Sequence):
+    """:func:`merged_parts` of ``tables`` and whether every part has one schema (then concatenated as they are).
+
+    Grouping the parts by schema hashes each nested schema (5 µs a part); the concatenation as they are,
+    tried first, compares them in Arrow's C++ and refuses any difference.
     """
     import pyarrow as pa
 
     try:
-        return pa.concat_tables(tables, promote_options="permissive")
+        return pa.concat_tables(tables), True
     except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError):
-        return None
+        pass
+    groups: dict = {}
+    for index, table in enumerate(tables):
+        groups.setdefault(table.schema, []).append(index)
+    try:
+        merged = pa.concat_tables(
+            [pa.concat_tables([tables[i] for i in rows]) for rows in groups.values()], promote_options="permissive"
+        )
+    except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError):
+        return None, False
+    order = np.concatenate([np.asarray(rows, dtype=np.int64) for rows in groups.values()])
+    position = np.empty(len(order), dtype=np.int64)
+    position[order] = np.arange(len(order))
+    return merged.take(pa.array(position)), len(groups) == 1
 
 
 def _merged_column(kind: str, merged):
@@ -292,16 +319,57 @@ def tables_frame(kind: str, tables: Sequence) -> pd.DataFrame:
     return table.to_pandas()
 
 
-def extreme_frame(job_ids: Sequence[str], tables: Sequence, channels: Sequence[str]) -> pd.DataFrame | None:
+def extreme_frame(
+    job_ids: Sequence[str], tables: Sequence, channels: Sequence[str], merged=None
+) -> pd.DataFrame | None:
     """The extreme events of a batch of done jobs, one row per (job, channel, extreme), in Arrow.
 
     Columns ``job_id``, ``channel``, ``extreme``, ``time`` [s], then one per name of ``channels`` (the
     concurrent value [channel unit]; NaN for a channel a job did not record), as the frame of
     :func:`dlcrunner.campaign.aggregate.extreme_event_rows` gives them. None when the jobs' parts do not
     all name the same channels (the caller then takes the row-by-row path).
+
+    ``merged``, the batch's parts concatenated as they are (:func:`merged_batch` of parts of one schema, the
+    usual batch), is read as one table: the channels each part names compared at once (a part at a time,
+    0.1 s a batch of 500 in the Python wrappers); without it, or when it does not decide, the parts one at
+    a time, the same frame.
     """
+    if merged is not None and len(tables) == merged.num_rows:
+        frame = _merged_extremes(job_ids, merged, channels)
+        if frame is not NotImplemented:
+            return frame
+    return _part_extremes(job_ids, tables, channels)
+
+
+def _merged_extremes(job_ids: Sequence[str], merged, channels: Sequence[str]):
+    """:func:`extreme_frame` of the merged table of parts of one schema; ``NotImplemented`` when a part with
+    events names no channels (left to :func:`_part_extremes`)."""
     import pyarrow as pa
     import pyarrow.compute as pc
+
+    columns = ["job_id", "channel", "extreme", "time", *channels]
+    if EXTREME_KEYS[0] not in merged.column_names or EXTREME_KEYS[1] not in merged.column_names:
+        return pd.DataFrame([], columns=columns)
+    column = merged.column(EXTREME_KEYS[0]).combine_chunks()
+    if pa.types.is_null(_item_type(column.type)) or column.null_count == len(column):
+        return pd.DataFrame([], columns=columns)
+    owners = np.flatnonzero(pc.is_valid(column).to_numpy(zero_copy_only=False))  # the parts a loop keeps
+    named = merged.column(EXTREME_KEYS[1]).combine_chunks().take(pa.array(owners))
+    if named.null_count:
+        return NotImplemented
+    names = named[0].as_py()
+    counts = pc.list_value_length(named).to_numpy(zero_copy_only=False)
+    every = pc.list_flatten(named)
+    if (counts != len(names)).any() or not pc.all(pc.equal(every, pa.array(names * len(owners), every.type))).as_py():
+        return None  # the parts name other channels
+    if len(set(names)) != len(names):
+        return None
+    return _extreme_table(job_ids, column.take(pa.array(owners)), owners, names, channels)
+
+
+def _part_extremes(job_ids: Sequence[str], tables: Sequence, channels: Sequence[str]) -> pd.DataFrame | None:
+    """:func:`extreme_frame` a part at a time."""
+    import pyarrow as pa
 
     chunks, owners, names = [], [], None
     for index, table in enumerate(tables):
@@ -317,12 +385,21 @@ def extreme_frame(job_ids: Sequence[str], tables: Sequence, channels: Sequence[s
             return None
         chunks.append(column.combine_chunks())
         owners.append(index)
-    columns = ["job_id", "channel", "extreme", "time", *channels]
     if not chunks:
-        return pd.DataFrame([], columns=columns)
+        return pd.DataFrame([], columns=["job_id", "channel", "extreme", "time", *channels])
     if len({chunk.type for chunk in chunks}) > 1 or len(set(names)) != len(names):
         return None
-    column = pa.concat_arrays(chunks)
+    return _extreme_table(job_ids, pa.concat_arrays(chunks), owners, names, channels)
+
+
+def _extreme_table(job_ids: Sequence[str], column, owners, names: Sequence[str], channels: Sequence[str]):
+    """The frame of :func:`extreme_frame` of the parts' concatenated ``extreme_events`` (``owners``: their
+    indices in the batch), whose values are of the channels ``names``; None when a row has other than
+    ``len(names)`` values."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    columns = ["job_id", "channel", "extreme", "time", *channels]
     items = pc.list_flatten(column)
     jobs = pa.array(list(job_ids), pa.string()).take(pa.array(owners, pa.int64())).take(pc.list_parent_indices(column))
     lengths = pc.list_value_length(items.field("values")).to_numpy(zero_copy_only=False)

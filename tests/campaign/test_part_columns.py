@@ -58,3 +58,27 @@ def test_arrow_flattened_tables_equal_the_row_by_row_frames(tmp_path, synthetic_
     events = extreme_event_table(batches["jobs"][0], aggregate.extreme_rows_frame(rows))
     assert len(events) > 0
     pd.testing.assert_frame_equal(batches["extreme_events"][0], events, check_exact=True, check_dtype=True)
+
+
+def test_a_batch_of_parts_of_several_schemas_merges_as_the_permissive_concatenation_of_every_part(
+    tmp_path, reductions
+):
+    import pyarrow as pa
+
+    from dlcrunner.campaign.part_columns import merged_parts
+    from dlcrunner.io.job_parts import read_part_table
+
+    tables = []
+    for index in range(12):  # fatigue and event jobs interleaved: two schemas (the event kinds of no type)
+        reduced = {"job_id": f"j{index}", **reductions[(1 + index % 2, index % 3 == 0)]}
+        path = part_path(tmp_path, f"j{index}")
+        table, problem = read_part_table(path, write_part(path, reduced))
+        assert problem is None
+        tables.append(table)
+    assert len({table.schema for table in tables}) == 2
+    expected = pa.concat_tables(tables, promote_options="permissive")
+    merged = merged_parts(tables)
+    assert merged.schema.equals(expected.schema, check_metadata=True)
+    assert merged.column("job_id").to_pylist() == [f"j{index}" for index in range(12)]
+    for name in expected.column_names:
+        assert merged.column(name).combine_chunks().equals(expected.column(name).combine_chunks()), name
