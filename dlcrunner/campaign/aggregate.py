@@ -29,9 +29,9 @@ from dlcrunner.campaign.part_columns import (
 from dlcrunner.campaign.runner import is_representative
 from dlcrunner.campaign.tables import Job, jobs_frame
 from dlcrunner.channels import CHANNEL_UNITS
-from dlcrunner.post.comparison import comparison_table
+from dlcrunner.post.comparison import comparison_table, pair_with_baseline
 from dlcrunner.post.extreme_events import extreme_event_table
-from dlcrunner.post.extremes import characteristic_extremes
+from dlcrunner.post.extremes import characteristic_extremes, done_attributes
 from dlcrunner.post.lifetime import wind_class_mean_speed
 from dlcrunner.post.lifetime_spectra import lifetime_damage_table, lifetime_lrd_table
 from dlcrunner.post.lifetime_table import lifetime_table
@@ -382,19 +382,22 @@ def channel_reductions(
         "event_analyses": EVENT_ANALYSES,
     }
     cycles = turbine.fatigue.lifetime_equivalent_cycles
+    attributes = done_attributes(job_table)  # the same jobs for every run: made once, not per run and window
+    pairs = pair_with_baseline(job_table)
 
     def reductions(of):
         """The reductions of one channel's frames (``of(kind)``), in the order of their result kinds."""
-        extremes = characteristic_extremes(job_table, of("stats"))
-        event_extremes = characteristic_extremes(job_table, of("event_stats"))
+        extremes = characteristic_extremes(job_table, of("stats"), attributes)
+        event_extremes = characteristic_extremes(job_table, of("event_stats"), attributes)
+        event = {"window": "event", "pairs": pairs}
         return {
             "extremes": extremes,
             "event_extremes": event_extremes,
             "lifetime": lifetime_table(job_table, of("del"), lifetime_equivalent_cycles=cycles, **lifetime),
             "lifetime_damage": lifetime_damage_table(job_table, of("damage"), **lifetime),
             "lifetime_lrd": lifetime_lrd_table(job_table, of(LRD_KIND), **lifetime),
-            "run": comparison_table(job_table, of("stats"), of("del"), extremes, window="run"),
-            "event": comparison_table(job_table, of("event_stats"), of("event_del"), event_extremes, window="event"),
+            "run": comparison_table(job_table, of("stats"), of("del"), extremes, window="run", pairs=pairs),
+            "event": comparison_table(job_table, of("event_stats"), of("event_del"), event_extremes, **event),
         }
 
     kinds = (*CHANNEL_KINDS, LRD_KIND)

@@ -86,6 +86,7 @@ def comparison_table(
     baseline_controller: str = BASELINE_CONTROLLER,
     window: str = "run",
     threshold: float = CHANGE_THRESHOLD,
+    pairs: pd.DataFrame | None = None,
 ) -> pd.DataFrame:
     """Each frequency-support controller against the baseline, on identical wind: paired and pooled changes.
 
@@ -109,6 +110,9 @@ def comparison_table(
         analysed run) or ``"event"`` (the event window, ``event_stats`` and ``event_del``) [-].
     threshold : float
         Relative change of one pair above which it counts in ``share_above_threshold`` [-].
+    pairs : pandas.DataFrame or None
+        :func:`pair_with_baseline` of ``jobs`` and ``baseline_controller``, when the caller has it (the
+        aggregation calls this function for runs of channels of the same jobs); None: made here [-].
 
     Returns
     -------
@@ -152,7 +156,7 @@ def comparison_table(
     columns = [*summary_keys, "window", *COMPARISON_FIGURE_COLUMNS]
     named = stats[["channel", "unit"]].drop_duplicates(keep="last")  # the last unit of a channel, as a dict of all rows
     units = {**CHANNEL_UNITS, **dict(zip(named["channel"], named["unit"], strict=True))}
-    pairs = pair_with_baseline(jobs, baseline_controller)
+    pairs = pair_with_baseline(jobs, baseline_controller) if pairs is None else pairs
     load_columns = ["job_id", "channel", "min", "max"]
     paired_stats = pairs.merge(stats[load_columns], on="job_id").merge(
         stats[load_columns].rename(columns={"job_id": "baseline_job_id", "min": "baseline_min", "max": "baseline_max"}),

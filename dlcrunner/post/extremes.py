@@ -98,7 +98,9 @@ def characteristic_extremes_by(long: pd.DataFrame, keys: list[str]) -> pd.DataFr
     return table.reset_index()[columns]
 
 
-def characteristic_extremes(jobs: pd.DataFrame, stats: pd.DataFrame) -> pd.DataFrame:
+def characteristic_extremes(
+    jobs: pd.DataFrame, stats: pd.DataFrame, attributes: pd.DataFrame | None = None
+) -> pd.DataFrame:
     """Characteristic and design maxima and minima of every channel per variant (seeds pooled).
 
     Parameters
@@ -107,6 +109,9 @@ def characteristic_extremes(jobs: pd.DataFrame, stats: pd.DataFrame) -> pd.DataF
         One row per job, the ``jobs`` schema of :mod:`dlcrunner.post.variants` [column units].
     stats : pandas.DataFrame
         Per-job channel statistics, the ``stats`` schema of :mod:`dlcrunner.post.variants` [channel unit].
+    attributes : pandas.DataFrame or None
+        :func:`done_attributes` of ``jobs``, when the caller has it (the aggregation calls this function
+        for runs of channels of the same jobs); None: made here [column units].
 
     Returns
     -------
@@ -136,8 +141,21 @@ def characteristic_extremes(jobs: pd.DataFrame, stats: pd.DataFrame) -> pd.DataF
     minimum. ``analysis`` and ``psf`` must be the same for all seeds of a variant (else
     ``ValueError``). See :func:`governing_extremes` for the envelope over wind speeds.
     """
-    long = stats.merge(done_jobs(jobs)[job_attributes(jobs)], on="job_id", how="inner")
+    attributes = done_attributes(jobs) if attributes is None else attributes
+    long = stats.merge(attributes, on="job_id", how="inner")
     return characteristic_extremes_by(long, ["channel", *variant_columns(jobs)])
+
+
+def done_attributes(jobs: pd.DataFrame) -> pd.DataFrame:
+    """The :func:`dlcrunner.post.variants.job_attributes` columns of the done jobs, what the per-job tables are
+    merged with (:func:`characteristic_extremes`).
+
+    Parameters
+    ----------
+    jobs : pandas.DataFrame
+        One row per job, the ``jobs`` schema of :mod:`dlcrunner.post.variants` [column units].
+    """
+    return done_jobs(jobs)[job_attributes(jobs)]
 
 
 def governing_extremes(extremes: pd.DataFrame) -> pd.DataFrame:
