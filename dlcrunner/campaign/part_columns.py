@@ -16,8 +16,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from dlcrunner.io.codecs import class_edges
 from dlcrunner.io.job_parts import LEVEL_KINDS, LEVEL_RANGE  # the kinds whose rows hold lists of levels
-from dlcrunner.post.markov import batch_cell_edges, class_edges
+from dlcrunner.post.markov import batch_cell_edges
 from dlcrunner.results import REDUCTION_COLUMNS
 
 MARKOV_KIND = "markov"
@@ -179,7 +180,7 @@ def _batch_column(kind: str, tables: Sequence):
 def _full_levels(column, field: str, counted: str):
     """The list-of-struct ``column`` with the levels of its ranged rows (:data:`LEVEL_RANGE`, written by
     :func:`dlcrunner.io.job_parts.compact_content`) rebuilt as ``field``: ``np.linspace`` of each row's first and
-    last level (:func:`dlcrunner.post.markov.class_edges`, bit for bit), as many as its ``counted`` values."""
+    last level (:func:`dlcrunner.io.codecs.class_edges`, bit for bit), as many as its ``counted`` values."""
     import pyarrow as pa
     import pyarrow.compute as pc
 

@@ -16,7 +16,7 @@ The levels of a load-duration or load-revolution row (:data:`LEVEL_KINDS`) are `
 first and last: a part holds only those two (:data:`LEVEL_RANGE`) when ``np.linspace`` rebuilds every level
 bit for bit (:func:`compact_content`), the whole list otherwise; the reader rebuilds them (:func:`full_content`,
 and :mod:`dlcrunner.campaign.part_columns` for a batch in Arrow). With the compact series as byte planes
-(:func:`dlcrunner.post.paired_kpi.byte_planes`), an event job's part of the full model is 68.6 kB, was
+(:func:`dlcrunner.io.codecs.byte_planes`), an event job's part of the full model is 68.6 kB, was
 108.8 kB (docs/campaigns-at-scale.md).
 """
 
@@ -30,8 +30,7 @@ from typing import Any
 import numpy as np
 
 from dlcrunner.io.atomic import replacing
-from dlcrunner.post.markov import class_edges
-from dlcrunner.post.paired_kpi import byte_planes, series_text
+from dlcrunner.io.codecs import byte_planes, class_edges, series_text
 from dlcrunner.results import PARTS_FOLDER, REDUCTION_COLUMNS
 
 PART_SUFFIX = ".arrow.zst"
@@ -71,12 +70,12 @@ LEVEL_RANGE = ("level_low", "level_high")
 
 SERIES_KEYS = ("kpi_series", "load_series")
 """Keys of the compact series (:func:`dlcrunner.post.paired_kpi.compact_series`), whose channels a part holds
-as the bytes of :func:`dlcrunner.post.paired_kpi.byte_planes`, not as base64 text [-]."""
+as the bytes of :func:`dlcrunner.io.codecs.byte_planes`, not as base64 text [-]."""
 
 
 def compact_content(content: dict[str, Any]) -> dict[str, Any]:
     """``content`` as a part holds it: each row of :data:`LEVEL_KINDS` whose levels ``np.linspace`` rebuilds
-    bit for bit (:func:`dlcrunner.post.markov.class_edges` of its first and last) holding those two instead,
+    bit for bit (:func:`dlcrunner.io.codecs.class_edges` of its first and last) holding those two instead,
     the compact series' channels (:data:`SERIES_KEYS`) as byte planes."""
     out = dict(content)
     for kind, (field, counted) in LEVEL_KINDS.items():

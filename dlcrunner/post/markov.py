@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from dlcrunner.io.codecs import class_edges
 from dlcrunner.post.fatigue import rainflow_cycles
 
 MARKOV_KINDS = ("range_mean", "from_to")
@@ -138,43 +139,6 @@ def cell_edges(cells: dict, kind: str = "range_mean") -> dict[str, np.ndarray]:
     }
 
 
-def class_edges(lows: np.ndarray, highs: np.ndarray, n_edges: int) -> np.ndarray:
-    """``np.linspace(low, high, n_edges)`` of each row at once, bit for bit, one row per (low, high).
-
-    ``np.linspace`` of arrays evaluates ``start + i · (stop − start)/(n − 1)`` per element as it does for
-    scalars, unless any step is zero, when it switches every row to ``(i/(n − 1)) · delta``; the rows
-    with a zero step are therefore made apart, so each row is what :func:`cell_edges` makes: those of no
-    span (``delta = 0``, a constant channel: ``start + 0`` then ``stop``) at once, others one at a time.
-
-    Parameters
-    ----------
-    lows, highs : numpy.ndarray
-        The first and last edge of each row [channel unit].
-    n_edges : int
-        Edges per row [-].
-
-    Returns
-    -------
-    numpy.ndarray
-        ``(len(lows), n_edges)`` edges [channel unit].
-    """
-    lows, highs = np.asarray(lows, dtype=float), np.asarray(highs, dtype=float)
-    edges = np.empty((lows.size, n_edges))
-    delta = highs - lows
-    zero = delta / max(n_edges - 1, 1) == 0.0
-    if (~zero).any():
-        edges[~zero] = np.linspace(lows[~zero], highs[~zero], n_edges, axis=1)
-    span = zero & (delta == 0.0)  # no span (a constant channel): np.linspace gives start + (i/(n-1))·0, then stop
-    if span.any() and n_edges > 1:
-        edges[span] = lows[span, None] + np.zeros(n_edges)
-        edges[span, -1] = highs[span]
-    elif span.any():
-        edges[span] = np.linspace(lows[span], highs[span], n_edges, axis=1)
-    for row in np.flatnonzero(zero & ~span):  # a step below the smallest float of a non-zero span
-        edges[row] = np.linspace(lows[row], highs[row], n_edges)
-    return edges
-
-
 def batch_cell_edges(cells: dict, kind: str = "range_mean") -> dict[str, np.ndarray]:
     """:func:`cell_edges` of many channel rows' cells at once, one after the other, bit for bit.
 
@@ -194,7 +158,8 @@ def batch_cell_edges(cells: dict, kind: str = "range_mean") -> dict[str, np.ndar
     Notes
     -----
     The class edges of a row with ``n`` bins are ``linspace(low, high, n + 1)`` of each axis
-    (:func:`class_edges`); a cell in classes ``(i, j)`` has the edges ``i``, ``i + 1`` and ``j``, ``j + 1``.
+    (:func:`dlcrunner.io.codecs.class_edges`); a cell in classes ``(i, j)`` has the edges ``i``, ``i + 1`` and
+    ``j``, ``j + 1``.
     """
     first_name, second_name = MARKOV_AXES[kind]
     spans = np.asarray(cells["spans"], dtype=float).reshape(-1, 4)

@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from dlcrunner.config.case import BASELINE as BASELINE_CONTROLLER
+from dlcrunner.io.codecs import series_samples
 from dlcrunner.results import KPI_SERIES_CHANNELS, KPI_SERIES_STEP, PAIRED_KPI_UNITS
 
 if TYPE_CHECKING:  # pandas only for the campaign's table: a worker's job (compact_series) runs without it
@@ -90,46 +91,10 @@ def compact_series(
 
 def decode_series(series: Mapping) -> tuple[np.ndarray, dict[str, np.ndarray]]:
     """Time [s] and channels [channel units] of a :func:`compact_series` record (a channel as its base64
-    text, or as the byte planes of :func:`byte_planes` when read from a part file)."""
+    text, or as the byte planes of :func:`dlcrunner.io.codecs.byte_planes` when read from a part file)."""
     time = series["start"] + series["step"] * np.arange(series["length"])
     channels = {name: series_samples(value).astype(float) for name, value in series["channels"].items()}
     return time, channels
-
-
-def byte_planes(text: str) -> bytes:
-    """The float32 samples of a :func:`compact_series` channel (base64 ``text``) as byte planes.
-
-    Parameters
-    ----------
-    text : str
-        Base64 of the little-endian float32 samples [-].
-
-    Returns
-    -------
-    bytes
-        The samples' first bytes, then their second, third and fourth bytes (a byte shuffle, as Parquet's
-        ``BYTE_STREAM_SPLIT``): the same bytes reordered, which zstd compresses by about a third more
-        than the samples in order, and a quarter fewer than the base64 text [-].
-
-    Notes
-    -----
-    Sample ``k``'s byte ``j`` is at ``j · n + k`` of ``n`` samples; :func:`series_samples` puts it back.
-    """
-    samples = np.frombuffer(base64.b64decode(text), dtype=np.uint8)
-    return samples.reshape(-1, 4).T.tobytes()
-
-
-def series_samples(value: str | bytes) -> np.ndarray:
-    """The float32 samples [channel unit] of a compact channel: base64 text, or :func:`byte_planes` bytes."""
-    if isinstance(value, str):
-        return np.frombuffer(base64.b64decode(value), dtype="<f4")
-    planes = np.frombuffer(value, dtype=np.uint8).reshape(4, -1)
-    return np.ascontiguousarray(planes.T).view("<f4").ravel()
-
-
-def series_text(value: bytes) -> str:
-    """The base64 text of :func:`compact_series` of a channel's :func:`byte_planes` bytes [-]."""
-    return base64.b64encode(series_samples(value).tobytes()).decode("ascii")
 
 
 def _integral(time, values, end) -> float:

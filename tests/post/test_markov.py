@@ -85,7 +85,7 @@ def test_the_cells_of_many_rows_at_once_have_the_edges_of_each_row_bit_for_bit()
 
 @pytest.mark.parametrize("n_edges", [1, 2, 3, 50])
 def test_class_edges_are_np_linspace_of_each_row_bit_for_bit_zero_spans_and_tiny_steps_included(n_edges):
-    from dlcrunner.post.markov import class_edges
+    from dlcrunner.io.codecs import class_edges
 
     ends = [0.0, -0.0, 1.5, -2.25, 1e-300, 5e-324, -5e-324, 3.0, float(np.nextafter(3.0, 4.0))]
     pairs = [(low, high) for low in ends for high in ends if high >= low]  # constant channels, subnormal steps
