@@ -42,6 +42,14 @@ over a table-rotor campaign of event and fatigue jobs; 36 kB with lz4), read in 
 own compression of each buffer gave 66 kB for an event job and took 3 to 5 ms to read (hundreds of tiny
 buffers) [-]."""
 
+PART_COMPRESSION_LEVEL = 9
+"""zstd level of a part (one frame of the whole IPC file, ``pyarrow.Codec.compress``; Arrow's stream
+compressor takes no level and used its default, 1): ``make run``'s demo parts re-encoded, an event job's
+68.6 → 61.8 kB, a fatigue job's 37.5 → 32.3 kB, 2 000 synthetic table-rotor parts 20.8 → 18.9 kB; the
+compression 1.7 ms a demo part instead of 0.3 (level 19: 58.9 kB in 39 ms, too slow beside the table
+rotor's 50 ms jobs); read as before (``pyarrow.CompressedInputStream``) and a little faster. The part's
+values are the same bits (``tests/io/test_job_parts.py``) [-]."""
+
 PART_KEY = "part"
 """Key of a job record holding its part file's name (relative to :data:`PARTS_FOLDER`) [-]."""
 
@@ -129,9 +137,9 @@ def part_bytes(content: dict[str, Any]) -> bytes:
 
     table = pa.Table.from_pylist([compact_content(content)])
     sink = pa.BufferOutputStream()
-    with pa.CompressedOutputStream(sink, PART_COMPRESSION) as stream, pa.ipc.new_file(stream, table.schema) as writer:
+    with pa.ipc.new_file(sink, table.schema) as writer:
         writer.write_table(table)
-    return sink.getvalue().to_pybytes()
+    return pa.Codec(PART_COMPRESSION, compression_level=PART_COMPRESSION_LEVEL).compress(sink.getvalue(), asbytes=True)
 
 
 def write_part(path: Path, content: dict[str, Any]) -> str:
