@@ -16,8 +16,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from dlcrunner.io.codecs import class_edges
-from dlcrunner.io.job_parts import LEVEL_KINDS, LEVEL_RANGE  # the kinds whose rows hold lists of levels
+from dlcrunner.io.codecs import class_edges, times_of
+from dlcrunner.io.job_parts import COUNTED_KINDS, LEVEL_KINDS, LEVEL_RANGE, TIME_COUNTS  # rows holding lists
 from dlcrunner.post.markov import batch_cell_edges
 from dlcrunner.results import REDUCTION_COLUMNS
 
@@ -83,6 +83,8 @@ def batch_tables(
         column, owners = _merged_column(kind, tables) if isinstance(tables, pa.Table) else _batch_column(kind, tables)
         if column is None:
             continue
+        if kind in COUNTED_KINDS:
+            column = _full_times(column, COUNTED_KINDS[kind])
         if kind in LEVEL_KINDS:
             column = _full_levels(column, *LEVEL_KINDS[kind])
         owner_ids = ids.take(pa.array(owners, pa.int64()))
@@ -175,6 +177,43 @@ def _batch_column(kind: str, tables: Sequence):
     except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError):  # differing types: unify them
         merged = pa.concat_tables([pa.table({kind: chunk}) for chunk in chunks], promote_options="permissive")
         return merged.column(kind).combine_chunks(), owners
+
+
+def _full_times(column, field: str):
+    """The list-of-struct ``column`` with the times of its counted rows (:data:`TIME_COUNTS`, written by
+    :func:`dlcrunner.io.job_parts.compact_content`) rebuilt as ``field``: each row's counts times its step
+    (:func:`dlcrunner.io.codecs.times_of`, the product the part was checked with, bit for bit); the rows
+    kept whole copied."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    items = pc.list_flatten(column)
+    names = [items.type.field(i).name for i in range(items.type.num_fields)]
+    samples, step = TIME_COUNTS
+    if step not in names:
+        return column  # every time in the part (format 7, a record in memory)
+
+    def lengths(name):
+        if name not in names:
+            return np.zeros(len(items), dtype=np.int64)
+        return pc.fill_null(pc.list_value_length(items.field(name)), 0).to_numpy(zero_copy_only=False).astype(np.int64)
+
+    counted = pc.is_valid(items.field(step)).to_numpy(zero_copy_only=False)
+    steps = items.field(step).to_numpy(zero_copy_only=False)
+    n_counted, n_whole = lengths(samples), lengths(field)
+    sizes = np.where(counted, n_counted, n_whole)
+    in_counted = np.repeat(counted, sizes)  # each value's row counted or not, rows in order
+    values = np.empty(int(sizes.sum()))
+    counts = pc.list_flatten(items.field(samples)).to_numpy(zero_copy_only=False)
+    values[in_counted] = times_of(counts, np.repeat(steps[counted], n_counted[counted]))
+    if field in names:
+        values[~in_counted] = pc.list_flatten(items.field(field)).to_numpy(zero_copy_only=False)
+    offsets = np.concatenate(([0], np.cumsum(sizes))).astype(np.int32)
+    fields = {name: items.field(name) for name in names if name not in (*TIME_COUNTS, field)}
+    fields[field] = pa.ListArray.from_arrays(pa.array(offsets), pa.array(values))
+    rebuilt = pa.StructArray.from_arrays(list(fields.values()), names=list(fields))
+    first = column.offsets[0].as_py()
+    return pa.ListArray.from_arrays(pc.subtract(column.offsets, first), rebuilt)
 
 
 def _full_levels(column, field: str, counted: str):

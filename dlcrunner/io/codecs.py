@@ -87,3 +87,56 @@ def series_samples(value: str | bytes) -> np.ndarray:
 def series_text(value: bytes) -> str:
     """The base64 text of a compact series' channel from its :func:`byte_planes` bytes [-]."""
     return base64.b64encode(series_samples(value).tobytes()).decode("ascii")
+
+
+COUNT_DIVISORS = 8
+"""Sample counts tried for the last value of a load-duration row when its time step is looked for
+(:func:`sample_counts`): the samples at or above the top level, one when the maximum is unique [-]."""
+
+
+def sample_counts(times) -> tuple[np.ndarray, float] | None:
+    """A load-duration row's times as whole sample counts and one time step, when they give its bits back.
+
+    Parameters
+    ----------
+    times : array_like
+        Time at or above each level, ``samples · time_step`` (:func:`dlcrunner.post.ldd.load_duration`) [s].
+
+    Returns
+    -------
+    (numpy.ndarray of int64, float) or None
+        ``counts`` [-] and ``step`` [s] with ``times_of(counts, step)`` equal to ``times`` bit for bit;
+        None when no step tried does (the row is then kept as it is).
+
+    Notes
+    -----
+    The step is not stored with the reductions; it is looked for as ``times[-1] / c`` for ``c`` = 1 …
+    :data:`COUNT_DIVISORS` (the last level is the maximum, reached by few samples), the counts are
+    ``rint(times / step)``, and the pair is kept only when ``counts · step`` (float64) is every value's bits.
+    So a step that only nearly fits, or times that are not multiples of one step, keep the row whole.
+    """
+    times = np.asarray(times, dtype=float)
+    if times.size == 0 or not np.all(np.isfinite(times)) or not times[-1] > 0.0:
+        return None
+    for divisor in range(1, COUNT_DIVISORS + 1):
+        step = float(times[-1] / divisor)
+        counts = np.rint(times / step)
+        if not np.all((counts >= 0) & (counts < 2**53)):
+            return None
+        counts = counts.astype(np.int64)
+        if np.array_equal(times_of(counts, step).view(np.int64), times.view(np.int64)):
+            return counts, step
+    return None
+
+
+def times_of(counts, step) -> np.ndarray:
+    """``counts · step`` in float64, what :func:`dlcrunner.post.ldd.load_duration` computes [s].
+
+    Parameters
+    ----------
+    counts : array_like of int
+        Samples at or above each level [-].
+    step : float or array_like
+        The time step (one per count, or one for all) [s].
+    """
+    return np.asarray(counts, dtype=np.int64).astype(float) * step

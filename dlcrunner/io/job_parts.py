@@ -15,9 +15,12 @@ reading it gives back exactly the record the worker reduced (:func:`read_part`).
 The levels of a load-duration or load-revolution row (:data:`LEVEL_KINDS`) are ``np.linspace`` of their
 first and last: a part holds only those two (:data:`LEVEL_RANGE`) when ``np.linspace`` rebuilds every level
 bit for bit (:func:`compact_content`), the whole list otherwise; the reader rebuilds them (:func:`full_content`,
-and :mod:`dlcrunner.campaign.part_columns` for a batch in Arrow). With the compact series as byte planes
-(:func:`dlcrunner.io.codecs.byte_planes`), an event job's part of the full model is 68.6 kB, was
-108.8 kB (docs/campaigns-at-scale.md).
+and :mod:`dlcrunner.campaign.part_columns` for a batch in Arrow). A load-duration row's times are whole
+sample counts times the output step: a part holds the counts and the step (:data:`TIME_COUNTS`) when their
+product gives every time's bits back, the times otherwise. With the compact series as byte planes
+(:func:`dlcrunner.io.codecs.byte_planes`) and zstd level 9 (:data:`PART_COMPRESSION_LEVEL`), an event job's
+part of ``make run``'s demo is 56.2 kB (108.8 kB in format 6, 68.6 kB in format 7; docs/campaigns-at-scale.md).
+Parts of format 7 (times in full, Arrow's zstd level) are read as before.
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ from typing import Any
 import numpy as np
 
 from dlcrunner.io.atomic import replacing
-from dlcrunner.io.codecs import byte_planes, class_edges, series_text
+from dlcrunner.io.codecs import byte_planes, class_edges, sample_counts, series_text, times_of
 from dlcrunner.results import PARTS_FOLDER, REDUCTION_COLUMNS
 
 PART_SUFFIX = ".arrow.zst"
@@ -75,6 +78,12 @@ LEVEL_RANGE = ("level_low", "level_high")
 """Fields of a part's row holding its first and last level in place of its levels (:func:`compact_content`)
 [channel unit]."""
 
+COUNTED_KINDS = {"ldd": "time_at_or_above", "event_ldd": "time_at_or_above"}
+"""Kinds whose rows' times a part holds as whole sample counts and one step when they rebuild every value bit
+for bit (:func:`dlcrunner.io.codecs.sample_counts`), and the field of those times [-]."""
+
+TIME_COUNTS = ("time_samples", "time_step")
+"""Fields of a part's row holding its times as sample counts [-] and their step [s] (:data:`COUNTED_KINDS`)."""
 
 SERIES_KEYS = ("kpi_series", "load_series")
 """Keys of the compact series (:func:`dlcrunner.post.paired_kpi.compact_series`), whose channels a part holds
@@ -84,11 +93,14 @@ as the bytes of :func:`dlcrunner.io.codecs.byte_planes`, not as base64 text [-].
 def compact_content(content: dict[str, Any]) -> dict[str, Any]:
     """``content`` as a part holds it: each row of :data:`LEVEL_KINDS` whose levels ``np.linspace`` rebuilds
     bit for bit (:func:`dlcrunner.io.codecs.class_edges` of its first and last) holding those two instead,
-    the compact series' channels (:data:`SERIES_KEYS`) as byte planes."""
+    the times of :data:`COUNTED_KINDS` as sample counts and a step where they rebuild bit for bit, the
+    compact series' channels (:data:`SERIES_KEYS`) as byte planes."""
     out = dict(content)
     for kind, (field, counted) in LEVEL_KINDS.items():
         if content.get(kind):
             out[kind] = [_ranged_row(row, field, counted) for row in content[kind]]
+            if kind in COUNTED_KINDS:
+                out[kind] = [_counted_row(row, COUNTED_KINDS[kind]) for row in out[kind]]
     for key in SERIES_KEYS:
         if isinstance(content.get(key), dict):
             channels = {name: byte_planes(text) for name, text in content[key]["channels"].items()}
@@ -108,12 +120,26 @@ def _ranged_row(row: dict[str, Any], field: str, counted: str) -> dict[str, Any]
     return {**ranged, low: float(levels[0]), high: float(levels[-1])}
 
 
+def _counted_row(row: dict[str, Any], field: str) -> dict[str, Any]:
+    counted = sample_counts(row[field]) if isinstance(row.get(field), list) else None
+    if counted is None:
+        return row
+    samples, step = TIME_COUNTS
+    kept = {key: value for key, value in row.items() if key != field}
+    return {**kept, samples: counted[0].tolist(), step: counted[1]}
+
+
 def full_content(content: dict[str, Any]) -> dict[str, Any]:
-    """``content`` read from a part (Python values) with the levels of its ranged rows rebuilt
-    and its series' channels as base64 text (the inverse of :func:`compact_content`): the worker's reductions."""
+    """``content`` read from a part (Python values) with the levels of its ranged rows and the times of its
+    counted rows rebuilt and its series' channels as base64 text (the inverse of :func:`compact_content`):
+    the worker's reductions."""
     low, high = LEVEL_RANGE
+    samples, step = TIME_COUNTS
     for kind, (field, counted) in LEVEL_KINDS.items():
         for row in content.get(kind) or ():
+            counts, every = row.pop(samples, None), row.pop(step, None)  # None: a row kept whole
+            if counts is not None:  # before the levels, which count its values
+                row[COUNTED_KINDS[kind]] = times_of(counts, every).tolist()
             first, last = row.pop(low, None), row.pop(high, None)
             if first is not None:
                 row[field] = class_edges(np.array([first]), np.array([last]), len(row[counted]))[0].tolist()

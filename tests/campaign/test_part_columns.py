@@ -39,6 +39,11 @@ def test_arrow_flattened_tables_equal_the_row_by_row_frames(tmp_path, synthetic_
             ldd = [dict(row) for row in reduced["ldd"]]
             ldd[0]["level"] = [*ldd[0]["level"][:2], float(np.nextafter(ldd[0]["level"][2], 0)), *ldd[0]["level"][3:]]
             reduced["ldd"] = ldd
+        if index == 3:  # times that are not counts of one step (one ulp off): the part keeps them as they are
+            rows = [dict(row) for row in reduced["event_ldd"]]
+            times = rows[1]["time_at_or_above"]
+            rows[1]["time_at_or_above"] = [*times[:4], float(np.nextafter(times[4], np.inf)), *times[5:]]
+            reduced["event_ldd"] = rows
         path = part_path(tmp_path, job.job_id)
         small.append({**record, PART_KEY: path.name, CHECKSUM_KEY: write_part(path, reduced)})
         full.append({**record, **reduced})

@@ -123,6 +123,29 @@ def test_a_part_holds_linspace_levels_as_their_range_and_other_levels_whole(redu
     same(content, read_part(path, checksum)[0])
 
 
+def test_a_part_holds_load_duration_times_as_sample_counts_and_off_grid_times_whole(reduced_records, tmp_path):
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.ipc
+
+    event = next(record for record in reduced_records if record.get("event_ldd"))
+    content = {key: value for key, value in event.items() if key not in REDUCTION_SKIP}
+    path = part_path(tmp_path, event["job_id"])
+    same(content, read_part(path, write_part(path, content))[0])
+    for kind in ("ldd", "event_ldd"):  # samples · step of the reduction: counts and one step stored
+        fields = {field.name: field.type for field in part_schema(path).field(kind).type.value_type}
+        assert "time_at_or_above" not in fields and pa.types.is_integer(fields["time_samples"].value_type), kind
+    table = pa.ipc.open_file(pa.CompressedInputStream(pa.BufferReader(path.read_bytes()), "zstd").read()).read_all()
+    row = table.column("ldd")[0][0].as_py()
+    assert row["time_step"] > 0 and all(isinstance(n, int) for n in row["time_samples"])
+    # a row whose times are not counts of one step (one value one ulp off) keeps them as they are
+    times = content["ldd"][1]["time_at_or_above"]
+    times[5] = float(np.nextafter(times[5], np.inf))
+    checksum = write_part(path, content)
+    assert "time_at_or_above" in [field.name for field in part_schema(path).field("ldd").type.value_type]
+    same(content, read_part(path, checksum)[0])
+
+
 def test_a_part_holds_the_compact_series_as_byte_planes_decoded_to_the_same_samples(reduced_records, tmp_path):
     import numpy as np
 
