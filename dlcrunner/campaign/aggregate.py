@@ -22,16 +22,16 @@ from dlcrunner.campaign.part_columns import (
     batch_tables,
     channel_slices,
     extreme_frame,
-    merged_parts,
+    merged_batch,
     part_table,
     tables_frame,
 )
 from dlcrunner.campaign.runner import is_representative
 from dlcrunner.campaign.tables import Job, jobs_frame
 from dlcrunner.channels import CHANNEL_UNITS
-from dlcrunner.post.comparison import comparison_table
+from dlcrunner.post.comparison import comparison_table, pair_with_baseline
 from dlcrunner.post.extreme_events import extreme_event_table
-from dlcrunner.post.extremes import characteristic_extremes
+from dlcrunner.post.extremes import characteristic_extremes, done_attributes
 from dlcrunner.post.lifetime import wind_class_mean_speed
 from dlcrunner.post.lifetime_spectra import lifetime_damage_table, lifetime_lrd_table
 from dlcrunner.post.lifetime_table import lifetime_table
@@ -270,9 +270,10 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
     start = 0
 
     def batch(end: int) -> Iterator[tuple[str, pd.DataFrame]]:
-        candidates.append(extreme_event_candidates(lookup.iloc[start:end], batch_extreme_events(done_ids, done_tables)))
+        merged, uniform = merged_batch(done_tables) if done_tables else (None, False)
+        events = batch_extreme_events(done_ids, done_tables, merged if uniform else None)
+        candidates.append(extreme_event_candidates(lookup.iloc[start:end], events))
         small = [kind for kind in FLAT_KINDS if kind not in LARGE_KINDS]
-        merged = merged_parts(done_tables) if done_tables else None
         parts = done_tables if merged is None else merged  # one table for the batch's calls of batch_tables
         flat = batch_tables(done_ids, parts, nested=(LRD_KIND,), kinds=small)
         for kind in CHANNEL_KINDS:
@@ -381,19 +382,22 @@ def channel_reductions(
         "event_analyses": EVENT_ANALYSES,
     }
     cycles = turbine.fatigue.lifetime_equivalent_cycles
+    attributes = done_attributes(job_table)  # the same jobs for every run: made once, not per run and window
+    pairs = pair_with_baseline(job_table)
 
     def reductions(of):
         """The reductions of one channel's frames (``of(kind)``), in the order of their result kinds."""
-        extremes = characteristic_extremes(job_table, of("stats"))
-        event_extremes = characteristic_extremes(job_table, of("event_stats"))
+        extremes = characteristic_extremes(job_table, of("stats"), attributes)
+        event_extremes = characteristic_extremes(job_table, of("event_stats"), attributes)
+        event = {"window": "event", "pairs": pairs}
         return {
             "extremes": extremes,
             "event_extremes": event_extremes,
             "lifetime": lifetime_table(job_table, of("del"), lifetime_equivalent_cycles=cycles, **lifetime),
             "lifetime_damage": lifetime_damage_table(job_table, of("damage"), **lifetime),
             "lifetime_lrd": lifetime_lrd_table(job_table, of(LRD_KIND), **lifetime),
-            "run": comparison_table(job_table, of("stats"), of("del"), extremes, window="run"),
-            "event": comparison_table(job_table, of("event_stats"), of("event_del"), event_extremes, window="event"),
+            "run": comparison_table(job_table, of("stats"), of("del"), extremes, window="run", pairs=pairs),
+            "event": comparison_table(job_table, of("event_stats"), of("event_del"), event_extremes, **event),
         }
 
     kinds = (*CHANNEL_KINDS, LRD_KIND)
@@ -452,14 +456,14 @@ def _joined(frames: list[pd.DataFrame]) -> pd.DataFrame:
     return full[0] if len(full) == 1 else pd.concat(full, ignore_index=True)
 
 
-def batch_extreme_events(job_ids: Sequence[str], tables: Sequence) -> pd.DataFrame:
+def batch_extreme_events(job_ids: Sequence[str], tables: Sequence, merged=None) -> pd.DataFrame:
     """The frame of :func:`extreme_event_rows` of a batch of done jobs from their part tables.
 
-    In Arrow (:func:`dlcrunner.campaign.part_columns.extreme_frame`) when the jobs name the same channels;
-    row by row otherwise.
+    In Arrow (:func:`dlcrunner.campaign.part_columns.extreme_frame`, from ``merged``, the batch's parts of
+    one schema concatenated, when given) when the jobs name the same channels; row by row otherwise.
     """
     channels = [name for name in CHANNEL_UNITS if name != "time"]
-    frame = extreme_frame(job_ids, tables, channels)
+    frame = extreme_frame(job_ids, tables, channels, merged)
     if frame is not None:
         return frame
     rows = []

@@ -16,8 +16,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from dlcrunner.io.job_parts import LEVEL_KINDS, LEVEL_RANGE  # the kinds whose rows hold lists of levels
-from dlcrunner.post.markov import batch_cell_edges, class_edges
+from dlcrunner.io.codecs import class_edges, times_of
+from dlcrunner.io.job_parts import COUNTED_KINDS, LEVEL_KINDS, LEVEL_RANGE, TIME_COUNTS  # rows holding lists
+from dlcrunner.post.markov import batch_cell_edges
 from dlcrunner.results import REDUCTION_COLUMNS
 
 MARKOV_KIND = "markov"
@@ -82,6 +83,8 @@ def batch_tables(
         column, owners = _merged_column(kind, tables) if isinstance(tables, pa.Table) else _batch_column(kind, tables)
         if column is None:
             continue
+        if kind in COUNTED_KINDS:
+            column = _full_times(column, COUNTED_KINDS[kind])
         if kind in LEVEL_KINDS:
             column = _full_levels(column, *LEVEL_KINDS[kind])
         owner_ids = ids.take(pa.array(owners, pa.int64()))
@@ -104,13 +107,40 @@ def merged_parts(tables: Sequence):
 
     One ``concat_tables`` per batch in place of, for every kind, a look at each part's column (about a
     third of :func:`batch_tables`' time, 28 µs a part and kind, in the Python wrappers of nested types).
+    The parts of one schema are concatenated as they are (0.6 ms for 500 parts), and only the few tables of
+    distinct schemas with promotion, their rows then put back in job order (``take``): promotion part by
+    part unified the schemas 500 times (6 to 40 ms a batch). The same rows, values and schema as the
+    permissive concatenation of every part (``tests/campaign/test_part_columns.py``, event and fatigue jobs
+    in one batch); only the chunks differ, which :func:`_merged_column` combines.
+    """
+    return merged_batch(tables)[0]
+
+
+def merged_batch(tables: Sequence):
+    """:func:`merged_parts` of ``tables`` and whether every part has one schema (then concatenated as they are).
+
+    Grouping the parts by schema hashes each nested schema (5 µs a part); the concatenation as they are,
+    tried first, compares them in Arrow's C++ and refuses any difference.
     """
     import pyarrow as pa
 
     try:
-        return pa.concat_tables(tables, promote_options="permissive")
+        return pa.concat_tables(tables), True
     except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError):
-        return None
+        pass
+    groups: dict = {}
+    for index, table in enumerate(tables):
+        groups.setdefault(table.schema, []).append(index)
+    try:
+        merged = pa.concat_tables(
+            [pa.concat_tables([tables[i] for i in rows]) for rows in groups.values()], promote_options="permissive"
+        )
+    except (pa.ArrowInvalid, pa.ArrowTypeError, pa.ArrowNotImplementedError):
+        return None, False
+    order = np.concatenate([np.asarray(rows, dtype=np.int64) for rows in groups.values()])
+    position = np.empty(len(order), dtype=np.int64)
+    position[order] = np.arange(len(order))
+    return merged.take(pa.array(position)), len(groups) == 1
 
 
 def _merged_column(kind: str, merged):
@@ -149,10 +179,47 @@ def _batch_column(kind: str, tables: Sequence):
         return merged.column(kind).combine_chunks(), owners
 
 
+def _full_times(column, field: str):
+    """The list-of-struct ``column`` with the times of its counted rows (:data:`TIME_COUNTS`, written by
+    :func:`dlcrunner.io.job_parts.compact_content`) rebuilt as ``field``: each row's counts times its step
+    (:func:`dlcrunner.io.codecs.times_of`, the product the part was checked with, bit for bit); the rows
+    kept whole copied."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    items = pc.list_flatten(column)
+    names = [items.type.field(i).name for i in range(items.type.num_fields)]
+    samples, step = TIME_COUNTS
+    if step not in names:
+        return column  # every time in the part (format 7, a record in memory)
+
+    def lengths(name):
+        if name not in names:
+            return np.zeros(len(items), dtype=np.int64)
+        return pc.fill_null(pc.list_value_length(items.field(name)), 0).to_numpy(zero_copy_only=False).astype(np.int64)
+
+    counted = pc.is_valid(items.field(step)).to_numpy(zero_copy_only=False)
+    steps = items.field(step).to_numpy(zero_copy_only=False)
+    n_counted, n_whole = lengths(samples), lengths(field)
+    sizes = np.where(counted, n_counted, n_whole)
+    in_counted = np.repeat(counted, sizes)  # each value's row counted or not, rows in order
+    values = np.empty(int(sizes.sum()))
+    counts = pc.list_flatten(items.field(samples)).to_numpy(zero_copy_only=False)
+    values[in_counted] = times_of(counts, np.repeat(steps[counted], n_counted[counted]))
+    if field in names:
+        values[~in_counted] = pc.list_flatten(items.field(field)).to_numpy(zero_copy_only=False)
+    offsets = np.concatenate(([0], np.cumsum(sizes))).astype(np.int32)
+    fields = {name: items.field(name) for name in names if name not in (*TIME_COUNTS, field)}
+    fields[field] = pa.ListArray.from_arrays(pa.array(offsets), pa.array(values))
+    rebuilt = pa.StructArray.from_arrays(list(fields.values()), names=list(fields))
+    first = column.offsets[0].as_py()
+    return pa.ListArray.from_arrays(pc.subtract(column.offsets, first), rebuilt)
+
+
 def _full_levels(column, field: str, counted: str):
     """The list-of-struct ``column`` with the levels of its ranged rows (:data:`LEVEL_RANGE`, written by
     :func:`dlcrunner.io.job_parts.compact_content`) rebuilt as ``field``: ``np.linspace`` of each row's first and
-    last level (:func:`dlcrunner.post.markov.class_edges`, bit for bit), as many as its ``counted`` values."""
+    last level (:func:`dlcrunner.io.codecs.class_edges`, bit for bit), as many as its ``counted`` values."""
     import pyarrow as pa
     import pyarrow.compute as pc
 
@@ -292,16 +359,57 @@ def tables_frame(kind: str, tables: Sequence) -> pd.DataFrame:
     return table.to_pandas()
 
 
-def extreme_frame(job_ids: Sequence[str], tables: Sequence, channels: Sequence[str]) -> pd.DataFrame | None:
+def extreme_frame(
+    job_ids: Sequence[str], tables: Sequence, channels: Sequence[str], merged=None
+) -> pd.DataFrame | None:
     """The extreme events of a batch of done jobs, one row per (job, channel, extreme), in Arrow.
 
     Columns ``job_id``, ``channel``, ``extreme``, ``time`` [s], then one per name of ``channels`` (the
     concurrent value [channel unit]; NaN for a channel a job did not record), as the frame of
     :func:`dlcrunner.campaign.aggregate.extreme_event_rows` gives them. None when the jobs' parts do not
     all name the same channels (the caller then takes the row-by-row path).
+
+    ``merged``, the batch's parts concatenated as they are (:func:`merged_batch` of parts of one schema, the
+    usual batch), is read as one table: the channels each part names compared at once (a part at a time,
+    0.1 s a batch of 500 in the Python wrappers); without it, or when it does not decide, the parts one at
+    a time, the same frame.
     """
+    if merged is not None and len(tables) == merged.num_rows:
+        frame = _merged_extremes(job_ids, merged, channels)
+        if frame is not NotImplemented:
+            return frame
+    return _part_extremes(job_ids, tables, channels)
+
+
+def _merged_extremes(job_ids: Sequence[str], merged, channels: Sequence[str]):
+    """:func:`extreme_frame` of the merged table of parts of one schema; ``NotImplemented`` when a part with
+    events names no channels (left to :func:`_part_extremes`)."""
     import pyarrow as pa
     import pyarrow.compute as pc
+
+    columns = ["job_id", "channel", "extreme", "time", *channels]
+    if EXTREME_KEYS[0] not in merged.column_names or EXTREME_KEYS[1] not in merged.column_names:
+        return pd.DataFrame([], columns=columns)
+    column = merged.column(EXTREME_KEYS[0]).combine_chunks()
+    if pa.types.is_null(_item_type(column.type)) or column.null_count == len(column):
+        return pd.DataFrame([], columns=columns)
+    owners = np.flatnonzero(pc.is_valid(column).to_numpy(zero_copy_only=False))  # the parts a loop keeps
+    named = merged.column(EXTREME_KEYS[1]).combine_chunks().take(pa.array(owners))
+    if named.null_count:
+        return NotImplemented
+    names = named[0].as_py()
+    counts = pc.list_value_length(named).to_numpy(zero_copy_only=False)
+    every = pc.list_flatten(named)
+    if (counts != len(names)).any() or not pc.all(pc.equal(every, pa.array(names * len(owners), every.type))).as_py():
+        return None  # the parts name other channels
+    if len(set(names)) != len(names):
+        return None
+    return _extreme_table(job_ids, column.take(pa.array(owners)), owners, names, channels)
+
+
+def _part_extremes(job_ids: Sequence[str], tables: Sequence, channels: Sequence[str]) -> pd.DataFrame | None:
+    """:func:`extreme_frame` a part at a time."""
+    import pyarrow as pa
 
     chunks, owners, names = [], [], None
     for index, table in enumerate(tables):
@@ -317,12 +425,21 @@ def extreme_frame(job_ids: Sequence[str], tables: Sequence, channels: Sequence[s
             return None
         chunks.append(column.combine_chunks())
         owners.append(index)
-    columns = ["job_id", "channel", "extreme", "time", *channels]
     if not chunks:
-        return pd.DataFrame([], columns=columns)
+        return pd.DataFrame([], columns=["job_id", "channel", "extreme", "time", *channels])
     if len({chunk.type for chunk in chunks}) > 1 or len(set(names)) != len(names):
         return None
-    column = pa.concat_arrays(chunks)
+    return _extreme_table(job_ids, pa.concat_arrays(chunks), owners, names, channels)
+
+
+def _extreme_table(job_ids: Sequence[str], column, owners, names: Sequence[str], channels: Sequence[str]):
+    """The frame of :func:`extreme_frame` of the parts' concatenated ``extreme_events`` (``owners``: their
+    indices in the batch), whose values are of the channels ``names``; None when a row has other than
+    ``len(names)`` values."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    columns = ["job_id", "channel", "extreme", "time", *channels]
     items = pc.list_flatten(column)
     jobs = pa.array(list(job_ids), pa.string()).take(pa.array(owners, pa.int64())).take(pc.list_parent_indices(column))
     lengths = pc.list_value_length(items.field("values")).to_numpy(zero_copy_only=False)
