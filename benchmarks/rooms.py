@@ -47,7 +47,8 @@ STILL_TOP = (0.0, 0.0, 0.0, 0.0, 0.0)
 @njit(_nrt=False, fastmath=CONTRACT)
 def _rotor_loop(rotor, state, wind, instance, rotor_speed, pitch, rates, loads, dt, scratch, n_calls):
     for n in range(n_calls):
-        step_aero(rotor, state, wind, n, instance, rotor_speed, pitch, STILL_TOP, rates, loads, dt, scratch)
+        step_aero(rotor, state, wind, n, instance, rotor_speed, pitch, STILL_TOP, rates, rates[:, :2], loads, dt,
+                  scratch)  # fmt: skip
         state[0] = (state[0] + rotor_speed * dt) % (2.0 * math.pi)
     return loads[0]
 
@@ -57,7 +58,8 @@ def _pass_loop(which, rotor, state, wind, instance, rotor_speed, pitch, rates, l
     # one of the rotor step's passes alone, on the scratch of a full step (blade_rotor.step_blade_rotor)
     for n in range(n_calls):
         if which == 0:
-            blade_rotor._inflow_pass(rotor, state, wind, n, instance, rotor_speed, STILL_TOP, rates, scratch)
+            blade_rotor._inflow_pass(rotor, state, wind, n, instance, rotor_speed, STILL_TOP, rates, rates[:, :2],
+                                     scratch)  # fmt: skip
         elif which == 1:
             blade_rotor._angle_pass(rotor, pitch, scratch)
         elif which == 2:
@@ -188,7 +190,7 @@ def main():
     ]  # fmt: skip
     for instance, label in ((0, "turbulent"), (1, "companion")):
         state = s0.rotor[0].copy()
-        step_aero(m.rotor, state, m.wind, 0, instance, omega, pitch, STILL_TOP, rates, loads, dt, scratch)
+        step_aero(m.rotor, state, m.wind, 0, instance, omega, pitch, STILL_TOP, rates, rates[:, :2], loads, dt, scratch)
         for which, name in enumerate(ROTOR_PASSES):
             rows.append((f"  {label}: {name}", lambda which=which, state=state, instance=instance: _pass_loop(
                 which, m.rotor.blades, state, m.wind, instance, omega, pitch, rates, loads, dt, scratch, n)))

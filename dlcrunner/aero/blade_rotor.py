@@ -98,9 +98,10 @@ ELEMENT_STATE_SIZE = 7
 # rows of the step's work array (rotor_scratch_shape), one column per blade element (blade-major):
 # the inflow and load quantities handed from one pass over the elements to the next
 (S_NORMAL, S_WIND_NORMAL, S_VN, S_VT, S_SIN, S_COS, S_SPEED_SQUARED, S_SPEED, S_POSITION, S_LIFT, S_PN,
- S_PT, S_QS_A, S_QS_T, S_BLADE_SIN, S_BLADE_COS, S_LOSS) = range(17)  # fmt: skip
-# (S_BLADE_SIN and S_BLADE_COS hold sin ψ_b, cos ψ_b of each blade in the first n_blades columns)
-SCRATCH_ROWS = 17
+ S_PT, S_QS_A, S_QS_T, S_BLADE_SIN, S_BLADE_COS, S_LOSS, S_CONE) = range(18)  # fmt: skip
+# (S_BLADE_SIN and S_BLADE_COS hold sin ψ_b, cos ψ_b of each blade in the first n_blades columns;
+# S_CONE the sine of each element's local coning, precone less the deflected blade's flap slope)
+SCRATCH_ROWS = 18
 QUASI_STEADY_RELAXATION = 0.5
 """``aero.dynamic_inflow = none``: the share of ``F (W_qs − W)`` taken per step [-] (see :func:`_induction_pass`)."""
 # columns of the polar table
@@ -128,6 +129,7 @@ class BladeRotor(NamedTuple):
     tip_radius: float  # [m]
     air_density: float  # [kg/m^3]
     cos_cone: float  # [-]
+    sin_cone: float  # [-] positive coned upwind
     cos_tilt: float  # [-]
     sin_tilt: float  # [-] positive nose-up
     shadow: bool  # [-] tower shadow on
@@ -138,6 +140,7 @@ class BladeRotor(NamedTuple):
     tower_top_radius: float  # [m]
     flap_shape: np.ndarray  # [-] flap modes 1, 2 at the elements (2, n_element); zeros for rigid blades
     edge_shape: np.ndarray  # [-] edge mode 1 at the elements (n_element,)
+    flap_slope: np.ndarray  # [1/m] d/dx of the flap modes at the elements (2, n_element): the deflected blade's coning
     # per-element constants of the step, taken once at build time (n_element,)
     tip_loss: np.ndarray  # [-] B (R − r)/(2r): Prandtl's tip exponent times sin φ
     hub_loss: np.ndarray  # [-] B (r − R_h)/(2 R_h): its hub exponent times sin φ
@@ -186,13 +189,15 @@ def blade_rotor(turbine, flap_shape=None, edge_shape=None) -> BladeRotor:
         and tower.top_diameter is not None
     )
     radius = np.ascontiguousarray(aero.radius * math.cos(cone))
+    span = np.ascontiguousarray(aero.radius - rotor.hub_radius)
+    flap = np.zeros((2, n)) if flap_shape is None else np.asarray(flap_shape, dtype=np.float64)
     tip_loss, hub_loss = prandtl_coefficients(radius, float(rotor.hub_radius), float(rotor.tip_radius), rotor.n_blades)
     rho = float(turbine.wind.air_density)
     weights = radius * aero.element_width * active
     return BladeRotor(
         n_blades=int(rotor.n_blades),
         radius=radius,
-        span=np.ascontiguousarray(aero.radius - rotor.hub_radius),
+        span=span,
         width=np.ascontiguousarray(aero.element_width),
         chord=np.ascontiguousarray(aero.chord),
         twist=np.ascontiguousarray(aero.twist),
@@ -210,6 +215,7 @@ def blade_rotor(turbine, flap_shape=None, edge_shape=None) -> BladeRotor:
         tip_radius=float(rotor.tip_radius),
         air_density=float(turbine.wind.air_density),
         cos_cone=math.cos(cone),
+        sin_cone=math.sin(cone),
         cos_tilt=math.cos(tilt),
         sin_tilt=math.sin(tilt),
         shadow=shadow,
@@ -218,8 +224,9 @@ def blade_rotor(turbine, flap_shape=None, edge_shape=None) -> BladeRotor:
         tower_height=float(tower.height),
         tower_base_radius=0.5 * float(tower.base_diameter or 0.0),
         tower_top_radius=0.5 * float(tower.top_diameter or 0.0),
-        flap_shape=np.ascontiguousarray(np.zeros((2, n)) if flap_shape is None else flap_shape, dtype=np.float64),
+        flap_shape=np.ascontiguousarray(flap),
         edge_shape=np.ascontiguousarray(np.zeros(n) if edge_shape is None else edge_shape, dtype=np.float64),
+        flap_slope=np.ascontiguousarray(np.gradient(flap, span, axis=1, edge_order=2)),
         tip_loss=np.ascontiguousarray(tip_loss),
         hub_loss=np.ascontiguousarray(hub_loss),
         momentum_gain=np.ascontiguousarray(rotor.n_blades / (4.0 * math.pi * rho * radius)),
@@ -322,8 +329,8 @@ def _grid(rotor: BladeRotor) -> np.ndarray:
 
 
 @njit(cache=True, inline="always")
-def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub_velocity, blade_rates, loads, dt,
-                     scratch):  # fmt: skip
+def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub_velocity, blade_rates, blade_flap,
+                     loads, dt, scratch):  # fmt: skip
     """Loads at the start of the step into ``loads``; advance induction and separation over ``dt``.
 
     Parameters
@@ -348,6 +355,8 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
         and its tilt angle θ_y [rad] (the skewed wake's disk orientation).
     blade_rates : ndarray
         Modal velocities of flap 1, flap 2, edge 1 per blade, (n_blades, 3) [m/s].
+    blade_flap : ndarray
+        Modal displacements of flap 1 and flap 2 per blade, (n_blades, 2) [m] (the deflected blade's slope).
     loads : ndarray
         Output, :func:`rotor_load_size` values [N], [N m] (see the module constants).
     dt : float
@@ -357,6 +366,17 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
 
     Notes
     -----
+    Each element's normal is that of the coned, deflected blade, ``e_n = cos β_i e_x + sin β_i e_r``
+    (``e_x`` the shaft axis downwind, ``e_r`` radially out in the rotor plane), with the local
+    upwind coning ``sin β_i = sin β − cos β Σ_j φ_j'(x_i) q_j`` (precone β less the flap modes'
+    slope), as AeroDyn takes each node's orientation from the structure: the inflow normal to the
+    element is ``v_n = (u cos τ − w sin τ) cos β + V_r sin β_i`` with ``V_r`` the in-plane wind's
+    radial component (the shaft tilt's ``u sin τ cos ψ``, a lateral or vertical gust), and the
+    normal force's radial component ``p_n sin β_i`` enters the rotor's lateral and vertical
+    forces. Under the tilt this gives a once-per-revolution difference between the upper and
+    the lower blade, so a mean lateral force (−0.4 kN of the precone, more and of the other sign
+    of a blade bent downwind, at 8 m/s for the NREL 5 MW; docs/openfast-reference.md).
+
     The elements are independent within a step, so the work runs as short passes over all of
     them (inflow; inflow angle and polar position; lift and stall; quasi-steady induction; Øye's filter;
     load sums), the
@@ -370,7 +390,8 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
     (the BEM solution, its dynamic filter, then the skewed-wake correction of the induction the
     loads see), at the cost of a second inflow angle and polar lookup per element.
     """
-    disk_wind = _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, blade_rates, scratch)
+    disk_wind = _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, blade_rates, blade_flap,
+                             scratch)  # fmt: skip
     _angle_pass(rotor, pitch, scratch)
     _lift_pass(rotor, state, dt, scratch, not rotor.skewed_wake)
     _quasi_steady_pass(rotor, state, scratch)
@@ -385,13 +406,13 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
 
 
 @njit(cache=True, inline="always")
-def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, blade_rates, scratch):
-    """Free-stream and relative inflow of every element: normal, its wind part, and v_n, v_t [m/s]."""
+def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, blade_rates, blade_flap, scratch):
+    """Free-stream and relative inflow of every element: normal, its wind part, and v_n, v_t [m/s]; local coning."""
     n = rotor.radius.shape[0]
     fa_velocity, ss_velocity, tilt_rate, roll_rate, _ = hub_velocity
     u_sum = v_sum = w_sum = 0.0
     plane = wind_plane_position(wind, step)  # the box's planes of this step, for every element
-    cos_tilt, sin_tilt, cos_cone = rotor.cos_tilt, rotor.sin_tilt, rotor.cos_cone
+    cos_tilt, sin_tilt, cos_cone, sin_cone = rotor.cos_tilt, rotor.sin_tilt, rotor.cos_cone, rotor.sin_cone
     normal_fa = fa_velocity * cos_tilt * cos_cone
     normal_tilt = tilt_rate * cos_tilt * cos_cone  # per metre above the hub
     spin = rotor_speed + roll_rate * cos_tilt  # the rotor's speed in space: relative to the nacelle plus its roll
@@ -402,6 +423,7 @@ def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, 
         scratch[S_BLADE_SIN, b] = s
         scratch[S_BLADE_COS, b] = c
         flap1_rate, flap2_rate, edge_rate = blade_rates[b, 0], blade_rates[b, 1], blade_rates[b, 2]
+        flap1, flap2 = blade_flap[b, 0], blade_flap[b, 1]
         for i in range(n):
             e = b * n + i
             r = rotor.radius[i]
@@ -413,13 +435,16 @@ def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, 
             u_sum += u
             v_sum += v
             w_sum += w
-            wind_normal = (u * cos_tilt - w * sin_tilt) * cos_cone
-            wind_tangential = -v * c - s * (u * sin_tilt + w * cos_tilt)
+            up = u * sin_tilt + w * cos_tilt  # the wind's in-plane components: up, and v along y
+            cone = sin_cone - cos_cone * (rotor.flap_slope[0, i] * flap1 + rotor.flap_slope[1, i] * flap2)
+            wind_normal = (u * cos_tilt - w * sin_tilt) * cos_cone + (c * up - s * v) * cone
+            wind_tangential = -v * c - s * up
             normal = (wind_normal - normal_fa - normal_tilt * z_plane - rotor.flap_shape[0, i] * flap1_rate
-                      - rotor.flap_shape[1, i] * flap2_rate)  # fmt: skip
+                      - rotor.flap_shape[1, i] * flap2_rate - ss_velocity * s * cone)  # fmt: skip
             tangential = spin * r + ss_velocity * c + rotor.edge_shape[i] * edge_rate - wind_tangential
             k = _element_index(rotor, b, i)
             scratch[S_NORMAL, e] = normal
+            scratch[S_CONE, e] = cone
             scratch[S_WIND_NORMAL, e] = wind_normal
             scratch[S_VN, e] = normal - state[k + WA]
             scratch[S_VT, e] = tangential + state[k + WT]
@@ -560,7 +585,7 @@ def _load_pass(rotor, loads, scratch):
     for b in range(rotor.n_blades):
         s, c = scratch[S_BLADE_SIN, b], scratch[S_BLADE_COS, b]
         flap = edge = q_flap1 = q_flap2 = q_edge = 0.0
-        blade_normal = blade_tangential = blade_normal_moment = 0.0
+        blade_normal = blade_tangential = blade_normal_moment = blade_radial = 0.0
         for i in range(n):
             e = b * n + i
             dr = rotor.width[i]
@@ -571,6 +596,7 @@ def _load_pass(rotor, loads, scratch):
             blade_normal += normal_force
             blade_normal_moment += normal_force * r
             blade_tangential += tangential_force
+            blade_radial += normal_force * scratch[S_CONE, e]  # the normal force's share along e_r
             flap += normal_force * rotor.span[i]
             edge += tangential_force * rotor.span[i]
             q_flap1 += normal_force * rotor.flap_shape[0, i]
@@ -580,8 +606,8 @@ def _load_pass(rotor, loads, scratch):
         thrust += blade_normal
         tilt += blade_normal_moment * c
         yaw += blade_normal_moment * s
-        lateral -= blade_tangential * c
-        vertical -= blade_tangential * s
+        lateral -= blade_tangential * c + blade_radial * s
+        vertical += blade_radial * c - blade_tangential * s
         base = ROTOR_LOAD_SIZE + b * BLADE_LOAD_SIZE
         loads[base + BLADE_FLAP] = flap
         loads[base + BLADE_EDGE] = edge

@@ -142,17 +142,19 @@ def azimuth_of(state):
 
 
 @njit(cache=True, inline="always")
-def step_aero(aero, state, wind, step, instance, rotor_speed, pitch, hub_velocity, blade_rates, loads, dt, scratch):
+def step_aero(aero, state, wind, step, instance, rotor_speed, pitch, hub_velocity, blade_rates, blade_flap, loads, dt,
+              scratch):  # fmt: skip
     """Aerodynamic loads at the start of the step into ``loads``; the aerodynamic states over ``dt``.
 
     ``hub_velocity`` = the hub's (fore-aft, side-to-side) velocities [m/s], the tower top's
     (tilt, roll) rates [rad/s] and its tilt angle [rad], ``blade_rates`` the
-    blade modal velocities (n_blades, 3) [m/s], ``scratch`` a work array of
+    blade modal velocities (n_blades, 3) [m/s], ``blade_flap`` the flap modal displacements
+    (n_blades, 2) [m], ``scratch`` a work array of
     :func:`aero_scratch_shape`; see :func:`dlcrunner.aero.blade_rotor.step_blade_rotor`.
     """
     if aero.model == ROTOR_BEM:
         step_blade_rotor(aero.blades, state, wind, step, instance, rotor_speed, pitch, hub_velocity, blade_rates,
-                         loads, dt, scratch)  # fmt: skip
+                         blade_flap, loads, dt, scratch)  # fmt: skip
         # the channel is the free stream's rotor-effective wind, the same for every variant of a case
         wind_speed = wind_speed_at(wind, step, instance)
         loads[LOAD_WIND] = wind_speed

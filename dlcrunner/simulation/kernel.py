@@ -73,6 +73,7 @@ from dlcrunner.simulation.recording import record_step, record_width
 from dlcrunner.structure.blade_tower import solve_interface
 from dlcrunner.structure.blades import (
     blade_centrifugal_tilt,
+    blade_flap_deflections_of,
     blade_rates_of,
     blade_status,
     collective_edge_force,
@@ -107,6 +108,7 @@ class Workspace(NamedTuple):
     loads: np.ndarray  # the rotor's loads of one instance (aero.room layout) [N], [N m]
     rotor: np.ndarray  # the rotor step's work array (aero.room.aero_scratch_shape)
     blade_rates: np.ndarray  # blade modal velocities (n_blades, 3) [m/s]
+    blade_flap: np.ndarray  # blade flap modal displacements (n_blades, 2) [m]
     accelerations: np.ndarray  # per instance: rotor [rad/s^2] and collective edge [m/s^2] over the last step
     support: np.ndarray  # scratch of the support filter's size
     grid: np.ndarray  # scratch of the grid state's size
@@ -182,6 +184,7 @@ def _allocate(models, state, settings, channels, recording):
         loads=np.zeros(models.rotor.n_loads),
         rotor=np.zeros((SCRATCH_ROWS, models.rotor.blades.n_blades * models.rotor.blades.radius.shape[0])),
         blade_rates=np.zeros((models.blades.n_blades, 3)),
+        blade_flap=np.zeros((models.blades.n_blades, 2)),
         accelerations=np.zeros((n_instances, 2)),
         support=np.empty(state.support.shape[1]),
         grid=np.empty(state.grid.shape[0]),
@@ -212,6 +215,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
     scratch_drive, scratch_filter, scratch_grid = work.drivetrain, work.support, work.grid
     scratch_tower, tower_inputs, tower_forces = work.tower, work.tower_inputs, work.tower_forces
     loads, blade_rates, accelerations, rotor_scratch = work.loads, work.blade_rates, work.accelerations, work.rotor
+    blade_flap = work.blade_flap
     previous_deviation = 0.0
     reference_power = models.plant.initial_power
     # the blocks and records as locals, once: the loop below then works on plain arrays
@@ -239,6 +243,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             azimuth = azimuth_of(rotor_state[k])
             edge_deflection, edge_rate = collective_edge_of(x, drivetrain)
             blade_rates_of(blade_state[k], edge_rate, blades, blade_rates)
+            blade_flap_deflections_of(blade_state[k], blade_flap)
             step_aero(
                 rotor,
                 rotor_state[k],
@@ -249,6 +254,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                 pitch,
                 tower_top_velocity(tower_state[k], tower),
                 blade_rates,
+                blade_flap,
                 loads,
                 dt,
                 rotor_scratch,

@@ -74,8 +74,8 @@ def initial_rotor_loads(rotor, rotor_state, wind, point, time_step) -> np.ndarra
     loads = np.zeros(rotor.n_loads)
     rates = np.zeros((rotor.blades.n_blades, 3))
     at_rest = (0.0, 0.0, 0.0, 0.0, 0.0)  # the tower top's velocities, rates and tilt
-    step_aero(rotor, rotor_state.copy(), wind, 0, 1, point.rotor_speed, point.pitch, at_rest, rates, loads,
-              time_step, np.zeros(aero_scratch_shape(rotor)))  # fmt: skip
+    step_aero(rotor, rotor_state.copy(), wind, 0, 1, point.rotor_speed, point.pitch, at_rest, rates,
+              np.zeros((rotor.blades.n_blades, 2)), loads, time_step, np.zeros(aero_scratch_shape(rotor)))  # fmt: skip
     return loads
 
 

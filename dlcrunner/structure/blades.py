@@ -58,6 +58,7 @@ from dlcrunner.structure.tower_modes import GRAVITY
 __all__ = [
     "BladeModel",
     "blade_dissipation_power",
+    "blade_flap_deflections_of",
     "blade_energy",
     "blade_gravity_potential",
     "blade_centrifugal_tilt",
@@ -276,6 +277,14 @@ def blade_rates_of(state, collective_rate, blades, out):
         out[b, 0] = state[_index(b, 0, VELOCITY)]
         out[b, 1] = state[_index(b, 1, VELOCITY)]
         out[b, 2] = state[_index(b, EDGE, VELOCITY)] + collective_rate
+
+
+@njit(cache=True, inline="always")
+def blade_flap_deflections_of(state, out):
+    """Flap 1 and flap 2 modal displacements (n_blades, 2) [m] into ``out`` (the bent blades' coning)."""
+    for b in range(out.shape[0]):
+        out[b, 0] = state[_index(b, 0, DISPLACEMENT)]
+        out[b, 1] = state[_index(b, 1, DISPLACEMENT)]
 
 
 @njit(cache=True, inline="always")

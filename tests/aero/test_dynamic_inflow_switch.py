@@ -44,7 +44,8 @@ def pitch_step(dynamic_inflow: str):
     history = np.empty((2 * n_hold, 2))
     for n in range(2 * n_hold):
         pitch = point.pitch + (PITCH_STEP if n >= n_hold else 0.0)
-        step_aero(rotor, state, wind, 0, 0, point.rotor_speed, pitch, (0.0,) * 5, rates, loads, dt, scratch)
+        step_aero(rotor, state, wind, 0, 0, point.rotor_speed, pitch, (0.0,) * 5, rates, rates[:, :2], loads, dt,
+                  scratch)  # fmt: skip
         state[0] = (state[0] + point.rotor_speed * dt) % (2.0 * math.pi)
         history[n] = loads[LOAD_THRUST], loads[LOAD_TORQUE]
     return history, n_hold

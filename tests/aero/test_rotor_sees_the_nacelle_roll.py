@@ -18,9 +18,9 @@ def test_a_roll_rate_acts_on_the_elements_as_that_much_more_rotor_speed():
     def loads(rotor_speed, roll_rate):
         out = np.zeros(rotor.n_loads)
         state = inputs.initial_state.rotor[0].copy()
-        rates = np.zeros((rotor.blades.n_blades, 3))
-        step_aero(rotor, state, wind, 0, 1, rotor_speed, point.pitch, (0.0, 0.0, 0.0, roll_rate, 0.0), rates, out, dt,
-                  np.zeros(aero_scratch_shape(rotor)))  # fmt: skip
+        rates, flap = np.zeros((rotor.blades.n_blades, 3)), np.zeros((rotor.blades.n_blades, 2))
+        step_aero(rotor, state, wind, 0, 1, rotor_speed, point.pitch, (0.0, 0.0, 0.0, roll_rate, 0.0), rates, flap, out,
+                  dt, np.zeros(aero_scratch_shape(rotor)))  # fmt: skip
         return out
 
     turned = loads(point.rotor_speed, roll)

@@ -73,8 +73,8 @@ def _run(turbine, inputs, n_steps, record=None):
     before = state.copy()
     for n in range(n_steps):
         before = state.copy()
-        step_aero(rotor, state, wind, 0, 0, point.rotor_speed, point.pitch, (0.0, 0.0, 0.0, 0.0, 0.0), rates, loads,
-                  dt, scratch)  # fmt: skip
+        step_aero(rotor, state, wind, 0, 0, point.rotor_speed, point.pitch, (0.0, 0.0, 0.0, 0.0, 0.0), rates,
+                  rates[:, :2], loads, dt, scratch)  # fmt: skip
         state[0] = (state[0] + point.rotor_speed * dt) % (2.0 * math.pi)
         history[n] = loads
     return history, before, scratch
