@@ -7,9 +7,10 @@ this model gets within the issue's 3 % is held here at 3 % with both. The tower-
 within the issue's 5 % with ElastoDyn's shapes (+0.8 % at 8 m/s, 0.0 % at 13 m/s, held at 1.5 %);
 with the beam's it is +6.3 % / +5.7 %, held at 7 % (ElastoDyn's fitted tower shape is 5.4 % stiffer
 than the beam, tests/structure/test_tower_shapes.py). TwrBsMxt is within 3 % at 13 m/s since the skewed-wake
-model (``aero.skewed_wake``, +1.2 kN of lateral force; it was +4.9 %), and held at its +3.9 % plus a
-margin at 8 m/s, where the rest of OpenFAST's lateral force comes from its structurally twisted
-flap modes under the weight (docs/openfast-reference.md). The tower-base fore-aft std, within
+model (``aero.skewed_wake``, +1.2 kN of lateral force; it was +4.9 %), and held at its +3.0 % plus a
+margin at 8 m/s (+3.9 % before the elements took the inflow normal to the coned, bent blade), where
+the rest of OpenFAST's lateral force comes from its structurally twisted flap modes under the weight
+(docs/openfast-reference.md, tests/simulation/test_openfast_lateral_force.py). The tower-base fore-aft std, within
 the issue's 2× since the blades' flap modes are coupled to the tower top's tilt
 (structure.blade_tower), is held at today's ratio to OpenFAST's ± 8 %.
 """
@@ -100,7 +101,7 @@ def test_tower_top_tilt_moment_has_openfasts_sign_and_size(case):
     assert ours["tower_top_fa_moment"] == pytest.approx(expected, abs=150.0)  # kN m, of a 1.39 MN m weight moment
 
 
-TOWER_BASE_SIDE = {8.0: 0.045, 13.0: 0.03}  # 8 m/s: today +3.9 % (+9.7 % without the skewed wake)
+TOWER_BASE_SIDE = {8.0: 0.035, 13.0: 0.03}  # today: +3.0 / +3.1 % at 8 m/s, +2.9 / +3.0 % at 13 m/s (beam / polynomial)
 
 
 def test_tower_base_side_to_side_moment_against_openfast(case):

@@ -40,14 +40,14 @@ LIMITS = {
     "lss_torque": ("RotTorq", 0.03, 0.10),
     "blade1_root_flap_moment": ("RootMyc1", 0.03, 0.10),
     "tower_base_fa_moment": ("TwrBsMyt", 0.03, 0.10),
-    # today: mean +4.5 % (no structural twist), DEL −10.9 % (−9.2 % before the edge modes felt the top's
-    # roll at the hub, z_h θ_x, and the flap modes its tilt: −11.2 % at 5 ms, so not the step)
-    "tower_base_ss_moment": ("TwrBsMxt", 0.06, 0.13),
+    # today: mean +2.0 %, DEL −7.1 % (+4.5 % and −10.9 % before the elements took the inflow normal to the
+    # coned, bent blade; the rest of the mean is the structural twist's lateral force)
+    "tower_base_ss_moment": ("TwrBsMxt", 0.03, 0.10),
     "tower_top_side_moment": ("YawBrMxp", 0.03, 0.10),
     "tower_top_fa_displacement": ("TTDspFA", 0.075, 0.10),  # today: mean +6.3 % (ElastoDyn's stiffer tower shape)
 }
 POLYNOMIAL = {  # with ElastoDyn's tower shapes, where the limit differs from the beam's
-    "tower_base_ss_moment": ("TwrBsMxt", 0.06, 0.16),  # today: mean +4.6 %, DEL −13.9 % (beam −10.9 %)
+    "tower_base_ss_moment": ("TwrBsMxt", 0.03, 0.11),  # today: mean +2.1 %, DEL −10.05 % (beam −7.1 %)
     "tower_top_fa_displacement": ("TTDspFA", 0.015, 0.10),  # today: mean +0.3 % (beam +6.3 %)
 }
 LIMITS_OF = {"beam": LIMITS, "polynomial": LIMITS | POLYNOMIAL}
