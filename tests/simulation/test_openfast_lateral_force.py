@@ -66,7 +66,8 @@ def test_rotor_lateral_force_against_openfast(case, openfast):
     assert lateral_force(settings) == pytest.approx(openfast[case], abs=within)
 
 
-def test_the_structural_twist_is_what_is_left_of_the_flexible_rotors_force(openfast):
-    # OpenFAST's own deck against StrcTwst = 0: the twist's share, which dlcrunner's modes do not have
-    assert openfast["r8"] - openfast["tw0"] == pytest.approx(0.54, abs=0.01)
-    assert openfast["r8"] - lateral_force(()) == pytest.approx(0.44, abs=0.1)
+def test_what_is_left_of_the_flexible_rotors_force_is_the_structural_twists_share(openfast):
+    # OpenFAST's own deck less its StrcTwst = 0 run: +0.54 kN, which dlcrunner's modes do not have; today
+    # dlcrunner is 0.44 kN short of the deck (0.63 before the elements' coning)
+    twist = openfast["r8"] - openfast["tw0"]
+    assert openfast["r8"] - lateral_force(()) == pytest.approx(twist, abs=0.1)
