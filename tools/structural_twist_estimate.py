@@ -52,6 +52,7 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -63,31 +64,23 @@ if str(REPOSITORY) not in sys.path:
 from dlcrunner.aero.bem import steady_bem  # noqa: E402
 from dlcrunner.aero.blade_rotor import turbine_blade_aerodynamics  # noqa: E402
 from dlcrunner.io.templates import load_turbine  # noqa: E402
-from dlcrunner.structure.blade_modes import blade_modes_of, mode_shape_at  # noqa: E402
+from dlcrunner.structure.blade_modes import blade_modes_of, mode_components_at  # noqa: E402
 from dlcrunner.structure.tower_modes import GRAVITY  # noqa: E402
 from tools.turbine_data.sources import read_elastodyn_blade  # noqa: E402
 
 DERIVATIVE_STEP = 1e-3  # [m/s]
 
 
-def _twice(values, x):
-    """``∫_0^x ∫_0^s values`` from a clamped root (trapezoid) [m² × unit of values]."""
-    first = np.concatenate([[0.0], np.cumsum(0.5 * (values[1:] + values[:-1]) * np.diff(x))])
-    return np.concatenate([[0.0], np.cumsum(0.5 * (first[1:] + first[:-1]) * np.diff(x))])
+def blade_shapes(modes, fraction, twist, twisted, pitch=0.0):
+    """Out-of-plane and in-plane components ``(a_x, a_y)`` of flap 1, flap 2, edge 1, each (3, n), and x [m].
 
-
-def blade_shapes(modes, twist_fraction, twist, twisted, pitch=0.0):
-    """Out-of-plane and in-plane components ``(a_x, a_y)`` of flap 1, flap 2, edge 1, each (3, n), and x [m]."""
+    The shapes of :func:`dlcrunner.structure.blade_modes.mode_components_at` with ``twist`` [rad]
+    at the stations ``fraction`` plus ``pitch`` [rad]; ``twisted`` false: the untwisted shapes.
+    """
     x = np.linspace(0.0, float(modes.nodes[-1]), 4001)
-    shape, slope = mode_shape_at(modes, x)
-    if not twisted:
-        zero = np.zeros_like(x)
-        return np.array([shape[0], shape[1], zero]), np.array([zero, zero, shape[2]]), x
-    curvature = np.gradient(slope, x, axis=1)
-    theta = np.interp(x / x[-1], twist_fraction, twist) + pitch
-    c, s = np.cos(theta), np.sin(theta)
-    out = np.array([_twice(curvature[0] * c, x), _twice(curvature[1] * c, x), _twice(-curvature[2] * s, x)])
-    inp = np.array([_twice(curvature[0] * s, x), _twice(curvature[1] * s, x), _twice(curvature[2] * c, x)])
+    stations = (tuple(fraction), tuple(np.asarray(twist) + pitch)) if twisted else ((), ())
+    turned = replace(modes, twist_fraction=stations[0], twist=stations[1])
+    out, inp, _, _ = mode_components_at(turned, x)
     return out, inp, x
 
 

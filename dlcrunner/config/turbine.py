@@ -111,6 +111,10 @@ class Blade:
     flap_stiffness: tuple[float, ...] = parameter("N m^2", "flapwise bending stiffness", minimum=0)
     edge_stiffness: tuple[float, ...] = parameter("N m^2", "edgewise bending stiffness", minimum=0)
     damping_ratio: float = parameter("-", "structural damping ratio of the blade modes", minimum=0, maximum=1)
+    structural_twist: tuple[float, ...] = parameter(
+        "deg", "structural twist at each structural station (ElastoDyn StrcTwst; omit: untwisted mode shapes)",
+        default=(), minimum=-30, maximum=60,
+    )  # fmt: skip
     flexible: bool = parameter(
         "-", "flap 1, flap 2 and edge 1 modes of every blade in the time loop (per-blade rotor only)", default=False
     )
@@ -126,6 +130,9 @@ class Blade:
         for name in ("mass_density", "flap_stiffness", "edge_stiffness"):
             if len(getattr(self, name)) != m:
                 yield name, f"has {len(getattr(self, name))} values; structure_fraction has {m}"
+        if self.structural_twist and len(self.structural_twist) != m:
+            count = len(self.structural_twist)
+            yield "structural_twist", f"has {count} values; structure_fraction has {m} (or omit it)"
 
 
 @dataclass(frozen=True)

@@ -4,8 +4,11 @@ Each blade is a clamped Euler–Bernoulli beam from the root (``rotor.hub_radius
 axis) to the tip, with the ``[blade]`` mass and stiffness stations (:mod:`.beam` elements). As in
 ElastoDyn the mode shapes are fixed: computed once at standstill, out-of-plane (``flap_stiffness``,
 modes ``flap1``, ``flap2``) and in-plane (``edge_stiffness``, ``edge1``), each scaled to a unit
-tip deflection. The structural twist (and the pitch) is neglected: flap is taken out of the rotor
-plane, edge in it, so there is no flap–edge structural coupling. ``blade.damping_ratio`` is the
+tip deflection. Without a structural twist flap is out of the rotor plane, edge in it, and there
+is no flap–edge structural coupling; with ``blade.structural_twist`` (ElastoDyn's ``StrcTwst``)
+each shape has an out-of-plane and an in-plane component (:func:`mode_components_at`, ElastoDyn's
+``TwistedSF``): its curvature lies along its principal axis, turned from the rotor plane by the
+twist (and a fixed pitch), integrated twice from the clamped root. ``blade.damping_ratio`` is the
 damping of all three modes (the templates carry one value; the WindPACT blade file has 5.9 % for
 edge against 3.9 % for flap).
 
@@ -31,6 +34,13 @@ Per mode j (shape φ_j, unit tip deflection):
 
 Rotating (Southwell form), flap ``ω² = (k0 + Ω² k_cf)/m``, edge ``ω² = (k0 + Ω² k_cf)/m − Ω²``.
 
+Twisted shapes, x out of the rotor plane (downwind), y in it (direction of rotation), θ(x) the
+structural twist plus the pitch: flap j bends along ``(cos θ, sin θ)``, edge along
+``(−sin θ, cos θ)``, so ``a_j'' = φ_j'' (cos θ, sin θ)`` and ``a_e'' = φ_e'' (−sin θ, cos θ)`` with
+``a(0) = a'(0) = 0``. The principal curvatures are then the untwisted ones, so the bending
+stiffness stays ``diag(k0)``; the mass couples, ``M_jk = ∫ μ a_j·a_k dx``
+(:attr:`BladeModes.mass_matrix`), and the in-plane kinematic term becomes ``−Ω² ∫ μ a_y,j a_y,k``.
+
 References
 ----------
 .. [1] J. M. Jonkman, *Dynamics of Offshore Floating Wind Turbines — Model Development and
@@ -49,10 +59,20 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.linalg
 
 from dlcrunner.structure.beam import clamped_beam, clamped_modes, hermite_interpolate
 
-__all__ = ["MODE_NAMES", "BladeModes", "blade_modes", "blade_modes_of", "mode_shape_at", "rotating_frequencies"]
+__all__ = [
+    "MODE_NAMES",
+    "BladeModes",
+    "blade_modes",
+    "blade_modes_of",
+    "coupled_frequencies",
+    "mode_components_at",
+    "mode_shape_at",
+    "rotating_frequencies",
+]
 
 MODE_NAMES = ("flap1", "flap2", "edge1")
 """The blade modes, in this order in every array of :class:`BladeModes`."""
@@ -62,6 +82,7 @@ IN_PLANE = np.array([False, False, True])
 
 DEFAULT_ELEMENTS = 60
 _GAUSS_POINTS, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(4)  # exact for φ² of a cubic
+_TWIST_GRID = 8001  # points of the twisted shapes' double integration along the blade
 
 
 @dataclass(frozen=True, eq=False)
@@ -84,6 +105,17 @@ class BladeModes:
     nodes: np.ndarray  # [m] FE nodes from the root
     vectors: np.ndarray  # [-, 1/m] nodal (w, θ) of each mode, (2 n_nodes, 3)
     element_mass_per_length: np.ndarray  # [kg/m] μ of each element (constant per element)
+    twist_fraction: tuple = ()  # [-] stations of the structural twist, fractions of the length (none: untwisted)
+    twist: tuple = ()  # [rad] structural twist plus the fixed pitch at those stations
+    mass_matrix: np.ndarray | None = None  # [kg] M_jk = ∫ μ a_j·a_k dx (3, 3); diag(modal_mass) untwisted
+    out_of_plane_participation: np.ndarray | None = None  # [kg] ∫ μ a_x,j dx (3,)
+    in_plane_participation: np.ndarray | None = None  # [kg] ∫ μ a_y,j dx (3,)
+    in_plane_mass: np.ndarray | None = None  # [kg] ∫ μ a_y,j a_y,k dx (3, 3): the rotating in-plane term
+
+    @property
+    def twisted(self) -> bool:
+        """Whether the shapes have both components (a structural twist or a pitch is given) [-]."""
+        return len(self.twist) > 0
 
     @property
     def angular_frequency(self) -> np.ndarray:
@@ -128,6 +160,94 @@ def mode_shape_at(modes: BladeModes, span):
         raise ValueError(f"span {span.min():g}..{span.max():g} m is outside the blade, 0..{modes.length:g} m")
     pairs = [hermite_interpolate(modes.nodes, modes.vectors[:, j], span) for j in range(len(MODE_NAMES))]
     return np.array([p[0] for p in pairs]), np.array([p[1] for p in pairs])
+
+
+def _curvature(modes: BladeModes, x):
+    """φ_j'' at ``x`` [1/m^2] of the Hermite elements (linear within each), (3, n)."""
+    nodes = modes.nodes
+    length = nodes[1] - nodes[0]
+    element = np.clip(((x - nodes[0]) / length).astype(int), 0, len(nodes) - 2)
+    xi = (x - nodes[element]) / length
+    basis = np.array([(-6 + 12 * xi) / length**2, (-4 + 6 * xi) / length, (6 - 12 * xi) / length**2,
+                      (-2 + 6 * xi) / length])  # fmt: skip
+    dofs = np.array([modes.vectors[2 * element + i] for i in range(4)])  # (4, n, 3)
+    return np.einsum("in,inj->jn", basis, dofs)
+
+
+def _twice(values, x):
+    """``(∫_0^x ∫_0^s v, ∫_0^x v)`` from a clamped root (trapezoid) along the last axis."""
+
+    def integral(f):
+        steps = 0.5 * (f[..., 1:] + f[..., :-1]) * np.diff(x)
+        return np.concatenate([np.zeros(f.shape[:-1] + (1,)), np.cumsum(steps, axis=-1)], axis=-1)
+
+    first = integral(values)
+    return integral(first), first
+
+
+def mode_components_at(modes: BladeModes, span):
+    """Out-of-plane and in-plane components of each mode shape and their slopes at ``span`` [m].
+
+    Parameters
+    ----------
+    modes : BladeModes
+        The blade's modes (with ``twist``: ElastoDyn's twisted shapes).
+    span : array_like
+        Positions along the blade from the root, 0 … ``modes.length`` [m].
+
+    Returns
+    -------
+    out_of_plane, in_plane : numpy.ndarray, shape (3, n)
+        ``a_x,j`` (downwind) and ``a_y,j`` (direction of rotation) [-] per unit modal coordinate,
+        rows in :data:`MODE_NAMES` order.
+    out_of_plane_slope, in_plane_slope : numpy.ndarray, shape (3, n)
+        Their derivatives along the blade [1/m].
+
+    Notes
+    -----
+    ``a_j'' = φ_j'' (cos θ, sin θ)`` for the flap modes, ``φ_e'' (−sin θ, cos θ)`` for the edge,
+    θ the twist (linear between its stations), integrated twice from ``a(0) = a'(0) = 0`` on a
+    fine grid (trapezoid, relative error ~1e-7). Untwisted, exactly ``(φ, 0)`` and ``(0, φ)``
+    (:func:`mode_shape_at`). ElastoDyn's ``TwistedSF`` does the same on its polynomial shapes [1]_.
+
+    References
+    ----------
+    .. [1] J. M. Jonkman, M. L. Buhl, *FAST User's Guide*, NREL/EL-500-38230, 2005 (``StrcTwst``).
+    """
+    span = np.atleast_1d(np.asarray(span, dtype=float))
+    shape, slope = mode_shape_at(modes, span)
+    if not modes.twisted:
+        out_rows, in_rows = (~IN_PLANE)[:, None], IN_PLANE[:, None]
+        return shape * out_rows, shape * in_rows, slope * out_rows, slope * in_rows
+    x = np.linspace(0.0, modes.length, _TWIST_GRID)
+    curvature = _curvature(modes, x)
+    theta = np.interp(x / modes.length, np.asarray(modes.twist_fraction), np.asarray(modes.twist))
+    c, s = np.cos(theta), np.sin(theta)
+    out_curvature = np.where(IN_PLANE[:, None], -s, c) * curvature
+    in_curvature = np.where(IN_PLANE[:, None], c, s) * curvature
+    out_shape, out_slope = _twice(out_curvature, x)
+    in_shape, in_slope = _twice(in_curvature, x)
+
+    def at(values):
+        return np.array([np.interp(span, x, row) for row in values])
+
+    return at(out_shape), at(in_shape), at(out_slope), at(in_slope)
+
+
+def coupled_frequencies(modes: BladeModes, rotor_speed: float = 0.0) -> np.ndarray:
+    """Frequencies of the three coupled modes (twisted shapes) at ``rotor_speed`` [rad/s] [Hz].
+
+    The eigenvalues of ``(diag(k0) + Ω² K_cf − Ω² M_y, M)`` with the coupled mass matrix and
+    ``M_y = ∫ μ a_y a_yᵀ`` (Southwell form with the in-plane kinematic term); untwisted they are
+    :func:`rotating_frequencies`. ``K_cf`` keeps the untwisted ``k_cf`` on its diagonal (the
+    tension's work on the twisted slopes differs by the components' cross terms, neglected).
+    Returned in increasing order.
+    """
+    stiffness = np.diag(modes.modal_stiffness + rotor_speed**2 * modes.centrifugal_stiffness) - rotor_speed**2 * (
+        modes.in_plane_mass
+    )
+    values = scipy.linalg.eigh(stiffness, modes.mass_matrix, eigvals_only=True)
+    return np.sqrt(np.maximum(values, 0.0)) / (2.0 * math.pi)
 
 
 def rotating_frequencies(modes: BladeModes, rotor_speed: float) -> np.ndarray:
@@ -177,6 +297,8 @@ def blade_modes(
     precone=0.0,
     damping_ratio=0.0,
     n_elements=DEFAULT_ELEMENTS,
+    structural_twist=(),
+    pitch=None,
 ):
     """Flap 1, flap 2 and edge 1 modes of a blade clamped at its root.
 
@@ -198,6 +320,11 @@ def blade_modes(
         Structural damping ratio of every mode [-].
     n_elements : int
         Beam elements [-].
+    structural_twist : sequence of float
+        Structural twist θ_s at the stations [rad] (ElastoDyn ``StrcTwst``); empty: none.
+    pitch : float or None
+        A fixed pitch angle added to the twist [rad] (ElastoDyn turns the shapes by the initial
+        pitch); ``None`` with no twist keeps the untwisted shapes exactly.
 
     Returns
     -------
@@ -230,13 +357,21 @@ def blade_modes(
         nodes=flap.nodes,
         vectors=vectors,
         element_mass_per_length=flap.element_mass_per_length,
+        **_twist_stations(station_fraction, structural_twist, pitch),
     )
     points, masses = partial.quadrature()
     shape, _ = mode_shape_at(partial, points)
     radius = partial.radius(points)
+    out_of_plane, in_plane, _, _ = mode_components_at(partial, points)
     return BladeModes(
         **{
             **partial.__dict__,
+            "mass_matrix": (out_of_plane * masses) @ out_of_plane.T + (in_plane * masses) @ in_plane.T
+            if partial.twisted
+            else np.diag(mass),
+            "out_of_plane_participation": out_of_plane @ masses,
+            "in_plane_participation": in_plane @ masses,
+            "in_plane_mass": (in_plane * masses) @ in_plane.T,
             "mass_participation": shape @ masses,
             "moment_participation": shape @ (masses * radius),
             "blade_mass": float(masses.sum()),
@@ -246,14 +381,25 @@ def blade_modes(
     )
 
 
+def _twist_stations(station_fraction, structural_twist, pitch):
+    """The ``twist_fraction``, ``twist`` fields: none, or the twist plus the pitch [-, rad]."""
+    twist = np.asarray(structural_twist, dtype=float)
+    if twist.size == 0 and pitch is None:
+        return {"twist_fraction": (), "twist": ()}
+    fraction = np.asarray(station_fraction, dtype=float)
+    if twist.size == 0:
+        twist = np.zeros(fraction.size)
+    return {"twist_fraction": tuple(fraction), "twist": tuple(twist + (pitch or 0.0))}
+
+
 def blade_modes_of(turbine, n_elements=DEFAULT_ELEMENTS) -> BladeModes:
     """The modes of a validated turbine's blade.
 
     Parameters
     ----------
     turbine : dlcrunner.config.turbine.Turbine
-        Its ``[blade]`` structural stations and damping, ``[rotor]`` hub and tip radii (length
-        ``tip_radius − hub_radius``) and precone [-].
+        Its ``[blade]`` structural stations, damping and structural twist [deg] (none: untwisted),
+        ``[rotor]`` hub and tip radii (length ``tip_radius − hub_radius``) and precone [-].
     n_elements : int
         Beam elements [-].
 
@@ -272,4 +418,5 @@ def blade_modes_of(turbine, n_elements=DEFAULT_ELEMENTS) -> BladeModes:
         precone=math.radians(rotor.precone),
         damping_ratio=blade.damping_ratio,
         n_elements=n_elements,
+        structural_twist=np.radians(blade.structural_twist),
     )

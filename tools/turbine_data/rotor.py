@@ -105,6 +105,7 @@ def blade_table(sources: TurbineSources) -> dict[str, object]:
         "flap_stiffness": [float(x * ed_blade["AdjFlSt"]) for x in ed_blade["flap_stiffness"]],
         "edge_stiffness": [float(x * ed_blade["AdjEdSt"]) for x in ed_blade["edge_stiffness"]],
         "damping_ratio": ed_blade["flap_damping_percent"] / 100.0,
+        "structural_twist": [float(x) for x in ed_blade["structural_twist"]],
         "flexible": True,
     }
 
@@ -120,7 +121,7 @@ def blade_part(sources: TurbineSources) -> TemplatePart:
     )
     structure = (
         f"- blade structure: BlFract, BMassDen x AdjBlMs ({ed_blade['AdjBlMs']}), "
-        f"FlpStff x AdjFlSt, EdgStff x AdjEdSt from {turbine.elastodyn_blade}; "
+        f"FlpStff x AdjFlSt, EdgStff x AdjEdSt, structural_twist = StrcTwst from {turbine.elastodyn_blade}; "
         f"damping_ratio = BldFlDmp(1)/100 = {ed_blade['flap_damping_percent']} %/100 "
         f"(edge BldEdDmp(1) = {ed_blade['edge_damping_percent']} % has no key); flexible = true "
         "(flap 1, flap 2, edge 1 in the time loop); mass = blade "

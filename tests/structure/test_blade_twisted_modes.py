@@ -1,0 +1,129 @@
+"""The blades' twisted mode shapes (ElastoDyn's ``TwistedSF``): analytic cases, an independent coupled beam, Table 9-1.
+
+The independent implementation is a finite-element beam with coupled bending in both planes, its
+stiffness tensor turned by the structural twist element by element (4 DOFs per node), whose
+lowest three eigenfrequencies the three twisted assumed modes must reproduce.
+"""
+
+import math
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+from dlcrunner.io.templates import load_turbine
+from dlcrunner.structure.beam import element_mass, element_stiffness
+from dlcrunner.structure.blade_modes import (
+    blade_modes,
+    blade_modes_of,
+    coupled_frequencies,
+    mode_components_at,
+    mode_shape_at,
+    rotating_frequencies,
+)
+
+UNIFORM = {"station_fraction": [0.0, 1.0], "mass_density": [1.0, 1.0], "flap_stiffness": [1.0, 1.0],
+           "edge_stiffness": [4.0, 4.0]}  # fmt: skip
+
+
+def coupled_beam_frequencies(turbine, n_elements=120):
+    """Lowest three frequencies [Hz] of the twisted blade as a beam bending in both planes."""
+    blade = turbine.blade
+    length = turbine.rotor.tip_radius - turbine.rotor.hub_radius
+    x = np.linspace(0.0, length, n_elements + 1)
+    centre = 0.5 * (x[1:] + x[:-1])
+    stations = np.asarray(blade.structure_fraction) * length
+    mu, flap, edge = (np.interp(centre, stations, getattr(blade, k)) for k in
+                      ("mass_density", "flap_stiffness", "edge_stiffness"))  # fmt: skip
+    theta = np.radians(np.interp(centre, stations, blade.structural_twist))
+    n = 4 * (n_elements + 1)  # (w_x, θ_x, w_y, θ_y) per node
+    stiffness, mass = np.zeros((n, n)), np.zeros((n, n))
+    unit = element_stiffness(length / n_elements, 1.0)
+    for e in range(n_elements):
+        c, s = math.cos(theta[e]), math.sin(theta[e])
+        tensor = flap[e] * np.outer([c, s], [c, s]) + edge[e] * np.outer([-s, c], [-s, c])
+        rows = [[4 * e + 2 * a, 4 * e + 2 * a + 1, 4 * e + 4 + 2 * a, 4 * e + 5 + 2 * a] for a in range(2)]
+        for a in range(2):
+            mass[np.ix_(rows[a], rows[a])] += element_mass(length / n_elements, mu[e])
+            for b in range(2):
+                stiffness[np.ix_(rows[a], rows[b])] += tensor[a, b] * unit
+    free = slice(4, n)
+    values = scipy.linalg.eigh(stiffness[free, free], mass[free, free], eigvals_only=True)[:3]
+    return np.sqrt(values) / (2.0 * math.pi)
+
+
+def test_without_a_twist_the_components_are_the_untwisted_shapes_exactly():
+    modes = blade_modes_of(load_turbine("nrel_5mw", [("blade.structural_twist", [])]))
+    span = np.linspace(0.0, modes.length, 17)
+    shape, slope = mode_shape_at(modes, span)
+    out_of_plane, in_plane, out_slope, in_slope = mode_components_at(modes, span)
+    assert not modes.twisted
+    assert np.array_equal(out_of_plane[:2], shape[:2]) and np.array_equal(in_plane[2], shape[2])
+    assert not out_of_plane[2].any() and not in_plane[:2].any()
+    assert np.array_equal(out_slope[:2], slope[:2]) and np.array_equal(in_slope[2], slope[2])
+    assert np.array_equal(modes.mass_matrix, np.diag(modes.modal_mass))
+
+
+def test_a_zero_twist_integrated_twice_gives_back_the_shapes():
+    # the twisted path with θ = 0: the curvature integrated twice from the clamped root is φ
+    modes = blade_modes(1.0, n_elements=40, pitch=0.0, **UNIFORM)
+    span = np.linspace(0.0, 1.0, 11)
+    shape, slope = mode_shape_at(modes, span)
+    out_of_plane, in_plane, out_slope, _ = mode_components_at(modes, span)
+    assert modes.twisted
+    np.testing.assert_allclose(out_of_plane[:2], shape[:2], atol=1e-6)
+    np.testing.assert_allclose(in_plane[2], shape[2], atol=1e-6)
+    np.testing.assert_allclose(out_slope[:2], slope[:2], atol=1e-5)
+    assert np.abs(in_plane[:2]).max() == 0.0 and np.abs(out_of_plane[2]).max() == 0.0
+
+
+def test_a_constant_twist_turns_each_shape_rigidly():
+    # θ constant: a_flap = φ (cos θ, sin θ), a_edge = φ (−sin θ, cos θ) exactly
+    theta = math.radians(20.0)
+    modes = blade_modes(1.0, n_elements=40, structural_twist=[theta, theta], **UNIFORM)
+    span = np.linspace(0.0, 1.0, 11)
+    shape, _ = mode_shape_at(modes, span)
+    out_of_plane, in_plane, _, _ = mode_components_at(modes, span)
+    c, s = math.cos(theta), math.sin(theta)
+    np.testing.assert_allclose(out_of_plane, shape * np.array([[c], [c], [-s]]), atol=1e-6)
+    np.testing.assert_allclose(in_plane, shape * np.array([[s], [s], [c]]), atol=1e-6)
+    # a rigid turn keeps the mass orthogonal and every frequency
+    np.testing.assert_allclose(modes.mass_matrix, np.diag(modes.modal_mass), atol=1e-6 * modes.modal_mass.max())
+    np.testing.assert_allclose(coupled_frequencies(modes), np.sort(modes.frequency), rtol=1e-6)
+
+
+def test_the_nrel_5mw_twisted_modes_match_a_coupled_beam_within_0_1_percent():
+    turbine = load_turbine("nrel_5mw")
+    modes = blade_modes_of(turbine)
+    reference = coupled_beam_frequencies(turbine)
+    untwisted = np.sort(modes.frequency)  # flap 1, edge 1, flap 2
+    twisted = coupled_frequencies(modes)
+    np.testing.assert_allclose(twisted, reference, rtol=1e-3)  # measured 0.03 %, 0.06 %, 0.07 %
+    assert np.all(twisted >= reference)  # three fixed shapes: a Rayleigh-Ritz upper bound
+    # the twist's own shift (coupled beam: edge −0.36 %, flap 2 +0.27 %) with its sign and within 30 %
+    shift, reference_shift = twisted[1:] - untwisted[1:], reference[1:] - untwisted[1:]
+    assert reference_shift[0] < 0.0 < reference_shift[1]
+    np.testing.assert_allclose(shift, reference_shift, rtol=0.3)
+
+
+def test_the_twisted_nrel_5mw_blade_stays_within_jonkmans_table_9_1():
+    # Jonkman et al. 2009 (NREL/TP-500-38060) Table 9-1, FAST and ADAMS, full system: 1st flap
+    # 0.666-0.699 Hz, 1st edge 1.079-1.090 Hz, 2nd flap 1.922-2.021 Hz
+    flap1, edge1, flap2 = coupled_frequencies(blade_modes_of(load_turbine("nrel_5mw")))
+    assert 0.666 <= flap1 <= 0.699 and 1.079 <= edge1 <= 1.090 and 1.922 <= flap2 <= 2.021
+
+
+def test_the_flap_mode_has_the_in_plane_tip_component_the_prototype_measured():
+    # tools/structural_twist_estimate.py: flap 1's tip moves 0.12 in plane per unit out of plane
+    # (StrcTwst 13.3° at the root, 0 at the tip); flap 2 the other way
+    modes = blade_modes_of(load_turbine("nrel_5mw"))
+    out_of_plane, in_plane, _, _ = mode_components_at(modes, [modes.length])
+    assert in_plane[0, 0] == pytest.approx(0.1226, abs=5e-4)
+    assert in_plane[1, 0] < 0.0 and out_of_plane[2, 0] < 0.0
+
+
+def test_rotating_the_twisted_modes_reduces_to_southwell_when_untwisted():
+    modes = blade_modes_of(load_turbine("nrel_5mw", [("blade.structural_twist", [])]))
+    speed = 12.1 * math.pi / 30.0
+    np.testing.assert_allclose(coupled_frequencies(modes, speed), np.sort(rotating_frequencies(modes, speed)),
+                               rtol=1e-12)  # fmt: skip
