@@ -111,6 +111,7 @@ class BladeModes:
     out_of_plane_participation: np.ndarray | None = None  # [kg] ∫ μ a_x,j dx (3,)
     in_plane_participation: np.ndarray | None = None  # [kg] ∫ μ a_y,j dx (3,)
     in_plane_mass: np.ndarray | None = None  # [kg] ∫ μ a_y,j a_y,k dx (3, 3): the rotating in-plane term
+    centrifugal_matrix: np.ndarray | None = None  # [kg] ∫ (N/Ω²) a_j'·a_k' dx (3, 3); its diagonal is k_cf
 
     @property
     def twisted(self) -> bool:
@@ -237,15 +238,13 @@ def mode_components_at(modes: BladeModes, span):
 def coupled_frequencies(modes: BladeModes, rotor_speed: float = 0.0) -> np.ndarray:
     """Frequencies of the three coupled modes (twisted shapes) at ``rotor_speed`` [rad/s] [Hz].
 
-    The eigenvalues of ``(diag(k0) + Ω² K_cf − Ω² M_y, M)`` with the coupled mass matrix and
-    ``M_y = ∫ μ a_y a_yᵀ`` (Southwell form with the in-plane kinematic term); untwisted they are
-    :func:`rotating_frequencies`. ``K_cf`` keeps the untwisted ``k_cf`` on its diagonal (the
-    tension's work on the twisted slopes differs by the components' cross terms, neglected).
-    Returned in increasing order.
+    The eigenvalues of ``(diag(k0) + Ω² K_cf − Ω² M_y, M)`` with the coupled mass matrix, the
+    centrifugal stiffness ``K_cf = ∫ (N/Ω²) a'·a'ᵀ dx`` and ``M_y = ∫ μ a_y a_yᵀ dx`` (Southwell
+    form with the in-plane kinematic term) of the twisted shapes; untwisted they are
+    :func:`rotating_frequencies`. Returned in increasing order.
     """
-    stiffness = np.diag(modes.modal_stiffness + rotor_speed**2 * modes.centrifugal_stiffness) - rotor_speed**2 * (
-        modes.in_plane_mass
-    )
+    stiffness = (np.diag(modes.modal_stiffness) + rotor_speed**2 * modes.centrifugal_matrix
+                 - rotor_speed**2 * modes.in_plane_mass)  # fmt: skip
     values = scipy.linalg.eigh(stiffness, modes.mass_matrix, eigvals_only=True)
     return np.sqrt(np.maximum(values, 0.0)) / (2.0 * math.pi)
 
@@ -363,6 +362,15 @@ def blade_modes(
     shape, _ = mode_shape_at(partial, points)
     radius = partial.radius(points)
     out_of_plane, in_plane, _, _ = mode_components_at(partial, points)
+    if partial.twisted:
+        x = np.linspace(0.0, float(length), _TWIST_GRID)
+        _, _, out_slope, in_slope = mode_components_at(partial, x)
+        weight = tension(x) * np.gradient(x)  # trapezoid weights, N/Ω² times the step
+        weight[[0, -1]] *= 0.5
+        centrifugal_matrix = (out_slope * weight) @ out_slope.T + (in_slope * weight) @ in_slope.T
+    else:  # the consistent K_G of each plane's beam, the flap modes' cross term included
+        centrifugal_matrix = np.diag(centrifugal)
+        centrifugal_matrix[0, 1] = centrifugal_matrix[1, 0] = vectors[:, 0] @ flap.geometric @ vectors[:, 1]
     return BladeModes(
         **{
             **partial.__dict__,
@@ -372,6 +380,7 @@ def blade_modes(
             "out_of_plane_participation": out_of_plane @ masses,
             "in_plane_participation": in_plane @ masses,
             "in_plane_mass": (in_plane * masses) @ in_plane.T,
+            "centrifugal_matrix": centrifugal_matrix,
             "mass_participation": shape @ masses,
             "moment_participation": shape @ (masses * radius),
             "blade_mass": float(masses.sum()),

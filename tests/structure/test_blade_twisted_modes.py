@@ -9,10 +9,11 @@ import math
 
 import numpy as np
 import pytest
+import scipy.integrate
 import scipy.linalg
 
 from dlcrunner.io.templates import load_turbine
-from dlcrunner.structure.beam import element_mass, element_stiffness
+from dlcrunner.structure.beam import element_geometric_stiffness, element_mass, element_stiffness
 from dlcrunner.structure.blade_modes import (
     blade_modes,
     blade_modes_of,
@@ -26,8 +27,22 @@ UNIFORM = {"station_fraction": [0.0, 1.0], "mass_density": [1.0, 1.0], "flap_sti
            "edge_stiffness": [4.0, 4.0]}  # fmt: skip
 
 
-def coupled_beam_frequencies(turbine, n_elements=120):
-    """Lowest three frequencies [Hz] of the twisted blade as a beam bending in both planes."""
+def tension_per_speed_squared(turbine, x):
+    """The centrifugal tension N(x)/Ω² = cos²β ∫_x^L μ (r_h + s) ds [kg m] (fine trapezoid)."""
+    blade, rotor = turbine.blade, turbine.rotor
+    length = rotor.tip_radius - rotor.hub_radius
+    s = np.linspace(0.0, length, 20001)
+    mu = np.interp(s, np.asarray(blade.structure_fraction) * length, blade.mass_density)
+    outward = scipy.integrate.cumulative_trapezoid(mu * (rotor.hub_radius + s), s, initial=0.0)
+    return math.cos(math.radians(rotor.precone)) ** 2 * np.interp(x, s, outward[-1] - outward)
+
+
+def coupled_beam_frequencies(turbine, n_elements=120, rotor_speed=0.0):
+    """Lowest three frequencies [Hz] of the twisted blade as a beam bending in both planes at Ω [rad/s].
+
+    Rotating: the centrifugal tension's geometric stiffness in both planes and the in-plane
+    kinematic ``−Ω² M`` on the in-plane DOFs (the Southwell terms, element by element).
+    """
     blade = turbine.blade
     length = turbine.rotor.tip_radius - turbine.rotor.hub_radius
     x = np.linspace(0.0, length, n_elements + 1)
@@ -36,6 +51,7 @@ def coupled_beam_frequencies(turbine, n_elements=120):
     mu, flap, edge = (np.interp(centre, stations, getattr(blade, k)) for k in
                       ("mass_density", "flap_stiffness", "edge_stiffness"))  # fmt: skip
     theta = np.radians(np.interp(centre, stations, blade.structural_twist))
+    tension = rotor_speed**2 * tension_per_speed_squared(turbine, centre)
     n = 4 * (n_elements + 1)  # (w_x, θ_x, w_y, θ_y) per node
     stiffness, mass = np.zeros((n, n)), np.zeros((n, n))
     unit = element_stiffness(length / n_elements, 1.0)
@@ -43,8 +59,11 @@ def coupled_beam_frequencies(turbine, n_elements=120):
         c, s = math.cos(theta[e]), math.sin(theta[e])
         tensor = flap[e] * np.outer([c, s], [c, s]) + edge[e] * np.outer([-s, c], [-s, c])
         rows = [[4 * e + 2 * a, 4 * e + 2 * a + 1, 4 * e + 4 + 2 * a, 4 * e + 5 + 2 * a] for a in range(2)]
+        element = element_mass(length / n_elements, mu[e])
+        geometric = element_geometric_stiffness(length / n_elements, tension[e])
         for a in range(2):
-            mass[np.ix_(rows[a], rows[a])] += element_mass(length / n_elements, mu[e])
+            mass[np.ix_(rows[a], rows[a])] += element
+            stiffness[np.ix_(rows[a], rows[a])] += geometric - (rotor_speed**2 * element if a == 1 else 0.0)
             for b in range(2):
                 stiffness[np.ix_(rows[a], rows[b])] += tensor[a, b] * unit
     free = slice(4, n)
@@ -122,8 +141,31 @@ def test_the_flap_mode_has_the_in_plane_tip_component_the_prototype_measured():
     assert in_plane[1, 0] < 0.0 and out_of_plane[2, 0] < 0.0
 
 
-def test_rotating_the_twisted_modes_reduces_to_southwell_when_untwisted():
+def test_rotating_untwisted_the_coupled_modes_are_southwells_but_for_the_flap_modes_cross_term():
+    # untwisted the only coupling left is the tension's between flap 1 and flap 2 (882 kg against
+    # 1594 and 3251 kg on the diagonal): second order, 0.07 % on flap 1 at 12.1 rpm
     modes = blade_modes_of(load_turbine("nrel_5mw", [("blade.structural_twist", [])]))
     speed = 12.1 * math.pi / 30.0
+    assert modes.centrifugal_matrix[0, 2] == modes.centrifugal_matrix[1, 2] == 0.0
+    np.testing.assert_array_equal(np.diag(modes.centrifugal_matrix), modes.centrifugal_stiffness)
     np.testing.assert_allclose(coupled_frequencies(modes, speed), np.sort(rotating_frequencies(modes, speed)),
-                               rtol=1e-12)  # fmt: skip
+                               rtol=1e-3)  # fmt: skip
+
+
+def test_a_zero_twist_gives_the_untwisted_centrifugal_stiffness_within_0_1_percent():
+    untwisted = blade_modes_of(load_turbine("nrel_5mw", [("blade.structural_twist", [])]))
+    zero = blade_modes_of(load_turbine("nrel_5mw", [("blade.structural_twist", [0.0] * 49)]))
+    assert zero.twisted
+    np.testing.assert_allclose(zero.centrifugal_matrix, untwisted.centrifugal_matrix,
+                               atol=1e-3 * untwisted.centrifugal_matrix.max())  # fmt: skip
+
+
+@pytest.mark.parametrize("rpm", [9.17, 12.1])
+def test_the_rotating_twisted_modes_match_the_rotating_coupled_beam(rpm):
+    turbine = load_turbine("nrel_5mw")
+    speed = rpm * math.pi / 30.0
+    reference = coupled_beam_frequencies(turbine, rotor_speed=speed)
+    # measured 0.04 %, 0.06 %, 0.07 %; the untwisted modes are 0.3 % off on the edge mode
+    np.testing.assert_allclose(coupled_frequencies(blade_modes_of(turbine), speed), reference, rtol=1e-3)
+    untwisted = blade_modes_of(load_turbine("nrel_5mw", [("blade.structural_twist", [])]))
+    assert abs(rotating_frequencies(untwisted, speed)[2] / reference[1] - 1.0) > 2e-3
