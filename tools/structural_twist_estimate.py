@@ -10,10 +10,10 @@ twisted shapes, and prints both lateral forces.
 
 Usage::
 
-    python tools/structural_twist_estimate.py [--data DATA] [--wind-speed V --rotor-speed RPM --pitch DEG]
+    python tools/structural_twist_estimate.py [--wind-speed V --rotor-speed RPM --pitch DEG]
 
-DATA is the turbine-data folder (``../shared/turbine-data``; ``StrcTwst`` of the ElastoDyn blade
-file: the template carries only the aerodynamic twist); the operating point defaults to
+The structural twist is the template's ``blade.structural_twist`` (ElastoDyn's ``StrcTwst``), the
+shapes those of :func:`dlcrunner.structure.blade_modes.mode_components_at`; the operating point defaults to
 dlcrunner's steady 8 m/s (9.166 rpm, pitch 0; 13 m/s: 12.1 rpm, 6.29°).
 
 Notes
@@ -66,7 +66,6 @@ from dlcrunner.aero.blade_rotor import turbine_blade_aerodynamics  # noqa: E402
 from dlcrunner.io.templates import load_turbine  # noqa: E402
 from dlcrunner.structure.blade_modes import blade_modes_of, mode_components_at  # noqa: E402
 from dlcrunner.structure.tower_modes import GRAVITY  # noqa: E402
-from tools.turbine_data.sources import read_elastodyn_blade  # noqa: E402
 
 DERIVATIVE_STEP = 1e-3  # [m/s]
 
@@ -142,21 +141,19 @@ def one_p_response(turbine, modes, shapes, point):
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--data", type=Path, default=REPOSITORY.parent / "shared" / "turbine-data")
     parser.add_argument("--wind-speed", type=float, default=8.0, help="[m/s]")
     parser.add_argument("--rotor-speed", type=float, default=9.1657, help="[rpm]")
     parser.add_argument("--pitch", type=float, default=0.0, help="[deg]")
     arguments = parser.parse_args()
     point = (arguments.wind_speed, arguments.rotor_speed * math.pi / 30.0, math.radians(arguments.pitch))
-    blade = read_elastodyn_blade(arguments.data / "nrel_5mw" / "NRELOffshrBsline5MW_Blade.dat")
     turbine = load_turbine("nrel_5mw")
     modes = blade_modes_of(turbine)
-    twist = np.radians(blade["structural_twist"])
+    twist = np.radians(turbine.blade.structural_twist)
     cases = {"untwisted (dlcrunner)": (0.0 * twist, False), "turned by the pitch only": (0.0 * twist, True),
              "StrcTwst + pitch (ElastoDyn)": (twist, True)}  # fmt: skip
     forces = {}
     for label, (angle, twisted) in cases.items():
-        shapes = blade_shapes(modes, blade["fraction"], angle, twisted, point[2])
+        shapes = blade_shapes(modes, turbine.blade.structure_fraction, angle, twisted, point[2])
         q_c, q_s, forces[label] = one_p_response(turbine, modes, shapes, point)
         tips = f"tip of the shapes (out, in): flap1 ({shapes[0][0, -1]:.3f}, {shapes[1][0, -1]:+.3f}), " \
                f"edge1 ({shapes[0][2, -1]:+.3f}, {shapes[1][2, -1]:.3f})"  # fmt: skip

@@ -69,6 +69,7 @@ __all__ = [
     "blade_modes",
     "blade_modes_of",
     "coupled_frequencies",
+    "uncoupling_basis",
     "mode_components_at",
     "mode_shape_at",
     "rotating_frequencies",
@@ -247,6 +248,27 @@ def coupled_frequencies(modes: BladeModes, rotor_speed: float = 0.0) -> np.ndarr
                  - rotor_speed**2 * modes.in_plane_mass)  # fmt: skip
     values = scipy.linalg.eigh(stiffness, modes.mass_matrix, eigvals_only=True)
     return np.sqrt(np.maximum(values, 0.0)) / (2.0 * math.pi)
+
+
+def uncoupling_basis(modes: BladeModes) -> np.ndarray:
+    """The combinations ``V`` (3, 3) of the twisted shapes that are mass- and stiffness-orthogonal [-].
+
+    The columns are the standstill eigenvectors of ``(diag(k0), M)``, in :data:`MODE_NAMES` order
+    (each column's largest entry names its mode) and scaled so that entry is 1: mode k of the time
+    loop has the shape ``Σ_j V_jk a_j`` (flap 1 with a little edge, and so on), a diagonal mass
+    ``Vᵀ M V`` and stiffness ``Vᵀ diag(k0) V``, so the per-mode oscillators of
+    :mod:`.blades` stay uncoupled at standstill (the same subspace as ElastoDyn's coupled
+    mass matrix). Untwisted: the identity, exactly.
+    """
+    if not modes.twisted:
+        return np.eye(len(MODE_NAMES))
+    _, vectors = scipy.linalg.eigh(np.diag(modes.modal_stiffness), modes.mass_matrix)
+    owner = np.argmax(np.abs(vectors), axis=0)
+    if sorted(owner) != list(range(len(MODE_NAMES))):
+        raise ValueError(f"the twisted blade modes mix too strongly to name them (dominant entries {owner})")
+    basis = np.empty_like(vectors)
+    basis[:, owner] = vectors / vectors[owner, np.arange(len(owner))]
+    return basis
 
 
 def rotating_frequencies(modes: BladeModes, rotor_speed: float) -> np.ndarray:

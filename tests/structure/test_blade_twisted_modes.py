@@ -21,6 +21,7 @@ from dlcrunner.structure.blade_modes import (
     mode_components_at,
     mode_shape_at,
     rotating_frequencies,
+    uncoupling_basis,
 )
 
 UNIFORM = {"station_fraction": [0.0, 1.0], "mass_density": [1.0, 1.0], "flap_stiffness": [1.0, 1.0],
@@ -169,3 +170,22 @@ def test_the_rotating_twisted_modes_match_the_rotating_coupled_beam(rpm):
     np.testing.assert_allclose(coupled_frequencies(blade_modes_of(turbine), speed), reference, rtol=1e-3)
     untwisted = blade_modes_of(load_turbine("nrel_5mw", [("blade.structural_twist", [])]))
     assert abs(rotating_frequencies(untwisted, speed)[2] / reference[1] - 1.0) > 2e-3
+
+
+def test_the_uncoupling_basis_diagonalises_mass_and_stiffness_and_keeps_the_frequencies():
+    modes = blade_modes_of(load_turbine("nrel_5mw"))
+    basis = uncoupling_basis(modes)
+    mass = basis.T @ modes.mass_matrix @ basis
+    stiffness = basis.T @ np.diag(modes.modal_stiffness) @ basis
+    np.testing.assert_allclose(mass - np.diag(np.diag(mass)), 0.0, atol=1e-9 * mass.max())
+    np.testing.assert_allclose(stiffness - np.diag(np.diag(stiffness)), 0.0, atol=1e-9 * stiffness.max())
+    np.testing.assert_array_equal(np.diag(basis), 1.0)  # each mode keeps its name: flap 1, flap 2, edge 1
+    frequencies = np.sqrt(np.diag(stiffness) / np.diag(mass)) / (2.0 * math.pi)
+    np.testing.assert_allclose(np.sort(frequencies), coupled_frequencies(modes), rtol=1e-12)
+    # flap 2 and edge mix most (the mass's cross term −131 kg): 0.13 and −0.11
+    assert abs(basis[2, 1]) > 0.1 and abs(basis[1, 2]) > 0.1
+
+
+def test_untwisted_the_uncoupling_basis_is_the_identity():
+    modes = blade_modes_of(load_turbine("nrel_5mw", [("blade.structural_twist", [])]))
+    np.testing.assert_array_equal(uncoupling_basis(modes), np.eye(3))
