@@ -136,8 +136,8 @@ class BladeRotor(NamedTuple):
     tower_height: float  # [m]
     tower_base_radius: float  # [m]
     tower_top_radius: float  # [m]
-    flap_shape: np.ndarray  # [-] flap modes 1, 2 at the elements (2, n_element); zeros for rigid blades
-    edge_shape: np.ndarray  # [-] edge mode 1 at the elements (n_element,)
+    out_of_plane_shape: np.ndarray  # [-] flap 1, flap 2, edge 1 out of the rotor plane at the elements (3, n)
+    in_plane_shape: np.ndarray  # [-] their in-plane components (3, n) (untwisted: only the edge's)
     # per-element constants of the step, taken once at build time (n_element,)
     tip_loss: np.ndarray  # [-] B (R − r)/(2r): Prandtl's tip exponent times sin φ
     hub_loss: np.ndarray  # [-] B (r − R_h)/(2 R_h): its hub exponent times sin φ
@@ -160,17 +160,17 @@ def turbine_blade_aerodynamics(turbine):
     )  # fmt: skip
 
 
-def blade_rotor(turbine, flap_shape=None, edge_shape=None) -> BladeRotor:
+def blade_rotor(turbine, out_of_plane_shape=None, in_plane_shape=None) -> BladeRotor:
     """The per-blade rotor of ``turbine`` (mode shapes at the elements from the structure room; none: rigid).
 
     Parameters
     ----------
     turbine : Turbine
         Validated turbine (``[blade]``, ``[airfoils]``, ``[rotor]``, ``[tower]``, ``[aero]``) [-].
-    flap_shape : ndarray, optional
-        Flap modes 1 and 2 at the aerodynamic stations, (2, n_element), unit tip displacement [-].
-    edge_shape : ndarray, optional
-        Edge mode 1 at the aerodynamic stations, (n_element,) [-].
+    out_of_plane_shape, in_plane_shape : ndarray, optional
+        The blade modes (flap 1, flap 2, edge 1) at the aerodynamic stations, (3, n_element), out of
+        and in the rotor plane (:func:`dlcrunner.structure.blades.blade_model`) [-]. The elements'
+        structural velocity is ``Σ_j a_j q̇_j`` and the modal force ``Q_j = Σ (p_n a_x,j + p_t a_y,j) dr``.
     """
     rotor, tower = turbine.rotor, turbine.tower
     aero = turbine_blade_aerodynamics(turbine)
@@ -218,8 +218,12 @@ def blade_rotor(turbine, flap_shape=None, edge_shape=None) -> BladeRotor:
         tower_height=float(tower.height),
         tower_base_radius=0.5 * float(tower.base_diameter or 0.0),
         tower_top_radius=0.5 * float(tower.top_diameter or 0.0),
-        flap_shape=np.ascontiguousarray(np.zeros((2, n)) if flap_shape is None else flap_shape, dtype=np.float64),
-        edge_shape=np.ascontiguousarray(np.zeros(n) if edge_shape is None else edge_shape, dtype=np.float64),
+        out_of_plane_shape=np.ascontiguousarray(
+            np.zeros((3, n)) if out_of_plane_shape is None else out_of_plane_shape, dtype=np.float64
+        ),  # fmt: skip
+        in_plane_shape=np.ascontiguousarray(
+            np.zeros((3, n)) if in_plane_shape is None else in_plane_shape, dtype=np.float64
+        ),  # fmt: skip
         tip_loss=np.ascontiguousarray(tip_loss),
         hub_loss=np.ascontiguousarray(hub_loss),
         momentum_gain=np.ascontiguousarray(rotor.n_blades / (4.0 * math.pi * rho * radius)),
@@ -415,9 +419,11 @@ def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, 
             w_sum += w
             wind_normal = (u * cos_tilt - w * sin_tilt) * cos_cone
             wind_tangential = -v * c - s * (u * sin_tilt + w * cos_tilt)
-            normal = (wind_normal - normal_fa - normal_tilt * z_plane - rotor.flap_shape[0, i] * flap1_rate
-                      - rotor.flap_shape[1, i] * flap2_rate)  # fmt: skip
-            tangential = spin * r + ss_velocity * c + rotor.edge_shape[i] * edge_rate - wind_tangential
+            out_of_plane, in_plane = rotor.out_of_plane_shape, rotor.in_plane_shape
+            normal = (wind_normal - normal_fa - normal_tilt * z_plane - out_of_plane[0, i] * flap1_rate
+                      - out_of_plane[1, i] * flap2_rate - out_of_plane[2, i] * edge_rate)  # fmt: skip
+            structure = in_plane[0, i] * flap1_rate + in_plane[1, i] * flap2_rate + in_plane[2, i] * edge_rate
+            tangential = spin * r + ss_velocity * c + structure - wind_tangential
             k = _element_index(rotor, b, i)
             scratch[S_NORMAL, e] = normal
             scratch[S_WIND_NORMAL, e] = wind_normal
@@ -573,9 +579,10 @@ def _load_pass(rotor, loads, scratch):
             blade_tangential += tangential_force
             flap += normal_force * rotor.span[i]
             edge += tangential_force * rotor.span[i]
-            q_flap1 += normal_force * rotor.flap_shape[0, i]
-            q_flap2 += normal_force * rotor.flap_shape[1, i]
-            q_edge += tangential_force * rotor.edge_shape[i]
+            out_of_plane, in_plane = rotor.out_of_plane_shape, rotor.in_plane_shape
+            q_flap1 += normal_force * out_of_plane[0, i] + tangential_force * in_plane[0, i]
+            q_flap2 += normal_force * out_of_plane[1, i] + tangential_force * in_plane[1, i]
+            q_edge += normal_force * out_of_plane[2, i] + tangential_force * in_plane[2, i]
         # the element at (y, z) = r (−sin ψ, cos ψ): the blade's sums times its direction
         thrust += blade_normal
         tilt += blade_normal_moment * c

@@ -69,7 +69,7 @@ class AeroModel(NamedTuple):
     initial_azimuth: float  # [rad] azimuth of blade 1 at t = 0 (rotor.initial_azimuth)
 
 
-def aero_model(turbine, case=None, time_step=None, flap_shape=None, edge_shape=None) -> AeroModel:
+def aero_model(turbine, case=None, time_step=None, out_of_plane_shape=None, in_plane_shape=None) -> AeroModel:
     """The rotor room of ``turbine`` (mode shapes at the elements from the blade room; none: rigid blades).
 
     Parameters
@@ -80,10 +80,10 @@ def aero_model(turbine, case=None, time_step=None, flap_shape=None, edge_shape=N
         Unused: the rotor does not depend on the case [-].
     time_step : float, optional
         Unused [s].
-    flap_shape, edge_shape : ndarray, optional
+    out_of_plane_shape, in_plane_shape : ndarray, optional
         Blade mode shapes at the aerodynamic stations [-] (see :func:`blade_rotor`).
     """
-    blades = blade_rotor(turbine, flap_shape, edge_shape)
+    blades = blade_rotor(turbine, out_of_plane_shape, in_plane_shape)
     return AeroModel(
         model=ROTOR_MODELS[turbine.rotor.model],
         table=rotor_model(turbine),

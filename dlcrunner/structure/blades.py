@@ -52,7 +52,7 @@ from numba import njit
 from dlcrunner import status
 from dlcrunner.aero.blade_rotor import BLADE_EDGE, BLADE_FLAP, BLADE_Q_EDGE1, BLADE_Q_FLAP1, blade_load_index
 from dlcrunner.drivetrain.edge_coupling import CollectiveEdge
-from dlcrunner.structure.blade_modes import blade_modes_of, mode_shape_at
+from dlcrunner.structure.blade_modes import blade_modes_of, mode_components_at, mode_shape_at, uncoupling_basis
 from dlcrunner.structure.tower_modes import GRAVITY
 
 __all__ = [
@@ -92,9 +92,14 @@ class BladeModel(NamedTuple):
     stiffness: np.ndarray  # [N/m] k0_j (3,)
     centrifugal: np.ndarray  # [kg] k_cf,j, minus m_j for the in-plane (edge) mode (3,)
     damping: np.ndarray  # [N s/m] c_j (3,)
-    mass_participation: np.ndarray  # [kg] s_j = ∫ μ φ_j dx (3,)
-    root_participation: np.ndarray  # [kg m] h_j = ∫ μ x φ_j dx about the root (3,)
-    axis_participation: np.ndarray  # [kg m] S_j = ∫ μ r φ_j dx about the rotor axis (3,)
+    mass_participation: np.ndarray  # [kg] s_j = ∫ μ a_x,j dx, out of the rotor plane (3,)
+    root_participation: np.ndarray  # [kg m] h_j = ∫ μ x a_x,j dx about the root (3,)
+    axis_participation: np.ndarray  # [kg m] S_j = ∫ μ r a_x,j dx about the rotor axis (3,)
+    in_plane_participation: np.ndarray  # [kg] e_j = ∫ μ a_y,j dx, in the rotor plane (3,)
+    in_plane_root: np.ndarray  # [kg m] ∫ μ x a_y,j dx about the root (3,)
+    in_plane_axis: np.ndarray  # [kg m] ∫ μ r a_y,j dx about the rotor axis (3,)
+    tip_out_of_plane: np.ndarray  # [-] a_x,j at the tip (3,)
+    tip_in_plane: np.ndarray  # [-] a_y,j at the tip (3,)
     first_moment: float  # [kg m] S_b = ∫ μ x dx about the root
     axis_moment: float  # [kg m^2] I_xr = ∫ μ x r dx
     gravity_factor: float  # [m/s^2] g cos τ
@@ -121,6 +126,11 @@ def _rigid(turbine) -> BladeModel:
         mass_participation=zeros,
         root_participation=zeros,
         axis_participation=zeros,
+        in_plane_participation=zeros,
+        in_plane_root=zeros,
+        in_plane_axis=zeros,
+        tip_out_of_plane=zeros,
+        tip_in_plane=zeros,
         first_moment=float(np.trapezoid(mu * x, x)),
         axis_moment=float(np.trapezoid(mu * x * r, x)),
         gravity_factor=GRAVITY * math.cos(math.radians(-turbine.rotor.shaft_tilt)),
@@ -139,32 +149,81 @@ def blade_model(turbine, case=None, time_step=None):
     BladeModel
         The record [SI].
     shapes : tuple of ndarray or None
-        ``(flap_shape (2, n), edge_shape (n,))`` at the aerodynamic stations for the rotor room;
-        ``None`` with rigid blades.
+        ``(out_of_plane (3, n), in_plane (3, n))``: the modes' components at the aerodynamic stations
+        for the rotor room; ``None`` with rigid blades.
     """
     rigid = _rigid(turbine)
     if not (turbine.blade.flexible and turbine.rotor.model == "bem"):
         return rigid, None
     modes = blade_modes_of(turbine)
     points, masses = modes.quadrature()
-    shape_points, _ = mode_shape_at(modes, points)
     radius = modes.radius(points)
-    span = np.asarray(turbine.blade.span, dtype=float)
-    shape_span, _ = mode_shape_at(modes, np.clip(span, 0.0, modes.length))
+    span = np.clip(np.asarray(turbine.blade.span, dtype=float), 0.0, modes.length)
+    if modes.twisted:
+        record, out_span, in_span = _twisted_record(rigid, modes, points, masses, span)
+        return record, (out_span, in_span)
+    shape_points, _ = mode_shape_at(modes, points)
+    shape_span, _ = mode_shape_at(modes, span)
     damping = 2.0 * modes.damping_ratio * np.sqrt(modes.modal_stiffness * modes.modal_mass)
+    out_rows, in_rows = np.array([1.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])
+    participation = np.asarray(modes.mass_participation, dtype=float)
+    root = shape_points @ (masses * points)
+    axis = np.asarray(modes.moment_participation, dtype=float)
     record = rigid._replace(
         flexible=True,
         modal_mass=np.asarray(modes.modal_mass, dtype=float),
         stiffness=np.asarray(modes.modal_stiffness, dtype=float),
         centrifugal=np.asarray(modes.centrifugal_stiffness, dtype=float) - np.array([0.0, 0.0, 1.0]) * modes.modal_mass,
         damping=damping,
-        mass_participation=np.asarray(modes.mass_participation, dtype=float),
-        root_participation=shape_points @ (masses * points),
-        axis_participation=np.asarray(modes.moment_participation, dtype=float),
+        mass_participation=participation * out_rows,
+        root_participation=root * out_rows,
+        axis_participation=axis * out_rows,
+        in_plane_participation=participation * in_rows,
+        in_plane_root=root * in_rows,
+        in_plane_axis=axis * in_rows,
+        tip_out_of_plane=out_rows,
+        tip_in_plane=in_rows,
         first_moment=float(np.sum(masses * points)),
         axis_moment=float(np.sum(masses * points * radius)),
     )
-    return record, (np.ascontiguousarray(shape_span[:2]), np.ascontiguousarray(shape_span[2]))
+    shapes = (np.ascontiguousarray(shape_span * out_rows[:, None]), np.ascontiguousarray(shape_span * in_rows[:, None]))
+    return record, shapes
+
+
+def _twisted_record(rigid, modes, points, masses, span):
+    """The record and the shapes' components at ``span`` of twisted modes (ElastoDyn's ``TwistedSF``).
+
+    The time loop's modes are the uncoupled combinations ``Σ_j V_jk a_j`` of the twisted shapes
+    (:func:`dlcrunner.structure.blade_modes.uncoupling_basis`): diagonal mass and stiffness at
+    standstill; of the rotating terms (centrifugal stiffness, the in-plane ``−Ω² ∫ μ a_y²``) the
+    diagonal is kept, as the untwisted modes keep it (the flap modes' centrifugal cross term).
+    """
+    basis = uncoupling_basis(modes)
+    out_points, in_points, _, _ = (c.T @ basis for c in mode_components_at(modes, points))
+    out_span, in_span, _, _ = (c.T @ basis for c in mode_components_at(modes, span))
+    out_tip, in_tip, _, _ = (c.T @ basis for c in mode_components_at(modes, [modes.length]))
+    mass = np.diag(basis.T @ modes.mass_matrix @ basis).copy()
+    stiffness = np.diag(basis.T @ np.diag(modes.modal_stiffness) @ basis).copy()
+    rotating = np.diag(basis.T @ (modes.centrifugal_matrix - modes.in_plane_mass) @ basis).copy()
+    radius = modes.radius(points)
+    record = rigid._replace(
+        flexible=True,
+        modal_mass=mass,
+        stiffness=stiffness,
+        centrifugal=rotating,
+        damping=2.0 * modes.damping_ratio * np.sqrt(stiffness * mass),
+        mass_participation=masses @ out_points,
+        root_participation=(masses * points) @ out_points,
+        axis_participation=(masses * radius) @ out_points,
+        in_plane_participation=masses @ in_points,
+        in_plane_root=(masses * points) @ in_points,
+        in_plane_axis=(masses * radius) @ in_points,
+        tip_out_of_plane=np.ascontiguousarray(out_tip[0]),
+        tip_in_plane=np.ascontiguousarray(in_tip[0]),
+        first_moment=float(np.sum(masses * points)),
+        axis_moment=float(np.sum(masses * points * radius)),
+    )
+    return record, np.ascontiguousarray(out_span.T), np.ascontiguousarray(in_span.T)
 
 
 def collective_edge(blades: BladeModel, rotor_speed: float) -> CollectiveEdge | None:
@@ -175,7 +234,7 @@ def collective_edge(blades: BladeModel, rotor_speed: float) -> CollectiveEdge | 
         modal_mass=float(blades.modal_mass[EDGE]),
         damping=float(blades.damping[EDGE]),
         stiffness=float(blades.stiffness[EDGE] + rotor_speed**2 * blades.centrifugal[EDGE]),
-        participation=float(blades.axis_participation[EDGE]),
+        participation=float(blades.in_plane_axis[EDGE]),
         n_blades=blades.n_blades,
     )
 
@@ -206,10 +265,7 @@ def _blade_azimuth(azimuth, blade, blades):
 def _modal_forces(loads, blade, azimuth, blades):
     """Aerodynamic and gravity forces on the three modes of ``blade`` [N]."""
     base = blade_load_index(blade, BLADE_Q_FLAP1)
-    edge = loads[blade_load_index(blade, BLADE_Q_EDGE1)] + _edge_gravity(azimuth, blade, blades)
-    weight = _flap_gravity(azimuth, blade, blades)
-    return np.array([loads[base] + blades.mass_participation[0] * weight,
-                     loads[base + 1] + blades.mass_participation[1] * weight, edge])  # fmt: skip
+    return np.array([loads[base + j] + _weight_force(j, azimuth, blade, blades) for j in range(N_BLADE_MODES)])
 
 
 @njit(cache=True, inline="always")
@@ -226,9 +282,17 @@ def _flap_gravity(azimuth, blade, blades):
 
 
 @njit(cache=True, inline="always")
-def _edge_gravity(azimuth, blade, blades):
-    """The weight's force on ``blade``'s edge mode [N]: ``g cos τ s_e sin ψ_b``."""
-    return blades.gravity_factor * blades.mass_participation[EDGE] * math.sin(_blade_azimuth(azimuth, blade, blades))
+def _weight_force(mode, azimuth, blade, blades):
+    """The weight's force on ``mode`` of ``blade`` [N]: ``s_j g·n + g cos τ e_j sin ψ_b``.
+
+    Out of the plane along the flap direction (:func:`_flap_gravity`), in it the weight's
+    component along the direction of rotation; untwisted the flap modes see only the first,
+    the edge only the second, twisted each mode both.
+    """
+    in_plane = (
+        blades.gravity_factor * blades.in_plane_participation[mode] * math.sin(_blade_azimuth(azimuth, blade, blades))
+    )
+    return blades.mass_participation[mode] * _flap_gravity(azimuth, blade, blades) + in_plane
 
 
 @njit(cache=True, inline="always")
@@ -238,7 +302,7 @@ def collective_edge_force(loads, azimuth, blades):
         return 0.0
     total = 0.0
     for b in range(blades.n_blades):
-        total += loads[blade_load_index(b, BLADE_Q_EDGE1)] + _edge_gravity(azimuth, b, blades)
+        total += loads[blade_load_index(b, BLADE_Q_EDGE1)] + _weight_force(EDGE, azimuth, b, blades)
     return total / blades.n_blades
 
 
@@ -246,7 +310,8 @@ def collective_edge_force(loads, azimuth, blades):
 def edge_gravity_torque(state, collective_deflection, azimuth, blades):
     """The deflected blades' weight moment about the shaft [N m], driving positive.
 
-    ``T_g = g cos τ s_e Σ_b cos ψ_b (a_b + q_c) − g cos τ sin β Σ_b sin ψ_b Σ_j s_j q_bj`` =
+    ``T_g = g cos τ Σ_b cos ψ_b Σ_j e_j q_bj − g cos τ sin β Σ_b sin ψ_b Σ_j s_j q_bj`` (the edge's
+    ``q_b = a_b + q_c``; ``e_j``, ``s_j`` the in- and out-of-plane participations) =
     ``−∂V/∂ψ`` of the weight's potential on the edge and flap deflections
     (:func:`blade_gravity_potential`; a coned blade's flap deflection moves its mass radially by
     ``−sin β q``), with ``collective_deflection`` q_c [m]
@@ -262,11 +327,15 @@ def edge_gravity_torque(state, collective_deflection, azimuth, blades):
     flap = 0.0
     for b in range(blades.n_blades):
         psi = _blade_azimuth(azimuth, b, blades)
-        deflection = state[_index(b, EDGE, DISPLACEMENT)] + collective_deflection
-        total += math.cos(psi) * deflection
-        flap += math.sin(psi) * (blades.mass_participation[0] * state[_index(b, 0, DISPLACEMENT)]
-                                 + blades.mass_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
-    return blades.gravity_factor * (blades.mass_participation[EDGE] * total - blades.cone_sin * flap)
+        in_plane = 0.0
+        out_of_plane = 0.0
+        for j in range(N_BLADE_MODES):
+            q = state[_index(b, j, DISPLACEMENT)] + (collective_deflection if j == EDGE else 0.0)
+            in_plane += blades.in_plane_participation[j] * q
+            out_of_plane += blades.mass_participation[j] * q
+        total += math.cos(psi) * in_plane
+        flap += math.sin(psi) * out_of_plane
+    return blades.gravity_factor * (total - blades.cone_sin * flap)
 
 
 @njit(cache=True, inline="always")
@@ -282,14 +351,13 @@ def blade_rates_of(state, collective_rate, blades, out):
 def _interface_row(blade, mode, azimuth, blades):
     """``g_bj``: how ``mode`` of ``blade`` moves with the hub along the shaft [kg], the tilt [kg m] and laterally [kg].
 
-    The flap modes with the hub's motion along the shaft (``s_j``) and the top's tilt (``S_j cos ψ_b``:
-    the blade's points at ``r cos ψ_b`` above the apex), the edge mode with the hub's lateral motion
-    towards −y (``s_e cos ψ_b``, the tangent's share); :mod:`.blade_tower`.
+    Each mode's out-of-plane component with the hub's motion along the shaft (``s_j``) and the
+    top's tilt (``S_j cos ψ_b``: the blade's points at ``r cos ψ_b`` above the apex), its in-plane
+    component with the hub's lateral motion towards −y (``e_j cos ψ_b``, the tangent's share);
+    untwisted the flap modes have only the first two, the edge only the third; :mod:`.blade_tower`.
     """
     c = math.cos(_blade_azimuth(azimuth, blade, blades))
-    if mode == EDGE:
-        return 0.0, 0.0, blades.mass_participation[EDGE] * c
-    return blades.mass_participation[mode], blades.axis_participation[mode] * c, 0.0
+    return blades.mass_participation[mode], blades.axis_participation[mode] * c, blades.in_plane_participation[mode] * c
 
 
 @njit(cache=True, inline="always")
@@ -302,11 +370,9 @@ def _mode_terms(state, blade, mode, loads, azimuth, rotor_speed, mean_edge, blad
     blades' mean ``mean_edge``.
     """
     end = azimuth + rotor_speed * dt
+    force = loads[blade_load_index(blade, BLADE_Q_FLAP1) + mode] + _weight_force(mode, end, blade, blades)
     if mode == EDGE:
-        force = loads[blade_load_index(blade, BLADE_Q_EDGE1)] + _edge_gravity(end, blade, blades) - mean_edge
-    else:
-        force = (loads[blade_load_index(blade, BLADE_Q_FLAP1) + mode]
-                 + blades.mass_participation[mode] * _flap_gravity(end, blade, blades))  # fmt: skip
+        force -= mean_edge
     stiffness = blades.stiffness[mode] + rotor_speed * rotor_speed * blades.centrifugal[mode]
     damping = blades.damping[mode]
     q = state[_index(blade, mode, DISPLACEMENT)]
@@ -347,8 +413,9 @@ def blade_centrifugal_tilt(state, azimuth, rotor_speed, blades):
     total = 0.0
     if blades.flexible:
         for b in range(blades.n_blades):
-            deflection = (blades.axis_participation[0] * state[_index(b, 0, DISPLACEMENT)]
-                          + blades.axis_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
+            deflection = 0.0  # the collective edge's share sums to zero over the blades (Σ cos ψ_b = 0)
+            for j in range(N_BLADE_MODES):
+                deflection += blades.axis_participation[j] * state[_index(b, j, DISPLACEMENT)]
             total += math.cos(_blade_azimuth(azimuth, b, blades)) * deflection
     return -rotor_speed * rotor_speed * blades.cone_cos * blades.cone_cos * total
 
@@ -383,7 +450,7 @@ def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
     P : tuple of tuple of float
         [kg/s, kg m/s, kg m^2/s] their change per unit ``Δẏ`` (symmetric, ``Σ g gᵀ / (D Δt)``).
     """
-    f_s = f_t = f_l = p_ss = p_st = p_tt = p_ll = 0.0
+    f_s = f_t = f_l = p_ss = p_st = p_tt = p_ll = p_sl = p_tl = 0.0
     if blades.flexible:
         mean_edge = collective_edge_force(loads, azimuth, blades)
         h = 0.5 * dt
@@ -400,7 +467,9 @@ def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
                 p_st += w * g_s * g_t
                 p_tt += w * g_t * g_t
                 p_ll += w * g_l * g_l
-    return (f_s, f_t, f_l), ((p_ss, p_st, 0.0), (p_st, p_tt, 0.0), (0.0, 0.0, p_ll))
+                p_sl += w * g_s * g_l
+                p_tl += w * g_t * g_l
+    return (f_s, f_t, f_l), ((p_ss, p_st, p_sl), (p_st, p_tt, p_tl), (p_sl, p_tl, p_ll))
 
 
 @njit(cache=True, inline="always")
@@ -443,14 +512,24 @@ def step_blades(state, loads, azimuth, rotor_speed, interface_change, blades, dt
 
 
 @njit(cache=True, inline="always")
+def _tip_deflection(state, blade, collective_deflection, blades):
+    """``blade``'s tip deflection out of and in the rotor plane [m]: ``Σ_j a_j(L) q_j``."""
+    flap = edge = 0.0
+    for j in range(N_BLADE_MODES):
+        q = state[_index(blade, j, DISPLACEMENT)] + (collective_deflection if j == EDGE else 0.0)
+        flap += blades.tip_out_of_plane[j] * q
+        edge += blades.tip_in_plane[j] * q
+    return flap, edge
+
+
+@njit(cache=True, inline="always")
 def blade_status(state, collective_deflection, blades):
     """``status.OK``, or ``NOT_FINITE`` / ``BLADE_DEFLECTION`` when a blade's modal state is absurd."""
     if not blades.flexible:
         return status.OK
     limit = DEFLECTION_LIMIT * blades.length
     for b in range(blades.n_blades):
-        flap = state[_index(b, 0, DISPLACEMENT)] + state[_index(b, 1, DISPLACEMENT)]
-        edge = state[_index(b, EDGE, DISPLACEMENT)] + collective_deflection
+        flap, edge = _tip_deflection(state, b, collective_deflection, blades)
         if not (math.isfinite(flap) and math.isfinite(edge)):
             return status.NOT_FINITE
         if abs(flap) > limit or abs(edge) > limit:
@@ -499,16 +578,19 @@ def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor
         edge = 0.0
         if b < n and blades.root_loads:
             psi = _blade_azimuth(azimuth, b, blades)
-            flap1 = _modal_acceleration(state, b, 0, azimuth, hub_acceleration, blades)
-            flap2 = _modal_acceleration(state, b, 1, azimuth, hub_acceleration, blades)
-            edge_acceleration = _modal_acceleration(state, b, EDGE, azimuth, hub_acceleration, blades)
-            edge_acceleration += collective_acceleration
-            deflection = (blades.axis_participation[0] * state[_index(b, 0, DISPLACEMENT)]
-                          + blades.axis_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
+            modal_out = modal_in = deflection = 0.0
+            for j in range(N_BLADE_MODES):
+                acceleration = _modal_acceleration(state, b, j, azimuth, hub_acceleration, blades)
+                q = state[_index(b, j, DISPLACEMENT)]
+                if j == EDGE:
+                    acceleration += collective_acceleration
+                    q += q_c
+                modal_out += blades.root_participation[j] * acceleration
+                modal_in += blades.in_plane_root[j] * acceleration
+                deflection += blades.axis_participation[j] * q
             flap = (
                 loads[blade_load_index(b, BLADE_FLAP)]
-                - blades.root_participation[0] * flap1
-                - blades.root_participation[1] * flap2
+                - modal_out
                 - blades.first_moment * shaft_acceleration
                 - blades.axis_moment * math.cos(psi) * tilt_acceleration
                 - spin * (blades.cone_sin * blades.axis_moment + blades.cone_cos * deflection)
@@ -517,7 +599,7 @@ def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor
             edge = (
                 loads[blade_load_index(b, BLADE_EDGE)]
                 + blades.gravity_factor * blades.first_moment * math.sin(psi)
-                - blades.root_participation[EDGE] * edge_acceleration
+                - modal_in
                 - blades.axis_moment * rotor_acceleration
                 - blades.first_moment * lateral_acceleration * math.cos(psi)
             )
@@ -530,8 +612,9 @@ def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor
         else:
             row[channels.blade3_root_flap_moment] = flap
             row[channels.blade3_root_edge_moment] = edge
-    row[channels.blade1_tip_flap_deflection] = state[_index(0, 0, DISPLACEMENT)] + state[_index(0, 1, DISPLACEMENT)]
-    row[channels.blade1_tip_edge_deflection] = state[_index(0, EDGE, DISPLACEMENT)] + q_c
+    row[channels.blade1_tip_flap_deflection], row[channels.blade1_tip_edge_deflection] = _tip_deflection(
+        state, 0, q_c, blades
+    )
 
 
 def _modal_arrays(state, blades: BladeModel):
@@ -586,7 +669,7 @@ def blade_dissipation_power(state, blades: BladeModel):
 def blade_gravity_potential(state, collective_deflection, azimuth, blades: BladeModel):
     """Potential energy of the weight on the edge and flap deflections [J].
 
-    ``V = −g cos τ s_e Σ_b sin ψ_b (a_b + q_c) − Σ_b (g·n)_b Σ_j s_j q_bj`` with the flap
+    ``V = −g cos τ Σ_b sin ψ_b Σ_j e_j q_bj − Σ_b (g·n)_b Σ_j s_j q_bj`` (edge ``q_b = a_b + q_c``) with the flap
     direction's weight ``(g·n)_b = −g sin τ cos β + g cos τ sin β cos ψ_b``;
     ``collective_deflection`` q_c [m] and ``azimuth`` of blade 1 [rad] broadcast with the
     state's leading axes. The forces ``−∂V/∂q`` are the room's; ``V`` also changes with the
@@ -594,12 +677,13 @@ def blade_gravity_potential(state, collective_deflection, azimuth, blades: Blade
     drivetrain receives (:func:`edge_gravity_torque`).
     """
     q, _ = _modal_arrays(state, blades)
+    q = q.copy()
     psi = np.asarray(azimuth, dtype=float)[..., None] + 2.0 * math.pi * np.arange(blades.n_blades) / blades.n_blades
-    edge = q[..., EDGE] + np.asarray(collective_deflection, dtype=float)[..., None]
+    q[..., EDGE] += np.asarray(collective_deflection, dtype=float)[..., None]
     flap_weight = blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * np.cos(psi)
-    flap = blades.mass_participation[0] * q[..., 0] + blades.mass_participation[1] * q[..., 1]
-    return -np.sum(blades.gravity_factor * blades.mass_participation[EDGE] * np.sin(psi) * edge + flap_weight * flap,
-                   axis=-1)  # fmt: skip
+    in_plane = np.sum(blades.in_plane_participation * q, axis=-1)
+    out_of_plane = np.sum(blades.mass_participation * q, axis=-1)
+    return -np.sum(blades.gravity_factor * np.sin(psi) * in_plane + flap_weight * out_of_plane, axis=-1)
 
 
 def blade_tower_kinetic_coupling(state, collective_rate, azimuth, interface_rate, blades: BladeModel):
@@ -608,13 +692,16 @@ def blade_tower_kinetic_coupling(state, collective_rate, azimuth, interface_rate
     ``Σ_b Σ_j q̇_bj g_bj · ẏ`` (:mod:`.blade_tower`) with ``interface_rate = (ẏ_s, ẏ_t, ẏ_l)``: the
     hub's velocity along the shaft [m/s], the top's tilt rate [rad/s] and the hub's lateral
     velocity towards −y [m/s]: ``Σ_b (s_1 q̇_b1 + s_2 q̇_b2) ẏ_s + (S_1 q̇_b1 + S_2 q̇_b2) cos ψ_b ẏ_t
-    + s_e (q̇_c + ȧ_b) cos ψ_b ẏ_l``.
+    + s_e (q̇_c + ȧ_b) cos ψ_b ẏ_l`` untwisted; twisted every mode has all three terms, with its
+    out-of-plane ``s_j``, ``S_j`` and in-plane ``e_j`` participations.
     """
     _, rate = _modal_arrays(state, blades)
+    rate = rate.copy()
+    rate[..., EDGE] += np.asarray(collective_rate, dtype=float)[..., None]
     v_s, w_t, v_l = (np.asarray(v, dtype=float) for v in interface_rate)
     cos = np.cos(np.asarray(azimuth, dtype=float)[..., None] + 2.0 * math.pi * np.arange(blades.n_blades)
                  / blades.n_blades)  # fmt: skip
-    flap = np.sum(blades.mass_participation[:2] * rate[..., :2], axis=(-2, -1))
-    tilt = np.sum(np.sum(blades.axis_participation[:2] * rate[..., :2], axis=-1) * cos, axis=-1)
-    edge = rate[..., EDGE] + np.asarray(collective_rate, dtype=float)[..., None]
-    return flap * v_s + tilt * w_t + blades.mass_participation[EDGE] * np.sum(edge * cos, axis=-1) * v_l
+    shaft = np.sum(blades.mass_participation * rate, axis=(-2, -1))
+    tilt = np.sum(np.sum(blades.axis_participation * rate, axis=-1) * cos, axis=-1)
+    lateral = np.sum(np.sum(blades.in_plane_participation * rate, axis=-1) * cos, axis=-1)
+    return shaft * v_s + tilt * w_t + lateral * v_l

@@ -236,12 +236,12 @@ def _blade_terms(inputs, r, rotor_speed, dt):
     modal_aero[..., EDGE] -= modal_aero[..., EDGE].mean(axis=1, keepdims=True)  # the asymmetric part's force
     gravity = np.zeros_like(aero)
     if blades.flexible:
-        weight = blades.gravity_factor * blades.mass_participation[EDGE] * np.sin(psi + rotor_speed[:, None] * dt)
-        gravity[..., EDGE] = weight - weight.mean(axis=1, keepdims=True)
         psi_end = psi + rotor_speed[:, None] * dt  # the room takes the weight at the step's end azimuth
         flap_weight = blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * np.cos(psi_end)
-        for j in range(2):
-            gravity[..., j] = blades.mass_participation[j] * flap_weight
+        for j in range(3):  # out of the plane along the flap direction, in it along the rotation
+            in_plane = blades.gravity_factor * blades.in_plane_participation[j] * np.sin(psi_end)
+            gravity[..., j] = blades.mass_participation[j] * flap_weight + in_plane
+        gravity[..., EDGE] -= gravity[..., EDGE].mean(axis=1, keepdims=True)
     (w_aero, w_gravity), dissipation, centrifugal = newmark_step_terms(
         (modal_aero, gravity), q, v, stiffness, blades.damping, dt
     )
@@ -250,10 +250,10 @@ def _blade_terms(inputs, r, rotor_speed, dt):
     change = r.hub_acceleration[STEPS]  # Δẏ of steps 1 … N − 2
     cos = np.cos(psi[STEPS])
     kick = np.zeros_like(aero[STEPS])
-    for j in range(2):
+    for j in range(3):
         kick[..., j] = (blades.mass_participation[j] * change[:, 0, None]
-                        + blades.axis_participation[j] * cos * change[:, 1, None])  # fmt: skip
-    kick[..., EDGE] = blades.mass_participation[EDGE] * cos * change[:, 2, None]
+                        + blades.axis_participation[j] * cos * change[:, 1, None]
+                        + blades.in_plane_participation[j] * cos * change[:, 2, None])  # fmt: skip
     w_base = -0.5 * (v[1:-1] + v[2:]) * kick
     energy = blade_energy(r.blades, rotor_speed, blades)
     total = np.sum(w_aero + w_gravity + w_base - dissipation + centrifugal)

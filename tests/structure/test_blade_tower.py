@@ -73,8 +73,8 @@ def coupled_matrices(dt=0.01):
     rows = []
     for b in range(blades.n_blades):
         c = math.cos(2.0 * math.pi * b / blades.n_blades)
-        s, big_s = blades.mass_participation, blades.axis_participation
-        rows += [[s[0], big_s[0] * c, 0.0], [s[1], big_s[1] * c, 0.0], [0.0, 0.0, s[2] * c]]
+        s, big_s, e = blades.mass_participation, blades.axis_participation, blades.in_plane_participation
+        rows += [[s[j], big_s[j] * c, e[j] * c] for j in range(3)]
     cross = np.array(rows) @ coupling.interface_gain
     mass = np.block([[tower.mass_matrix, cross.T], [cross, np.diag(np.tile(blades.modal_mass, blades.n_blades))]])
     stiffness = scipy.linalg.block_diag(tower.stiffness_matrix, np.diag(np.tile(blades.stiffness, blades.n_blades)))

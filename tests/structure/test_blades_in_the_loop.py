@@ -52,7 +52,8 @@ def test_blade_mode_oscillates_at_its_rotating_frequency(mode):
 
 
 def test_centrifugal_stiffening_raises_flap_and_the_edge_loses_its_own_centripetal_term():
-    turbine = load_turbine("nrel_5mw", FLEXIBLE)
+    # untwisted; twisted every mode loses its in-plane part's −Ω² ∫ μ a_y² (tests/structure/test_blade_twisted_modes.py)
+    turbine = load_turbine("nrel_5mw", [*FLEXIBLE, ("blade.structural_twist", [])])
     modes = blade_modes_of(turbine)
     blades, _ = blade_model(turbine)
     assert blades.centrifugal[0] == pytest.approx(modes.centrifugal_stiffness[0])
