@@ -117,7 +117,7 @@ def newmark_step_terms(forces, displacement, velocity, stiffness, damping, time_
     Notes
     -----
     ``k_n`` is the stiffness at the start of step n, so ``E_n`` of the identity is the energy
-    with the stiffness of sample n (e.g. :func:`dlcrunner.structure.blades.blade_energy` at the
+    with the stiffness of sample n (e.g. :func:`dlcrunner.structure.blade_energy.blade_energy` at the
     sample's rotor speed).
     """
     q = np.asarray(displacement, dtype=float)

@@ -29,15 +29,14 @@ from dlcrunner.drivetrain.edge_coupling import collective_edge_energy
 from dlcrunner.drivetrain.room import ROLL_INPUT, angular_momentum_row
 from dlcrunner.simulation.recording import record_layout
 from dlcrunner.simulation.run import run_kernel_recording
-from dlcrunner.structure.blades import (
-    blade_centrifugal_tilt,
+from dlcrunner.structure.blade_energy import (
     blade_dissipation_power,
     blade_energy,
     blade_gravity_potential,
     blade_stiffness,
     blade_tower_kinetic_coupling,
-    collective_edge,
 )
+from dlcrunner.structure.blades import blade_centrifugal_tilt, collective_edge
 from dlcrunner.structure.energy import newmark_step_terms, tower_state_space, zoh_step_integrals
 from dlcrunner.structure.tower import (
     FORE_AFT,

@@ -100,7 +100,9 @@ def test_tower_top_tilt_moment_has_openfasts_sign_and_size(case):
     assert ours["tower_top_fa_moment"] == pytest.approx(expected, abs=150.0)  # kN m, of a 1.39 MN m weight moment
 
 
-TOWER_BASE_SIDE = {8.0: 0.045, 13.0: 0.03}  # 8 m/s: today +3.9 % (+9.7 % without the skewed wake)
+# 8 m/s: today +2.4 % (beam) / +2.5 % (polynomial), +3.9 % before the blades' structural twist, +9.7 %
+# without the skewed wake; 13 m/s: +1.5 / +1.6 % (+2.7 % untwisted)
+TOWER_BASE_SIDE = {8.0: 0.03, 13.0: 0.02}
 
 
 def test_tower_base_side_to_side_moment_against_openfast(case):
