@@ -22,6 +22,7 @@ from dlcrunner.campaign.part_columns import (
     batch_tables,
     channel_slices,
     extreme_frame,
+    merged_parts,
     part_table,
     tables_frame,
 )
@@ -271,7 +272,9 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
     def batch(end: int) -> Iterator[tuple[str, pd.DataFrame]]:
         candidates.append(extreme_event_candidates(lookup.iloc[start:end], batch_extreme_events(done_ids, done_tables)))
         small = [kind for kind in FLAT_KINDS if kind not in LARGE_KINDS]
-        flat = batch_tables(done_ids, done_tables, nested=(LRD_KIND,), kinds=small)
+        merged = merged_parts(done_tables) if done_tables else None
+        parts = done_tables if merged is None else merged  # one table for the batch's calls of batch_tables
+        flat = batch_tables(done_ids, parts, nested=(LRD_KIND,), kinds=small)
         for kind in CHANNEL_KINDS:
             for channel, rows in channel_slices(flat[kind]) if kind in flat else ():
                 tables.append((kind, channel), rows)
@@ -282,7 +285,7 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
             kpi.append(flat.pop("kpi"))
         yield from streamed(flat)
         for kind in LARGE_KINDS:  # one at a time: only one of them flattened in memory (the writer has the last)
-            yield from streamed(batch_tables(done_ids, done_tables, kinds=(kind,)))
+            yield from streamed(batch_tables(done_ids, parts, kinds=(kind,)))
         done_ids.clear()
         done_tables.clear()
 
@@ -466,6 +469,16 @@ def batch_extreme_events(job_ids: Sequence[str], tables: Sequence) -> pd.DataFra
     return extreme_rows_frame(rows)
 
 
+def _group_codes(*keys: np.ndarray) -> np.ndarray:
+    """The group of each row of the key columns ``keys``, numbered in order of first appearance: the codes of
+    ``pd.factorize`` of their tuples (a MultiIndex: 70 ms a batch building tuples), from each column's codes."""
+    combined = np.zeros(len(keys[0]), dtype=np.int64)
+    for key in keys:
+        codes, uniques = pd.factorize(key, use_na_sentinel=False)
+        combined = combined * len(uniques) + codes
+    return pd.factorize(combined)[0]
+
+
 def extreme_event_candidates(jobs: pd.DataFrame, rows: pd.DataFrame) -> pd.DataFrame:
     """The rows of a batch's extreme events (:func:`batch_extreme_events`) that govern within the batch.
 
@@ -492,7 +505,7 @@ def extreme_event_candidates(jobs: pd.DataFrame, rows: pd.DataFrame) -> pd.DataF
     position = position.dropna().to_numpy(int)
     own = rows[values].to_numpy(float)[np.arange(len(rows)), pd.Index(values).get_indexer(rows["channel"])]
     dlc = jobs["dlc"].to_numpy(object)[position]
-    groups, _ = pd.factorize(pd.MultiIndex.from_arrays([rows["channel"].to_numpy(object), rows["extreme"], dlc]))
+    groups = _group_codes(rows["channel"].to_numpy(object), rows["extreme"].to_numpy(object), dlc)
     order = np.lexsort((position, groups))  # each group's rows in job order
     bounds = np.flatnonzero(np.diff(groups[order])) + 1
     is_max = (rows["extreme"].to_numpy(object) == "max")[order]
