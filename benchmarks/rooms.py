@@ -91,7 +91,7 @@ def _wind_loop(wind, radius, n_blades, rotor_speed, dt, n_calls):
 @njit(_nrt=False, fastmath=CONTRACT)
 def _blades_loop(state, loads, rotor_speed, blades, dt, n_calls):
     for n in range(n_calls):
-        step_blades(state, loads, rotor_speed * dt * n, rotor_speed, (0.0, 0.0, 0.0), blades, dt)
+        step_blades(state, loads, rotor_speed * dt * n, rotor_speed, (0.0, 0.0, 0.0, 0.0), blades, dt)
     return state[0]
 
 

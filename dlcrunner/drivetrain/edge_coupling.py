@@ -24,7 +24,11 @@ its ratio, so it stays tied. This coupling is strong
 exactly discretised system rather than exchanged between rooms: it lowers the 5 MW
 locked-generator torsion mode from about 0.75 Hz (rigid rotor on the shaft spring) towards
 0.62 Hz (Jonkman 2009, Table 9-1). The asymmetric edge modes do not couple with the rotor speed
-(their moments about the axis cancel) and stay in the blade room.
+(their moments about the axis cancel) and stay in the blade room. With the blades' structural
+twist the flap modes move in the rotor plane too and carry their own, much weaker participation
+``T_j = ∫ μ r a_y,j dx`` (``B T_1²/(J m_1)`` ≈ 0.014 for the NREL 5 MW); they stay in the blade
+room, coupled with the tower, and reach the rotor through the implicit blade–tower exchange with
+the rotor speed as its fourth coordinate (:mod:`dlcrunner.structure.blade_tower`).
 
 References
 ----------

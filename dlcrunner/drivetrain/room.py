@@ -43,6 +43,7 @@ __all__ = [
     "lss_torque",
     "nacelle_roll_moment",
     "rotor_speed_of",
+    "rotor_speed_response",
     "step_drivetrain",
     "write_drivetrain_channels",
 ]
@@ -184,6 +185,26 @@ def collective_edge_of(state, drive):
 def rotor_speed_of(state, drive):
     """Rotor (LSS) speed [rad/s] of the drivetrain ``state``."""
     return state[drive.rotor_speed_index]
+
+
+@njit(cache=True, inline="always")
+def rotor_speed_response(state, inputs, drive):
+    """The rotor speed's change over the next step, affine in an added torque on the rotor held over it.
+
+    Returns ``(ΔΩ_0, t_Ω)``: ``ΔΩ_0 = (Φ x + Γ u)_ρ − x_ρ`` [rad/s] with the step's ``inputs`` but
+    the nacelle's roll acceleration (which the tower gives after the blades' exchange, and which
+    the blade modes in the blade room do not see), and ``t_Ω = Γ_ρ,0`` [rad/(s N m)], the change
+    per N m added to the rotor's torque ``u_0`` (:func:`dlcrunner.structure.blade_tower.solve_interface`:
+    the twisted flap modes' in-plane inertia against the rotation).
+    """
+    rho = drive.rotor_speed_index
+    change = -state[rho]
+    for i in range(state.shape[0]):
+        change += drive.transition[rho, i] * state[i]
+    for j in range(inputs.shape[0]):
+        if j != ROLL_INPUT:
+            change += drive.input_gain[rho, j] * inputs[j]
+    return change, drive.input_gain[rho, AERO_INPUT]
 
 
 @njit(cache=True, inline="always")

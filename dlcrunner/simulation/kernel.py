@@ -59,6 +59,7 @@ from dlcrunner.drivetrain.room import (
     generator_speed_of,
     nacelle_roll_moment,
     rotor_speed_of,
+    rotor_speed_response,
     step_drivetrain,
     write_drivetrain_channels,
 )
@@ -70,15 +71,14 @@ from dlcrunner.generator import (
 )
 from dlcrunner.grid.power_system import frequency_deviation, grid_status, plant_power, step_grid, write_grid_channels
 from dlcrunner.simulation.recording import record_step, record_width
+from dlcrunner.structure.blade_channels import blade_status, write_blade_channels
 from dlcrunner.structure.blade_tower import solve_interface
 from dlcrunner.structure.blades import (
     blade_centrifugal_tilt,
     blade_rates_of,
-    blade_status,
     collective_edge_force,
     edge_gravity_torque,
     step_blades,
-    write_blade_channels,
 )
 from dlcrunner.structure.tower import (
     step_tower,
@@ -273,12 +273,14 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             # with the blades' response to the tower top's motion over the step (implicit)
             tilt_load = loads[LOAD_TILT] + blade_centrifugal_tilt(blade_state[k], azimuth, rotor_speed, blades)
             aero_hub = (loads[LOAD_THRUST], tilt_load, loads[LOAD_LATERAL], roll_moment)
-            f_s, m_b, f_l, d_s, d_t, d_l = solve_interface(
+            # and the twisted flap modes' in-plane inertia with the rotor's speed change (its torque into u_0)
+            f_s, m_b, f_l, f_r, d_s, d_t, d_l, d_r = solve_interface(
                 tower_state[k], blade_state[k], aero_hub, loads, azimuth, rotor_speed, (tower, blades, coupling),
-                tower_forces, dt,
+                tower_forces, dt, rotor_speed_response(x, u, drivetrain),
             )  # fmt: skip
+            u[0] += f_r
             thrust, tilt, lateral = loads[LOAD_THRUST] + f_s, tilt_load + m_b, loads[LOAD_LATERAL] - f_l
-            interface_change = (d_s, d_t, d_l)
+            interface_change = (d_s, d_t, d_l, d_r)
             top_fa, top_ss, top_roll = tower_top_acceleration(
                 tower_state[k], thrust, tilt, lateral, roll_moment, tower, tower_forces
             )
@@ -301,14 +303,14 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
                     azimuth,
                     (edge_deflection, accelerations[k, 1]),
                     (rotor_speed, accelerations[k, 0]),
-                    (d_s / dt, d_t / dt, d_l / dt),  # the interface's mean acceleration over the step
+                    (d_s / dt, d_t / dt, d_l / dt, d_r / dt),  # the interface's mean acceleration over the step
                     blades,
                 )
                 for i in range(drivetrain.n_mechanical):
                     drivetrain_states[sample, i] = x[i]
                 if work.record.shape[0] > 0:
                     record_step(work.record[sample], x, tower_state[k], blade_state[k], azimuth, accelerations[k],
-                                loads, u, (thrust, tilt, lateral, roll_moment), interface_change)  # fmt: skip
+                                loads, u, (thrust, tilt, lateral, roll_moment, f_r), interface_change)  # fmt: skip
 
             step_drivetrain(x, u, drivetrain, scratch_drive)
             accelerations[k, 0] = (rotor_speed_of(x, drivetrain) - rotor_speed) / dt

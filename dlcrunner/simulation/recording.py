@@ -17,8 +17,10 @@ from numba import njit
 
 __all__ = ["RecordLayout", "record_layout", "record_step", "record_width"]
 
-HUB_LOADS = 4  # thrust [N], tilt moment [N m], lateral force [N], roll moment [N m] on the tower
-HUB_ACCELERATION = 3  # the interface's velocity change the blades receive (structure.blade_tower) [m/s, rad/s, m/s]
+HUB_LOADS = 5  # thrust [N], tilt moment [N m], lateral force [N], roll moment [N m] on the tower; the blades' torque on
+# the rotor [N m] (the twisted flap modes' in-plane inertia, in u_0)
+HUB_ACCELERATION = 4  # the interface's velocity change the blades receive (structure.blade_tower) [m/s, rad/s, m/s,
+# rad/s]: along the shaft, tilt, lateral, the rotor speed
 ACCELERATIONS = 2  # rotor [rad/s^2] and collective edge [m/s^2] over the last step
 DRIVE_INPUTS = 4  # the drivetrain's inputs u (drivetrain.room.INPUT_NAMES)
 
@@ -33,8 +35,9 @@ class RecordLayout(NamedTuple):
     accelerations: slice  # rotor [rad/s^2], collective edge [m/s^2] of the last step
     loads: slice  # the rotor room's loads array (aero.blade_rotor layout)
     inputs: slice  # u of the drivetrain [N m], [N m], [N]
-    hub_loads: slice  # thrust, tilt, lateral, roll on the tower (aerodynamic + the blades' impulse; roll N T_em)
-    hub_acceleration: slice  # the interface's velocity change over the step the blades receive [m/s, rad/s, m/s]
+    hub_loads: slice  # thrust, tilt, lateral, roll on the tower (aerodynamic + the blades' impulse; roll N T_em),
+    # the blades' torque on the rotor
+    hub_acceleration: slice  # the interface's velocity change over the step the blades receive [m/s, rad/s, m/s, rad/s]
     width: int  # [-]
 
 

@@ -23,6 +23,7 @@ __all__ = [
     "blade_dissipation_power",
     "blade_energy",
     "blade_gravity_potential",
+    "blade_rotation_kinetic_coupling",
     "blade_stiffness",
     "blade_tower_kinetic_coupling",
 ]
@@ -97,6 +98,18 @@ def blade_gravity_potential(state, collective_deflection, azimuth, blades: Blade
     in_plane = np.sum(blades.in_plane_participation * q, axis=-1)
     out_of_plane = np.sum(blades.mass_participation * q, axis=-1)
     return -np.sum(blades.gravity_factor * np.sin(psi) * in_plane + flap_weight * out_of_plane, axis=-1)
+
+
+def blade_rotation_kinetic_coupling(state, rotor_speed, blades: BladeModel):
+    """Cross kinetic energy of the blade room's modes and the rotor's rotation [J].
+
+    ``Ω Σ_b Σ_j T_j q̇_bj`` with ``T_j = ∫ μ r a_y,j dx`` (``rotation_participation``: the twisted flap
+    modes' in-plane moment about the axis; zero untwisted, and the edge's is the collective edge's,
+    :func:`dlcrunner.drivetrain.edge_coupling.collective_edge_energy`) for blade states
+    (..., n_blades × 9) and ``rotor_speed`` Ω [rad/s] broadcasting with their leading axes.
+    """
+    _, rate = _modal_arrays(state, blades)
+    return np.asarray(rotor_speed, dtype=float) * np.sum(blades.rotation_participation * rate, axis=(-2, -1))
 
 
 def blade_tower_kinetic_coupling(state, collective_rate, azimuth, interface_rate, blades: BladeModel):

@@ -32,6 +32,16 @@ The precone ``β`` turns the flap direction by ``−sin β`` into the radial: it
 coupling's; their power is the rotor's, quantified in the energy balance) and the weight's
 change of direction with the tilt (second order).
 
+**The rotation.** A twisted flap mode moves in the rotor plane too (``a_y,j``), so it also carries
+the moment participation ``T_j = ∫ μ r a_y,j dx`` about the rotor axis: the cross kinetic energy
+``Ω Σ_b Σ_j T_j q̇_bj`` (:func:`dlcrunner.structure.blade_energy.blade_rotation_kinetic_coupling`)
+gives the modes ``−T_j Ω̇`` and the rotor ``−Σ_b Σ_j T_j q̈_bj``, as the collective edge's ``S``
+does in the drivetrain's own system (:mod:`dlcrunner.drivetrain.edge_coupling`). The rotor speed is
+the interface's fourth coordinate (``g_bj,4 = T_j`` for the flap modes, 0 for the asymmetric edge,
+whose sum over the blades vanishes), its mobility the drivetrain's exact step (``ΔΩ = ΔΩ_0 + t_Ω τ``,
+:func:`dlcrunner.drivetrain.room.rotor_speed_response`), so the same implicit exchange conserves
+it. Left out: the nacelle's roll rate on the flap modes (the collective edge sees it).
+
 **Implicit step.** The tower is stepped exactly for generalised forces held over the step, so
 its modal velocities at the step's end are linear in them, ``q̇_n+1 = Φ_v x_n + Γ_v Q``. Each
 blade mode is stepped by the trapezoidal rule (Newmark's average acceleration) in momentum
@@ -156,8 +166,9 @@ def _solve3(a, b):
 
 
 @njit(cache=True, inline="always")
-def solve_interface(tower_state, blade_state, hub_loads, loads, azimuth, rotor_speed, models, forces, dt):
-    """The blades' loads on the hub and the interface accelerations of one implicit step (module notes).
+def solve_interface(tower_state, blade_state, hub_loads, loads, azimuth, rotor_speed, models, forces, dt,
+                    rotor_response=(0.0, 0.0)):  # fmt: skip
+    """The blades' loads on the hub and the rotor and the interface accelerations of one implicit step (module notes).
 
     Parameters
     ----------
@@ -176,20 +187,42 @@ def solve_interface(tower_state, blade_state, hub_loads, loads, azimuth, rotor_s
         Scratch of the tower modes' number.
     dt : float
         Time step [s].
+    rotor_response : tuple of float
+        ``(ΔΩ_0, t_Ω)``: the drivetrain's rotor-speed change over the step without the blades'
+        torque [rad/s] and its change per held torque [rad/(s N m)]
+        (:func:`dlcrunner.drivetrain.room.rotor_speed_response`).
 
     Returns
     -------
     tuple of float
-        ``(f_s, M_b, f_l, Δẏ_s, Δẏ_t, Δẏ_l)``: the blades' force along the shaft [N], tilt moment
-        [N m] and lateral force towards −y [N] on the hub, held over the step, and the
-        interface's velocity change over it [m/s, rad/s, m/s] for
-        :func:`dlcrunner.structure.blades.step_blades`.
+        ``(f_s, M_b, f_l, τ, Δẏ_s, Δẏ_t, Δẏ_l, ΔΩ)``: the blades' force along the shaft [N], tilt
+        moment [N m] and lateral force towards −y [N] on the hub and their torque on the rotor
+        [N m], held over the step, and the interface's and the rotor speed's change over it [m/s,
+        rad/s, m/s, rad/s] for :func:`dlcrunner.structure.blades.step_blades`.
+
+    Notes
+    -----
+    The rotor is the fourth interface coordinate (the twisted flap modes' in-plane moment
+    participation ``T_j``): ``ΔΩ = ΔΩ_0 + t_Ω τ`` with ``τ = f_r + p_r · Δẏ + p_rr ΔΩ``, eliminated
+    first, ``ΔΩ = c + d · Δẏ`` with ``c = (ΔΩ_0 + t_Ω f_r) / (1 − t_Ω p_rr)``,
+    ``d = t_Ω p_r / (1 − t_Ω p_rr)``, so the tower's 3 × 3 solve takes ``f_0 + p_r c`` and
+    ``P + p_r dᵀ``; untwisted ``p_r`` and ``f_r`` are zero and the solve is the tower's alone.
     """
     tower, blades, coupling = models
     thrust, tilt_moment, lateral_force, roll_moment = hub_loads
     generalised_forces(tower, thrust, tilt_moment, lateral_force, roll_moment, forces)
     free = _free_change(tower_state, forces, coupling)
-    f0, p = blade_interface_response(blade_state, loads, azimuth, rotor_speed, blades, dt)
+    f0, p, f_r, (p_sr, p_tr, p_lr, p_rr) = blade_interface_response(blade_state, loads, azimuth, rotor_speed, blades,
+                                                                     dt)  # fmt: skip
+    free_speed, speed_mobility = rotor_response
+    pivot = 1.0 - speed_mobility * p_rr
+    c = (free_speed + speed_mobility * f_r) / pivot
+    d = speed_mobility * p_sr / pivot, speed_mobility * p_tr / pivot, speed_mobility * p_lr / pivot
+    f0 = f0[0] + p_sr * c, f0[1] + p_tr * c, f0[2] + p_lr * c
+    (p00, p01, p02), (p10, p11, p12), (p20, p21, p22) = p
+    p = ((p00 + p_sr * d[0], p01 + p_sr * d[1], p02 + p_sr * d[2]),
+         (p10 + p_tr * d[0], p11 + p_tr * d[1], p12 + p_tr * d[2]),
+         (p20 + p_lr * d[0], p21 + p_lr * d[1], p22 + p_lr * d[2]))  # fmt: skip
     t = coupling.mobility
     tf0 = _row_times(t, 0, f0), _row_times(t, 1, f0), _row_times(t, 2, f0)
     (p00, p01, p02), (p10, p11, p12), (p20, p21, p22) = p
@@ -204,4 +237,6 @@ def solve_interface(tower_state, blade_state, hub_loads, loads, azimuth, rotor_s
     f = (f0[0] + p00 * y[0] + p01 * y[1] + p02 * y[2],
          f0[1] + p10 * y[0] + p11 * y[1] + p12 * y[2],
          f0[2] + p20 * y[0] + p21 * y[1] + p22 * y[2])  # fmt: skip
-    return f[0], f[1], f[2], y[0], y[1], y[2]
+    speed = c + d[0] * y[0] + d[1] * y[1] + d[2] * y[2]
+    torque = f_r + p_sr * y[0] + p_tr * y[1] + p_lr * y[2] + p_rr * speed
+    return f[0], f[1], f[2], torque, y[0], y[1], y[2], speed

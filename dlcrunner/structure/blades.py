@@ -5,7 +5,7 @@ Contract (as every kernel room): the parameter record :class:`BladeModel`, its b
 and the numba functions :func:`blade_rates_of` (modal velocities the rotor sees),
 :func:`collective_edge_force` (the drivetrain's third input), :func:`blade_interface_response`
 (the blades' inertia on the tower top, for the implicit coupling of :mod:`.blade_tower`),
-:func:`step_blades` and :func:`write_blade_channels`; the room's energy is :mod:`.blade_energy`.
+:func:`step_blades`; its channels and status are :mod:`.blade_channels`, its energy :mod:`.blade_energy`.
 
 Modes (:mod:`.blade_modes`, fixed shapes, unit tip deflection): flap 1, flap 2 and edge 1 of each
 blade, as ElastoDyn. The **collective** edge mode ``q_c`` (the blades' mean) is mass-coupled to the
@@ -21,7 +21,9 @@ acceleration rule (unconditionally stable, second order) with the loads held ove
 tower top's motion through the mass matrix: ``ÿ`` the hub's acceleration along the shaft, the
 top's tilt acceleration and the hub's lateral acceleration, ``g_bj = (s_j, S_j cos ψ_b, 0)`` for
 the flaps and ``(0, 0, s_e cos ψ_b)`` for the edge. The same coupling loads the tower with the
-blades' inertia; both sides are solved together once per step (:mod:`.blade_tower`).
+blades' inertia; both sides are solved together once per step (:mod:`.blade_tower`), and so, with
+twisted modes, the flap modes' in-plane inertia against the rotor's speed (``T_j``, a fourth
+interface coordinate).
 
 Root moments in the coned, unpitched blade frame (OpenFAST ``RootMyc``/``RootMxc``), by force
 summation (aerodynamic + gravity + d'Alembert):
@@ -49,8 +51,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from dlcrunner import status
-from dlcrunner.aero.blade_rotor import BLADE_EDGE, BLADE_FLAP, BLADE_Q_EDGE1, BLADE_Q_FLAP1, blade_load_index
+from dlcrunner.aero.blade_rotor import BLADE_Q_EDGE1, BLADE_Q_FLAP1, blade_load_index
 from dlcrunner.drivetrain.edge_coupling import CollectiveEdge
 from dlcrunner.structure.blade_modes import blade_modes_of, mode_components_at, mode_shape_at, uncoupling_basis
 from dlcrunner.structure.tower_modes import GRAVITY
@@ -62,12 +63,10 @@ __all__ = [
     "blade_initial_state",
     "blade_model",
     "blade_rates_of",
-    "blade_status",
     "collective_edge",
     "collective_edge_force",
     "edge_gravity_torque",
     "step_blades",
-    "write_blade_channels",
 ]
 
 N_BLADE_MODES = 3  # flap 1, flap 2, edge 1 (asymmetric part)
@@ -93,6 +92,7 @@ class BladeModel(NamedTuple):
     in_plane_participation: np.ndarray  # [kg] e_j = ∫ μ a_y,j dx, in the rotor plane (3,)
     in_plane_root: np.ndarray  # [kg m] ∫ μ x a_y,j dx about the root (3,)
     in_plane_axis: np.ndarray  # [kg m] ∫ μ r a_y,j dx about the rotor axis (3,)
+    rotation_participation: np.ndarray  # [kg m] T_j: in_plane_axis of the modes here that turn the rotor (3,)
     tip_out_of_plane: np.ndarray  # [-] a_x,j at the tip (3,)
     tip_in_plane: np.ndarray  # [-] a_y,j at the tip (3,)
     first_moment: float  # [kg m] S_b = ∫ μ x dx about the root
@@ -124,6 +124,7 @@ def _rigid(turbine) -> BladeModel:
         in_plane_participation=zeros,
         in_plane_root=zeros,
         in_plane_axis=zeros,
+        rotation_participation=zeros,
         tip_out_of_plane=zeros,
         tip_in_plane=zeros,
         first_moment=float(np.trapezoid(mu * x, x)),
@@ -213,6 +214,7 @@ def _twisted_record(rigid, modes, points, masses, span):
         in_plane_participation=masses @ in_points,
         in_plane_root=(masses * points) @ in_points,
         in_plane_axis=(masses * radius) @ in_points,
+        rotation_participation=((masses * radius) @ in_points) * np.array([1.0, 1.0, 0.0]),
         tip_out_of_plane=np.ascontiguousarray(out_tip[0]),
         tip_in_plane=np.ascontiguousarray(in_tip[0]),
         first_moment=float(np.sum(masses * points)),
@@ -344,15 +346,19 @@ def blade_rates_of(state, collective_rate, blades, out):
 
 @njit(cache=True, inline="always")
 def _interface_row(blade, mode, azimuth, blades):
-    """``g_bj``: how ``mode`` of ``blade`` moves with the hub along the shaft [kg], the tilt [kg m] and laterally [kg].
+    """``g_bj``: how ``mode`` of ``blade`` moves with the hub along the shaft [kg], the tilt [kg m], laterally [kg]
+    and with the rotor's rotation [kg m].
 
     Each mode's out-of-plane component with the hub's motion along the shaft (``s_j``) and the
     top's tilt (``S_j cos ψ_b``: the blade's points at ``r cos ψ_b`` above the apex), its in-plane
-    component with the hub's lateral motion towards −y (``e_j cos ψ_b``, the tangent's share);
-    untwisted the flap modes have only the first two, the edge only the third; :mod:`.blade_tower`.
+    component with the hub's lateral motion towards −y (``e_j cos ψ_b``, the tangent's share) and
+    with the rotation (``T_j = ∫ μ r a_y,j dx``, the twisted flap modes'; the edge's is the
+    collective edge's in the drivetrain); untwisted the flap modes have only the first two, the
+    edge only the third; :mod:`.blade_tower`.
     """
     c = math.cos(_blade_azimuth(azimuth, blade, blades))
-    return blades.mass_participation[mode], blades.axis_participation[mode] * c, blades.in_plane_participation[mode] * c
+    return (blades.mass_participation[mode], blades.axis_participation[mode] * c,
+            blades.in_plane_participation[mode] * c, blades.rotation_participation[mode])  # fmt: skip
 
 
 @njit(cache=True, inline="always")
@@ -417,12 +423,13 @@ def blade_centrifugal_tilt(state, azimuth, rotor_speed, blades):
 
 @njit(cache=True, inline="always")
 def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
-    """The blades' loads on the hub over the next step as an affine function of the interface's velocity change.
+    """The blades' loads on the hub and the rotor over the next step, affine in the interface's velocity change.
 
-    Returns ``(f_0, P)`` (a 3-tuple and a 3 × 3 nested tuple) with the hub loads held over the
-    step ``f = f_0 + P Δẏ``: force along the shaft [N], tilt moment [N m], lateral force towards −y
-    [N], the impulse of the modes' momentum change, ``f = −Σ_bj g_bj Δq̇_bj / Δt``, when each mode
-    receives the interface's impulse ``−g_bj · Δẏ`` (:func:`step_blades`, :mod:`.blade_tower`).
+    Returns ``(f_0, P, f_r, p_r)`` with the loads held over the step ``f = f_0 + P Δẏ + p_r ΔΩ``:
+    force along the shaft [N], tilt moment [N m], lateral force towards −y [N], and on the rotor
+    the torque ``τ = f_r + p_r · Δẏ + p_rr ΔΩ`` [N m]; the impulse of the modes' momentum change,
+    ``f = −Σ_bj g_bj Δq̇_bj / Δt``, when each mode receives the impulse ``−g_bj · (Δẏ, ΔΩ)`` of the
+    interface's and the rotor speed's change (:func:`step_blades`, :mod:`.blade_tower`).
     Rigid blades: zeros.
 
     Parameters
@@ -444,19 +451,25 @@ def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
         [N, N m, N] the loads without the interface's motion.
     P : tuple of tuple of float
         [kg/s, kg m/s, kg m^2/s] their change per unit ``Δẏ`` (symmetric, ``Σ g gᵀ / (D Δt)``).
+    f_r : float
+        [N m] the torque on the rotor without the interface's motion.
+    p_r : tuple of float
+        [kg m/s, kg m^2/s, kg m/s, kg m^2/s] ``(p_sr, p_tr, p_lr, p_rr)``: the rotation's column of
+        the same ``Σ g gᵀ / (D Δt)``; all zero for untwisted modes.
     """
-    f_s = f_t = f_l = p_ss = p_st = p_tt = p_ll = p_sl = p_tl = 0.0
+    f_s = f_t = f_l = f_r = p_ss = p_st = p_tt = p_ll = p_sl = p_tl = p_sr = p_tr = p_lr = p_rr = 0.0
     if blades.flexible:
         mean_edge = collective_edge_force(loads, azimuth, blades)
         h = 0.5 * dt
         for b in range(blades.n_blades):
             for mode in range(N_BLADE_MODES):
                 residual, pivot, _ = _mode_terms(state, b, mode, loads, azimuth, rotor_speed, mean_edge, blades, dt)
-                g_s, g_t, g_l = _interface_row(b, mode, azimuth, blades)
+                g_s, g_t, g_l, g_r = _interface_row(b, mode, azimuth, blades)
                 change = h * (state[_index(b, mode, ACCELERATION)] + residual / pivot) / dt  # Δq̇ / Δt, uncoupled
                 f_s -= g_s * change
                 f_t -= g_t * change
                 f_l -= g_l * change
+                f_r -= g_r * change
                 w = 1.0 / (pivot * dt)
                 p_ss += w * g_s * g_s
                 p_st += w * g_s * g_t
@@ -464,7 +477,11 @@ def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
                 p_ll += w * g_l * g_l
                 p_sl += w * g_s * g_l
                 p_tl += w * g_t * g_l
-    return (f_s, f_t, f_l), ((p_ss, p_st, p_sl), (p_st, p_tt, p_tl), (p_sl, p_tl, p_ll))
+                p_sr += w * g_s * g_r
+                p_tr += w * g_t * g_r
+                p_lr += w * g_l * g_r
+                p_rr += w * g_r * g_r
+    return (f_s, f_t, f_l), ((p_ss, p_st, p_sl), (p_st, p_tt, p_tl), (p_sl, p_tl, p_ll)), f_r, (p_sr, p_tr, p_lr, p_rr)
 
 
 @njit(cache=True, inline="always")
@@ -476,9 +493,10 @@ def step_blades(state, loads, azimuth, rotor_speed, interface_change, blades, dt
         m (q̇_n+1 − q̇_n) = ½Δt (R_n + R_n+1) − g_bj · Δẏ,    q_n+1 − q_n = ½Δt (q̇_n + q̇_n+1),
 
     ``R = F − c q̇ − k q`` the mode's own forces, ``Δẏ = interface_change`` the change over the step
-    of the hub's velocity along the shaft [m/s], the tower top's tilt rate [rad/s] and the hub's
-    lateral velocity towards −y [m/s], as :func:`dlcrunner.structure.blade_tower.solve_interface`
-    makes it consistent with the blades' impulse on the tower. The state's third entry per mode
+    of the hub's velocity along the shaft [m/s], the tower top's tilt rate [rad/s], the hub's
+    lateral velocity towards −y [m/s] and the rotor speed [rad/s], as
+    :func:`dlcrunner.structure.blade_tower.solve_interface` makes it consistent with the blades'
+    impulse on the tower and the rotor. The state's third entry per mode
     is ``R / m``, the acceleration without the tower's motion (the mode's own equilibrium).
     The weight on each mode is taken at the step's end azimuth ``ψ + Ω Δt``, where the rule sets
     the equilibrium: a known force evaluated at the start lags one step, and the weight then does
@@ -487,15 +505,15 @@ def step_blades(state, loads, azimuth, rotor_speed, interface_change, blades, dt
     """
     if not blades.flexible:
         return
-    d_s, d_t, d_l = interface_change
+    d_s, d_t, d_l, d_r = interface_change
     mean_edge = collective_edge_force(loads, azimuth, blades)
     h = 0.5 * dt
     for b in range(blades.n_blades):
         for mode in range(N_BLADE_MODES):
             residual, pivot, spring_rate = _mode_terms(state, b, mode, loads, azimuth, rotor_speed, mean_edge, blades,
                                                        dt)  # fmt: skip
-            g_s, g_t, g_l = _interface_row(b, mode, azimuth, blades)
-            kick = (g_s * d_s + g_t * d_t + g_l * d_l) / pivot  # the interface impulse's share of Δq̇
+            g_s, g_t, g_l, g_r = _interface_row(b, mode, azimuth, blades)
+            kick = (g_s * d_s + g_t * d_t + g_l * d_l + g_r * d_r) / pivot  # the interface impulse's share of Δq̇
             a_free = residual / pivot
             q = state[_index(b, mode, DISPLACEMENT)]
             v = state[_index(b, mode, VELOCITY)]
@@ -504,109 +522,3 @@ def step_blades(state, loads, azimuth, rotor_speed, interface_change, blades, dt
             state[_index(b, mode, DISPLACEMENT)] = q + h * (v + v_new)
             state[_index(b, mode, VELOCITY)] = v_new
             state[_index(b, mode, ACCELERATION)] = a_free + kick * spring_rate / blades.modal_mass[mode]
-
-
-@njit(cache=True, inline="always")
-def _tip_deflection(state, blade, collective_deflection, blades):
-    """``blade``'s tip deflection out of and in the rotor plane [m]: ``Σ_j a_j(L) q_j``."""
-    flap = edge = 0.0
-    for j in range(N_BLADE_MODES):
-        q = state[_index(blade, j, DISPLACEMENT)] + (collective_deflection if j == EDGE else 0.0)
-        flap += blades.tip_out_of_plane[j] * q
-        edge += blades.tip_in_plane[j] * q
-    return flap, edge
-
-
-@njit(cache=True, inline="always")
-def blade_status(state, collective_deflection, blades):
-    """``status.OK``, or ``NOT_FINITE`` / ``BLADE_DEFLECTION`` when a blade's modal state is absurd."""
-    if not blades.flexible:
-        return status.OK
-    limit = DEFLECTION_LIMIT * blades.length
-    for b in range(blades.n_blades):
-        flap, edge = _tip_deflection(state, b, collective_deflection, blades)
-        if not (math.isfinite(flap) and math.isfinite(edge)):
-            return status.NOT_FINITE
-        if abs(flap) > limit or abs(edge) > limit:
-            return status.BLADE_DEFLECTION
-    return status.OK
-
-
-@njit(cache=True, inline="always")
-def _modal_acceleration(state, blade, mode, azimuth, interface_acceleration, blades):
-    """``q̈_bj = R/m − g_bj · ÿ / m_j`` [m/s^2]: the mode's own acceleration less the tower's share."""
-    g_s, g_t, g_l = _interface_row(blade, mode, azimuth, blades)
-    y_s, y_t, y_l = interface_acceleration
-    own = state[_index(blade, mode, ACCELERATION)]
-    return own - (g_s * y_s + g_t * y_t + g_l * y_l) / blades.modal_mass[mode]
-
-
-@njit(cache=True, inline="always")
-def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor_motion, hub_acceleration,
-                         blades):  # fmt: skip
-    """Write the blade root moments [N m] and blade 1's tip deflections [m] into one output ``row``.
-
-    ``collective`` = (q_c [m], q̈_c [m/s^2]) of the drivetrain, ``rotor_motion`` = (Ω [rad/s],
-    Ω̇ [rad/s^2]), ``hub_acceleration`` the interface accelerations ``ÿ`` (the hub's along the
-    shaft [m/s^2], the top's tilt [rad/s^2], the hub's lateral towards −y [m/s^2]) at the sample;
-    each mode's acceleration is its own less the tower's share, ``q̈ = R/m − g · ÿ / m``.
-
-    Notes
-    -----
-    The out-of-plane moment at the root (ElastoDyn's ``RootMyc``, coned frame) is the aerodynamic
-    moment less the modal and the hub's d'Alembert terms, plus what the rotation and the weight
-    give a coned blade on a tilted shaft (precone β, tilt τ, flap direction ``n = cos β x_shaft −
-    sin β e_r``):
-
-    * centrifugal ``−Ω² cos β (sin β ∫ μ x r dx + cos β Σ_j q_j ∫ μ r φ_j dx)``: the precone's
-      (positive for a blade coned upwind) and the deflected blade's, which pulls it back;
-    * weight ``∫ μ x dx · g (−sin τ cos β + cos τ sin β cos ψ)``: along the tilted shaft (downwind
-      for an upwind end up) and, through the cone, once per revolution.
-    """
-    q_c, collective_acceleration = collective
-    rotor_speed, rotor_acceleration = rotor_motion
-    shaft_acceleration, tilt_acceleration, lateral_acceleration = hub_acceleration
-    n = blades.n_blades
-    spin = rotor_speed * rotor_speed * blades.cone_cos
-    for b in range(3):
-        flap = 0.0
-        edge = 0.0
-        if b < n and blades.root_loads:
-            psi = _blade_azimuth(azimuth, b, blades)
-            modal_out = modal_in = deflection = 0.0
-            for j in range(N_BLADE_MODES):
-                acceleration = _modal_acceleration(state, b, j, azimuth, hub_acceleration, blades)
-                q = state[_index(b, j, DISPLACEMENT)]
-                if j == EDGE:
-                    acceleration += collective_acceleration
-                    q += q_c
-                modal_out += blades.root_participation[j] * acceleration
-                modal_in += blades.in_plane_root[j] * acceleration
-                deflection += blades.axis_participation[j] * q
-            flap = (
-                loads[blade_load_index(b, BLADE_FLAP)]
-                - modal_out
-                - blades.first_moment * shaft_acceleration
-                - blades.axis_moment * math.cos(psi) * tilt_acceleration
-                - spin * (blades.cone_sin * blades.axis_moment + blades.cone_cos * deflection)
-                + blades.first_moment * _flap_gravity(azimuth, b, blades)
-            )
-            edge = (
-                loads[blade_load_index(b, BLADE_EDGE)]
-                + blades.gravity_factor * blades.first_moment * math.sin(psi)
-                - modal_in
-                - blades.axis_moment * rotor_acceleration
-                - blades.first_moment * lateral_acceleration * math.cos(psi)
-            )
-        if b == 0:
-            row[channels.blade1_root_flap_moment] = flap
-            row[channels.blade1_root_edge_moment] = edge
-        elif b == 1:
-            row[channels.blade2_root_flap_moment] = flap
-            row[channels.blade2_root_edge_moment] = edge
-        else:
-            row[channels.blade3_root_flap_moment] = flap
-            row[channels.blade3_root_edge_moment] = edge
-    row[channels.blade1_tip_flap_deflection], row[channels.blade1_tip_edge_deflection] = _tip_deflection(
-        state, 0, q_c, blades
-    )

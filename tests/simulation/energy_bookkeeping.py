@@ -33,6 +33,7 @@ from dlcrunner.structure.blade_energy import (
     blade_dissipation_power,
     blade_energy,
     blade_gravity_potential,
+    blade_rotation_kinetic_coupling,
     blade_stiffness,
     blade_tower_kinetic_coupling,
 )
@@ -47,11 +48,12 @@ from dlcrunner.structure.tower import (
     tower_top_velocity,
 )
 
-THRUST, TILT, LATERAL, ROLL = range(4)
+THRUST, TILT, LATERAL, ROLL, ROTOR = range(5)
 EDGE = 2
 STEPS = slice(1, -1)  # per-step arrays of the ZOH rooms: steps n = 1 … N − 2
 INTERNAL = ("gravity_edges", "gravity_rotor", "tower_from_blade_inertia", "blades_from_tower_motion",
-            "tower_from_roll", "centrifugal", "tower_from_blade_centrifugal")  # fmt: skip
+            "tower_from_roll", "centrifugal", "tower_from_blade_centrifugal", "drivetrain_from_blade_rotation",
+            "blades_from_rotation")  # fmt: skip
 """The exchanges inside the turbine: each is work one room receives that no other room's loads account for."""
 
 
@@ -90,6 +92,10 @@ class Ledger:
     drivetrain_from_roll_gross: float  # Σ |its work per step|: it oscillates, so its net over a run can be small
     roll_kinetic_coupling: float  # Δ kinetic energy of the drivetrain in space beyond its relative one (the roll)
     centrifugal: float  # work of the blades' stiffness changing with the rotor speed
+    drivetrain_from_blade_rotation: float  # the twisted flap modes' in-plane impulse torque on the rotor speed
+    blades_from_rotation: float  # the rotor speed's change on the blade modes (−T_j ΔΩ impulses)
+    rotation_kinetic_coupling: float  # Δ cross kinetic energy blades × rotation, Ω Σ T_j q̇_bj
+    rotation_from_roll: float  # Σ P̄ (ΔΩ − ΔΩ_blades): the roll's share of the rotor speed's change, unseen by the flaps
     room_residuals: tuple  # (drivetrain, tower, blades) ΔE − Σ works + D, each [J]
     transition_error: float  # largest |x_{n+1} − Φ x_n − Γ u_n| of drivetrain and tower [state units]
 
@@ -146,7 +152,8 @@ def _drivetrain_terms(inputs, r, dt):
     aero_edge = np.mean([loads[:, blade_load_index(k, BLADE_Q_EDGE1)] for k in range(blades.n_blades)], axis=0)
     t = SimpleNamespace(
         torque=loads[:, LOAD_TORQUE] * x_integral[:, rho],
-        rotor_gravity=(u[:, 0] - loads[:, LOAD_TORQUE]) * x_integral[:, rho],  # the deflected edges' weight
+        rotor_gravity=(u[:, 0] - loads[:, LOAD_TORQUE] - r.hub_loads[:, ROTOR]) * x_integral[:, rho],  # the weight
+        blade_rotation=r.hub_loads[:, ROTOR] * x_integral[:, rho],  # the twisted flap modes' in-plane inertia
         generator=u[:, 1] * x_integral[:, gen],
         # the nacelle's roll turns every body in space: d'Alembert torques −J_i α (−S α on each edge mode)
         roll=-u[:, ROLL_INPUT] * (x_integral @ momentum),
@@ -166,7 +173,8 @@ def _drivetrain_terms(inputs, r, dt):
         t.q_c, t.q_c_rate = x[:, drive.edge_index], x[:, drive.edge_index + 1]
         energy = energy + collective_edge_energy(t.q_c, t.q_c_rate, x[:, rho], edge)
     t.energy = energy
-    works = t.torque + t.rotor_gravity + t.edge_aero + t.edge_gravity + t.roll - t.generator - t.dissipation
+    works = t.torque + t.rotor_gravity + t.blade_rotation + t.edge_aero + t.edge_gravity + t.roll - t.generator
+    works = works - t.dissipation
     t.residual = (energy[-1] - energy[1]) - np.sum(works[STEPS])
     return t
 
@@ -254,10 +262,12 @@ def _blade_terms(inputs, r, rotor_speed, dt):
                         + blades.axis_participation[j] * cos * change[:, 1, None]
                         + blades.in_plane_participation[j] * cos * change[:, 2, None])  # fmt: skip
     w_base = -0.5 * (v[1:-1] + v[2:]) * kick
+    w_rotation = -0.5 * (v[1:-1] + v[2:]) * blades.rotation_participation * change[:, 3, None, None]
     energy = blade_energy(r.blades, rotor_speed, blades)
-    total = np.sum(w_aero + w_gravity + w_base - dissipation + centrifugal)
+    total = np.sum(w_aero + w_gravity + w_base + w_rotation - dissipation + centrifugal)
     return SimpleNamespace(
-        aero=np.sum(w_aero), gravity=np.sum(w_gravity), base=np.sum(w_base), dissipation=np.sum(dissipation),
+        aero=np.sum(w_aero), gravity=np.sum(w_gravity), base=np.sum(w_base), rotation=np.sum(w_rotation),
+        dissipation=np.sum(dissipation),
         centrifugal=np.sum(centrifugal), energy=energy, residual=(energy[-1] - energy[1]) - total,
         aero_forces=aero, rates=v,
     )  # fmt: skip
@@ -303,6 +313,9 @@ def ledger(inputs, output, record) -> Ledger:
     turning = interface.T * np.array([[0.0], [1.0], [1.0]])
     turn_power = omega * blade_tower_kinetic_coupling(r.blades, d.q_c_rate, r.azimuth + 0.5 * math.pi, turning, blades)
     potential = blade_gravity_potential(r.blades, d.q_c, r.azimuth, blades)
+    rotation_coupling = blade_rotation_kinetic_coupling(r.blades, omega, blades)
+    moment = blade_rotation_kinetic_coupling(r.blades, 1.0, blades)  # P = Σ T_j q̇_bj [N m s]
+    unseen = 0.5 * (moment[1:-1] + moment[2:]) * (omega[2:] - omega[1:-1] - r.hub_acceleration[STEPS, 3])
     sampled = (
         np.trapezoid(tower_dissipation_power(r.tower, tower)[1:], dx=dt),
         np.trapezoid(blade_dissipation_power(r.blades, blades)[1:], dx=dt),
@@ -343,6 +356,10 @@ def ledger(inputs, output, record) -> Ledger:
         drivetrain_from_roll_gross=total(np.abs(d.roll)),
         roll_kinetic_coupling=float(roll_coupling[-1] - roll_coupling[1]),
         centrifugal=float(b.centrifugal),
+        drivetrain_from_blade_rotation=total(d.blade_rotation),
+        blades_from_rotation=float(b.rotation),
+        rotation_kinetic_coupling=float(rotation_coupling[-1] - rotation_coupling[1]),
+        rotation_from_roll=float(np.sum(unseen)),
         room_residuals=(float(d.residual), float(t.residual), float(b.residual)),
         transition_error=float(max(d.transition_error, t.transition_error)),
     )

@@ -104,9 +104,25 @@ def test_the_blade_tower_exchange_conserves_their_cross_kinetic_energy(run_2dof)
     assert abs(books[0].kinetic_coupling_turn) < 0.1 * exchanged
 
 
+def test_the_blade_rotor_exchange_conserves_their_cross_kinetic_energy(run_2dof):
+    # the twisted flap modes' in-plane inertia against the rotation (structure.blade_tower): the
+    # drivetrain's work from the blades' torque, the blades' from the rotor speed's change and the
+    # change of their cross kinetic energy Ω Σ T_j q̇_bj sum to what the nacelle's roll adds to the
+    # rotor speed, which the flap modes do not see (241 J of 67.2 kJ exchanged at 10 ms), and the
+    # rules' O(Δt²) difference: 3.1 J at 10 ms, 0.7 J at 5 ms
+    books = [ledger(*run_2dof[1:]), ledger(*recorded("2dof", time_step=0.005)[1:])]
+    left = [b.drivetrain_from_blade_rotation + b.blades_from_rotation + b.rotation_kinetic_coupling
+            - b.rotation_from_roll for b in books]  # fmt: skip
+    exchanged = abs(books[0].drivetrain_from_blade_rotation)
+    assert exchanged > 1e4
+    assert abs(left[0]) < 1e-4 * exchanged
+    assert abs(left[0]) > 2.0 * abs(left[1])  # and it vanishes with the step
+    assert abs(books[0].rotation_from_roll) < 0.01 * exchanged
+
+
 def physical_residual(book):
     """Air's work on the moving structure − (generator + dissipation + Δ(kinetic + strain + gravity)) [J]."""
-    coupling = book.kinetic_coupling + book.roll_kinetic_coupling
+    coupling = book.kinetic_coupling + book.roll_kinetic_coupling + book.rotation_kinetic_coupling
     stored = book.stored + coupling + book.gravity_potential - book.gravity_tower
     return book.aero_rotor_view - (book.generator + book.dissipation + stored)
 
@@ -117,11 +133,13 @@ def one_way(book):
     What the tower's rotation receives from the rotor's loads beyond what the rotor sees of it (the
     apex's vertical motion under the tilted thrust, the coned elements' tilt arm), the roll reaction's
     work beyond the rotor's torque on the roll rate (the drivetrain does not see the nacelle's roll),
-    and the centrifugal stiffening and the deflected blades' centrifugal tilt moment on the tower,
-    which the rotor does not pay for.
+    the centrifugal stiffening and the deflected blades' centrifugal tilt moment on the tower,
+    which the rotor does not pay for, and the roll's share of the rotor speed's change, which the
+    twisted flap modes do not see.
     """
     rotation = book.aero_tower_rotation - book.aero_rotor_view_rotation
     roll = book.tower_from_roll + book.drivetrain_from_roll + book.roll_kinetic_coupling - book.aero_rotor_view_roll
+    roll += book.rotation_from_roll  # the roll's share of the rotor speed, which the twisted flap modes do not see
     return rotation - roll - book.centrifugal - book.tower_from_blade_centrifugal
 
 

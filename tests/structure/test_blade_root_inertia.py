@@ -20,12 +20,13 @@ import pytest
 from dlcrunner.aero.blade_rotor import ROTOR_LOAD_SIZE, rotor_load_size
 from dlcrunner.channels import CHANNEL_LAYOUT, CHANNEL_NAMES
 from dlcrunner.io.templates import load_turbine
-from dlcrunner.structure.blades import blade_initial_state, blade_model, write_blade_channels
+from dlcrunner.structure.blade_channels import write_blade_channels
+from dlcrunner.structure.blades import blade_initial_state, blade_model
 
 TURBINE = load_turbine("nrel_5mw", [("blade.flexible", False), ("rotor.precone", 0.0), ("rotor.shaft_tilt", 0.0)])
 
 
-def root_moments(azimuth=0.0, rotor_acceleration=0.0, hub_acceleration=(0.0, 0.0, 0.0)):
+def root_moments(azimuth=0.0, rotor_acceleration=0.0, hub_acceleration=(0.0, 0.0, 0.0, 0.0)):
     """Blade 1's (flap, edge) root moments [N m]: at rest, no air, the given accelerations."""
     blades, _ = blade_model(TURBINE)
     state = blade_initial_state(blades, np.zeros(rotor_load_size(blades.n_blades)), 0.0, 0.0)
@@ -47,7 +48,7 @@ def integrals():
 def test_a_hub_accelerating_downwind_bends_the_blade_upwind():
     first, _ = integrals()
     weight_free = root_moments(azimuth=math.pi / 2)[0]  # the blade horizontal: no weight in flap
-    flap, _ = root_moments(azimuth=math.pi / 2, hub_acceleration=(0.5, 0.0, 0.0))
+    flap, _ = root_moments(azimuth=math.pi / 2, hub_acceleration=(0.5, 0.0, 0.0, 0.0))
     assert flap - weight_free == pytest.approx(-0.5 * first, rel=1e-12)
 
 
@@ -60,7 +61,7 @@ def test_a_rotor_accelerating_holds_the_blade_back_in_its_edge_direction():
 
 def test_a_sideways_hub_acceleration_loads_an_upright_blade_in_edge_and_a_horizontal_one_not():
     first, _ = integrals()
-    sideways = (0.0, 0.0, 0.5)
+    sideways = (0.0, 0.0, 0.5, 0.0)
     upright = root_moments(azimuth=0.0, hub_acceleration=sideways)[1] - root_moments(azimuth=0.0)[1]
     across = root_moments(azimuth=math.pi / 2, hub_acceleration=sideways)[1] - root_moments(azimuth=math.pi / 2)[1]
     assert abs(upright) == pytest.approx(0.5 * first, rel=1e-12)
@@ -80,5 +81,5 @@ def test_the_weight_of_a_descending_blade_pulls_it_forward_as_a_decelerating_rot
 def test_a_tilting_tower_top_bends_an_upright_blade_by_its_distance_from_the_axis(azimuth, share):
     _, second = integrals()
     still = root_moments(azimuth=azimuth)[0]
-    flap, _ = root_moments(azimuth=azimuth, hub_acceleration=(0.0, 0.3, 0.0))
+    flap, _ = root_moments(azimuth=azimuth, hub_acceleration=(0.0, 0.3, 0.0, 0.0))
     assert flap - still == pytest.approx(-0.3 * share * second, rel=1e-12, abs=1e-6 * second)

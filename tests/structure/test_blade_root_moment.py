@@ -12,7 +12,8 @@ import pytest
 from dlcrunner.aero.blade_rotor import ROTOR_LOAD_SIZE, rotor_load_size
 from dlcrunner.channels import CHANNEL_LAYOUT, CHANNEL_NAMES
 from dlcrunner.io.templates import load_turbine
-from dlcrunner.structure.blades import blade_initial_state, blade_model, write_blade_channels
+from dlcrunner.structure.blade_channels import write_blade_channels
+from dlcrunner.structure.blades import blade_initial_state, blade_model
 from dlcrunner.structure.tower_modes import GRAVITY
 
 
@@ -25,7 +26,7 @@ def root_flap(turbine, azimuth=0.0, rotor_speed=0.0, flap1=0.0):
         state[0] = flap1  # blade 1, flap 1, displacement
     row = np.zeros(len(CHANNEL_NAMES))
     loads = np.zeros(ROTOR_LOAD_SIZE + 5 * blades.n_blades)
-    still = (0.0, 0.0, 0.0)  # the hub's and the tower top's accelerations
+    still = (0.0, 0.0, 0.0, 0.0)  # the hub's and the tower top's accelerations
     write_blade_channels(row, CHANNEL_LAYOUT, state, loads, azimuth, (0.0, 0.0), (rotor_speed, 0.0), still, blades)
     return row[CHANNEL_LAYOUT.blade1_root_flap_moment], blades
 

@@ -38,10 +38,11 @@ def _step(tower_state, blade_state, loads, models, dt):
     tower, blades, coupling = models
     n = tower_state.shape[0] // 2
     forces, inputs, scratch = np.empty(n), np.empty(n), np.empty(2 * n)
-    f_s, m_b, f_l, d_s, d_t, d_l = solve_interface(tower_state, blade_state, (0.0, 0.0, 0.0, 0.0), loads, 0.0, 0.0,
-                                                   (tower, blades, coupling), forces, dt)  # fmt: skip
+    f_s, m_b, f_l, _, d_s, d_t, d_l, _ = solve_interface(
+        tower_state, blade_state, (0.0, 0.0, 0.0, 0.0), loads, 0.0, 0.0, (tower, blades, coupling), forces, dt
+    )  # the rotor held: no rotor response
     step_tower(tower_state, f_s, m_b, -f_l, 0.0, tower, inputs, scratch)
-    change = (d_s, d_t, d_l)
+    change = (d_s, d_t, d_l, 0.0)
     step_blades(blade_state, loads, 0.0, 0.0, change, blades, dt)
 
 

@@ -29,7 +29,7 @@ def free_blade(mode, rotor_speed, dt=0.01, seconds=20.0, damping=False):
     blades = blades._replace(gravity_factor=0.0, shaft_gravity=0.0)  # no weight on the edge or the flap modes
     out = []
     for _ in range(int(round(seconds / dt))):
-        step_blades(state, loads, 0.0, rotor_speed, (0.0, 0.0, 0.0), blades, dt)
+        step_blades(state, loads, 0.0, rotor_speed, (0.0, 0.0, 0.0, 0.0), blades, dt)
         out.append(state[mode * 3])
     return np.arange(1, len(out) + 1) * dt, np.array(out), blades
 
