@@ -40,17 +40,17 @@ LIMITS = {
     "lss_torque": ("RotTorq", 0.03, 0.10),
     "blade1_root_flap_moment": ("RootMyc1", 0.03, 0.10),
     "tower_base_fa_moment": ("TwrBsMyt", 0.03, 0.10),
-    # today: mean +3.8 %, DEL −6.2 % with the blades' structural twist (+4.5 %, −10.9 % untwisted)
-    "tower_base_ss_moment": ("TwrBsMxt", 0.045, 0.08),
-    # today: DEL −11.6 % with the structural twist (−4.8 % untwisted): the twisted flap modes' in-plane
-    # motion is not coupled to the rotor's rotation (the collective edge's drivetrain system), see
-    # docs/blade-structural-twist.md; over the issue's 10 %
-    "tower_top_side_moment": ("YawBrMxp", 0.03, 0.13),
+    # today: mean +3.8 %, DEL −9.1 % with the blades' structural twist and the flap modes' in-plane inertia
+    # against the rotation (+4.5 %, −10.9 % untwisted; −6.2 % twisted without that coupling)
+    "tower_base_ss_moment": ("TwrBsMxt", 0.045, 0.10),
+    # today: DEL −9.5 % (−4.8 % untwisted, −11.6 % twisted with the flap modes' in-plane motion not
+    # coupled to the rotor's rotation), see docs/blade-structural-twist.md
+    "tower_top_side_moment": ("YawBrMxp", 0.03, 0.10),
     "tower_top_fa_displacement": ("TTDspFA", 0.075, 0.10),  # today: mean +6.3 % (ElastoDyn's stiffer tower shape)
 }
 POLYNOMIAL = {  # with ElastoDyn's tower shapes, where the limit differs from the beam's
-    "tower_base_ss_moment": ("TwrBsMxt", 0.045, 0.11),  # today: mean +3.9 %, DEL −9.4 % (untwisted +4.6, −13.9 %)
-    "tower_top_side_moment": ("YawBrMxp", 0.03, 0.13),  # today: DEL −11.9 % (untwisted −5.3 %)
+    "tower_base_ss_moment": ("TwrBsMxt", 0.045, 0.135),  # today: mean +3.9 %, DEL −12.5 % (untwisted +4.6, −13.9 %)
+    "tower_top_side_moment": ("YawBrMxp", 0.03, 0.11),  # today: DEL −10.1 % (untwisted −5.3 %)
     "tower_top_fa_displacement": ("TTDspFA", 0.015, 0.10),  # today: mean +0.3 % (beam +6.3 %)
 }
 LIMITS_OF = {"beam": LIMITS, "polynomial": LIMITS | POLYNOMIAL}

@@ -70,6 +70,6 @@ def test_a_parked_blade_rests_at_the_static_flap_deflection_of_its_weight(turbin
     state[[0, 3]] = static
     loads = np.zeros(rotor_load_size(blades.n_blades))
     for _ in range(100):
-        step_blades.py_func(state, loads, 0.0, 0.0, (0.0, 0.0, 0.0), blades, 0.01)
+        step_blades.py_func(state, loads, 0.0, 0.0, (0.0, 0.0, 0.0, 0.0), blades, 0.01)
     np.testing.assert_allclose(state[[0, 3]], static, rtol=1e-9)
     assert static[0] == pytest.approx(0.056, abs=0.001)  # [m] of the tip, the NREL 5 MW's first flap mode
