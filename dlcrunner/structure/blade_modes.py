@@ -423,7 +423,7 @@ def _twist_stations(station_fraction, structural_twist, pitch):
     return {"twist_fraction": tuple(fraction), "twist": tuple(twist + (pitch or 0.0))}
 
 
-def blade_modes_of(turbine, n_elements=DEFAULT_ELEMENTS) -> BladeModes:
+def blade_modes_of(turbine, n_elements=DEFAULT_ELEMENTS, pitch=0.0) -> BladeModes:
     """The modes of a validated turbine's blade.
 
     Parameters
@@ -433,6 +433,9 @@ def blade_modes_of(turbine, n_elements=DEFAULT_ELEMENTS) -> BladeModes:
         ``[rotor]`` hub and tip radii (length ``tip_radius − hub_radius``) and precone [-].
     n_elements : int
         Beam elements [-].
+    pitch : float
+        A fixed pitch [rad] that turns the twisted shapes with the blade (ElastoDyn's pitched ``j``
+        frame); only with a structural twist, so that an untwisted template keeps its shapes exactly.
 
     Returns
     -------
@@ -450,4 +453,5 @@ def blade_modes_of(turbine, n_elements=DEFAULT_ELEMENTS) -> BladeModes:
         damping_ratio=blade.damping_ratio,
         n_elements=n_elements,
         structural_twist=np.radians(blade.structural_twist),
+        pitch=float(pitch) if len(blade.structural_twist) else None,
     )

@@ -137,8 +137,12 @@ def _rigid(turbine) -> BladeModel:
     )
 
 
-def blade_model(turbine, case=None, time_step=None):
+def blade_model(turbine, case=None, time_step=None, pitch=0.0):
     """The blade room of ``turbine`` and the mode shapes at its aerodynamic stations.
+
+    ``pitch`` [rad], a fixed pitch, turns twisted shapes with the blade (ElastoDyn's pitched
+    frame); the time loop passes none (docs/blade-structural-twist.md: what the steady pitch would
+    change at 13 m/s).
 
     Returns
     -------
@@ -151,7 +155,7 @@ def blade_model(turbine, case=None, time_step=None):
     rigid = _rigid(turbine)
     if not (turbine.blade.flexible and turbine.rotor.model == "bem"):
         return rigid, None
-    modes = blade_modes_of(turbine)
+    modes = blade_modes_of(turbine, pitch=pitch)
     points, masses = modes.quadrature()
     radius = modes.radius(points)
     span = np.clip(np.asarray(turbine.blade.span, dtype=float), 0.0, modes.length)
