@@ -5,7 +5,7 @@ Contract (as every kernel room): the parameter record :class:`BladeModel`, its b
 and the numba functions :func:`blade_rates_of` (modal velocities the rotor sees),
 :func:`collective_edge_force` (the drivetrain's third input), :func:`blade_interface_response`
 (the blades' inertia on the tower top, for the implicit coupling of :mod:`.blade_tower`),
-:func:`step_blades` and :func:`write_blade_channels`.
+:func:`step_blades`; its channels and status are :mod:`.blade_channels`, its energy :mod:`.blade_energy`.
 
 Modes (:mod:`.blade_modes`, fixed shapes, unit tip deflection): flap 1, flap 2 and edge 1 of each
 blade, as ElastoDyn. The **collective** edge mode ``q_c`` (the blades' mean) is mass-coupled to the
@@ -21,7 +21,9 @@ acceleration rule (unconditionally stable, second order) with the loads held ove
 tower top's motion through the mass matrix: ``ÿ`` the hub's acceleration along the shaft, the
 top's tilt acceleration and the hub's lateral acceleration, ``g_bj = (s_j, S_j cos ψ_b, 0)`` for
 the flaps and ``(0, 0, s_e cos ψ_b)`` for the edge. The same coupling loads the tower with the
-blades' inertia; both sides are solved together once per step (:mod:`.blade_tower`).
+blades' inertia; both sides are solved together once per step (:mod:`.blade_tower`), and so, with
+twisted modes, the flap modes' in-plane inertia against the rotor's speed (``T_j``, a fourth
+interface coordinate).
 
 Root moments in the coned, unpitched blade frame (OpenFAST ``RootMyc``/``RootMxc``), by force
 summation (aerodynamic + gravity + d'Alembert):
@@ -49,31 +51,23 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from dlcrunner import status
-from dlcrunner.aero.blade_rotor import BLADE_EDGE, BLADE_FLAP, BLADE_Q_EDGE1, BLADE_Q_FLAP1, blade_load_index
+from dlcrunner.aero.blade_rotor import BLADE_Q_EDGE1, BLADE_Q_FLAP1, blade_load_index
 from dlcrunner.drivetrain.edge_coupling import CollectiveEdge
-from dlcrunner.structure.blade_modes import blade_modes_of, mode_shape_at
+from dlcrunner.structure.blade_modes import blade_modes_of, mode_components_at, mode_shape_at, uncoupling_basis
 from dlcrunner.structure.tower_modes import GRAVITY
 
 __all__ = [
     "BladeModel",
-    "blade_dissipation_power",
     "blade_flap_deflections_of",
-    "blade_energy",
-    "blade_gravity_potential",
     "blade_centrifugal_tilt",
     "blade_interface_response",
     "blade_initial_state",
     "blade_model",
     "blade_rates_of",
-    "blade_status",
-    "blade_stiffness",
-    "blade_tower_kinetic_coupling",
     "collective_edge",
     "collective_edge_force",
     "edge_gravity_torque",
     "step_blades",
-    "write_blade_channels",
 ]
 
 N_BLADE_MODES = 3  # flap 1, flap 2, edge 1 (asymmetric part)
@@ -93,9 +87,15 @@ class BladeModel(NamedTuple):
     stiffness: np.ndarray  # [N/m] k0_j (3,)
     centrifugal: np.ndarray  # [kg] k_cf,j, minus m_j for the in-plane (edge) mode (3,)
     damping: np.ndarray  # [N s/m] c_j (3,)
-    mass_participation: np.ndarray  # [kg] s_j = ∫ μ φ_j dx (3,)
-    root_participation: np.ndarray  # [kg m] h_j = ∫ μ x φ_j dx about the root (3,)
-    axis_participation: np.ndarray  # [kg m] S_j = ∫ μ r φ_j dx about the rotor axis (3,)
+    mass_participation: np.ndarray  # [kg] s_j = ∫ μ a_x,j dx, out of the rotor plane (3,)
+    root_participation: np.ndarray  # [kg m] h_j = ∫ μ x a_x,j dx about the root (3,)
+    axis_participation: np.ndarray  # [kg m] S_j = ∫ μ r a_x,j dx about the rotor axis (3,)
+    in_plane_participation: np.ndarray  # [kg] e_j = ∫ μ a_y,j dx, in the rotor plane (3,)
+    in_plane_root: np.ndarray  # [kg m] ∫ μ x a_y,j dx about the root (3,)
+    in_plane_axis: np.ndarray  # [kg m] ∫ μ r a_y,j dx about the rotor axis (3,)
+    rotation_participation: np.ndarray  # [kg m] T_j: in_plane_axis of the modes here that turn the rotor (3,)
+    tip_out_of_plane: np.ndarray  # [-] a_x,j at the tip (3,)
+    tip_in_plane: np.ndarray  # [-] a_y,j at the tip (3,)
     first_moment: float  # [kg m] S_b = ∫ μ x dx about the root
     axis_moment: float  # [kg m^2] I_xr = ∫ μ x r dx
     gravity_factor: float  # [m/s^2] g cos τ
@@ -122,6 +122,12 @@ def _rigid(turbine) -> BladeModel:
         mass_participation=zeros,
         root_participation=zeros,
         axis_participation=zeros,
+        in_plane_participation=zeros,
+        in_plane_root=zeros,
+        in_plane_axis=zeros,
+        rotation_participation=zeros,
+        tip_out_of_plane=zeros,
+        tip_in_plane=zeros,
         first_moment=float(np.trapezoid(mu * x, x)),
         axis_moment=float(np.trapezoid(mu * x * r, x)),
         gravity_factor=GRAVITY * math.cos(math.radians(-turbine.rotor.shaft_tilt)),
@@ -132,40 +138,94 @@ def _rigid(turbine) -> BladeModel:
     )
 
 
-def blade_model(turbine, case=None, time_step=None):
+def blade_model(turbine, case=None, time_step=None, pitch=0.0):
     """The blade room of ``turbine`` and the mode shapes at its aerodynamic stations.
+
+    ``pitch`` [rad], a fixed pitch, turns twisted shapes with the blade (ElastoDyn's pitched
+    frame); the time loop passes none (docs/blade-structural-twist.md: what the steady pitch would
+    change at 13 m/s).
 
     Returns
     -------
     BladeModel
         The record [SI].
     shapes : tuple of ndarray or None
-        ``(flap_shape (2, n), edge_shape (n,))`` at the aerodynamic stations for the rotor room;
-        ``None`` with rigid blades.
+        ``(out_of_plane (3, n), in_plane (3, n))``: the modes' components at the aerodynamic stations
+        for the rotor room; ``None`` with rigid blades.
     """
     rigid = _rigid(turbine)
     if not (turbine.blade.flexible and turbine.rotor.model == "bem"):
         return rigid, None
-    modes = blade_modes_of(turbine)
+    modes = blade_modes_of(turbine, pitch=pitch)
     points, masses = modes.quadrature()
-    shape_points, _ = mode_shape_at(modes, points)
     radius = modes.radius(points)
-    span = np.asarray(turbine.blade.span, dtype=float)
-    shape_span, _ = mode_shape_at(modes, np.clip(span, 0.0, modes.length))
+    span = np.clip(np.asarray(turbine.blade.span, dtype=float), 0.0, modes.length)
+    if modes.twisted:
+        record, out_span, in_span = _twisted_record(rigid, modes, points, masses, span)
+        return record, (out_span, in_span)
+    shape_points, _ = mode_shape_at(modes, points)
+    shape_span, _ = mode_shape_at(modes, span)
     damping = 2.0 * modes.damping_ratio * np.sqrt(modes.modal_stiffness * modes.modal_mass)
+    out_rows, in_rows = np.array([1.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0])
+    participation = np.asarray(modes.mass_participation, dtype=float)
+    root = shape_points @ (masses * points)
+    axis = np.asarray(modes.moment_participation, dtype=float)
     record = rigid._replace(
         flexible=True,
         modal_mass=np.asarray(modes.modal_mass, dtype=float),
         stiffness=np.asarray(modes.modal_stiffness, dtype=float),
         centrifugal=np.asarray(modes.centrifugal_stiffness, dtype=float) - np.array([0.0, 0.0, 1.0]) * modes.modal_mass,
         damping=damping,
-        mass_participation=np.asarray(modes.mass_participation, dtype=float),
-        root_participation=shape_points @ (masses * points),
-        axis_participation=np.asarray(modes.moment_participation, dtype=float),
+        mass_participation=participation * out_rows,
+        root_participation=root * out_rows,
+        axis_participation=axis * out_rows,
+        in_plane_participation=participation * in_rows,
+        in_plane_root=root * in_rows,
+        in_plane_axis=axis * in_rows,
+        tip_out_of_plane=out_rows,
+        tip_in_plane=in_rows,
         first_moment=float(np.sum(masses * points)),
         axis_moment=float(np.sum(masses * points * radius)),
     )
-    return record, (np.ascontiguousarray(shape_span[:2]), np.ascontiguousarray(shape_span[2]))
+    shapes = (np.ascontiguousarray(shape_span * out_rows[:, None]), np.ascontiguousarray(shape_span * in_rows[:, None]))
+    return record, shapes
+
+
+def _twisted_record(rigid, modes, points, masses, span):
+    """The record and the shapes' components at ``span`` of twisted modes (ElastoDyn's ``TwistedSF``).
+
+    The time loop's modes are the uncoupled combinations ``Σ_j V_jk a_j`` of the twisted shapes
+    (:func:`dlcrunner.structure.blade_modes.uncoupling_basis`): diagonal mass and stiffness at
+    standstill; of the rotating terms (centrifugal stiffness, the in-plane ``−Ω² ∫ μ a_y²``) the
+    diagonal is kept, as the untwisted modes keep it (the flap modes' centrifugal cross term).
+    """
+    basis = uncoupling_basis(modes)
+    out_points, in_points, _, _ = (c.T @ basis for c in mode_components_at(modes, points))
+    out_span, in_span, _, _ = (c.T @ basis for c in mode_components_at(modes, span))
+    out_tip, in_tip, _, _ = (c.T @ basis for c in mode_components_at(modes, [modes.length]))
+    mass = np.diag(basis.T @ modes.mass_matrix @ basis).copy()
+    stiffness = np.diag(basis.T @ np.diag(modes.modal_stiffness) @ basis).copy()
+    rotating = np.diag(basis.T @ (modes.centrifugal_matrix - modes.in_plane_mass) @ basis).copy()
+    radius = modes.radius(points)
+    record = rigid._replace(
+        flexible=True,
+        modal_mass=mass,
+        stiffness=stiffness,
+        centrifugal=rotating,
+        damping=2.0 * modes.damping_ratio * np.sqrt(stiffness * mass),
+        mass_participation=masses @ out_points,
+        root_participation=(masses * points) @ out_points,
+        axis_participation=(masses * radius) @ out_points,
+        in_plane_participation=masses @ in_points,
+        in_plane_root=(masses * points) @ in_points,
+        in_plane_axis=(masses * radius) @ in_points,
+        rotation_participation=((masses * radius) @ in_points) * np.array([1.0, 1.0, 0.0]),
+        tip_out_of_plane=np.ascontiguousarray(out_tip[0]),
+        tip_in_plane=np.ascontiguousarray(in_tip[0]),
+        first_moment=float(np.sum(masses * points)),
+        axis_moment=float(np.sum(masses * points * radius)),
+    )
+    return record, np.ascontiguousarray(out_span.T), np.ascontiguousarray(in_span.T)
 
 
 def collective_edge(blades: BladeModel, rotor_speed: float) -> CollectiveEdge | None:
@@ -176,7 +236,7 @@ def collective_edge(blades: BladeModel, rotor_speed: float) -> CollectiveEdge | 
         modal_mass=float(blades.modal_mass[EDGE]),
         damping=float(blades.damping[EDGE]),
         stiffness=float(blades.stiffness[EDGE] + rotor_speed**2 * blades.centrifugal[EDGE]),
-        participation=float(blades.axis_participation[EDGE]),
+        participation=float(blades.in_plane_axis[EDGE]),
         n_blades=blades.n_blades,
     )
 
@@ -207,10 +267,7 @@ def _blade_azimuth(azimuth, blade, blades):
 def _modal_forces(loads, blade, azimuth, blades):
     """Aerodynamic and gravity forces on the three modes of ``blade`` [N]."""
     base = blade_load_index(blade, BLADE_Q_FLAP1)
-    edge = loads[blade_load_index(blade, BLADE_Q_EDGE1)] + _edge_gravity(azimuth, blade, blades)
-    weight = _flap_gravity(azimuth, blade, blades)
-    return np.array([loads[base] + blades.mass_participation[0] * weight,
-                     loads[base + 1] + blades.mass_participation[1] * weight, edge])  # fmt: skip
+    return np.array([loads[base + j] + _weight_force(j, azimuth, blade, blades) for j in range(N_BLADE_MODES)])
 
 
 @njit(cache=True, inline="always")
@@ -227,9 +284,17 @@ def _flap_gravity(azimuth, blade, blades):
 
 
 @njit(cache=True, inline="always")
-def _edge_gravity(azimuth, blade, blades):
-    """The weight's force on ``blade``'s edge mode [N]: ``g cos τ s_e sin ψ_b``."""
-    return blades.gravity_factor * blades.mass_participation[EDGE] * math.sin(_blade_azimuth(azimuth, blade, blades))
+def _weight_force(mode, azimuth, blade, blades):
+    """The weight's force on ``mode`` of ``blade`` [N]: ``s_j g·n + g cos τ e_j sin ψ_b``.
+
+    Out of the plane along the flap direction (:func:`_flap_gravity`), in it the weight's
+    component along the direction of rotation; untwisted the flap modes see only the first,
+    the edge only the second, twisted each mode both.
+    """
+    in_plane = (
+        blades.gravity_factor * blades.in_plane_participation[mode] * math.sin(_blade_azimuth(azimuth, blade, blades))
+    )
+    return blades.mass_participation[mode] * _flap_gravity(azimuth, blade, blades) + in_plane
 
 
 @njit(cache=True, inline="always")
@@ -239,7 +304,7 @@ def collective_edge_force(loads, azimuth, blades):
         return 0.0
     total = 0.0
     for b in range(blades.n_blades):
-        total += loads[blade_load_index(b, BLADE_Q_EDGE1)] + _edge_gravity(azimuth, b, blades)
+        total += loads[blade_load_index(b, BLADE_Q_EDGE1)] + _weight_force(EDGE, azimuth, b, blades)
     return total / blades.n_blades
 
 
@@ -247,7 +312,8 @@ def collective_edge_force(loads, azimuth, blades):
 def edge_gravity_torque(state, collective_deflection, azimuth, blades):
     """The deflected blades' weight moment about the shaft [N m], driving positive.
 
-    ``T_g = g cos τ s_e Σ_b cos ψ_b (a_b + q_c) − g cos τ sin β Σ_b sin ψ_b Σ_j s_j q_bj`` =
+    ``T_g = g cos τ Σ_b cos ψ_b Σ_j e_j q_bj − g cos τ sin β Σ_b sin ψ_b Σ_j s_j q_bj`` (the edge's
+    ``q_b = a_b + q_c``; ``e_j``, ``s_j`` the in- and out-of-plane participations) =
     ``−∂V/∂ψ`` of the weight's potential on the edge and flap deflections
     (:func:`blade_gravity_potential`; a coned blade's flap deflection moves its mass radially by
     ``−sin β q``), with ``collective_deflection`` q_c [m]
@@ -263,11 +329,15 @@ def edge_gravity_torque(state, collective_deflection, azimuth, blades):
     flap = 0.0
     for b in range(blades.n_blades):
         psi = _blade_azimuth(azimuth, b, blades)
-        deflection = state[_index(b, EDGE, DISPLACEMENT)] + collective_deflection
-        total += math.cos(psi) * deflection
-        flap += math.sin(psi) * (blades.mass_participation[0] * state[_index(b, 0, DISPLACEMENT)]
-                                 + blades.mass_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
-    return blades.gravity_factor * (blades.mass_participation[EDGE] * total - blades.cone_sin * flap)
+        in_plane = 0.0
+        out_of_plane = 0.0
+        for j in range(N_BLADE_MODES):
+            q = state[_index(b, j, DISPLACEMENT)] + (collective_deflection if j == EDGE else 0.0)
+            in_plane += blades.in_plane_participation[j] * q
+            out_of_plane += blades.mass_participation[j] * q
+        total += math.cos(psi) * in_plane
+        flap += math.sin(psi) * out_of_plane
+    return blades.gravity_factor * (total - blades.cone_sin * flap)
 
 
 @njit(cache=True, inline="always")
@@ -289,16 +359,19 @@ def blade_flap_deflections_of(state, out):
 
 @njit(cache=True, inline="always")
 def _interface_row(blade, mode, azimuth, blades):
-    """``g_bj``: how ``mode`` of ``blade`` moves with the hub along the shaft [kg], the tilt [kg m] and laterally [kg].
+    """``g_bj``: how ``mode`` of ``blade`` moves with the hub along the shaft [kg], the tilt [kg m], laterally [kg]
+    and with the rotor's rotation [kg m].
 
-    The flap modes with the hub's motion along the shaft (``s_j``) and the top's tilt (``S_j cos ψ_b``:
-    the blade's points at ``r cos ψ_b`` above the apex), the edge mode with the hub's lateral motion
-    towards −y (``s_e cos ψ_b``, the tangent's share); :mod:`.blade_tower`.
+    Each mode's out-of-plane component with the hub's motion along the shaft (``s_j``) and the
+    top's tilt (``S_j cos ψ_b``: the blade's points at ``r cos ψ_b`` above the apex), its in-plane
+    component with the hub's lateral motion towards −y (``e_j cos ψ_b``, the tangent's share) and
+    with the rotation (``T_j = ∫ μ r a_y,j dx``, the twisted flap modes'; the edge's is the
+    collective edge's in the drivetrain); untwisted the flap modes have only the first two, the
+    edge only the third; :mod:`.blade_tower`.
     """
     c = math.cos(_blade_azimuth(azimuth, blade, blades))
-    if mode == EDGE:
-        return 0.0, 0.0, blades.mass_participation[EDGE] * c
-    return blades.mass_participation[mode], blades.axis_participation[mode] * c, 0.0
+    return (blades.mass_participation[mode], blades.axis_participation[mode] * c,
+            blades.in_plane_participation[mode] * c, blades.rotation_participation[mode])  # fmt: skip
 
 
 @njit(cache=True, inline="always")
@@ -311,11 +384,9 @@ def _mode_terms(state, blade, mode, loads, azimuth, rotor_speed, mean_edge, blad
     blades' mean ``mean_edge``.
     """
     end = azimuth + rotor_speed * dt
+    force = loads[blade_load_index(blade, BLADE_Q_FLAP1) + mode] + _weight_force(mode, end, blade, blades)
     if mode == EDGE:
-        force = loads[blade_load_index(blade, BLADE_Q_EDGE1)] + _edge_gravity(end, blade, blades) - mean_edge
-    else:
-        force = (loads[blade_load_index(blade, BLADE_Q_FLAP1) + mode]
-                 + blades.mass_participation[mode] * _flap_gravity(end, blade, blades))  # fmt: skip
+        force -= mean_edge
     stiffness = blades.stiffness[mode] + rotor_speed * rotor_speed * blades.centrifugal[mode]
     damping = blades.damping[mode]
     q = state[_index(blade, mode, DISPLACEMENT)]
@@ -356,20 +427,22 @@ def blade_centrifugal_tilt(state, azimuth, rotor_speed, blades):
     total = 0.0
     if blades.flexible:
         for b in range(blades.n_blades):
-            deflection = (blades.axis_participation[0] * state[_index(b, 0, DISPLACEMENT)]
-                          + blades.axis_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
+            deflection = 0.0  # the collective edge's share sums to zero over the blades (Σ cos ψ_b = 0)
+            for j in range(N_BLADE_MODES):
+                deflection += blades.axis_participation[j] * state[_index(b, j, DISPLACEMENT)]
             total += math.cos(_blade_azimuth(azimuth, b, blades)) * deflection
     return -rotor_speed * rotor_speed * blades.cone_cos * blades.cone_cos * total
 
 
 @njit(cache=True, inline="always")
 def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
-    """The blades' loads on the hub over the next step as an affine function of the interface's velocity change.
+    """The blades' loads on the hub and the rotor over the next step, affine in the interface's velocity change.
 
-    Returns ``(f_0, P)`` (a 3-tuple and a 3 × 3 nested tuple) with the hub loads held over the
-    step ``f = f_0 + P Δẏ``: force along the shaft [N], tilt moment [N m], lateral force towards −y
-    [N], the impulse of the modes' momentum change, ``f = −Σ_bj g_bj Δq̇_bj / Δt``, when each mode
-    receives the interface's impulse ``−g_bj · Δẏ`` (:func:`step_blades`, :mod:`.blade_tower`).
+    Returns ``(f_0, P, f_r, p_r)`` with the loads held over the step ``f = f_0 + P Δẏ + p_r ΔΩ``:
+    force along the shaft [N], tilt moment [N m], lateral force towards −y [N], and on the rotor
+    the torque ``τ = f_r + p_r · Δẏ + p_rr ΔΩ`` [N m]; the impulse of the modes' momentum change,
+    ``f = −Σ_bj g_bj Δq̇_bj / Δt``, when each mode receives the impulse ``−g_bj · (Δẏ, ΔΩ)`` of the
+    interface's and the rotor speed's change (:func:`step_blades`, :mod:`.blade_tower`).
     Rigid blades: zeros.
 
     Parameters
@@ -391,25 +464,37 @@ def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
         [N, N m, N] the loads without the interface's motion.
     P : tuple of tuple of float
         [kg/s, kg m/s, kg m^2/s] their change per unit ``Δẏ`` (symmetric, ``Σ g gᵀ / (D Δt)``).
+    f_r : float
+        [N m] the torque on the rotor without the interface's motion.
+    p_r : tuple of float
+        [kg m/s, kg m^2/s, kg m/s, kg m^2/s] ``(p_sr, p_tr, p_lr, p_rr)``: the rotation's column of
+        the same ``Σ g gᵀ / (D Δt)``; all zero for untwisted modes.
     """
-    f_s = f_t = f_l = p_ss = p_st = p_tt = p_ll = 0.0
+    f_s = f_t = f_l = f_r = p_ss = p_st = p_tt = p_ll = p_sl = p_tl = p_sr = p_tr = p_lr = p_rr = 0.0
     if blades.flexible:
         mean_edge = collective_edge_force(loads, azimuth, blades)
         h = 0.5 * dt
         for b in range(blades.n_blades):
             for mode in range(N_BLADE_MODES):
                 residual, pivot, _ = _mode_terms(state, b, mode, loads, azimuth, rotor_speed, mean_edge, blades, dt)
-                g_s, g_t, g_l = _interface_row(b, mode, azimuth, blades)
+                g_s, g_t, g_l, g_r = _interface_row(b, mode, azimuth, blades)
                 change = h * (state[_index(b, mode, ACCELERATION)] + residual / pivot) / dt  # Δq̇ / Δt, uncoupled
                 f_s -= g_s * change
                 f_t -= g_t * change
                 f_l -= g_l * change
+                f_r -= g_r * change
                 w = 1.0 / (pivot * dt)
                 p_ss += w * g_s * g_s
                 p_st += w * g_s * g_t
                 p_tt += w * g_t * g_t
                 p_ll += w * g_l * g_l
-    return (f_s, f_t, f_l), ((p_ss, p_st, 0.0), (p_st, p_tt, 0.0), (0.0, 0.0, p_ll))
+                p_sl += w * g_s * g_l
+                p_tl += w * g_t * g_l
+                p_sr += w * g_s * g_r
+                p_tr += w * g_t * g_r
+                p_lr += w * g_l * g_r
+                p_rr += w * g_r * g_r
+    return (f_s, f_t, f_l), ((p_ss, p_st, p_sl), (p_st, p_tt, p_tl), (p_sl, p_tl, p_ll)), f_r, (p_sr, p_tr, p_lr, p_rr)
 
 
 @njit(cache=True, inline="always")
@@ -421,9 +506,10 @@ def step_blades(state, loads, azimuth, rotor_speed, interface_change, blades, dt
         m (q̇_n+1 − q̇_n) = ½Δt (R_n + R_n+1) − g_bj · Δẏ,    q_n+1 − q_n = ½Δt (q̇_n + q̇_n+1),
 
     ``R = F − c q̇ − k q`` the mode's own forces, ``Δẏ = interface_change`` the change over the step
-    of the hub's velocity along the shaft [m/s], the tower top's tilt rate [rad/s] and the hub's
-    lateral velocity towards −y [m/s], as :func:`dlcrunner.structure.blade_tower.solve_interface`
-    makes it consistent with the blades' impulse on the tower. The state's third entry per mode
+    of the hub's velocity along the shaft [m/s], the tower top's tilt rate [rad/s], the hub's
+    lateral velocity towards −y [m/s] and the rotor speed [rad/s], as
+    :func:`dlcrunner.structure.blade_tower.solve_interface` makes it consistent with the blades'
+    impulse on the tower and the rotor. The state's third entry per mode
     is ``R / m``, the acceleration without the tower's motion (the mode's own equilibrium).
     The weight on each mode is taken at the step's end azimuth ``ψ + Ω Δt``, where the rule sets
     the equilibrium: a known force evaluated at the start lags one step, and the weight then does
@@ -432,15 +518,15 @@ def step_blades(state, loads, azimuth, rotor_speed, interface_change, blades, dt
     """
     if not blades.flexible:
         return
-    d_s, d_t, d_l = interface_change
+    d_s, d_t, d_l, d_r = interface_change
     mean_edge = collective_edge_force(loads, azimuth, blades)
     h = 0.5 * dt
     for b in range(blades.n_blades):
         for mode in range(N_BLADE_MODES):
             residual, pivot, spring_rate = _mode_terms(state, b, mode, loads, azimuth, rotor_speed, mean_edge, blades,
                                                        dt)  # fmt: skip
-            g_s, g_t, g_l = _interface_row(b, mode, azimuth, blades)
-            kick = (g_s * d_s + g_t * d_t + g_l * d_l) / pivot  # the interface impulse's share of Δq̇
+            g_s, g_t, g_l, g_r = _interface_row(b, mode, azimuth, blades)
+            kick = (g_s * d_s + g_t * d_t + g_l * d_l + g_r * d_r) / pivot  # the interface impulse's share of Δq̇
             a_free = residual / pivot
             q = state[_index(b, mode, DISPLACEMENT)]
             v = state[_index(b, mode, VELOCITY)]
@@ -449,181 +535,3 @@ def step_blades(state, loads, azimuth, rotor_speed, interface_change, blades, dt
             state[_index(b, mode, DISPLACEMENT)] = q + h * (v + v_new)
             state[_index(b, mode, VELOCITY)] = v_new
             state[_index(b, mode, ACCELERATION)] = a_free + kick * spring_rate / blades.modal_mass[mode]
-
-
-@njit(cache=True, inline="always")
-def blade_status(state, collective_deflection, blades):
-    """``status.OK``, or ``NOT_FINITE`` / ``BLADE_DEFLECTION`` when a blade's modal state is absurd."""
-    if not blades.flexible:
-        return status.OK
-    limit = DEFLECTION_LIMIT * blades.length
-    for b in range(blades.n_blades):
-        flap = state[_index(b, 0, DISPLACEMENT)] + state[_index(b, 1, DISPLACEMENT)]
-        edge = state[_index(b, EDGE, DISPLACEMENT)] + collective_deflection
-        if not (math.isfinite(flap) and math.isfinite(edge)):
-            return status.NOT_FINITE
-        if abs(flap) > limit or abs(edge) > limit:
-            return status.BLADE_DEFLECTION
-    return status.OK
-
-
-@njit(cache=True, inline="always")
-def _modal_acceleration(state, blade, mode, azimuth, interface_acceleration, blades):
-    """``q̈_bj = R/m − g_bj · ÿ / m_j`` [m/s^2]: the mode's own acceleration less the tower's share."""
-    g_s, g_t, g_l = _interface_row(blade, mode, azimuth, blades)
-    y_s, y_t, y_l = interface_acceleration
-    own = state[_index(blade, mode, ACCELERATION)]
-    return own - (g_s * y_s + g_t * y_t + g_l * y_l) / blades.modal_mass[mode]
-
-
-@njit(cache=True, inline="always")
-def write_blade_channels(row, channels, state, loads, azimuth, collective, rotor_motion, hub_acceleration,
-                         blades):  # fmt: skip
-    """Write the blade root moments [N m] and blade 1's tip deflections [m] into one output ``row``.
-
-    ``collective`` = (q_c [m], q̈_c [m/s^2]) of the drivetrain, ``rotor_motion`` = (Ω [rad/s],
-    Ω̇ [rad/s^2]), ``hub_acceleration`` the interface accelerations ``ÿ`` (the hub's along the
-    shaft [m/s^2], the top's tilt [rad/s^2], the hub's lateral towards −y [m/s^2]) at the sample;
-    each mode's acceleration is its own less the tower's share, ``q̈ = R/m − g · ÿ / m``.
-
-    Notes
-    -----
-    The out-of-plane moment at the root (ElastoDyn's ``RootMyc``, coned frame) is the aerodynamic
-    moment less the modal and the hub's d'Alembert terms, plus what the rotation and the weight
-    give a coned blade on a tilted shaft (precone β, tilt τ, flap direction ``n = cos β x_shaft −
-    sin β e_r``):
-
-    * centrifugal ``−Ω² cos β (sin β ∫ μ x r dx + cos β Σ_j q_j ∫ μ r φ_j dx)``: the precone's
-      (positive for a blade coned upwind) and the deflected blade's, which pulls it back;
-    * weight ``∫ μ x dx · g (−sin τ cos β + cos τ sin β cos ψ)``: along the tilted shaft (downwind
-      for an upwind end up) and, through the cone, once per revolution.
-    """
-    q_c, collective_acceleration = collective
-    rotor_speed, rotor_acceleration = rotor_motion
-    shaft_acceleration, tilt_acceleration, lateral_acceleration = hub_acceleration
-    n = blades.n_blades
-    spin = rotor_speed * rotor_speed * blades.cone_cos
-    for b in range(3):
-        flap = 0.0
-        edge = 0.0
-        if b < n and blades.root_loads:
-            psi = _blade_azimuth(azimuth, b, blades)
-            flap1 = _modal_acceleration(state, b, 0, azimuth, hub_acceleration, blades)
-            flap2 = _modal_acceleration(state, b, 1, azimuth, hub_acceleration, blades)
-            edge_acceleration = _modal_acceleration(state, b, EDGE, azimuth, hub_acceleration, blades)
-            edge_acceleration += collective_acceleration
-            deflection = (blades.axis_participation[0] * state[_index(b, 0, DISPLACEMENT)]
-                          + blades.axis_participation[1] * state[_index(b, 1, DISPLACEMENT)])  # fmt: skip
-            flap = (
-                loads[blade_load_index(b, BLADE_FLAP)]
-                - blades.root_participation[0] * flap1
-                - blades.root_participation[1] * flap2
-                - blades.first_moment * shaft_acceleration
-                - blades.axis_moment * math.cos(psi) * tilt_acceleration
-                - spin * (blades.cone_sin * blades.axis_moment + blades.cone_cos * deflection)
-                + blades.first_moment * _flap_gravity(azimuth, b, blades)
-            )
-            edge = (
-                loads[blade_load_index(b, BLADE_EDGE)]
-                + blades.gravity_factor * blades.first_moment * math.sin(psi)
-                - blades.root_participation[EDGE] * edge_acceleration
-                - blades.axis_moment * rotor_acceleration
-                - blades.first_moment * lateral_acceleration * math.cos(psi)
-            )
-        if b == 0:
-            row[channels.blade1_root_flap_moment] = flap
-            row[channels.blade1_root_edge_moment] = edge
-        elif b == 1:
-            row[channels.blade2_root_flap_moment] = flap
-            row[channels.blade2_root_edge_moment] = edge
-        else:
-            row[channels.blade3_root_flap_moment] = flap
-            row[channels.blade3_root_edge_moment] = edge
-    row[channels.blade1_tip_flap_deflection] = state[_index(0, 0, DISPLACEMENT)] + state[_index(0, 1, DISPLACEMENT)]
-    row[channels.blade1_tip_edge_deflection] = state[_index(0, EDGE, DISPLACEMENT)] + q_c
-
-
-def _modal_arrays(state, blades: BladeModel):
-    """Displacements and velocities (..., n_blades, 3) of a blade state (..., n_blades × 9) [m, m/s]."""
-    state = np.asarray(state, dtype=float)
-    shaped = state.reshape(state.shape[:-1] + (blades.n_blades, N_BLADE_MODES, 3))
-    return shaped[..., DISPLACEMENT], shaped[..., VELOCITY]
-
-
-def blade_stiffness(rotor_speed, blades: BladeModel):
-    """Modal stiffness ``k0_j + Ω² k_cf,j`` (…, 3) at ``rotor_speed`` [rad/s] (any shape) [N/m]."""
-    omega = np.asarray(rotor_speed, dtype=float)[..., None]
-    return blades.stiffness + omega**2 * blades.centrifugal
-
-
-def blade_energy(state, rotor_speed, blades: BladeModel):
-    """Kinetic plus strain energy of the blade room's modes (flaps and asymmetric edges) [J].
-
-    Parameters
-    ----------
-    state : array_like, shape (..., n_blades × 9)
-        Blade states (the room's layout) [m, m/s, m/s^2].
-    rotor_speed : array_like, shape (...)
-        Rotor speed of the centrifugal stiffening [rad/s].
-    blades : BladeModel
-        The record [SI].
-
-    Returns
-    -------
-    ndarray or float
-        ``Σ_b Σ_j ½ m_j q̇_bj² + ½ (k0_j + Ω² k_cf,j) q_bj²`` [J].
-
-    Notes
-    -----
-    The edge entries are the asymmetric parts ``a_b = q_edge,b − q_c`` (they sum to zero over the
-    blades), so the collective edge's energy is the drivetrain's
-    (:func:`dlcrunner.drivetrain.edge_coupling.collective_edge_energy`) and there is no cross
-    term. ``½ Ω² k_cf q²`` is the work of the centrifugal tension (Southwell); the weight's
-    potential is :func:`blade_gravity_potential`.
-    """
-    q, rate = _modal_arrays(state, blades)
-    stiffness = blade_stiffness(rotor_speed, blades)[..., None, :]
-    return 0.5 * np.sum(blades.modal_mass * rate**2 + stiffness * q**2, axis=(-2, -1))
-
-
-def blade_dissipation_power(state, blades: BladeModel):
-    """Power of the blade room's structural damping ``Σ c_j q̇_bj²`` [W] for states (..., n_blades × 9)."""
-    _, rate = _modal_arrays(state, blades)
-    return np.sum(blades.damping * rate**2, axis=(-2, -1))
-
-
-def blade_gravity_potential(state, collective_deflection, azimuth, blades: BladeModel):
-    """Potential energy of the weight on the edge and flap deflections [J].
-
-    ``V = −g cos τ s_e Σ_b sin ψ_b (a_b + q_c) − Σ_b (g·n)_b Σ_j s_j q_bj`` with the flap
-    direction's weight ``(g·n)_b = −g sin τ cos β + g cos τ sin β cos ψ_b``;
-    ``collective_deflection`` q_c [m] and ``azimuth`` of blade 1 [rad] broadcast with the
-    state's leading axes. The forces ``−∂V/∂q`` are the room's; ``V`` also changes with the
-    azimuth, ``∂V/∂ψ Ω``: the deflected blades' weight moment about the shaft, which the
-    drivetrain receives (:func:`edge_gravity_torque`).
-    """
-    q, _ = _modal_arrays(state, blades)
-    psi = np.asarray(azimuth, dtype=float)[..., None] + 2.0 * math.pi * np.arange(blades.n_blades) / blades.n_blades
-    edge = q[..., EDGE] + np.asarray(collective_deflection, dtype=float)[..., None]
-    flap_weight = blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * np.cos(psi)
-    flap = blades.mass_participation[0] * q[..., 0] + blades.mass_participation[1] * q[..., 1]
-    return -np.sum(blades.gravity_factor * blades.mass_participation[EDGE] * np.sin(psi) * edge + flap_weight * flap,
-                   axis=-1)  # fmt: skip
-
-
-def blade_tower_kinetic_coupling(state, collective_rate, azimuth, interface_rate, blades: BladeModel):
-    """Cross kinetic energy of the blade modes and the tower top [J].
-
-    ``Σ_b Σ_j q̇_bj g_bj · ẏ`` (:mod:`.blade_tower`) with ``interface_rate = (ẏ_s, ẏ_t, ẏ_l)``: the
-    hub's velocity along the shaft [m/s], the top's tilt rate [rad/s] and the hub's lateral
-    velocity towards −y [m/s]: ``Σ_b (s_1 q̇_b1 + s_2 q̇_b2) ẏ_s + (S_1 q̇_b1 + S_2 q̇_b2) cos ψ_b ẏ_t
-    + s_e (q̇_c + ȧ_b) cos ψ_b ẏ_l``.
-    """
-    _, rate = _modal_arrays(state, blades)
-    v_s, w_t, v_l = (np.asarray(v, dtype=float) for v in interface_rate)
-    cos = np.cos(np.asarray(azimuth, dtype=float)[..., None] + 2.0 * math.pi * np.arange(blades.n_blades)
-                 / blades.n_blades)  # fmt: skip
-    flap = np.sum(blades.mass_participation[:2] * rate[..., :2], axis=(-2, -1))
-    tilt = np.sum(np.sum(blades.axis_participation[:2] * rate[..., :2], axis=-1) * cos, axis=-1)
-    edge = rate[..., EDGE] + np.asarray(collective_rate, dtype=float)[..., None]
-    return flap * v_s + tilt * w_t + blades.mass_participation[EDGE] * np.sum(edge * cos, axis=-1) * v_l

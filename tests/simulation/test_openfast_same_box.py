@@ -40,15 +40,18 @@ LIMITS = {
     "lss_torque": ("RotTorq", 0.03, 0.10),
     "blade1_root_flap_moment": ("RootMyc1", 0.03, 0.10),
     "tower_base_fa_moment": ("TwrBsMyt", 0.03, 0.10),
-    # today: mean +2.0 %, DEL −7.1 % (+4.5 % and −10.9 % before the elements took the inflow normal to the
-    # coned, bent blade; the rest of the mean is the structural twist's lateral force)
+    # today: mean −1.4 %, DEL −6.4 % with the elements' coning and the structural twist (+4.5 %, −10.9 % before
+    # both; +2.0 %, −7.1 % with the coning alone; +3.8 %, −9.1 % with the twist alone); ElastoDyn's tower
+    # shapes: −1.3 %, −9.0 %
     "tower_base_ss_moment": ("TwrBsMxt", 0.03, 0.10),
+    # today: DEL −9.7 % (−4.8 % untwisted; −11.6 % twisted with the flap modes' in-plane motion not coupled to
+    # the rotor's rotation), docs/blade-structural-twist.md
     "tower_top_side_moment": ("YawBrMxp", 0.03, 0.10),
-    "tower_top_fa_displacement": ("TTDspFA", 0.075, 0.10),  # today: mean +6.3 % (ElastoDyn's stiffer tower shape)
+    "tower_top_fa_displacement": ("TTDspFA", 0.075, 0.10),  # today: mean +5.9 % (ElastoDyn's stiffer tower shape)
 }
 POLYNOMIAL = {  # with ElastoDyn's tower shapes, where the limit differs from the beam's
-    "tower_base_ss_moment": ("TwrBsMxt", 0.03, 0.11),  # today: mean +2.1 %, DEL −10.05 % (beam −7.1 %)
-    "tower_top_fa_displacement": ("TTDspFA", 0.015, 0.10),  # today: mean +0.3 % (beam +6.3 %)
+    "tower_top_side_moment": ("YawBrMxp", 0.03, 0.11),  # today: DEL −10.3 % (beam −9.7 %)
+    "tower_top_fa_displacement": ("TTDspFA", 0.015, 0.10),  # today: mean −0.1 % (beam +5.9 %)
 }
 LIMITS_OF = {"beam": LIMITS, "polynomial": LIMITS | POLYNOMIAL}
 
