@@ -107,6 +107,7 @@ def rotor_and_blade(deck: Deck, record: Record) -> dict[str, float]:
              "structure_fraction": fraction.tolist(), "mass_density": mass_density.tolist(),
              "flap_stiffness": (props[:, 4] * bl.number("AdjFlSt")).tolist(),
              "edge_stiffness": (props[:, 5] * bl.number("AdjEdSt")).tolist(),
+             "structural_twist": props[:, 2].tolist(),
              "damping_ratio": bl.number("BldFlDmp(1)") / 100.0, "flexible": True}  # fmt: skip
     prebent = bool(np.any(stations[:, 1] != 0.0))
     if prebent:  # the prebend of the steady tables (aero.steady_rotor = coned); a straight blade has no key
@@ -115,7 +116,8 @@ def rotor_and_blade(deck: Deck, record: Record) -> dict[str, float]:
     record.taken.append(
         f"- blade aerodynamics: BlSpn, BlChord, BlTwist, BlAFID{', BlCrvAC (precurve)' if prebent else ''} of "
         f"{adb.path.name} (BlAFID in the AFNames order of "
-        f"{deck.aerodyn.path.name}); structure: BlFract, BMassDen x AdjBlMs, FlpStff x AdjFlSt, EdgStff x AdjEdSt "
+        f"{deck.aerodyn.path.name}); structure: BlFract, BMassDen x AdjBlMs, FlpStff x AdjFlSt, EdgStff x AdjEdSt, "
+        f"structural_twist = StrcTwst "
         f"of {bl.path.name}; damping_ratio = BldFlDmp(1)/100; mass = sum of mass_density on the BldNodes "
         f"elements = {blade_mass:.9g} kg."
     )

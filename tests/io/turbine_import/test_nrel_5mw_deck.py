@@ -108,3 +108,12 @@ def test_the_blade_axis_offsets_blcrvac_become_the_precurve():
     np.testing.assert_array_equal(turbine.blade.span, columns[:, 0])
     np.testing.assert_array_equal(turbine.blade.precurve, columns[:, 1])  # -0.116 m at 14.35 m
     assert "BlCrvAC (precurve)" in turbine.meta.provenance
+
+
+def test_the_blades_structural_twist_strctwst_is_the_bundled_templates():
+    """StrcTwst of the deck's ElastoDyn blade file turns the blade modes as in the bundled template (r-test's file)."""
+    deck, bundled = imported().blade, load_turbine("nrel_5mw").blade
+    assert deck.structure_fraction == bundled.structure_fraction
+    assert deck.structural_twist == bundled.structural_twist
+    assert deck.structural_twist[0] == 13.308  # deg at the root, NRELOffshrBsline5MW_Blade.dat
+    assert "structural_twist = StrcTwst" in imported().meta.provenance
