@@ -41,7 +41,10 @@ def _case(flap_shape=None):
                  ("wind.shear_exponent", 0.0), ("plant.n_turbines", 0)]  # fmt: skip
     turbine = load_turbine("nrel_5mw", overrides)
     inputs = kernel_inputs(turbine, SimulationCase(wind_speed=WIND_SPEED, ti=0.0, duration=1.0))
-    rotor = inputs.models.rotor if flap_shape is None else aero_model(turbine, flap_shape=flap_shape)
+    if flap_shape is None:
+        return turbine, inputs, inputs.models.rotor
+    out_of_plane = np.vstack([flap_shape, np.zeros_like(flap_shape[:1])])  # flap 1, flap 2 and a rigid edge
+    rotor = aero_model(turbine, out_of_plane_shape=out_of_plane)
     return turbine, inputs, rotor
 
 
