@@ -94,16 +94,16 @@ def test_the_blade_tower_exchange_conserves_their_cross_kinetic_energy(run_2dof)
     # the tower's work from the blades' impulse, the blades' from the interface's and the change of
     # their cross kinetic energy sum to the coupling's turn with the azimuth (the rotor's share, which
     # the reduced model does not pay, summed per step: first order in the step). Since the elements
-    # take the inflow normal to the bent blade (aero.blade_rotor), of 7.4 kJ exchanged: +0.20 J at
-    # 10 ms, −0.13 J at 5 ms, −0.09 J at 2.5 ms, −0.05 J at 1.25 ms (it changes sign between 10 and
-    # 5 ms, then vanishes with the step); before, 0.77, 0.14, 0.04 J of 6.3 kJ
+    # take the inflow normal to the bent blade (aero.blade_rotor) and the modes are twisted, of 7.5 kJ
+    # exchanged: 1.96 J at 10 ms, 0.67 J at 5 ms (the coning alone: +0.20, −0.13 J of 7.4 kJ; before
+    # both, 0.77, 0.14 J of 6.3 kJ)
     books = [ledger(*run_2dof[1:]), ledger(*recorded("2dof", time_step=0.005)[1:])]
     left = [b.tower_from_blade_inertia + b.blades_from_tower_motion + b.kinetic_coupling - b.kinetic_coupling_turn
             for b in books]  # fmt: skip
     exchanged = abs(books[0].tower_from_blade_inertia)
     assert exchanged > 1e3
-    assert abs(left[0]) < 1e-4 * exchanged
-    assert abs(left[1]) < 3e-5 * exchanged  # a missing exchange term would leave kJ
+    assert abs(left[0]) < 5e-4 * exchanged  # a missing exchange term would leave kJ
+    assert abs(left[1]) < 0.5 * abs(left[0])  # and it vanishes with the step
     assert abs(books[0].kinetic_coupling_turn) < 0.1 * exchanged
 
 

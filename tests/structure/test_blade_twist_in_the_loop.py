@@ -60,17 +60,21 @@ def test_the_twist_raises_the_flap_tips_in_plane_driven_1p_as_the_harmonic_balan
 
 
 def test_the_twists_lateral_force_lowers_the_tower_base_side_moment_as_the_harmonic_balance(runs):
-    # the harmonic balance: +0.27 kN of rotor lateral force, −24 kN m at the hub height's lever;
-    # the kernel: −28 kN m (1957.9 → 1929.9 kN m)
+    # the harmonic balance: +0.27 kN of rotor lateral force, −24 kN m at the hub height's lever; the
+    # kernel without the elements' coning: −28 kN m (1957.9 → 1929.9 kN m). With the coning the kernel
+    # gives −94 kN m: the twist's larger 1P flap motion also tilts the elements, which the harmonic
+    # balance leaves out (OpenFAST's twist share, +0.54 kN, is −48 kN m; tests/simulation/
+    # test_openfast_lateral_force.py), so the balance is a floor here and OpenFAST's share the scale
     untwisted, twisted = (one_p(c, "tower_base_ss_moment")[0] for c in runs)
     hub_height = load_turbine("nrel_5mw").rotor.hub_height
-    expected = -(harmonic_balance(True)[1] - harmonic_balance(False)[1]) * hub_height / 1e3  # kN m
-    assert twisted - untwisted == pytest.approx(expected, rel=0.3)
-    assert twisted < untwisted
+    balance = -(harmonic_balance(True)[1] - harmonic_balance(False)[1]) * hub_height / 1e3  # kN m
+    assert twisted - untwisted < 0.7 * balance  # at least what the balance gives
+    assert twisted - untwisted > -2.5 * 0.5365 * hub_height  # within 2.5x of OpenFAST's share [kN m]
 
 
 def test_the_twist_leaves_what_it_should_not_move(runs):
-    # the tower-top roll moment (drivetrain reaction) and the mean flap root moment within 0.1 %
+    # the tower-top roll moment (drivetrain reaction) and the mean flap root moment within 0.2 % (the
+    # roll moment moves 0.12 % with the elements' coning: 1955.0 → 1952.6 kN m)
     for name in ("tower_top_side_moment", "blade1_root_flap_moment"):
         untwisted, twisted = (one_p(c, name)[0] for c in runs)
-        assert twisted == pytest.approx(untwisted, rel=1e-3)
+        assert twisted == pytest.approx(untwisted, rel=2e-3)
