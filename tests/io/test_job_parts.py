@@ -105,7 +105,6 @@ def part_schema(path):
 
 
 def test_a_part_holds_linspace_levels_as_their_range_and_other_levels_whole(reduced_records, tmp_path):
-    import numpy as np
 
     event = next(record for record in reduced_records if record.get("event_ldd"))
     content = {key: value for key, value in event.items() if key not in REDUCTION_SKIP}
@@ -116,15 +115,21 @@ def test_a_part_holds_linspace_levels_as_their_range_and_other_levels_whole(redu
         fields = [field.name for field in part_schema(path).field(kind).type.value_type]
         assert "level" not in fields and {"level_low", "level_high"} <= set(fields), (kind, fields)
     # a row whose levels are not np.linspace of their ends (one level one ulp off) keeps them all
-    levels = content["ldd"][1]["level"]
-    levels[3] = float(np.nextafter(levels[3], np.inf))
+    _assert_kept_whole_one_ulp_off(content, path, "level", 3)
+
+
+def _assert_kept_whole_one_ulp_off(content, path, field, index):
+    """Move ``field``'s value ``index`` of the second ``ldd`` row one ulp up: the part keeps that field whole."""
+    import numpy as np
+
+    values = content["ldd"][1][field]
+    values[index] = float(np.nextafter(values[index], np.inf))
     checksum = write_part(path, content)
-    assert "level" in [field.name for field in part_schema(path).field("ldd").type.value_type]
+    assert field in [item.name for item in part_schema(path).field("ldd").type.value_type]
     same(content, read_part(path, checksum)[0])
 
 
 def test_a_part_holds_load_duration_times_as_sample_counts_and_off_grid_times_whole(reduced_records, tmp_path):
-    import numpy as np
     import pyarrow as pa
     import pyarrow.ipc
 
@@ -139,11 +144,7 @@ def test_a_part_holds_load_duration_times_as_sample_counts_and_off_grid_times_wh
     row = table.column("ldd")[0][0].as_py()
     assert row["time_step"] > 0 and all(isinstance(n, int) for n in row["time_samples"])
     # a row whose times are not counts of one step (one value one ulp off) keeps them as they are
-    times = content["ldd"][1]["time_at_or_above"]
-    times[5] = float(np.nextafter(times[5], np.inf))
-    checksum = write_part(path, content)
-    assert "time_at_or_above" in [field.name for field in part_schema(path).field("ldd").type.value_type]
-    same(content, read_part(path, checksum)[0])
+    _assert_kept_whole_one_ulp_off(content, path, "time_at_or_above", 5)
 
 
 def test_a_part_holds_the_compact_series_as_byte_planes_decoded_to_the_same_samples(reduced_records, tmp_path):
