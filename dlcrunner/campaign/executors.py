@@ -23,6 +23,7 @@ import math
 import os
 import queue
 import threading
+import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from typing import Any
 
@@ -42,6 +43,9 @@ included: 97 s of CPU in-process, 0.45 s per job)."""
 
 PARENT_POLL = 0.5
 """Interval at which a loky worker checks that the ``dlc`` process still lives [s]."""
+
+KILL_WAIT = 10.0
+"""Longest wait, after an early stop killed the workers, for their processes to be gone [s]."""
 
 _watching = threading.Event()
 
@@ -250,6 +254,11 @@ def _kill(executor) -> None:
     work ids on to the workers, which finds them gone: a ``KeyError`` traceback from its manager
     thread on the terminal at every early stop (Ctrl-C, a full disk). Emptying the queue of work
     ids first (a private attribute, hence the guard) leaves it nothing to move.
+
+    The kill is a signal, so it returns before the workers are gone; a worker still running would
+    go on writing (a wind box's ``.tmp`` beside the cache entry) after the runner swept the folders
+    for what a stopped worker leaves. So this waits, up to :data:`KILL_WAIT`, until every worker
+    process has ended and been reaped.
     """
     work_ids = getattr(executor, "_work_ids", None)
     while work_ids is not None:
@@ -257,7 +266,11 @@ def _kill(executor) -> None:
             work_ids.get(block=False)
         except queue.Empty:
             break
+    workers = list((getattr(executor, "_processes", None) or {}).values())
     executor.shutdown(wait=False, kill_workers=True)
+    deadline = time.monotonic() + KILL_WAIT
+    for worker in workers:
+        worker.join(max(deadline - time.monotonic(), 0.0))
 
 
 def killed_reason(error: BaseException, deaths: int) -> str:

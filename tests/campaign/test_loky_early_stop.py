@@ -40,3 +40,14 @@ def test_closing_the_record_stream_kills_the_workers_without_a_traceback_from_th
     while time.monotonic() < deadline and any(Path(f"/proc/{pid}").exists() for pid in pids):
         time.sleep(0.1)
     assert not [pid for pid in pids if Path(f"/proc/{pid}").exists()]
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs /proc")
+def test_closing_the_record_stream_returns_only_when_the_workers_are_gone(tmp_path):
+    # the runner sweeps the folders for a stopped worker's .tmp right after the close: a worker still
+    # alive then (the kill is a signal) could write a wind box's temporary file after the sweep
+    stream = loky_records(_slow_job, [{"job_id": f"j{k}", "folder": str(tmp_path)} for k in range(20)], 2)
+    next(stream)
+    stream.close()
+    pids = {int(path.read_text()) for path in tmp_path.glob("j*")}
+    assert pids and not [pid for pid in pids if Path(f"/proc/{pid}").exists()]
