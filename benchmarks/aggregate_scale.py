@@ -5,9 +5,10 @@ running them. The parts are copies of the real parts of a small campaign (``SOUR
 ``dlc run`` folder of :func:`scale.scale_table`'s table; without it, 16 jobs of it are run first):
 the job matrix of ``scale_table(N)`` is expanded, and each of its jobs gets the content of the real
 part of the source job with the same DLC, wind speed, controller and seed index modulo the source's
-seeds, its ``job_id`` replaced by its own, written by the real writer
-(:func:`dlcrunner.io.job_parts.write_part`) with its small job record. Then, in a fresh process,
-the aggregation of ``dlc run`` (:func:`campaign_tables` over :func:`job_contents`, written by
+seeds, its ``job_id`` replaced by its own, written as the real writer
+(:func:`dlcrunner.io.job_parts.write_part`) writes it, with its small job record (the source's part
+table made once, its ``job_id`` column replaced per job: the same bytes, at a tenth of the time). Then,
+in a fresh process, the aggregation of ``dlc run`` (:func:`campaign_tables` over :func:`job_contents`, written by
 :func:`write_campaign`) and its wall time and peak resident set (``ru_maxrss``) are printed.
 """
 
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import inspect
 import json
+import os
 import resource
 import shutil
 import subprocess
@@ -52,10 +54,14 @@ def job_key(job, seeds: int) -> tuple:
 
 def write_synthetic(n_jobs: int, source: Path, folder: Path) -> None:
     """``n_jobs`` parts under ``folder`` from the real parts of ``source`` (see the module)."""
+    import hashlib
+
+    import pyarrow as pa
     from scale import scale_table
 
     from dlcrunner.campaign.tables import expand_tables
-    from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, part_path, read_part, write_part
+    from dlcrunner.io.atomic import replacing
+    from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, compact_content, part_path, read_part, table_part_bytes
     from dlcrunner.results import PARTS_FOLDER
 
     source_table = folder / "source.csv"
@@ -68,14 +74,24 @@ def write_synthetic(n_jobs: int, source: Path, folder: Path) -> None:
         content, problem = read_part(source / PARTS_FOLDER / record[PART_KEY], record[CHECKSUM_KEY])
         if problem:
             raise SystemExit(problem)
-        contents[job_key(job, seeds)] = (record, content)
+        table = pa.Table.from_pylist([compact_content(content)])  # the writer's table, made once a source job
+        contents[job_key(job, seeds)] = (record, table)
     table = folder / "table.csv"
     table.write_text(scale_table(n_jobs))
     records = []
     for job in expand_tables([table], max_jobs=max(n_jobs, 100_000)):
-        record, content = contents[job_key(job, seeds)]
+        record, table = contents[job_key(job, seeds)]
         path = part_path(folder, job.job_id)
-        checksum = write_part(path, {**content, "job_id": job.job_id})
+        # write_part's bytes of the content with this job's id (its column replaced: the same one-row table)
+        own = pa.array([job.job_id], pa.string())
+        if "job_id" in table.column_names:
+            table = table.set_column(table.column_names.index("job_id"), "job_id", own)
+        else:  # {**content, "job_id": …} puts it last
+            table = table.append_column("job_id", own)
+        data = table_part_bytes(table)
+        with replacing(path) as temporary, temporary.open("wb") as stream:
+            stream.write(data)
+        checksum = hashlib.sha256(data).hexdigest()
         records.append({**record, "job_id": job.job_id, PART_KEY: path.name, CHECKSUM_KEY: checksum})
     (folder / "records.json").write_text(json.dumps(records))
 
@@ -95,7 +111,9 @@ def aggregate(folder: Path, profile: str | None = None) -> dict:
 
     def run():
         contents = job_contents(folder, records, tables=True) if arrow else job_contents(folder, records)
-        write_campaign(folder, campaign_tables(jobs, contents, base), context, records)
+        readers = os.environ.get("DLC_BENCH_READERS")  # reader processes (0: none); unset: the aggregation's choice
+        options = {"readers": int(readers)} if readers else {}
+        write_campaign(folder, campaign_tables(jobs, contents, base, **options), context, records)
 
     start = time.perf_counter()
     if profile:  # a cProfile of the aggregation, to the file ``profile``
@@ -115,7 +133,9 @@ def main() -> None:
         print(json.dumps(aggregate(Path(sys.argv[2]), sys.argv[3] if len(sys.argv) > 3 else None)))
         return
     n_jobs = int(sys.argv[1]) if len(sys.argv) > 1 else 10_000
-    folder = Path(tempfile.mkdtemp(prefix="dlc-bench-aggregate-"))
+    keep = os.environ.get("DLC_BENCH_KEEP")  # a folder to write the campaign into and keep (aggregate it again)
+    folder = Path(keep) if keep else Path(tempfile.mkdtemp(prefix="dlc-bench-aggregate-"))
+    folder.mkdir(parents=True, exist_ok=True)
     try:
         source = Path(sys.argv[2]) if len(sys.argv) > 2 else source_campaign(folder)
         campaign = folder / "campaign"
@@ -130,7 +150,8 @@ def main() -> None:
             raise SystemExit(str(failure)) from None
         print(f"aggregation of {row['jobs']} parts: {row['wall']:.1f} s, peak RSS {row['peak'] / 1e6:.0f} MB")
     finally:
-        shutil.rmtree(folder, ignore_errors=True)
+        if not keep:
+            shutil.rmtree(folder, ignore_errors=True)
 
 
 if __name__ == "__main__":

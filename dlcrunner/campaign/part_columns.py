@@ -30,6 +30,15 @@ KPI_KIND = "kpi"
 FLAT_KINDS = tuple(REDUCTION_COLUMNS)
 """The kinds flattened here: every reduction table [-]."""
 
+CHANNEL_KINDS = ("stats", "event_stats", "del", "event_del", "damage")
+"""Kinds the aggregation's final reductions read back one channel at a time
+(:func:`dlcrunner.campaign.channel_reductions.channel_reductions`), from its spool
+(:class:`dlcrunner.io.spool.TableSpool`) [-]."""
+
+LRD_KIND = "lrd"
+"""The kind spooled as the parts hold it, one row per job and channel pair with its levels as arrays
+(:func:`dlcrunner.post.lifetime_spectra.lifetime_lrd_table` takes either form): 2 rows a job, not 100 [-]."""
+
 EXTREME_KEYS = ("extreme_events", "extreme_event_channels")
 """A part's extreme events (channel, extreme, time, the concurrent values) and the channels of the values [-]."""
 
@@ -260,17 +269,28 @@ def channel_slices(table) -> list[tuple[str, Any]]:
     list of (str, pyarrow.Table)
         Each channel and its rows (the rows' order kept) [-].
     """
+    ordered, runs = channel_runs(table)
+    return [(name, ordered.slice(start, length)) for name, start, length in runs]
+
+
+def channel_runs(table) -> tuple[Any, list[tuple[str, int, int]]]:
+    """``table``'s rows ordered by channel (stable) and each channel's run of them, as :func:`channel_slices`
+    gives them: the table and ``(channel, first row, rows)`` per channel in order of first row [-].
+
+    One channel: the table itself. A reader process (:mod:`dlcrunner.campaign.aggregate_readers`) hands the
+    ordered table and its runs on as they are, its slices made where they are spooled.
+    """
     import pyarrow as pa
 
     encoded = table.column("channel").combine_chunks().dictionary_encode()
     codes = encoded.indices.to_numpy(zero_copy_only=False)
     names = encoded.dictionary.to_pylist()  # in order of first appearance
     if len(names) == 1:
-        return [(names[0], table)]
+        return table, [(names[0], 0, table.num_rows)]
     order = np.argsort(codes, kind="stable")
     ordered = table.take(pa.array(order))
     bounds = np.concatenate(([0], np.cumsum(np.bincount(codes, minlength=len(names)))))
-    return [(name, ordered.slice(bounds[i], bounds[i + 1] - bounds[i])) for i, name in enumerate(names)]
+    return ordered, [(name, int(bounds[i]), int(bounds[i + 1] - bounds[i])) for i, name in enumerate(names)]
 
 
 def _item_type(type_):

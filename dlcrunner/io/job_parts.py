@@ -161,7 +161,14 @@ def part_bytes(content: dict[str, Any]) -> bytes:
     import pyarrow as pa
     import pyarrow.ipc
 
-    table = pa.Table.from_pylist([compact_content(content)])
+    return table_part_bytes(pa.Table.from_pylist([compact_content(content)]))
+
+
+def table_part_bytes(table) -> bytes:
+    """A part's one-row Arrow ``table`` (:func:`compact_content` of a job's reductions) as the bytes of its file."""
+    import pyarrow as pa
+    import pyarrow.ipc
+
     sink = pa.BufferOutputStream()
     with pa.ipc.new_file(sink, table.schema) as writer:
         writer.write_table(table)
@@ -254,7 +261,19 @@ READER_THREADS = 2
 """Threads that read parts ahead (:data:`PREFETCH_PARTS`) [-]."""
 
 
-def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[str, Any]]:
+class JobContents:
+    """:func:`job_contents` of ``records`` in ``outdir``: iterated, the records with their parts' reductions;
+    its ``outdir``, ``records`` and ``tables`` tell a reader process what to read (the aggregation's
+    :class:`dlcrunner.campaign.aggregate_readers.ReaderPool`)."""
+
+    def __init__(self, outdir: Path, records, tables: bool):
+        self.outdir, self.records, self.tables = Path(outdir), records, tables
+
+    def __iter__(self) -> Iterator[dict[str, Any]]:
+        return _job_contents(self.outdir, self.records, self.tables)
+
+
+def job_contents(outdir: Path, records, tables: bool = False) -> JobContents:
     """Each job record with, for a finished job, its part's reductions, read in the records' order.
 
     The aggregation's one pass over a campaign: at most :data:`PREFETCH_PARTS` parts are in memory at a
@@ -271,6 +290,11 @@ def job_contents(outdir: Path, records, tables: bool = False) -> Iterator[dict[s
     InputError
         A finished job's part that no longer matches its record (changed since the run checked it).
     """
+    return JobContents(outdir, records, tables)
+
+
+def _job_contents(outdir: Path, records, tables: bool) -> Iterator[dict[str, Any]]:
+    """The iteration of :func:`job_contents`."""
     from collections import deque
     from concurrent.futures import ThreadPoolExecutor
 

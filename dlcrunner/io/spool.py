@@ -155,7 +155,10 @@ class SeriesSpool(Mapping):
 
     def put(self, key: str, value: Any) -> None:
         """Set ``key`` to ``value`` (a later put of the same key replaces it)."""
-        data = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+        self.put_pickled(key, pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL))
+
+    def put_pickled(self, key: str, data: bytes) -> None:
+        """Set ``key`` to the value whose pickle is ``data`` (made by another process: a reader of the pass)."""
         self._places[key] = (self._end, len(data))
         self._file.write(data)
         self._end += len(data)
