@@ -16,6 +16,7 @@ import pandas as pd
 from dlcrunner.campaign.part_columns import EXTREME_KEYS, extreme_frame
 from dlcrunner.campaign.record_frames import extreme_event_rows, extreme_rows_frame
 from dlcrunner.channels import CHANNEL_UNITS
+from dlcrunner.io.job_parts import full_content
 
 
 def batch_extreme_events(job_ids: Sequence[str], tables: Sequence, merged=None) -> pd.DataFrame:
@@ -31,7 +32,8 @@ def batch_extreme_events(job_ids: Sequence[str], tables: Sequence, merged=None) 
     rows = []
     for job_id, table in zip(job_ids, tables, strict=True):
         keys = [key for key in EXTREME_KEYS if key in table.column_names]
-        rows += extreme_event_rows({**table.select(keys).to_pylist()[0], "job_id": job_id, "status": "done"})
+        content = full_content(table.select(keys).to_pylist()[0])  # the own values in place (format 9)
+        rows += extreme_event_rows({**content, "job_id": job_id, "status": "done"})
     return extreme_rows_frame(rows)
 
 

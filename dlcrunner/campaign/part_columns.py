@@ -466,9 +466,30 @@ def _extreme_table(job_ids: Sequence[str], column, owners, names: Sequence[str],
     if (lengths != len(names)).any():
         return None
     values = pc.list_flatten(items.field("values")).to_numpy(zero_copy_only=False).reshape(len(items), len(names))
+    values = values.astype(float, copy=False)  # float32 in a part of format 9: widened exactly
+    _own_values(values, items, names)
     position = {name: index for index, name in enumerate(names)}
     out = {"job_id": jobs, "channel": items.field("channel"), "extreme": items.field("extreme")}
     out["time"] = items.field("time")
     for name in channels:
         out[name] = values[:, position[name]] if name in position else np.full(len(items), np.nan)
     return pa.table({name: out[name] for name in columns}).to_pandas()
+
+
+def _own_values(values: np.ndarray, items, names: Sequence[str]) -> None:
+    """Put each extreme-event row's own value (float64, :data:`dlcrunner.io.job_parts.EXTREME_VALUES`) back in
+    its channel's place of ``values`` (rows × ``names``), as :func:`dlcrunner.io.job_parts.full_content` does."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    from dlcrunner.io.job_parts import EXTREME_VALUES
+
+    own = EXTREME_VALUES[1]
+    if items.type.get_field_index(own) < 0:
+        return  # a part of format 8 or before: every value in float64
+    extreme = items.field(own)
+    place = pc.index_in(items.field("channel"), value_set=pa.array(list(names), pa.string()))
+    keep = (pc.is_valid(extreme).to_numpy(zero_copy_only=False)) & (pc.is_valid(place).to_numpy(zero_copy_only=False))
+    rows = np.flatnonzero(keep)
+    columns = pc.fill_null(place, 0).to_numpy(zero_copy_only=False).astype(np.int64)[rows]
+    values[rows, columns] = pc.fill_null(extreme, 0.0).to_numpy(zero_copy_only=False)[rows]

@@ -8,11 +8,12 @@ from __future__ import annotations
 
 from typing import Any
 
-RESULT_VERSION = 8  # 2: event window; 3: rocof_500ms, compact KPI series; 4: LRD, Markov, damage; 5: campaign ids;
+RESULT_VERSION = 9  # 2: event window; 3: rocof_500ms, compact KPI series; 4: LRD, Markov, damage; 5: campaign ids;
 # 6: the reductions in the worker's part file (dlcrunner.io.job_parts), the record only its status and checksum;
 # 7: the parts hold the LDD and LRD levels as their first and last (np.linspace rebuilds them bit for bit);
 # 8: load-duration times as sample counts and a step (an older reader would misread them) and the kernel's
-# structural twist, coned element inflow and flap-rotation coupling (every earlier folder's loads differ)
+# structural twist, coned element inflow and flap-rotation coupling (every earlier folder's loads differ);
+# 9: the extreme events' concurrent values as float32 in the part (their own channel's value in float64)
 WARNINGS_KEY = "warnings"
 """Key of a worker's record holding the lines the ``dlc`` process reports as warnings (a cached wind box
 that failed its checksum, …); never part of a job record on disk."""

@@ -85,6 +85,13 @@ for bit (:func:`dlcrunner.io.codecs.sample_counts`), and the field of those time
 TIME_COUNTS = ("time_samples", "time_step")
 """Fields of a part's row holding its times as sample counts [-] and their step [s] (:data:`COUNTED_KINDS`)."""
 
+EXTREME_VALUES = ("values", "value")
+"""Fields of a part's extreme-event row (``extreme_events``, :func:`dlcrunner.post.extreme_events.concurrent_values`):
+the concurrent values of every channel of ``extreme_event_channels`` as float32 (format 9: rounded to the
+nearest float32, relative rounding at most 2⁻²⁴ ≈ 6e-8) and the row's own channel's value, its extreme,
+in float64, which the reader puts back in its place: the extremes themselves, and so which job's event
+governs, are those of float64 [channel units]."""
+
 SERIES_KEYS = ("kpi_series", "load_series")
 """Keys of the compact series (:func:`dlcrunner.post.paired_kpi.compact_series`), whose channels a part holds
 as the bytes of :func:`dlcrunner.io.codecs.byte_planes`, not as base64 text [-]."""
@@ -94,7 +101,8 @@ def compact_content(content: dict[str, Any]) -> dict[str, Any]:
     """``content`` as a part holds it: each row of :data:`LEVEL_KINDS` whose levels ``np.linspace`` rebuilds
     bit for bit (:func:`dlcrunner.io.codecs.class_edges` of its first and last) holding those two instead,
     the times of :data:`COUNTED_KINDS` as sample counts and a step where they rebuild bit for bit, the
-    compact series' channels (:data:`SERIES_KEYS`) as byte planes."""
+    compact series' channels (:data:`SERIES_KEYS`) as byte planes, the extreme events' concurrent values as
+    float32 with each row's own value in float64 (:data:`EXTREME_VALUES`)."""
     out = dict(content)
     for kind, (field, counted) in LEVEL_KINDS.items():
         if content.get(kind):
@@ -105,6 +113,14 @@ def compact_content(content: dict[str, Any]) -> dict[str, Any]:
         if isinstance(content.get(key), dict):
             channels = {name: byte_planes(text) for name, text in content[key]["channels"].items()}
             out[key] = {**content[key], "channels": channels}
+    names = list(content.get("extreme_event_channels") or ())
+    rows = content.get("extreme_events") or ()
+    if rows and all(row["channel"] in names and len(row["values"]) == len(names) for row in rows):
+        values, own = EXTREME_VALUES
+        out["extreme_events"] = [
+            {**row, values: np.asarray(row[values], dtype=np.float32), own: row[values][names.index(row["channel"])]}
+            for row in rows
+        ]
     return out
 
 
@@ -131,8 +147,9 @@ def _counted_row(row: dict[str, Any], field: str) -> dict[str, Any]:
 
 def full_content(content: dict[str, Any]) -> dict[str, Any]:
     """``content`` read from a part (Python values) with the levels of its ranged rows and the times of its
-    counted rows rebuilt and its series' channels as base64 text (the inverse of :func:`compact_content`):
-    the worker's reductions."""
+    counted rows rebuilt, its series' channels as base64 text and each extreme event's own value in its place
+    (the inverse of :func:`compact_content`): the worker's reductions, but for the extreme events' other
+    concurrent values, rounded to float32 (:data:`EXTREME_VALUES`)."""
     low, high = LEVEL_RANGE
     samples, step = TIME_COUNTS
     for kind, (field, counted) in LEVEL_KINDS.items():
@@ -148,6 +165,12 @@ def full_content(content: dict[str, Any]) -> dict[str, Any]:
         for name, value in channels.items():
             if isinstance(value, bytes):
                 channels[name] = series_text(value)
+    names = content.get("extreme_event_channels") or []
+    values, own = EXTREME_VALUES
+    for row in content.get("extreme_events") or ():
+        extreme = row.pop(own, None)
+        if extreme is not None:  # format 9: the float32 values, the own channel's back in float64
+            row[values][names.index(row["channel"])] = extreme
     return content
 
 

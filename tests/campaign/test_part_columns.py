@@ -13,7 +13,7 @@ import pytest
 
 from dlcrunner.campaign import aggregate
 from dlcrunner.campaign.tables import expand_tables
-from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, TABLE_KEY, job_contents, part_path, write_part
+from dlcrunner.io.job_parts import CHECKSUM_KEY, PART_KEY, TABLE_KEY, job_contents, part_path, read_part, write_part
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.post.extreme_events import extreme_event_table
 from dlcrunner.results import REDUCTION_COLUMNS
@@ -58,11 +58,27 @@ def test_arrow_flattened_tables_equal_the_row_by_row_frames(tmp_path, synthetic_
         got = pd.concat(batches[kind], ignore_index=True) if len(batches[kind]) > 1 else batches[kind][0]
         assert len(got) > 0, kind
         pd.testing.assert_frame_equal(got, expected[kind], check_exact=True, check_dtype=True, obj=kind)
-    # the extreme events: the governing rows of all jobs' rows as dicts, against those of the batches in Arrow
-    rows = [row for record in full for row in aggregate.extreme_event_rows(record)]
+    # the extreme events: the governing rows of all jobs' rows as dicts (the parts' values: float32 but each
+    # row's own value, read row by row), against those of the batches in Arrow, bit for bit
+    read = [{**record, **read_part(tmp_path / "parts" / record[PART_KEY], record[CHECKSUM_KEY])[0]}
+            if record["status"] == "done" else record for record in small]  # fmt: skip
+    rows = [row for record in read for row in aggregate.extreme_event_rows(record)]
     events = extreme_event_table(batches["jobs"][0], aggregate.extreme_rows_frame(rows))
     assert len(events) > 0
-    pd.testing.assert_frame_equal(batches["extreme_events"][0], events, check_exact=True, check_dtype=True)
+    got = batches["extreme_events"][0]
+    pd.testing.assert_frame_equal(got, events, check_exact=True, check_dtype=True)
+    # and against the worker's float64 values: the same governing jobs and times, each extreme itself exact,
+    # the other concurrent values within float32's rounding (2^-24 relative)
+    rows = [row for record in full for row in aggregate.extreme_event_rows(record)]
+    exact = extreme_event_table(batches["jobs"][0], aggregate.extreme_rows_frame(rows))
+    pd.testing.assert_frame_equal(got, exact, check_exact=False, rtol=2.0**-24, atol=0.0, check_dtype=True)
+    for column in ("job_id", "channel", "extreme", "time"):
+        assert got[column].tolist() == exact[column].tolist(), column
+    own = [(row.channel, index) for index, row in enumerate(exact.itertuples())]
+    assert all(got.at[index, channel] == exact.at[index, channel] for channel, index in own)
+    assert not got.drop(columns=["job_id", "channel", "extreme", "time"]).equals(
+        exact.drop(columns=["job_id", "channel", "extreme", "time"])
+    )  # the others did round (format 9)
 
 
 def test_a_batch_of_parts_of_several_schemas_merges_as_the_permissive_concatenation_of_every_part(

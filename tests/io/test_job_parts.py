@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 from dlcrunner.campaign.runner import CampaignOptions, job_fingerprint, job_payload, validate_jobs
@@ -56,14 +57,41 @@ def same(a, b, where="") -> None:
 REDUCTION_SKIP = ("version", "job_id", "fingerprint", "status", "error", "wall_time")
 
 
+def float32_extremes(content: dict) -> dict:
+    """``content`` with its extreme events' concurrent values rounded to float32 but each row's own value."""
+    names = content["extreme_event_channels"]
+    rows = []
+    for row in content["extreme_events"]:
+        values = [float(np.float32(value)) for value in row["values"]]
+        own = names.index(row["channel"])
+        values[own] = row["values"][own]
+        rows.append({**row, "values": values})
+    return {**content, "extreme_events": rows}
+
+
 def test_a_part_gives_back_the_reductions_bit_for_bit(reduced_records, tmp_path):
+    """Every value bit for bit, but the extreme events' concurrent values: float32 of them (format 9), each
+    row's own extreme exact."""
     for record in reduced_records:
         content = {key: value for key, value in record.items() if key not in REDUCTION_SKIP}
         path = part_path(tmp_path, record["job_id"])
         checksum = write_part(path, content)
         back, problem = read_part(path, checksum)
         assert problem is None
-        same(content, back)
+        same(float32_extremes(content), back)
+        rounded = [
+            value != original
+            for row, read in zip(content["extreme_events"], back["extreme_events"], strict=True)
+            for value, original in zip(read["values"], row["values"], strict=True)
+        ]
+        assert any(rounded)  # fails before format 9: every value came back whole
+        worst = max(
+            abs(value - original) / abs(original)
+            for row, read in zip(content["extreme_events"], back["extreme_events"], strict=True)
+            for value, original in zip(read["values"], row["values"], strict=True)
+            if original
+        )
+        assert worst <= 2.0**-24
     assert sorted(p.name for p in path.parent.iterdir()) == sorted(f"{r['job_id']}.arrow.zst" for r in reduced_records)
 
 
@@ -110,7 +138,7 @@ def test_a_part_holds_linspace_levels_as_their_range_and_other_levels_whole(redu
     content = {key: value for key, value in event.items() if key not in REDUCTION_SKIP}
     path = part_path(tmp_path, event["job_id"])
     read_back = read_part(path, write_part(path, content))[0]
-    same(content, read_back)
+    same(float32_extremes(content), read_back)
     for kind in ("ldd", "event_ldd", "lrd"):  # every level rebuilt by np.linspace: only the range is stored
         fields = [field.name for field in part_schema(path).field(kind).type.value_type]
         assert "level" not in fields and {"level_low", "level_high"} <= set(fields), (kind, fields)
@@ -126,7 +154,7 @@ def _assert_kept_whole_one_ulp_off(content, path, field, index):
     values[index] = float(np.nextafter(values[index], np.inf))
     checksum = write_part(path, content)
     assert field in [item.name for item in part_schema(path).field("ldd").type.value_type]
-    same(content, read_part(path, checksum)[0])
+    same(float32_extremes(content), read_part(path, checksum)[0])
 
 
 def test_a_part_holds_load_duration_times_as_sample_counts_and_off_grid_times_whole(reduced_records, tmp_path):
@@ -136,7 +164,7 @@ def test_a_part_holds_load_duration_times_as_sample_counts_and_off_grid_times_wh
     event = next(record for record in reduced_records if record.get("event_ldd"))
     content = {key: value for key, value in event.items() if key not in REDUCTION_SKIP}
     path = part_path(tmp_path, event["job_id"])
-    same(content, read_part(path, write_part(path, content))[0])
+    same(float32_extremes(content), read_part(path, write_part(path, content))[0])
     for kind in ("ldd", "event_ldd"):  # samples · step of the reduction: counts and one step stored
         fields = {field.name: field.type for field in part_schema(path).field(kind).type.value_type}
         assert "time_at_or_above" not in fields and pa.types.is_integer(fields["time_samples"].value_type), kind
