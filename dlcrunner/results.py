@@ -230,6 +230,12 @@ LIFETIME_LRD_FIGURE_COLUMNS = ("level", "revolutions", "lifetime_years", "n_jobs
 [channel unit], lifetime revolutions at or above it ``Σ_i o_i R_i(level)`` [-], years [year], done and
 failed jobs [-]."""
 
+ENVELOPE_STATUSES = ("pass", "fail", "missing", "new")
+"""Status of a figure in :func:`dlcrunner.post.envelope.compare_envelopes`, in the order a summary lists them."""
+
+FAILING_STATUSES = ("fail", "missing")
+"""Statuses that fail an envelope check (``dlc check``, its JUnit report :mod:`dlcrunner.io.junit`)."""
+
 EXTREME_FIGURE_COLUMNS = (
     "analysis",
     "psf",

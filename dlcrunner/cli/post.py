@@ -148,7 +148,8 @@ def stats(files, channels, exponents, time_column, transient, n_eq, names, outdi
 @reports_errors
 def envelope(outdir, output):
     """Freeze a campaign's design extremes (with PSF) and lifetime DELs as a load envelope."""
-    from dlcrunner.io.campaign import read_campaign_envelope, write_frame
+    from dlcrunner.io.campaign import write_frame
+    from dlcrunner.post.envelope import read_campaign_envelope
 
     table = read_campaign_envelope(outdir)
     if table.empty:
@@ -200,8 +201,14 @@ def _floor_options(command):
 @reports_errors
 def check(outdir, baseline, rtol, floor, atol, junit, show, show_all, output_format):
     """Check a campaign against a frozen envelope: exit 0 within tolerance, 1 otherwise."""
-    from dlcrunner.io.campaign import read_campaign_envelope, read_envelope
-    from dlcrunner.post.envelope import FAILING_STATUSES, baseline_figures, check_failed, compare_envelopes
+    from dlcrunner.io.campaign import read_envelope
+    from dlcrunner.post.envelope import (
+        FAILING_STATUSES,
+        baseline_figures,
+        check_failed,
+        compare_envelopes,
+        read_campaign_envelope,
+    )
     from dlcrunner.report.sections.envelope import readable_envelope_key
 
     tolerances = envelope_tolerances(rtol, floor, atol)
@@ -280,10 +287,10 @@ def check(outdir, baseline, rtol, floor, atol, junit, show, show_all, output_for
 @reports_errors
 def report(outdir, output, markdown, baseline, threshold, rtol, floor, atol):
     """Write a self-contained HTML report of a campaign (plots embedded, no network) and a Markdown summary."""
-    from dlcrunner.io.campaign import read_campaign_envelope, read_envelope
+    from dlcrunner.io.campaign import read_envelope
     from dlcrunner.io.paths import path_text
     from dlcrunner.io.report import read_campaign_results, read_report_template, write_text_atomic
-    from dlcrunner.post.envelope import check_failed, compare_envelopes
+    from dlcrunner.post.envelope import check_failed, compare_envelopes, read_campaign_envelope
     from dlcrunner.report import build_report, render_html, render_markdown
     from dlcrunner.report.document import Figure
 

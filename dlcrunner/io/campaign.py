@@ -22,7 +22,6 @@ from dlcrunner.io.job_records import (  # noqa: F401  (the job records' own modu
     write_job_record,
 )
 from dlcrunner.io.timeseries import METADATA_KEY, read_parquet_table, table_metadata, write_table_atomic
-from dlcrunner.post.envelope import campaign_envelope
 from dlcrunner.results import (
     CHANNEL_UNIT,
     COLUMN_DESCRIPTIONS,
@@ -362,9 +361,3 @@ def read_envelope(path: Path) -> pd.DataFrame:
     if missing:
         raise InputError(str(path), ", ".join(sorted(missing)), "missing columns: not an envelope from `dlc envelope`")
     return envelope
-
-
-def read_campaign_envelope(outdir: Path) -> pd.DataFrame:
-    """The envelope of the campaign in ``outdir`` (from its extremes and lifetime tables)."""
-    tables = read_result_tables(outdir, ("extremes", "lifetime"))
-    return campaign_envelope(tables["extremes"][0], tables["lifetime"][0])

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from dlcrunner.post.envelope import FAILING_STATUSES
+from dlcrunner.results import FAILING_STATUSES
 
 
 def write_junit(comparison: pd.DataFrame, path: Path, rtol: float, suite_name: str = "dlc load envelope") -> Path:

@@ -11,16 +11,16 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from dlcrunner.results import EXTREME_FIGURE_COLUMNS, LIFETIME_FIGURE_COLUMNS
+from dlcrunner.results import (  # noqa: F401  (the statuses are the result registry's, named here too)
+    ENVELOPE_STATUSES,
+    EXTREME_FIGURE_COLUMNS,
+    FAILING_STATUSES,
+    LIFETIME_FIGURE_COLUMNS,
+)
 
 ENVELOPE_COLUMNS = ["kind", "channel", "key", "unit", "value"]
 """Columns of an envelope table."""
 
-ENVELOPE_STATUSES = ("pass", "fail", "missing", "new")
-"""Status of a figure in :func:`compare_envelopes`, in the order a summary lists them."""
-
-FAILING_STATUSES = ("fail", "missing")
-"""Statuses that fail an envelope check."""
 
 
 def _group_key(frame: pd.DataFrame, columns: list[str]) -> pd.Series:
@@ -151,3 +151,12 @@ def check_failed(comparison: pd.DataFrame) -> bool:
     An empty envelope checks nothing, so it never passes a check: a gate that cannot fail is no gate.
     """
     return baseline_figures(comparison) == 0 or bool(comparison["status"].isin(FAILING_STATUSES).any())
+
+
+def read_campaign_envelope(outdir) -> pd.DataFrame:
+    """The envelope of the campaign in ``outdir`` (:func:`campaign_envelope` of its extremes and lifetime
+    tables, read by :func:`dlcrunner.io.campaign.read_result_tables`)."""
+    from dlcrunner.io.campaign import read_result_tables
+
+    tables = read_result_tables(outdir, ("extremes", "lifetime"))
+    return campaign_envelope(tables["extremes"][0], tables["lifetime"][0])
