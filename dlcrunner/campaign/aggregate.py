@@ -116,7 +116,9 @@ def campaign_tables(
     readers : int, optional
         Reader processes that read and flatten the batches (:class:`dlcrunner.campaign.aggregate_readers.ReaderPool`)
         when ``records`` are :func:`dlcrunner.io.job_parts.job_contents` of part tables; 0: in this process;
-        None: :data:`READERS` from :data:`READER_JOBS` jobs, in this process below. The same tables either way [-].
+        None: :data:`READERS` (none) from :data:`READER_JOBS` jobs, in this process below. The same tables
+        either way. The script that calls this with readers must guard its own work with
+        ``if __name__ == "__main__"`` (a reader is spawned and imports it) [-].
     """
     from dlcrunner.io.spool import SeriesSpool, TableSpool, sweep_stale
 

@@ -4,8 +4,8 @@ The pass over a campaign's parts (:func:`dlcrunner.campaign.aggregate.campaign_t
 batch at a time: the batch's parts are read (the checksum, the zstd frame, the IPC file), concatenated and
 flattened into its long tables (:func:`batch_items`), which the ``dlc`` process then writes to the result
 set's Parquet files and sets aside in its spool. At 100 000 jobs the reading and flattening were about
-half of the aggregation's CPU, in the one process that also writes. With :class:`ReaderPool`, up to
-:data:`READERS` other processes read and flatten the coming batches (batch ``b`` by reader ``b mod n``)
+half of the aggregation's CPU, in the one process that also writes. With :class:`ReaderPool`, other
+processes read and flatten the coming batches (batch ``b`` by reader ``b mod n``)
 while the ``dlc`` process writes the current one; each batch comes back in job order as Arrow IPC files
 in the spool's folder (no compression, memory-mapped by the ``dlc`` process: no copy, no decoding), the
 compact series as the pickles :class:`dlcrunner.io.spool.SeriesSpool` stores. The items are those the
@@ -49,8 +49,13 @@ LARGE_KINDS = ("ldd", "event_ldd", "markov")
 SPOOLED_SERIES = ("kpi_series", "load_series")
 """The compact series of a record set aside for the paired tables, in the order of the spools [-]."""
 
-READERS = 2
-"""Reader processes of a large campaign's aggregation (:class:`ReaderPool`) [-]."""
+READERS = 0
+"""Reader processes of a large campaign's aggregation (:class:`ReaderPool`); 0: none, the pass in the ``dlc``
+process. None by default: on this 2-core machine shared with other work, 100 000 synthetic parts took
+286 s wall, 219 s CPU of both processes (69 s of it the kernel's, moving about 150 MB a batch through the
+page cache) and 1 051 MB of their summed memory with one reader, against 253 s, 167 s and 970 MB without
+(docs/campaigns-at-scale.md); ``readers=`` of :func:`dlcrunner.campaign.aggregate.campaign_tables` asks
+for them [-]."""
 
 READER_JOBS = 2000
 """Jobs from which the aggregation reads and flattens in reader processes (a process starts in about a second) [-]."""

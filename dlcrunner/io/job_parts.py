@@ -19,8 +19,9 @@ and :mod:`dlcrunner.campaign.part_columns` for a batch in Arrow). A load-duratio
 sample counts times the output step: a part holds the counts and the step (:data:`TIME_COUNTS`) when their
 product gives every time's bits back, the times otherwise. With the compact series as byte planes
 (:func:`dlcrunner.io.codecs.byte_planes`) and zstd level 9 (:data:`PART_COMPRESSION_LEVEL`), an event job's
-part of ``make run``'s demo is 56.2 kB (108.8 kB in format 6, 68.6 kB in format 7; docs/campaigns-at-scale.md).
-Parts of format 7 (times in full, Arrow's zstd level) are read as before.
+part of ``make run``'s demo was 56.2 kB (108.8 kB in format 6, 68.6 kB in format 7); with the extreme events'
+concurrent values as float32 (format 9, :data:`EXTREME_VALUES`) it is 48.6 kB (docs/campaigns-at-scale.md).
+Parts of format 7 and 8 (times in full, Arrow's zstd level; every value in float64) are read as before.
 """
 
 from __future__ import annotations

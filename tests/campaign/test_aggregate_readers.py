@@ -64,3 +64,78 @@ def test_a_readers_error_is_raised_in_the_dlc_process_and_no_reader_is_left(tmp_
         _digests(tmp_path, jobs, records, 2, "bad")
     assert multiprocessing.active_children() == []
     assert not list((tmp_path / "bad").glob(".dlc-aggregate-*"))  # the spool and the batches' files gone
+
+
+AGGREGATE = """
+import json, sys
+from pathlib import Path
+from dlcrunner.campaign import aggregate
+from dlcrunner.campaign.tables import expand_tables
+from dlcrunner.io.job_parts import job_contents
+from dlcrunner.io.templates import load_turbine
+
+if __name__ == "__main__":  # a reader is spawned: it imports this module again
+    folder = Path(sys.argv[1])
+    records = json.loads((folder / "records.json").read_text())
+    jobs = expand_tables([folder / "t.csv"])
+    contents = job_contents(folder, records, tables=True)
+    for _ in aggregate.campaign_tables(jobs, contents, load_turbine("windpact_1.5mw"), batch_jobs=1, readers=1):
+        pass
+"""
+
+
+def test_a_reader_does_not_outlive_a_killed_dlc_process(tmp_path, synthetic_table, reductions):
+    import json
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    jobs, records = _campaign(tmp_path, synthetic_table, reductions)
+    (tmp_path / "records.json").write_text(json.dumps(records * 40))  # long enough to be killed in its pass
+    script = tmp_path / "aggregate.py"
+    script.write_text(AGGREGATE)
+    (tmp_path / "t.csv").write_text(synthetic_table.format(seeds=3 * 40))
+    parent = subprocess.Popen([sys.executable, str(script), str(tmp_path)], env={**os.environ})
+    try:
+        readers = []
+        for _ in range(600):  # the reader's start (spawn: a second or two)
+            readers = _children(parent.pid)
+            if readers or parent.poll() is not None:
+                break
+            time.sleep(0.05)
+        assert readers, "no reader process started"
+        parent.send_signal(signal.SIGKILL)
+        parent.wait()
+        deadline = time.monotonic() + 10
+        while any(_alive(pid) for pid in readers) and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert not [pid for pid in readers if _alive(pid)]
+    finally:
+        if parent.poll() is None:
+            parent.kill()
+
+
+def _children(pid: int) -> list[int]:
+    from pathlib import Path
+
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rpartition(")")[2].split()
+        except OSError:
+            continue
+        if int(fields[1]) == pid:
+            found.append(int(stat.parent.name))
+    return found
+
+
+def _alive(pid: int) -> bool:
+    from pathlib import Path
+
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
