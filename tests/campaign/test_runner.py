@@ -413,8 +413,9 @@ def test_extreme_events_carry_the_time_series_at_the_extreme(shared_table, tmp_p
         frame = series[row["job_id"]]
         sample = frame[frame["time"] == row["time"]].iloc[0]
         assert row["name"] == jobs.loc[row["job_id"], "name"]
-        for channel in frame.columns.drop("time"):
-            assert row[channel] == sample[channel], (row["channel"], channel)
+        for channel in frame.columns.drop("time"):  # format 9: the concurrent values as float32, the own exact
+            expected = sample[channel] if channel == row["channel"] else float(np.float32(sample[channel]))
+            assert row[channel] == expected, (row["channel"], channel)
         own = row["channel"]
         analysed = [
             series[job][own][series[job]["time"] >= jobs.loc[job, "transient"] - 1e-9]
