@@ -30,6 +30,15 @@ KPI_KIND = "kpi"
 FLAT_KINDS = tuple(REDUCTION_COLUMNS)
 """The kinds flattened here: every reduction table [-]."""
 
+CHANNEL_KINDS = ("stats", "event_stats", "del", "event_del", "damage")
+"""Kinds the aggregation's final reductions read back one channel at a time
+(:func:`dlcrunner.campaign.channel_reductions.channel_reductions`), from its spool
+(:class:`dlcrunner.io.spool.TableSpool`) [-]."""
+
+LRD_KIND = "lrd"
+"""The kind spooled as the parts hold it, one row per job and channel pair with its levels as arrays
+(:func:`dlcrunner.post.lifetime_spectra.lifetime_lrd_table` takes either form): 2 rows a job, not 100 [-]."""
+
 EXTREME_KEYS = ("extreme_events", "extreme_event_channels")
 """A part's extreme events (channel, extreme, time, the concurrent values) and the channels of the values [-]."""
 
@@ -260,17 +269,28 @@ def channel_slices(table) -> list[tuple[str, Any]]:
     list of (str, pyarrow.Table)
         Each channel and its rows (the rows' order kept) [-].
     """
+    ordered, runs = channel_runs(table)
+    return [(name, ordered.slice(start, length)) for name, start, length in runs]
+
+
+def channel_runs(table) -> tuple[Any, list[tuple[str, int, int]]]:
+    """``table``'s rows ordered by channel (stable) and each channel's run of them, as :func:`channel_slices`
+    gives them: the table and ``(channel, first row, rows)`` per channel in order of first row [-].
+
+    One channel: the table itself. A reader process (:mod:`dlcrunner.campaign.aggregate_readers`) hands the
+    ordered table and its runs on as they are, its slices made where they are spooled.
+    """
     import pyarrow as pa
 
     encoded = table.column("channel").combine_chunks().dictionary_encode()
     codes = encoded.indices.to_numpy(zero_copy_only=False)
     names = encoded.dictionary.to_pylist()  # in order of first appearance
     if len(names) == 1:
-        return [(names[0], table)]
+        return table, [(names[0], 0, table.num_rows)]
     order = np.argsort(codes, kind="stable")
     ordered = table.take(pa.array(order))
     bounds = np.concatenate(([0], np.cumsum(np.bincount(codes, minlength=len(names)))))
-    return [(name, ordered.slice(bounds[i], bounds[i + 1] - bounds[i])) for i, name in enumerate(names)]
+    return ordered, [(name, int(bounds[i]), int(bounds[i + 1] - bounds[i])) for i, name in enumerate(names)]
 
 
 def _item_type(type_):
@@ -446,9 +466,30 @@ def _extreme_table(job_ids: Sequence[str], column, owners, names: Sequence[str],
     if (lengths != len(names)).any():
         return None
     values = pc.list_flatten(items.field("values")).to_numpy(zero_copy_only=False).reshape(len(items), len(names))
+    values = values.astype(float, copy=False)  # float32 in a part of format 9: widened exactly
+    _own_values(values, items, names)
     position = {name: index for index, name in enumerate(names)}
     out = {"job_id": jobs, "channel": items.field("channel"), "extreme": items.field("extreme")}
     out["time"] = items.field("time")
     for name in channels:
         out[name] = values[:, position[name]] if name in position else np.full(len(items), np.nan)
     return pa.table({name: out[name] for name in columns}).to_pandas()
+
+
+def _own_values(values: np.ndarray, items, names: Sequence[str]) -> None:
+    """Put each extreme-event row's own value (float64, :data:`dlcrunner.io.job_parts.EXTREME_VALUES`) back in
+    its channel's place of ``values`` (rows × ``names``), as :func:`dlcrunner.io.job_parts.full_content` does."""
+    import pyarrow as pa
+    import pyarrow.compute as pc
+
+    from dlcrunner.io.job_parts import EXTREME_VALUES
+
+    own = EXTREME_VALUES[1]
+    if items.type.get_field_index(own) < 0:
+        return  # a part of format 8 or before: every value in float64
+    extreme = items.field(own)
+    place = pc.index_in(items.field("channel"), value_set=pa.array(list(names), pa.string()))
+    keep = (pc.is_valid(extreme).to_numpy(zero_copy_only=False)) & (pc.is_valid(place).to_numpy(zero_copy_only=False))
+    rows = np.flatnonzero(keep)
+    columns = pc.fill_null(place, 0).to_numpy(zero_copy_only=False).astype(np.int64)[rows]
+    values[rows, columns] = pc.fill_null(extreme, 0.0).to_numpy(zero_copy_only=False)[rows]
