@@ -58,6 +58,7 @@ nav:
   - Reference:
       - Model: model.md
       - Blades and tower coupling: blade-tower-coupling.md
+      - Tower-top loads: tower-top-loads.md
       - Channel glossary: channels.md
       - Architecture: architecture.md
       - Performance: performance.md

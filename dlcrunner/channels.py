@@ -125,14 +125,14 @@ CHANNELS: tuple[Channel, ...] = (
     Channel(
         "tower_top_side_moment",
         "kNm",
-        "tower-top side-to-side (roll) moment of the rotor-nacelle assembly: drivetrain reaction, lateral force, "
-        "weight and inertia",
+        "tower-top side-to-side (roll) moment of the rotor-nacelle assembly: drivetrain reaction, the rotor's yaw "
+        "moment through the shaft tilt, lateral force, weight and inertia",
         1e-3,
         "YawBrMxp",
         "kN-m",
     ),
     Channel("tower_top_fa_moment", "kNm", "tower-top fore-aft (tilt) moment of the rotor-nacelle assembly: rotor "
-            "loads, weight offset and inertia", 1e-3, "YawBrMyp", "kN-m"),  # fmt: skip
+            "loads, weight offset (the bent blades' included) and inertia", 1e-3, "YawBrMyp", "kN-m"),  # fmt: skip
     Channel("tower_top_fa_force", "kN", "tower-top fore-aft shear force of the rotor-nacelle assembly (downwind "
             "positive)", 1e-3, "YawBrFxp", "kN"),  # fmt: skip
     Channel("tower_top_ss_force", "kN", "tower-top side-to-side shear force of the rotor-nacelle assembly (+y)",

@@ -36,8 +36,9 @@ Notes:
 
 - `gen_torque`: with `generator.model = dfig` it is the machine's `1.5 p (L_m/L_s) Im(λ_s* i_r)`.
 - `tower_top_side_moment`, `tower_top_fa_moment`, `tower_top_*_force`: the rotor-nacelle assembly's
-  loads on the tower top from its equilibrium (rotor loads, drivetrain roll reaction, weight with its
-  offsets, inertia under the top's translation and rotation), as ElastoDyn's `YawBrMxp`, `YawBrMyp`,
+  loads on the tower top from its equilibrium (rotor loads, the rotor's yaw moment turned into roll by
+  the shaft tilt, drivetrain roll reaction, weight with its offsets and the bent blades', inertia under
+  the top's translation and rotation; [Tower-top loads](tower-top-loads.md)), as ElastoDyn's `YawBrMxp`, `YawBrMyp`,
   `YawBrFxp`, `YawBrFyp`, `YawBrFzp` (in the frame that turns with the top).
 - `tower_base_fa_moment`, `tower_base_ss_moment`: as ElastoDyn's `TwrBsMyt`, `TwrBsMxt`.
 """

@@ -353,7 +353,8 @@ def step_blade_rotor(rotor, state, wind, step, instance, rotor_speed, pitch, hub
         The tower top's motion as the rotor sees it (:func:`dlcrunner.structure.tower.tower_top_velocity`):
         the hub's fore-aft (downwind) and side-to-side (the tower room's coordinate, towards −y)
         velocities [m/s], the top's tilt and roll rates [rad/s] (an element ``z`` above the
-        hub moves downwind by ``ω_y z``; the roll adds ``ω_x r cos τ`` to its speed in the plane)
+        hub moves downwind by ``ω_y z``; the roll adds ``ω_x r cos τ`` to its speed in the plane and,
+        about the tilted hub's z axis, moves it downwind by ``ω_x sin τ r sin ψ``)
         and its tilt angle θ_y [rad] (the skewed wake's disk orientation).
     blade_rates : ndarray
         Modal velocities of flap 1, flap 2, edge 1 per blade, (n_blades, 3) [m/s].
@@ -417,6 +418,8 @@ def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, 
     cos_tilt, sin_tilt, cos_cone, sin_cone = rotor.cos_tilt, rotor.sin_tilt, rotor.cos_cone, rotor.sin_cone
     normal_fa = fa_velocity * cos_tilt * cos_cone
     normal_tilt = tilt_rate * cos_tilt * cos_cone  # per metre above the hub
+    # the roll's component about the tilted hub's z axis (ω_x sin τ) moves an element at r sin ψ downwind
+    normal_roll = roll_rate * sin_tilt * cos_cone
     spin = rotor_speed + roll_rate * cos_tilt  # the rotor's speed in space: relative to the nacelle plus its roll
     for b in range(rotor.n_blades):
         psi = state[AZIMUTH] + 2.0 * math.pi * b / rotor.n_blades
@@ -442,9 +445,9 @@ def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, 
             wind_normal = (u * cos_tilt - w * sin_tilt) * cos_cone + (c * up - s * v) * cone
             wind_tangential = -v * c - s * up
             out_of_plane, in_plane = rotor.out_of_plane_shape, rotor.in_plane_shape
-            normal = (wind_normal - normal_fa - normal_tilt * z_plane - out_of_plane[0, i] * flap1_rate
-                      - out_of_plane[1, i] * flap2_rate - out_of_plane[2, i] * edge_rate
-                      - ss_velocity * s * cone)  # fmt: skip
+            normal = (wind_normal - normal_fa - normal_tilt * z_plane - normal_roll * r * s
+                      - out_of_plane[0, i] * flap1_rate - out_of_plane[1, i] * flap2_rate
+                      - out_of_plane[2, i] * edge_rate - ss_velocity * s * cone)  # fmt: skip
             structure = in_plane[0, i] * flap1_rate + in_plane[1, i] * flap2_rate + in_plane[2, i] * edge_rate
             tangential = spin * r + ss_velocity * c + structure - wind_tangential
             k = _element_index(rotor, b, i)

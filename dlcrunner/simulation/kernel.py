@@ -22,7 +22,8 @@ at the start of the step, as in the study's co-simulation, Sec. II). For every t
    modes, with the rotor-nacelle assembly as a rigid body on top, under the rotor's thrust,
    tilt moment and lateral force, the weight and the drivetrain's roll reaction (the
    angular-momentum balance of everything turning relative to the nacelle,
-   :func:`dlcrunner.drivetrain.room.nacelle_roll_moment`); its top velocities enter the rotor's
+   :func:`dlcrunner.drivetrain.room.nacelle_roll_moment`) with the hub's yaw moment, which the
+   shaft tilt turns into roll (:func:`dlcrunner.structure.tower.hub_roll_moment`); its top velocities enter the rotor's
    relative wind at the next step (aerodynamic damping);
 7. **blades** (:mod:`dlcrunner.structure.blades`): their modes under the rotor's loads and the
    tower top's motion; blades and tower are coupled through the mass matrix and solved together
@@ -50,7 +51,7 @@ import numpy as np
 from numba import njit
 
 from dlcrunner import status
-from dlcrunner.aero.blade_rotor import LOAD_LATERAL, LOAD_THRUST, LOAD_TILT, LOAD_TORQUE, SCRATCH_ROWS
+from dlcrunner.aero.blade_rotor import LOAD_LATERAL, LOAD_THRUST, LOAD_TILT, LOAD_TORQUE, LOAD_YAW, SCRATCH_ROWS
 from dlcrunner.aero.room import aim_azimuth, azimuth_of, step_aero, step_azimuth, write_aero_channels
 from dlcrunner.control.room import advance_control, control_status, pitch_of, step_control, write_control_channels
 from dlcrunner.drivetrain.room import (
@@ -72,6 +73,7 @@ from dlcrunner.generator import (
 from dlcrunner.grid.power_system import frequency_deviation, grid_status, plant_power, step_grid, write_grid_channels
 from dlcrunner.simulation.recording import record_step, record_width
 from dlcrunner.structure.blade_channels import blade_status, write_blade_channels
+from dlcrunner.structure.blade_hub import blade_hub_yaw, blade_weight_tilt
 from dlcrunner.structure.blade_tower import solve_interface
 from dlcrunner.structure.blades import (
     blade_centrifugal_tilt,
@@ -82,6 +84,7 @@ from dlcrunner.structure.blades import (
     step_blades,
 )
 from dlcrunner.structure.tower import (
+    hub_roll_moment,
     step_tower,
     tower_status,
     tower_top_acceleration,
@@ -274,10 +277,14 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             u[0] = loads[LOAD_TORQUE] + edge_gravity_torque(blade_state[k], edge_deflection, azimuth, blades)
             u[1] = step_generator(generator_state[k], demand, generator_speed, deviation, generator)
             u[2] = collective_edge_force(loads, azimuth, blades)
-            roll_moment = nacelle_roll_moment(x, u, drivetrain)
+            # the drivetrain's reaction about the shaft and the hub's yaw moment, which the shaft tilt turns into roll
+            yaw_load = loads[LOAD_YAW] + blade_hub_yaw(blade_state[k], azimuth, rotor_speed, blades)
+            roll_moment = hub_roll_moment(tower, nacelle_roll_moment(x, u, drivetrain), yaw_load)
             # hub loads on the tower: the rotor's aerodynamics and the blades' modal inertia, solved
-            # with the blades' response to the tower top's motion over the step (implicit)
-            tilt_load = loads[LOAD_TILT] + blade_centrifugal_tilt(blade_state[k], azimuth, rotor_speed, blades)
+            # with the blades' response to the tower top's motion over the step (implicit); the tilt
+            # moment with the deflected blades' centrifugal force and their weight's offset
+            tilt_load = (loads[LOAD_TILT] + blade_centrifugal_tilt(blade_state[k], azimuth, rotor_speed, blades)
+                         + blade_weight_tilt(blade_state[k], blades))  # fmt: skip
             aero_hub = (loads[LOAD_THRUST], tilt_load, loads[LOAD_LATERAL], roll_moment)
             # and the twisted flap modes' in-plane inertia with the rotor's speed change (its torque into u_0)
             f_s, m_b, f_l, f_r, d_s, d_t, d_l, d_r = solve_interface(

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from dlcrunner.aero.blade_rotor import LOAD_LATERAL, LOAD_THRUST, LOAD_TILT
+from dlcrunner.aero.blade_rotor import LOAD_LATERAL, LOAD_THRUST, LOAD_TILT, LOAD_YAW
 from dlcrunner.aero.room import ROTOR_BEM, aero_initial_state, aero_model, aero_scratch_shape, azimuth_of, step_aero
 from dlcrunner.config import SimulationCase, Turbine
 from dlcrunner.control.frequency_support import inertia_constant
@@ -23,9 +23,10 @@ from dlcrunner.errors import InputError
 from dlcrunner.generator import electrical_power, generator_initial_state, generator_model
 from dlcrunner.grid.power_system import grid_initial_state, grid_model, plant_model
 from dlcrunner.simulation.state import KernelState, LoopSettings, Subsystems, stack_instances
+from dlcrunner.structure.blade_hub import blade_weight_tilt
 from dlcrunner.structure.blade_tower import blade_tower_coupling
 from dlcrunner.structure.blades import blade_initial_state, blade_model, collective_edge, collective_edge_force
-from dlcrunner.structure.tower import tower_initial_state, tower_model
+from dlcrunner.structure.tower import hub_roll_moment, tower_initial_state, tower_model
 from dlcrunner.wind.inflow import wind_model
 
 __all__ = ["KernelInputs", "check_controllable", "check_turbine", "kernel_inputs", "output_times"]
@@ -146,7 +147,7 @@ def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
     )
     x0 = drivetrain_initial_state(linear_drivetrain, point.rotor_speed, point.aero_torque, drivetrain, edge_deflection)
     instances = plant.n_instances
-    roll = turbine.drivetrain.gear_ratio * point.generator_torque
+    roll = hub_roll_moment(tower, turbine.drivetrain.gear_ratio * point.generator_torque, loads[LOAD_YAW])
     state = KernelState(
         rotor=stack_instances(rotor_state, instances),
         control=stack_instances(control_initial_state(control, point, x0[drivetrain.generator_speed_index]), instances),
@@ -154,7 +155,10 @@ def kernel_inputs(turbine: Turbine, case: SimulationCase) -> KernelInputs:
         generator=stack_instances(generator_state, instances),
         drivetrain=stack_instances(x0, instances),
         tower=stack_instances(
-            tower_initial_state(tower, thrust, roll, loads[LOAD_TILT], loads[LOAD_LATERAL]), instances
+            tower_initial_state(
+                tower, thrust, roll, loads[LOAD_TILT] + blade_weight_tilt(blade_state, blades), loads[LOAD_LATERAL]
+            ),
+            instances,
         ),
         grid=grid_initial_state(grid),
         blades=stack_instances(blade_state, instances),

@@ -58,6 +58,7 @@ from dlcrunner.structure.tower_modes import GRAVITY
 
 __all__ = [
     "BladeModel",
+    "blade_axis_moment",
     "blade_flap_deflections_of",
     "blade_centrifugal_tilt",
     "blade_interface_response",
@@ -424,14 +425,25 @@ def blade_centrifugal_tilt(state, azimuth, rotor_speed, blades):
     float
         The tilt moment on the hub [N m], the sign of the rotor's aerodynamic tilt moment.
     """
+    total = blade_axis_moment(state, azimuth, DISPLACEMENT, blades)
+    return -rotor_speed * rotor_speed * blades.cone_cos * blades.cone_cos * total
+
+
+@njit(cache=True, inline="always")
+def blade_axis_moment(state, azimuth, quantity, blades):
+    """``Σ_b cos ψ_b Σ_j S_j x_bj`` of the modes' ``quantity`` (DISPLACEMENT, VELOCITY or ACCELERATION) [kg m^2 …].
+
+    The modes' first moment about the rotor axis seen along the hub's z axis (``S_j`` =
+    ``axis_participation``); at ``azimuth − π/2`` along its y axis. Rigid blades: 0.
+    """
     total = 0.0
     if blades.flexible:
         for b in range(blades.n_blades):
-            deflection = 0.0  # the collective edge's share sums to zero over the blades (Σ cos ψ_b = 0)
+            moment = 0.0  # the collective edge's share sums to zero over the blades (Σ cos ψ_b = 0)
             for j in range(N_BLADE_MODES):
-                deflection += blades.axis_participation[j] * state[_index(b, j, DISPLACEMENT)]
-            total += math.cos(_blade_azimuth(azimuth, b, blades)) * deflection
-    return -rotor_speed * rotor_speed * blades.cone_cos * blades.cone_cos * total
+                moment += blades.axis_participation[j] * state[_index(b, j, quantity)]
+            total += math.cos(_blade_azimuth(azimuth, b, blades)) * moment
+    return total
 
 
 @njit(cache=True, inline="always")

@@ -23,15 +23,22 @@ left out) side-to-side, ``−g S_z`` the
 weight of the raised centre of mass (P-Δ above the top; the tower's own and the top mass's are
 in ``k_jk``), ``C`` the damping, ``2 ζ √(k_jj m_jj)`` on each coordinate. The external loads on the RNA
 (the rotor's thrust ``T`` along the tilted shaft, its tilt moment ``M_t`` and lateral force
-``F_y`` at the apex ``(x_h, z_h)``, the drivetrain's roll reaction ``R`` about the shaft, and the
-weight) give
+``F_y`` at the apex ``(x_h, z_h)``, the drivetrain's roll reaction ``R`` about the shaft, the
+rotor's yaw moment ``M_z`` about the hub's z axis, and the weight) give
 
 * fore-aft ``Q_j = T cos τ + φ_j' (M_t + z_h T cos τ − x_h T sin τ + g S_x)``,
 * side-to-side (coordinate towards −y, positive with the roll moment)
-  ``Q_j = −F_y + φ_j' (R cos τ − z_h F_y)``,
+  ``Q_j = −F_y + φ_j' (R cos τ − M_z sin τ − z_h F_y)``,
 
 ``τ`` the shaft tilt, ``g S_x`` the weight's moment about the top (negative for an RNA whose
-centre of mass is upwind). All is stepped exactly for loads held over the step (zero-order
+centre of mass is upwind). The hub's z axis is tilted with the shaft, ``(−sin τ, 0, cos τ)``, so
+a yaw moment of the rotor (its aerodynamic one and the blades' modal inertia and centrifugal
+share, :func:`dlcrunner.structure.blade_hub.blade_hub_yaw`) rolls the top by ``−M_z sin τ`` (0.087
+of it for the NREL 5 MW): the rooms take both moments about the hub as one roll input, the
+moment about the shaft ``R − M_z tan τ`` (:func:`hub_roll_moment`), whose share ``cos τ`` is the roll.
+ElastoDyn's ``YawBrMxp`` carries it: in the same-box run at 8 m/s
+``YawBrMxp − RotTorq cos τ`` is 0.082 times the low-speed shaft's yaw moment (correlation 0.98),
+its whole 3P content (docs/openfast-reference.md). All is stepped exactly for loads held over the step (zero-order
 hold). The rotor sees the hub's velocities in its relative wind (the top's translation plus
 its rotation times ``z_h``) and each element the top's tilt and roll rates times its distance
 from the hub (:func:`tower_top_velocity`), so aerodynamic damping arises by itself.
@@ -42,7 +49,7 @@ angular acceleration ``α`` and rotation ``θ``::
 
     Fx = T cos τ + m g θ_y − m a_fa − S_z α_y,        Fy = F_y − m g θ_x + m a_ss + S_z α_x,
     Fz = T sin τ − m g + S_x α_y,
-    Mx = R cos τ − z_h F_y + g S_z θ_x − S_z a_ss − I_x α_x,
+    Mx = R cos τ − M_z sin τ − z_h F_y + g S_z θ_x − S_z a_ss − I_x α_x,
     My = M_t + z_h T cos τ − x_h T sin τ + g (S_x + S_z θ_y) − S_z a_fa − I_y α_y.
 
 The **tower-base moments** are the top loads carried down the tower plus the tower's own
@@ -84,6 +91,7 @@ from dlcrunner.structure.tower_shapes import beam_shapes, tower_shapes
 __all__ = [
     "TowerModel",
     "generalised_forces",
+    "hub_roll_moment",
     "modal_state_space",
     "step_tower",
     "tower_dissipation_power",
@@ -289,6 +297,33 @@ def generalised_forces(tower, thrust, tilt_moment, lateral_force, roll_moment, o
             out[j] = tower.top_shape[j] * fx + tower.top_slope[j] * pitch
         else:
             out[j] = -tower.top_shape[j] * lateral_force + tower.top_slope[j] * roll
+
+
+@njit(cache=True, inline="always")
+def hub_roll_moment(tower, shaft_moment, yaw_moment):
+    """The tower's roll input [N m]: the moment about the shaft ``R`` with the hub's yaw moment ``M_z`` folded in.
+
+    Parameters
+    ----------
+    tower : TowerModel
+        The record (the shaft tilt τ) [-].
+    shaft_moment : float
+        ``R`` [N m], the drivetrain's reaction on the nacelle about the shaft.
+    yaw_moment : float
+        ``M_z`` [N m], the rotor's moment about the hub's z axis (the tilted shaft's normal).
+
+    Returns
+    -------
+    float
+        ``R − M_z tan τ`` [N m]: the moment about the shaft whose top-frame x component ``cos τ``
+        (:func:`generalised_forces`, :func:`tower_top_loads`) is the roll ``R cos τ − M_z sin τ``.
+
+    Notes
+    -----
+    The shaft is ``(cos τ, 0, sin τ)`` and the hub's z axis ``(−sin τ, 0, cos τ)`` in the top's
+    frame, so the x component of ``R e_s + M_z e_z`` is ``R cos τ − M_z sin τ`` (module notes).
+    """
+    return shaft_moment - yaw_moment * tower.shaft_sin / tower.shaft_cos
 
 
 @njit(cache=True, inline="always")

@@ -22,6 +22,7 @@ from dlcrunner.aero.blade_rotor import (
     LOAD_THRUST,
     LOAD_TILT,
     LOAD_TORQUE,
+    LOAD_YAW,
     blade_load_index,
 )
 from dlcrunner.channels import CHANNEL_LAYOUT
@@ -37,11 +38,13 @@ from dlcrunner.structure.blade_energy import (
     blade_stiffness,
     blade_tower_kinetic_coupling,
 )
+from dlcrunner.structure.blade_hub import blade_hub_yaw, blade_weight_tilt
 from dlcrunner.structure.blades import blade_centrifugal_tilt, collective_edge
 from dlcrunner.structure.energy import newmark_step_terms, tower_state_space, zoh_step_integrals
 from dlcrunner.structure.tower import (
     FORE_AFT,
     generalised_forces,
+    hub_roll_moment,
     tower_dissipation_power,
     tower_energy,
     tower_top_motion,
@@ -52,8 +55,8 @@ THRUST, TILT, LATERAL, ROLL, ROTOR = range(5)
 EDGE = 2
 STEPS = slice(1, -1)  # per-step arrays of the ZOH rooms: steps n = 1 … N − 2
 INTERNAL = ("gravity_edges", "gravity_rotor", "tower_from_blade_inertia", "blades_from_tower_motion",
-            "tower_from_roll", "centrifugal", "tower_from_blade_centrifugal", "drivetrain_from_blade_rotation",
-            "blades_from_rotation")  # fmt: skip
+            "tower_from_roll", "centrifugal", "tower_from_blade_centrifugal", "tower_from_blade_yaw",
+            "tower_from_blade_weight", "drivetrain_from_blade_rotation", "blades_from_rotation")  # fmt: skip
 """The exchanges inside the turbine: each is work one room receives that no other room's loads account for."""
 
 
@@ -64,7 +67,7 @@ class Ledger:
     aero_rotor_torque: float  # aerodynamic torque on the rotor speed
     aero_collective_edge: float  # aerodynamic collective edge force on q̇_c
     aero_blades: float  # aerodynamic modal forces on the flaps and asymmetric edges
-    aero_tower: float  # aerodynamic thrust, tilt moment and lateral force on the tower modes
+    aero_tower: float  # aerodynamic thrust, tilt moment, lateral force and yaw moment (its roll) on the tower modes
     aero_rotor_view: float  # Σ element force · element velocity as the rotor sees them, Σ P_n Δt
     aero_tower_rotation: float  # of aero_tower: the part through the tower-top slopes (rotation)
     aero_rotor_view_rotation: float  # of aero_rotor_view: the hub's and elements' motion from the top's rotation
@@ -84,6 +87,8 @@ class Ledger:
     gravity_tower: float  # the rotor-nacelle assembly's weight offset moment on the tower modes (conservative)
     tower_from_blade_inertia: float  # the blades' modal inertia on the hub, on the tower modes
     tower_from_blade_centrifugal: float  # the deflected blades' centrifugal tilt moment on the tower modes
+    tower_from_blade_yaw: float  # the blades' inertial and centrifugal yaw moment, rolled by the tilt, on the tower
+    tower_from_blade_weight: float  # the deflected blades' weight offset (tilt moment) on the tower modes
     blades_from_tower_motion: float  # the tower top's acceleration on the blade modes
     kinetic_coupling: float  # Δ cross kinetic energy blades × tower top
     kinetic_coupling_turn: float  # of it, the coupling's turn with the azimuth, Σ ∂T_c/∂ψ Ω Δt (the rotor's, unpaid)
@@ -201,17 +206,25 @@ def _tower_terms(inputs, r, dt):
     step = np.zeros_like(t[:, 0::2])
     step[:-1] = t[1:, 0::2] - t[:-1, 0::2]
     weight = _tower_forces(tower, zero, zero, zero, zero)  # the constant weight offset moment, in every call
-    aero = _tower_forces(tower, loads[:, LOAD_THRUST], loads[:, LOAD_TILT], loads[:, LOAD_LATERAL], zero) - weight
+    per_yaw = hub_roll_moment(tower, 0.0, 1.0)  # the roll input of a unit yaw moment at the hub (the shaft tilt's)
+    aero_yaw = per_yaw * loads[:, LOAD_YAW]
+    omega = r.drivetrain[:, inputs.models.drivetrain.rotor_speed_index]
+    blade_yaw = per_yaw * np.array([blade_hub_yaw(b, a, w, inputs.models.blades)
+                                    for b, a, w in zip(r.blades, r.azimuth, omega, strict=True)])  # fmt: skip
+    aero = _tower_forces(tower, loads[:, LOAD_THRUST], loads[:, LOAD_TILT], loads[:, LOAD_LATERAL], aero_yaw) - weight
     fore_aft = tower.direction == FORE_AFT
     translation = np.where(fore_aft, tower.top_shape * tower.shaft_cos * loads[:, LOAD_THRUST, None],
                            -tower.top_shape * loads[:, LOAD_LATERAL, None])  # fmt: skip
-    omega = r.drivetrain[:, inputs.models.drivetrain.rotor_speed_index]
     spun = np.array([blade_centrifugal_tilt(b, a, w, inputs.models.blades)
                      for b, a, w in zip(r.blades, r.azimuth, omega, strict=True)])  # fmt: skip
-    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST], hub[:, TILT] - loads[:, LOAD_TILT] - spun,
+    bent = np.array([blade_weight_tilt(b, inputs.models.blades) for b in r.blades])
+    inertia = _tower_forces(tower, hub[:, THRUST] - loads[:, LOAD_THRUST],
+                            hub[:, TILT] - loads[:, LOAD_TILT] - spun - bent,
                             hub[:, LATERAL] - loads[:, LOAD_LATERAL], zero) - weight  # fmt: skip
     centrifugal = _tower_forces(tower, zero, spun, zero, zero) - weight
-    roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL]) - weight
+    roll = _tower_forces(tower, zero, zero, zero, hub[:, ROLL] - aero_yaw - blade_yaw) - weight  # the drivetrain's
+    yawed = _tower_forces(tower, zero, zero, zero, blade_yaw) - weight
+    offset = _tower_forces(tower, zero, bent, zero, zero) - weight
     s = SimpleNamespace(
         weight=np.sum(weight * step, axis=1),
         aero=np.sum(aero * step, axis=1),
@@ -219,11 +232,13 @@ def _tower_terms(inputs, r, dt):
         inertia=np.sum(inertia * step, axis=1),
         centrifugal=np.sum(centrifugal * step, axis=1),
         roll=np.sum(roll * step, axis=1),
+        blade_yaw=np.sum(yawed * step, axis=1),
+        blade_weight=np.sum(offset * step, axis=1),
         dissipation=np.einsum("ni,ij,nj->n", z, quadratic, z),
         energy=tower_energy(t, tower),
         transition_error=np.max(np.abs(t[1:] - (t[:-1] @ tower.transition.T + total[:-1] @ tower.input_gain.T))),
     )
-    works = s.aero + s.weight + s.inertia + s.centrifugal + s.roll - s.dissipation
+    works = s.aero + s.weight + s.inertia + s.centrifugal + s.roll + s.blade_yaw + s.blade_weight - s.dissipation
     s.residual = (s.energy[-1] - s.energy[1]) - np.sum(works[STEPS])
     return s
 
@@ -295,6 +310,7 @@ def ledger(inputs, output, record) -> Ledger:
     rotation_view = (
         (hub_fa - v_fa) * rotor.cos_tilt * r.loads[:, LOAD_THRUST] - (hub_ss - v_ss) * r.loads[:, LOAD_LATERAL]
         + tilt_rate * rotor.cos_tilt * rotor.cos_cone * r.loads[:, LOAD_TILT]
+        + roll_rate * rotor.sin_tilt * rotor.cos_cone * r.loads[:, LOAD_YAW]  # the roll about the tilted hub's z
     )  # fmt: skip
     roll_view = roll_rate * rotor.cos_tilt * r.loads[:, LOAD_TORQUE]
     rotor_view = (
@@ -348,6 +364,8 @@ def ledger(inputs, output, record) -> Ledger:
         gravity_tower=total(t.weight),
         tower_from_blade_inertia=total(t.inertia),
         tower_from_blade_centrifugal=total(t.centrifugal),
+        tower_from_blade_yaw=total(t.blade_yaw),
+        tower_from_blade_weight=total(t.blade_weight),
         blades_from_tower_motion=float(b.base),
         kinetic_coupling=float(coupling[-1] - coupling[1]),
         kinetic_coupling_turn=total(turn_power) * dt,

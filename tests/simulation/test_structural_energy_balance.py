@@ -61,6 +61,9 @@ def test_the_record_holds_the_states_the_channels_were_written_from(run_2dof):
     np.testing.assert_array_equal(record[:, layout.azimuth], output[:, CHANNEL_LAYOUT.azimuth])
 
 
+SMALL_EXCHANGES = {"tower_from_blade_yaw": 1e2}
+"""Exchanges whose work is small in this run, and their floor in multiples of the rounding: the blades' yaw
+moment on the roll is sin τ of it on a roll of microradians, 12–43 J over the 100 s (260–900 × the rounding)."""
 ROOM_BALANCE_CASES = [("rigid", "beam"), ("2dof", "beam"), ("4dof", "beam"), ("2dof", "polynomial")]
 """(gearbox, tower.mode_shapes): with ElastoDyn's polynomial tower shapes the tower's M and K are full 2 × 2."""
 
@@ -79,7 +82,7 @@ def test_every_room_balances_its_energy_to_rounding(gearbox, mode_shapes, run_2d
     assert abs(book.residual()) < tolerance
     # the run exercised every exchange: each is far above the rounding, so dropping one fails
     for name in INTERNAL:
-        assert abs(book.residual(drop=(name,))) > 1e3 * tolerance, name
+        assert abs(book.residual(drop=(name,))) > SMALL_EXCHANGES.get(name, 1e3) * tolerance, name
     assert book.drivetrain_from_roll_gross > 1e3 * tolerance  # the nacelle's roll turned the drivetrain
     # the structure really moved and dissipated; the rooms' damping power at the samples, integrated
     # by the trapezoid, is the integrators' exact dissipation to second order in the step
@@ -137,13 +140,16 @@ def one_way(book):
     apex's vertical motion under the tilted thrust, the coned elements' tilt arm), the roll reaction's
     work beyond the rotor's torque on the roll rate (the drivetrain does not see the nacelle's roll),
     the centrifugal stiffening and the deflected blades' centrifugal tilt moment on the tower,
-    which the rotor does not pay for, and the roll's share of the rotor speed's change, which the
-    twisted flap modes do not see.
+    which the rotor does not pay for, the blades' inertial and centrifugal yaw moment, which the
+    tilt turns into roll on the tower and which the flap modes do not see, the deflected blades'
+    weight offset on the tower's tilt (the flap modes do not see the weight turn with the tilt),
+    and the roll's share of the rotor speed's change, which the twisted flap modes do not see.
     """
     rotation = book.aero_tower_rotation - book.aero_rotor_view_rotation
     roll = book.tower_from_roll + book.drivetrain_from_roll + book.roll_kinetic_coupling - book.aero_rotor_view_roll
     roll += book.rotation_from_roll  # the roll's share of the rotor speed, which the twisted flap modes do not see
-    return rotation - roll - book.centrifugal - book.tower_from_blade_centrifugal
+    blades = book.tower_from_blade_centrifugal + book.tower_from_blade_yaw + book.tower_from_blade_weight
+    return rotation - roll - book.centrifugal - blades
 
 
 @pytest.mark.slow

@@ -16,6 +16,7 @@ from dlcrunner.structure.tower import (
     TOP_FZ,
     TOP_MX,
     TOP_MY,
+    hub_roll_moment,
     tower_initial_state,
     tower_model,
     tower_top_loads,
@@ -154,3 +155,24 @@ def test_the_rotor_sees_the_hub_move_with_the_top_s_rotation(five_mw):
     v_fa, v_ss, tilt_rate, roll_rate, _ = tower_top_velocity(state, tower)
     assert tilt_rate == pytest.approx(0.01) and roll_rate == 0.0 and v_ss == 0.0
     assert v_fa == pytest.approx(tower.shaft_height * 0.01, rel=1e-12)  # the apex above the top moves downwind
+
+
+def test_a_yaw_moment_at_the_hub_rolls_the_top_through_the_shaft_tilt(five_mw):
+    turbine, tower = five_mw
+    body = rotor_nacelle_body(turbine)
+    reaction, yaw = 2.0e6, 1.0e6  # [N m] about the shaft, about the hub's z axis (0, 0, 1) turned by the tilt
+    state, loads = _rest(tower, roll=hub_roll_moment(tower, reaction, yaw))
+    _, _, _, theta_x = _top(state, tower)
+    tau = math.radians(turbine.rotor.shaft_tilt)  # ElastoDyn's −5°: the hub's z axis leans downwind
+    shaft, normal = np.array([math.cos(tau), 0.0, math.sin(tau)]), np.array([-math.sin(tau), 0.0, math.cos(tau)])
+    moment = reaction * shaft + yaw * normal  # in the tower-top frame
+    assert loads[TOP_MX] == pytest.approx(moment[0] + G * body.first_moment_z * theta_x, rel=1e-9)
+    assert moment[0] - reaction * math.cos(tau) == pytest.approx(0.0872 * yaw, rel=1e-3)  # sin 5° of the yaw moment
+    # the tilt moment is the hub's y axis, the top's: the yaw moment leaves it alone
+    assert loads[TOP_MY] == pytest.approx(_rest(tower, roll=reaction)[1][TOP_MY], rel=1e-9)
+
+
+def test_a_yaw_moment_at_the_hub_of_an_untilted_shaft_does_not_roll_the_top():
+    turbine = load_turbine("nrel_5mw", [("rotor.shaft_tilt", 0.0)])
+    tower = tower_model(turbine, None, turbine.solver.time_step)
+    assert hub_roll_moment(tower, 2.0e6, 1.0e6) == 2.0e6
