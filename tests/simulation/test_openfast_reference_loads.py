@@ -4,8 +4,8 @@ Steady 8 and 13 m/s, no shear, tower influence (potential flow) on, the mean ove
 120 s run against OpenFAST's statistics over whole revolutions of its settled run, with each setting
 of ``tower.mode_shapes``: the beam's own modes (the default) and ElastoDyn's polynomial shapes. What
 this model gets within the issue's 3 % is held here at 3 % with both. The tower-top displacement is
-within the issue's 5 % with ElastoDyn's shapes (+0.8 % at 8 m/s, 0.0 % at 13 m/s, held at 1.5 %);
-with the beam's it is +6.3 % / +5.7 %, held at 7 % (ElastoDyn's fitted tower shape is 5.4 % stiffer
+within the issue's 5 % with ElastoDyn's shapes (+1.3 % at 8 m/s, +0.2 % at 13 m/s, held at 2 %);
+with the beam's it is +7.0 % / +6.0 %, held at 7.5 % (ElastoDyn's fitted tower shape is 5.4 % stiffer
 than the beam, tests/structure/test_tower_shapes.py). TwrBsMxt is within 3 % at 13 m/s since the skewed-wake
 model (``aero.skewed_wake``, +1.2 kN of lateral force; it was +4.9 %), and held at its +3.0 % plus a
 margin at 8 m/s (+3.9 % before the elements took the inflow normal to the coned, bent blade), where
@@ -74,7 +74,9 @@ def test_mean_load_within_three_percent_of_openfast(case, channel):
     assert ours[channel] == pytest.approx(expected, rel=WITHIN)
 
 
-TOWER_TOP_FA_DISPLACEMENT = {"beam": 0.07, "polynomial": 0.015}  # today: +6.3 / +5.7 % and +0.8 / 0.0 %
+# today: +7.0 / +6.0 % and +1.3 / +0.2 % at 8 / 13 m/s since the bent blades' weight offset tilts the top
+# (+0.18 MN m at 8 m/s; +6.2 / +5.4 % and +0.6 / −0.3 % before it)
+TOWER_TOP_FA_DISPLACEMENT = {"beam": 0.075, "polynomial": 0.02}
 
 
 def test_tower_top_fore_aft_displacement_against_openfast(case):
@@ -98,15 +100,15 @@ def test_tower_top_tilt_moment_has_openfasts_sign_and_size(case):
     ours, openfast, _ = case
     expected = openfast.loc["YawBrMyp", "mean"]
     assert ours["tower_top_fa_moment"] < 0.0
-    # kN m, of a 1.39 MN m weight moment: today −827 / −586 against −660 / −412 kN m at 8 / 13 m/s (−749 / −440
-    # before the element coning and the structural twist, which each moved it about as far; not yet explained,
-    # docs/openfast-reference.md)
-    assert ours["tower_top_fa_moment"] == pytest.approx(expected, abs=200.0)
+    # kN m, of a 1.39 MN m weight moment: today −640 / −374 (beam) and −643 / −378 (polynomial) against −660 /
+    # −412 kN m at 8 / 13 m/s since the bent blades' weight offset (+0.18 MN m) is in the top's tilt moment;
+    # −827 / −586 before it (docs/tower-top-loads.md)
+    assert ours["tower_top_fa_moment"] == pytest.approx(expected, abs=60.0)
 
 
-# today −2.0 % (beam) / −1.9 % (polynomial) at 8 m/s, −0.01 / +0.04 % at 13 m/s, with the elements' coning
-# and the blades' structural twist (+4.0 / +2.7 % before both, +3.0 / +2.9 % with the coning alone, +2.4 /
-# +1.5 % with the twist alone)
+# today −1.75 % (beam) / −1.67 % (polynomial) at 8 m/s, −0.35 / −0.30 % at 13 m/s, with the elements' coning,
+# the blades' structural twist and the rotor's yaw moment in the top's roll (−2.0 / −0.01 % before the yaw;
+# +4.0 / +2.7 % before the coning and the twist)
 TOWER_BASE_SIDE = {8.0: 0.03, 13.0: 0.03}
 
 
