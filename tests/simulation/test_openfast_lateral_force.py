@@ -68,9 +68,10 @@ def test_rotor_lateral_force_against_openfast(case, openfast):
 
 def test_the_structural_twists_share_of_the_flexible_rotors_force(openfast):
     # OpenFAST's own deck less its StrcTwst = 0 run: +0.54 kN. dlcrunner's twisted modes (blade.structural_twist,
-    # on in the template) less its untwisted run: today +0.98 kN (2.16 against 1.19 kN; OpenFAST's deck 1.63 kN),
+    # on in the template) less its untwisted run: today +0.98 kN (2.17 against 1.19 kN; OpenFAST's deck 1.63 kN),
     # 1.8x OpenFAST's share: with the elements' coning the twist's larger 1P flap motion also tilts the elements
-    # (the twist alone, before the coning, gave +0.3 kN); held here so that it cannot grow unseen, not explained:
+    # (the twist alone, before the coning, gave +0.3 kN); the same +0.97 … +0.99 kN with the skew, the tilt or
+    # the precone off, so no product with them; held here so that it cannot grow unseen, not explained:
     # docs/openfast-reference.md, "Coning and twist together"
     twist = openfast["r8"] - openfast["tw0"]
     ours = lateral_force(()) - lateral_force(CASES["tw0"][0])
