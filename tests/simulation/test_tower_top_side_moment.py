@@ -22,16 +22,25 @@ def event_run(runner):
     return load_turbine("windpact_1.5mw", overrides), runner(overrides=overrides, **EVENT).channels
 
 
+@pytest.fixture(scope="module")
+def untilted_event_run(runner):
+    # without the shaft tilt the rotor's yaw moment does not roll the top (−M_z sin τ): what the moment carries
+    # beyond the drivetrain's reaction is then the lateral force's arm and the tower's own dynamics
+    overrides = [("solver.output_step", 0.02), ("rotor.shaft_tilt", 0.0)]
+    return load_turbine("windpact_1.5mw", overrides), runner(overrides=overrides, **EVENT).channels
+
+
 def test_side_moment_is_not_proportional_to_the_generator_torque(event_run):
     turbine, c = event_run
     reaction = c["gen_torque"] * turbine.drivetrain.gear_ratio
     ratio = c["tower_top_side_moment"] / reaction
     assert np.std(ratio) > 0.003  # the old model: exactly 1.000000 at every sample
-    assert abs(np.mean(ratio) - np.cos(np.radians(turbine.rotor.shaft_tilt))) < 0.01  # the reaction dominates
+    # the reaction dominates: its share cos τ, and the rotor's yaw moment's roll −M_z sin τ (1.4 % of it here)
+    assert abs(np.mean(ratio) - np.cos(np.radians(turbine.rotor.shaft_tilt))) < 0.02
 
 
-def test_side_moment_rings_at_the_tower_side_to_side_mode(event_run):
-    turbine, c = event_run
+def test_side_moment_rings_at_the_tower_side_to_side_mode(untilted_event_run):
+    turbine, c = untilted_event_run
     tower = tower_model(turbine, None, turbine.solver.time_step)
     chosen = tower.direction == SIDE_SIDE
     block = np.ix_(chosen, chosen)
