@@ -38,7 +38,7 @@ of it for the NREL 5 MW): the rooms take both moments about the hub as one roll 
 moment about the shaft ``R − M_z tan τ`` (:func:`hub_roll_moment`), whose share ``cos τ`` is the roll.
 ElastoDyn's ``YawBrMxp`` carries it: in the same-box run at 8 m/s
 ``YawBrMxp − RotTorq cos τ`` is 0.082 times the low-speed shaft's yaw moment (correlation 0.98),
-its whole 3P content (docs/openfast-reference.md). All is stepped exactly for loads held over the step (zero-order
+most of its 3P content (docs/tower-top-loads.md). All is stepped exactly for loads held over the step (zero-order
 hold). The rotor sees the hub's velocities in its relative wind (the top's translation plus
 its rotation times ``z_h``) and each element the top's tilt and roll rates times its distance
 from the hub (:func:`tower_top_velocity`), so aerodynamic damping arises by itself.
