@@ -36,7 +36,10 @@ the instances and an exact zero-order-hold step of the frequency model with the 
 Before ``t = 0`` the turbines may **settle** (``settings.settle_steps``, the per-blade rotor's
 ``solver.settle_time``): the same steps in the mean wind with the grid held at nominal, no
 output, so the run starts from the sheared, tilted equilibrium of the rotor; the plant's power
-at the end of the settling is the grid's reference (its delta variables' zero).
+at the end of the settling is the grid's reference (its delta variables' zero). Instances that
+start alike stay alike through the settling (every one in the mean wind, the same arithmetic), so
+the first is settled alone and copied to the others at ``t = 0`` (:func:`_instances_alike`): the
+same result, bit for bit, for the cost of one instance's settling.
 
 Everything here is numba-compiled, takes arrays, floats and named tuples, and has no I/O.
 Channels are addressed by glossary name (``channels.lss_torque``, :data:`dlcrunner.channels.CHANNEL_LAYOUT`).
@@ -193,6 +196,49 @@ def _allocate(models, state, settings, channels, recording):
     return output, drivetrain_states, work
 
 
+@njit(cache=True, inline="always")
+def _rows_alike(block, n_instances):
+    """Whether every instance's row of the per-instance ``block`` equals the first's (exactly; NaN: no)."""
+    for k in range(1, n_instances):
+        for i in range(block.shape[1]):
+            if not block[k, i] == block[0, i]:
+                return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def _instances_alike(state, work, n_instances):
+    """Whether every instance starts as the first: its state in every room and its loop inputs."""
+    return (_rows_alike(state.rotor, n_instances) and _rows_alike(state.control, n_instances)
+            and _rows_alike(state.support, n_instances) and _rows_alike(state.generator, n_instances)
+            and _rows_alike(state.drivetrain, n_instances) and _rows_alike(state.tower, n_instances)
+            and _rows_alike(state.blades, n_instances) and _rows_alike(work.inputs, n_instances)
+            and _rows_alike(work.accelerations, n_instances))  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def _copy_first_row(block, n_instances):
+    for k in range(1, n_instances):
+        for i in range(block.shape[1]):
+            block[k, i] = block[0, i]
+
+
+@njit(cache=True, inline="always")
+def _copy_first_instance(state, work, n_instances):
+    """Every instance's state and loop inputs from the first's (the end of a settling run alone)."""
+    _copy_first_row(state.rotor, n_instances)
+    _copy_first_row(state.control, n_instances)
+    _copy_first_row(state.support, n_instances)
+    _copy_first_row(state.generator, n_instances)
+    _copy_first_row(state.drivetrain, n_instances)
+    _copy_first_row(state.tower, n_instances)
+    _copy_first_row(state.blades, n_instances)
+    _copy_first_row(work.inputs, n_instances)
+    _copy_first_row(work.accelerations, n_instances)
+    for k in range(1, n_instances):
+        work.turbine_power[k] = work.turbine_power[0]
+
+
 @njit(cache=True, _nrt=False, fastmath=CONTRACT)
 def _advance(models, state, settings, channels, work, output, drivetrain_states):
     """The time loop proper, compiled without reference counting.
@@ -225,15 +271,19 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
     rotor_state, control_state, support_state = state.rotor, state.control, state.support
     generator_state, drivetrain_state, grid_state = state.generator, state.drivetrain, state.grid
     tower_state, blade_state = state.tower, state.blades
+    # the settling of instances that start alike: the first alone, copied to the others at t = 0
+    settle_first = settings.settle_steps > 0 and n_instances > 1 and _instances_alike(state, work, n_instances)
 
     for n in range(-settings.settle_steps, n_steps + 1):
         settling = n < 0
+        if n == 0 and settle_first:
+            _copy_first_instance(state, work, n_instances)
         write = not settling and n % settings.output_every == 0
         sample = n // settings.output_every
         deviation = 0.0 if settling else frequency_deviation(grid_state)
         if n == 0 and settings.settle_steps > 0:
             reference_power = plant_power(turbine_power, plant)  # the settled plant: the grid's zero
-        for k in range(n_instances):
+        for k in range(1 if settling and settle_first else n_instances):
             x = drivetrain_state[k]
             rotor_speed = rotor_speed_of(x, drivetrain)
             if n == 0 and settings.settle_steps > 0:  # the settling ends at the initial azimuth
