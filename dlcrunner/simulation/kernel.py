@@ -74,6 +74,7 @@ from dlcrunner.generator import (
 )
 from dlcrunner.grid.power_system import frequency_deviation, grid_status, plant_power, step_grid, write_grid_channels
 from dlcrunner.simulation.recording import record_step, record_width
+from dlcrunner.structure.blade_angles import ANGLE_COLUMNS, blade_angles_of
 from dlcrunner.structure.blade_channels import blade_status, write_blade_channels
 from dlcrunner.structure.blade_tower import solve_interface
 from dlcrunner.structure.blades import (
@@ -112,6 +113,7 @@ class Workspace(NamedTuple):
     rotor: np.ndarray  # the rotor step's work array (aero.room.aero_scratch_shape)
     blade_rates: np.ndarray  # blade modal velocities (n_blades, 3) [m/s]
     blade_flap: np.ndarray  # blade flap modal displacements (n_blades, 2) [m]
+    blade_angles: np.ndarray  # the blades' azimuth sines and cosines of the step (structure.blade_angles) [-]
     accelerations: np.ndarray  # per instance: rotor [rad/s^2] and collective edge [m/s^2] over the last step
     support: np.ndarray  # scratch of the support filter's size
     grid: np.ndarray  # scratch of the grid state's size
@@ -188,6 +190,7 @@ def _allocate(models, state, settings, channels, recording):
         rotor=np.zeros((SCRATCH_ROWS, models.rotor.blades.n_blades * models.rotor.blades.radius.shape[0])),
         blade_rates=np.zeros((models.blades.n_blades, 3)),
         blade_flap=np.zeros((models.blades.n_blades, 2)),
+        blade_angles=np.zeros((models.blades.n_blades, ANGLE_COLUMNS)),
         accelerations=np.zeros((n_instances, 2)),
         support=np.empty(state.support.shape[1]),
         grid=np.empty(state.grid.shape[0]),
@@ -261,7 +264,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
     scratch_drive, scratch_filter, scratch_grid = work.drivetrain, work.support, work.grid
     scratch_tower, tower_inputs, tower_forces = work.tower, work.tower_inputs, work.tower_forces
     loads, blade_rates, accelerations, rotor_scratch = work.loads, work.blade_rates, work.accelerations, work.rotor
-    blade_flap = work.blade_flap
+    blade_flap, angles = work.blade_flap, work.blade_angles
     previous_deviation = 0.0
     reference_power = models.plant.initial_power
     # the blocks and records as locals, once: the loop below then works on plain arrays
@@ -294,6 +297,8 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             edge_deflection, edge_rate = collective_edge_of(x, drivetrain)
             blade_rates_of(blade_state[k], edge_rate, blades, blade_rates)
             blade_flap_deflections_of(blade_state[k], blade_flap)
+            # the blades' sin ψ_b, cos ψ_b at the step start and end, once for the blade room's functions below
+            blade_angles_of(azimuth, rotor_speed, blades, dt, angles)
             step_aero(
                 rotor,
                 rotor_state[k],
@@ -321,17 +326,17 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             )
             turbine_power[k] = electrical_power(generator_state[k], generator_speed, generator)
             u = inputs[k]
-            u[0] = loads[LOAD_TORQUE] + edge_gravity_torque(blade_state[k], edge_deflection, azimuth, blades)
+            u[0] = loads[LOAD_TORQUE] + edge_gravity_torque(blade_state[k], edge_deflection, angles, blades)
             u[1] = step_generator(generator_state[k], demand, generator_speed, deviation, generator)
-            u[2] = collective_edge_force(loads, azimuth, blades)
+            u[2] = collective_edge_force(loads, angles, blades)
             roll_moment = nacelle_roll_moment(x, u, drivetrain)
             # hub loads on the tower: the rotor's aerodynamics and the blades' modal inertia, solved
             # with the blades' response to the tower top's motion over the step (implicit)
-            tilt_load = loads[LOAD_TILT] + blade_centrifugal_tilt(blade_state[k], azimuth, rotor_speed, blades)
+            tilt_load = loads[LOAD_TILT] + blade_centrifugal_tilt(blade_state[k], angles, rotor_speed, blades)
             aero_hub = (loads[LOAD_THRUST], tilt_load, loads[LOAD_LATERAL], roll_moment)
             # and the twisted flap modes' in-plane inertia with the rotor's speed change (its torque into u_0)
             f_s, m_b, f_l, f_r, d_s, d_t, d_l, d_r = solve_interface(
-                tower_state[k], blade_state[k], aero_hub, loads, azimuth, rotor_speed, (tower, blades, coupling),
+                tower_state[k], blade_state[k], aero_hub, loads, angles, rotor_speed, (tower, blades, coupling),
                 tower_forces, dt, rotor_speed_response(x, u, drivetrain),
             )  # fmt: skip
             u[0] += f_r
@@ -372,7 +377,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             accelerations[k, 0] = (rotor_speed_of(x, drivetrain) - rotor_speed) / dt
             accelerations[k, 1] = (collective_edge_of(x, drivetrain)[1] - edge_rate) / dt
             step_tower(tower_state[k], thrust, tilt, lateral, roll_moment, tower, tower_inputs, scratch_tower)
-            step_blades(blade_state[k], loads, azimuth, rotor_speed, interface_change, blades, dt)
+            step_blades(blade_state[k], loads, angles, rotor_speed, interface_change, blades, dt)
             advance_control(control_state[k])
             step_azimuth(rotor_state[k], rotor_speed, dt)
             # the first failure among the rooms of this instance after its step

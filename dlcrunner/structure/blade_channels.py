@@ -18,13 +18,13 @@ from numba import njit
 
 from dlcrunner import status
 from dlcrunner.aero.blade_rotor import BLADE_EDGE, BLADE_FLAP, blade_load_index
+from dlcrunner.structure.blade_angles import _blade_azimuth
 from dlcrunner.structure.blades import (
     ACCELERATION,
     DEFLECTION_LIMIT,
     DISPLACEMENT,
     EDGE,
     N_BLADE_MODES,
-    _blade_azimuth,
     _flap_gravity,
     _index,
     _interface_row,

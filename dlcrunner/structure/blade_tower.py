@@ -180,7 +180,8 @@ def solve_interface(tower_state, blade_state, hub_loads, loads, azimuth, rotor_s
     loads : ndarray
         The rotor room's loads (the blades' modal forces) [N].
     azimuth, rotor_speed : float
-        Blade 1's azimuth [rad] and the rotor speed [rad/s] at the step start.
+        Blade 1's azimuth [rad] (or the step's table of :func:`dlcrunner.structure.blade_angles.blade_angles_of`)
+        and the rotor speed [rad/s] at the step start.
     models : tuple
         ``(tower, blades, coupling)`` records.
     forces : ndarray, shape (n,)

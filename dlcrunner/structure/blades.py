@@ -53,6 +53,7 @@ from numba import njit
 
 from dlcrunner.aero.blade_rotor import BLADE_Q_EDGE1, BLADE_Q_FLAP1, blade_load_index
 from dlcrunner.drivetrain.edge_coupling import CollectiveEdge
+from dlcrunner.structure.blade_angles import blade_end_trig, blade_trig
 from dlcrunner.structure.blade_modes import blade_modes_of, mode_components_at, mode_shape_at, uncoupling_basis
 from dlcrunner.structure.tower_modes import GRAVITY
 
@@ -259,11 +260,6 @@ def _index(blade, mode, quantity):
     return (blade * N_BLADE_MODES + mode) * 3 + quantity
 
 
-@njit(cache=True, inline="always")
-def _blade_azimuth(azimuth, blade, blades):
-    return azimuth + 2.0 * math.pi * blade / blades.n_blades
-
-
 def _modal_forces(loads, blade, azimuth, blades):
     """Aerodynamic and gravity forces on the three modes of ``blade`` [N]."""
     base = blade_load_index(blade, BLADE_Q_FLAP1)
@@ -279,8 +275,13 @@ def _flap_gravity(azimuth, blade, blades):
     its component along the blade once per revolution; times ``s_j = ∫ μ φ_j dx`` it is the weight's
     force on flap mode ``j`` (the same terms as the root moment's weight in :func:`write_blade_channels`).
     """
-    psi = _blade_azimuth(azimuth, blade, blades)
-    return blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * math.cos(psi)
+    return _flap_gravity_at(blade_trig(azimuth, blade, blades)[1], blades)
+
+
+@njit(cache=True, inline="always")
+def _flap_gravity_at(cos_azimuth, blades):
+    """:func:`_flap_gravity` of the blade's ``cos ψ_b`` [-]."""
+    return blades.shaft_gravity * blades.cone_cos + blades.gravity_factor * blades.cone_sin * cos_azimuth
 
 
 @njit(cache=True, inline="always")
@@ -291,10 +292,15 @@ def _weight_force(mode, azimuth, blade, blades):
     component along the direction of rotation; untwisted the flap modes see only the first,
     the edge only the second, twisted each mode both.
     """
-    in_plane = (
-        blades.gravity_factor * blades.in_plane_participation[mode] * math.sin(_blade_azimuth(azimuth, blade, blades))
-    )
-    return blades.mass_participation[mode] * _flap_gravity(azimuth, blade, blades) + in_plane
+    sin_azimuth, cos_azimuth = blade_trig(azimuth, blade, blades)
+    return _weight_force_at(mode, sin_azimuth, cos_azimuth, blades)
+
+
+@njit(cache=True, inline="always")
+def _weight_force_at(mode, sin_azimuth, cos_azimuth, blades):
+    """:func:`_weight_force` of the blade's ``sin ψ_b``, ``cos ψ_b`` [-]."""
+    in_plane = blades.gravity_factor * blades.in_plane_participation[mode] * sin_azimuth
+    return blades.mass_participation[mode] * _flap_gravity_at(cos_azimuth, blades) + in_plane
 
 
 @njit(cache=True, inline="always")
@@ -328,15 +334,15 @@ def edge_gravity_torque(state, collective_deflection, azimuth, blades):
     total = 0.0
     flap = 0.0
     for b in range(blades.n_blades):
-        psi = _blade_azimuth(azimuth, b, blades)
+        sin_azimuth, cos_azimuth = blade_trig(azimuth, b, blades)
         in_plane = 0.0
         out_of_plane = 0.0
         for j in range(N_BLADE_MODES):
             q = state[_index(b, j, DISPLACEMENT)] + (collective_deflection if j == EDGE else 0.0)
             in_plane += blades.in_plane_participation[j] * q
             out_of_plane += blades.mass_participation[j] * q
-        total += math.cos(psi) * in_plane
-        flap += math.sin(psi) * out_of_plane
+        total += cos_azimuth * in_plane
+        flap += sin_azimuth * out_of_plane
     return blades.gravity_factor * (total - blades.cone_sin * flap)
 
 
@@ -369,7 +375,7 @@ def _interface_row(blade, mode, azimuth, blades):
     collective edge's in the drivetrain); untwisted the flap modes have only the first two, the
     edge only the third; :mod:`.blade_tower`.
     """
-    c = math.cos(_blade_azimuth(azimuth, blade, blades))
+    c = blade_trig(azimuth, blade, blades)[1]
     return (blades.mass_participation[mode], blades.axis_participation[mode] * c,
             blades.in_plane_participation[mode] * c, blades.rotation_participation[mode])  # fmt: skip
 
@@ -383,8 +389,8 @@ def _mode_terms(state, blade, mode, loads, azimuth, rotor_speed, mean_edge, blad
     the step's end azimuth ``ψ + Ω Δt`` (:func:`step_blades`); the asymmetric edge's less the
     blades' mean ``mean_edge``.
     """
-    end = azimuth + rotor_speed * dt
-    force = loads[blade_load_index(blade, BLADE_Q_FLAP1) + mode] + _weight_force(mode, end, blade, blades)
+    sin_end, cos_end = blade_end_trig(azimuth, rotor_speed, dt, blade, blades)
+    force = loads[blade_load_index(blade, BLADE_Q_FLAP1) + mode] + _weight_force_at(mode, sin_end, cos_end, blades)
     if mode == EDGE:
         force -= mean_edge
     stiffness = blades.stiffness[mode] + rotor_speed * rotor_speed * blades.centrifugal[mode]
@@ -412,8 +418,8 @@ def blade_centrifugal_tilt(state, azimuth, rotor_speed, blades):
     ----------
     state : ndarray
         One instance's blade state (the room's layout) [m, m/s, m/s^2].
-    azimuth : float
-        Blade 1's azimuth [rad].
+    azimuth : float or ndarray
+        Blade 1's azimuth [rad], or the step's table of :func:`dlcrunner.structure.blade_angles.blade_angles_of` [-].
     rotor_speed : float
         Ω [rad/s].
     blades : BladeModel
@@ -430,7 +436,7 @@ def blade_centrifugal_tilt(state, azimuth, rotor_speed, blades):
             deflection = 0.0  # the collective edge's share sums to zero over the blades (Σ cos ψ_b = 0)
             for j in range(N_BLADE_MODES):
                 deflection += blades.axis_participation[j] * state[_index(b, j, DISPLACEMENT)]
-            total += math.cos(_blade_azimuth(azimuth, b, blades)) * deflection
+            total += blade_trig(azimuth, b, blades)[1] * deflection
     return -rotor_speed * rotor_speed * blades.cone_cos * blades.cone_cos * total
 
 
@@ -452,7 +458,8 @@ def blade_interface_response(state, loads, azimuth, rotor_speed, blades, dt):
     loads : ndarray
         The rotor room's loads (the modes' aerodynamic forces) [N].
     azimuth, rotor_speed : float
-        Blade 1's azimuth [rad] and Ω [rad/s] at the step start.
+        Blade 1's azimuth [rad] (or the step's table of :func:`dlcrunner.structure.blade_angles.blade_angles_of`)
+        and Ω [rad/s] at the step start.
     blades : BladeModel
         The record [SI].
     dt : float
