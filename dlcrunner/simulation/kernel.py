@@ -37,7 +37,10 @@ the instances and an exact zero-order-hold step of the frequency model with the 
 Before ``t = 0`` the turbines may **settle** (``settings.settle_steps``, the per-blade rotor's
 ``solver.settle_time``): the same steps in the mean wind with the grid held at nominal, no
 output, so the run starts from the sheared, tilted equilibrium of the rotor; the plant's power
-at the end of the settling is the grid's reference (its delta variables' zero).
+at the end of the settling is the grid's reference (its delta variables' zero). Instances that
+start alike stay alike through the settling (every one in the mean wind, the same arithmetic), so
+the first is settled alone and copied to the others at ``t = 0`` (:func:`_instances_alike`): the
+same result, bit for bit, for the cost of one instance's settling.
 
 Everything here is numba-compiled, takes arrays, floats and named tuples, and has no I/O.
 Channels are addressed by glossary name (``channels.lss_torque``, :data:`dlcrunner.channels.CHANNEL_LAYOUT`).
@@ -72,6 +75,7 @@ from dlcrunner.generator import (
 )
 from dlcrunner.grid.power_system import frequency_deviation, grid_status, plant_power, step_grid, write_grid_channels
 from dlcrunner.simulation.recording import record_step, record_width
+from dlcrunner.structure.blade_angles import ANGLE_COLUMNS, blade_angles_of
 from dlcrunner.structure.blade_channels import blade_status, write_blade_channels
 from dlcrunner.structure.blade_hub import blade_hub_yaw, blade_weight_tilt
 from dlcrunner.structure.blade_tower import solve_interface
@@ -112,6 +116,7 @@ class Workspace(NamedTuple):
     rotor: np.ndarray  # the rotor step's work array (aero.room.aero_scratch_shape)
     blade_rates: np.ndarray  # blade modal velocities (n_blades, 3) [m/s]
     blade_flap: np.ndarray  # blade flap modal displacements (n_blades, 2) [m]
+    blade_angles: np.ndarray  # the blades' azimuth sines and cosines of the step (structure.blade_angles) [-]
     accelerations: np.ndarray  # per instance: rotor [rad/s^2] and collective edge [m/s^2] over the last step
     support: np.ndarray  # scratch of the support filter's size
     grid: np.ndarray  # scratch of the grid state's size
@@ -188,12 +193,56 @@ def _allocate(models, state, settings, channels, recording):
         rotor=np.zeros((SCRATCH_ROWS, models.rotor.blades.n_blades * models.rotor.blades.radius.shape[0])),
         blade_rates=np.zeros((models.blades.n_blades, 3)),
         blade_flap=np.zeros((models.blades.n_blades, 2)),
+        blade_angles=np.zeros((models.blades.n_blades, ANGLE_COLUMNS)),
         accelerations=np.zeros((n_instances, 2)),
         support=np.empty(state.support.shape[1]),
         grid=np.empty(state.grid.shape[0]),
         record=np.full((n_out, width), np.nan) if recording else np.zeros((0, 0)),
     )
     return output, drivetrain_states, work
+
+
+@njit(cache=True, inline="always")
+def _rows_alike(block, n_instances):
+    """Whether every instance's row of the per-instance ``block`` equals the first's (exactly; NaN: no)."""
+    for k in range(1, n_instances):
+        for i in range(block.shape[1]):
+            if not block[k, i] == block[0, i]:
+                return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def _instances_alike(state, work, n_instances):
+    """Whether every instance starts as the first: its state in every room and its loop inputs."""
+    return (_rows_alike(state.rotor, n_instances) and _rows_alike(state.control, n_instances)
+            and _rows_alike(state.support, n_instances) and _rows_alike(state.generator, n_instances)
+            and _rows_alike(state.drivetrain, n_instances) and _rows_alike(state.tower, n_instances)
+            and _rows_alike(state.blades, n_instances) and _rows_alike(work.inputs, n_instances)
+            and _rows_alike(work.accelerations, n_instances))  # fmt: skip
+
+
+@njit(cache=True, inline="always")
+def _copy_first_row(block, n_instances):
+    for k in range(1, n_instances):
+        for i in range(block.shape[1]):
+            block[k, i] = block[0, i]
+
+
+@njit(cache=True, inline="always")
+def _copy_first_instance(state, work, n_instances):
+    """Every instance's state and loop inputs from the first's (the end of a settling run alone)."""
+    _copy_first_row(state.rotor, n_instances)
+    _copy_first_row(state.control, n_instances)
+    _copy_first_row(state.support, n_instances)
+    _copy_first_row(state.generator, n_instances)
+    _copy_first_row(state.drivetrain, n_instances)
+    _copy_first_row(state.tower, n_instances)
+    _copy_first_row(state.blades, n_instances)
+    _copy_first_row(work.inputs, n_instances)
+    _copy_first_row(work.accelerations, n_instances)
+    for k in range(1, n_instances):
+        work.turbine_power[k] = work.turbine_power[0]
 
 
 @njit(cache=True, _nrt=False, fastmath=CONTRACT)
@@ -218,7 +267,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
     scratch_drive, scratch_filter, scratch_grid = work.drivetrain, work.support, work.grid
     scratch_tower, tower_inputs, tower_forces = work.tower, work.tower_inputs, work.tower_forces
     loads, blade_rates, accelerations, rotor_scratch = work.loads, work.blade_rates, work.accelerations, work.rotor
-    blade_flap = work.blade_flap
+    blade_flap, angles = work.blade_flap, work.blade_angles
     previous_deviation = 0.0
     reference_power = models.plant.initial_power
     # the blocks and records as locals, once: the loop below then works on plain arrays
@@ -228,15 +277,19 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
     rotor_state, control_state, support_state = state.rotor, state.control, state.support
     generator_state, drivetrain_state, grid_state = state.generator, state.drivetrain, state.grid
     tower_state, blade_state = state.tower, state.blades
+    # the settling of instances that start alike: the first alone, copied to the others at t = 0
+    settle_first = settings.settle_steps > 0 and n_instances > 1 and _instances_alike(state, work, n_instances)
 
     for n in range(-settings.settle_steps, n_steps + 1):
         settling = n < 0
+        if n == 0 and settle_first:
+            _copy_first_instance(state, work, n_instances)
         write = not settling and n % settings.output_every == 0
         sample = n // settings.output_every
         deviation = 0.0 if settling else frequency_deviation(grid_state)
         if n == 0 and settings.settle_steps > 0:
             reference_power = plant_power(turbine_power, plant)  # the settled plant: the grid's zero
-        for k in range(n_instances):
+        for k in range(1 if settling and settle_first else n_instances):
             x = drivetrain_state[k]
             rotor_speed = rotor_speed_of(x, drivetrain)
             if n == 0 and settings.settle_steps > 0:  # the settling ends at the initial azimuth
@@ -247,6 +300,8 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             edge_deflection, edge_rate = collective_edge_of(x, drivetrain)
             blade_rates_of(blade_state[k], edge_rate, blades, blade_rates)
             blade_flap_deflections_of(blade_state[k], blade_flap)
+            # the blades' sin ψ_b, cos ψ_b at the step start and end, once for the blade room's functions below
+            blade_angles_of(azimuth, rotor_speed, blades, dt, angles)
             step_aero(
                 rotor,
                 rotor_state[k],
@@ -274,21 +329,21 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             )
             turbine_power[k] = electrical_power(generator_state[k], generator_speed, generator)
             u = inputs[k]
-            u[0] = loads[LOAD_TORQUE] + edge_gravity_torque(blade_state[k], edge_deflection, azimuth, blades)
+            u[0] = loads[LOAD_TORQUE] + edge_gravity_torque(blade_state[k], edge_deflection, angles, blades)
             u[1] = step_generator(generator_state[k], demand, generator_speed, deviation, generator)
-            u[2] = collective_edge_force(loads, azimuth, blades)
+            u[2] = collective_edge_force(loads, angles, blades)
             # the drivetrain's reaction about the shaft and the hub's yaw moment, which the shaft tilt turns into roll
             yaw_load = loads[LOAD_YAW] + blade_hub_yaw(blade_state[k], azimuth, rotor_speed, blades)
             roll_moment = hub_roll_moment(tower, nacelle_roll_moment(x, u, drivetrain), yaw_load)
             # hub loads on the tower: the rotor's aerodynamics and the blades' modal inertia, solved
             # with the blades' response to the tower top's motion over the step (implicit); the tilt
             # moment with the deflected blades' centrifugal force and their weight's offset
-            tilt_load = (loads[LOAD_TILT] + blade_centrifugal_tilt(blade_state[k], azimuth, rotor_speed, blades)
+            tilt_load = (loads[LOAD_TILT] + blade_centrifugal_tilt(blade_state[k], angles, rotor_speed, blades)
                          + blade_weight_tilt(blade_state[k], blades))  # fmt: skip
             aero_hub = (loads[LOAD_THRUST], tilt_load, loads[LOAD_LATERAL], roll_moment)
             # and the twisted flap modes' in-plane inertia with the rotor's speed change (its torque into u_0)
             f_s, m_b, f_l, f_r, d_s, d_t, d_l, d_r = solve_interface(
-                tower_state[k], blade_state[k], aero_hub, loads, azimuth, rotor_speed, (tower, blades, coupling),
+                tower_state[k], blade_state[k], aero_hub, loads, angles, rotor_speed, (tower, blades, coupling),
                 tower_forces, dt, rotor_speed_response(x, u, drivetrain),
             )  # fmt: skip
             u[0] += f_r
@@ -329,7 +384,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             accelerations[k, 0] = (rotor_speed_of(x, drivetrain) - rotor_speed) / dt
             accelerations[k, 1] = (collective_edge_of(x, drivetrain)[1] - edge_rate) / dt
             step_tower(tower_state[k], thrust, tilt, lateral, roll_moment, tower, tower_inputs, scratch_tower)
-            step_blades(blade_state[k], loads, azimuth, rotor_speed, interface_change, blades, dt)
+            step_blades(blade_state[k], loads, angles, rotor_speed, interface_change, blades, dt)
             advance_control(control_state[k])
             step_azimuth(rotor_state[k], rotor_speed, dt)
             # the first failure among the rooms of this instance after its step
