@@ -57,10 +57,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from dlcrunner.structure.blade_modes import MODE_NAMES, BladeModes, blade_modes_of, mode_shape_at
-from dlcrunner.structure.tower_shapes import tower_shapes
+from dlcrunner.structure.tower_shapes import tower_dampers, tower_shapes
 
 __all__ = [
     "RotorNacelle",
@@ -237,20 +236,20 @@ class _Kinematics:
         return np.moveaxis(moved.reshape(batch, n, -1, 3), 1, -1)
 
 
-def _tower_blocks(towers, top_mass, damping_ratio):
+def _tower_blocks(towers, tower):
     """Tower-only generalised mass (the top mass taken out), stiffness and damping, 4 × 4.
 
-    ``towers`` holds the fore-aft and the side-to-side :class:`.tower_shapes.TowerShapes`, whose
-    mass has ``top_mass`` on the top: without it ``M_ij − top_mass φ_i(H) φ_j(H)``; the particles of
-    the rotor-nacelle assembly put the mass back where it is. Each coordinate is damped with
-    ``2 ζ √(K_jj M_jj)``, as in the time loop.
+    ``towers`` holds the fore-aft and the side-to-side :class:`.tower_shapes.TowerShapes` of the
+    validated ``tower``, whose mass has its ``top_mass`` on the top: without it
+    ``M_ij − top_mass φ_i(H) φ_j(H)``; the particles of the rotor-nacelle assembly put the mass back
+    where it is. Each coordinate is damped as in the time loop (:func:`.tower_shapes.tower_dampers`).
     """
     mass, stiffness = np.zeros((4, 4)), np.zeros((4, 4))
     for block, shapes in zip((slice(0, 2), slice(2, 4)), towers, strict=True):
-        mass[block, block] = shapes.mass - top_mass * np.outer(shapes.top_shape, shapes.top_shape)
+        mass[block, block] = shapes.mass - tower.top_mass * np.outer(shapes.top_shape, shapes.top_shape)
         stiffness[block, block] = shapes.stiffness
-    full_mass = scipy.linalg.block_diag(*[t.mass for t in towers])
-    damping = np.diag(2.0 * damping_ratio * np.sqrt(np.diag(stiffness) * np.diag(full_mass)))
+    damping = np.diag(np.concatenate([tower_dampers(tower, d, t) for d, t in zip(("fore_aft", "side_side"), towers,
+                                                                                 strict=True)]))  # fmt: skip
     return mass, stiffness, damping
 
 
@@ -358,7 +357,7 @@ def system_model(turbine, *, gearbox="2dof", locked_generator=False, azimuth=0.0
     blade_dofs = [f"blade{b + 1}_{m}" for b in range(N_BLADES) for m in MODE_NAMES]
     n = n_fixed + len(blade_dofs)
     kin = _Kinematics(towers, blades, rna, n_fixed, rotor_index)
-    tower_mass, tower_stiffness, tower_damping = _tower_blocks(towers, tower.top_mass, tower.damping_ratio)
+    tower_mass, tower_stiffness, tower_damping = _tower_blocks(towers, tower)
     roll_rate = np.zeros(n)  # shaft-axis component of the tower-top rotation rate per unit q̇
     roll_rate[2:4] = -kin.ss_slopes * kin.shaft_axis[0]
     k_el, c_el, m_rigid, k_cf = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))

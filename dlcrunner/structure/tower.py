@@ -21,7 +21,8 @@ of a direction::
 couple to the tilt through the mass matrix, :mod:`.blade_tower`) and its roll inertia (rotor spin
 left out) side-to-side, ``−g S_z`` the
 weight of the raised centre of mass (P-Δ above the top; the tower's own and the top mass's are
-in ``k_jk``), ``C`` the damping, ``2 ζ √(k_jj m_jj)`` on each coordinate. The external loads on the RNA
+in ``k_jk``), ``C`` the damping, diagonal (:func:`.tower_shapes.tower_dampers`: ``2 ζ √(k_jj m_jj)`` for the beam,
+ElastoDyn's stiffness-proportional damper of the tower alone for its polynomials). The external loads on the RNA
 (the rotor's thrust ``T`` along the tilted shaft, its tilt moment ``M_t`` and lateral force
 ``F_y`` at the apex ``(x_h, z_h)``, the drivetrain's roll reaction ``R`` about the shaft, the
 rotor's yaw moment ``M_z`` about the hub's z axis, and the weight) give
@@ -86,7 +87,7 @@ from dlcrunner import status
 from dlcrunner.numerics import step_linear_inputs, zero_order_hold
 from dlcrunner.structure.rna import rotor_nacelle_body
 from dlcrunner.structure.tower_modes import GRAVITY, tower_modes
-from dlcrunner.structure.tower_shapes import beam_shapes, tower_shapes
+from dlcrunner.structure.tower_shapes import beam_shapes, tower_dampers, tower_shapes
 
 __all__ = [
     "TowerModel",
@@ -222,7 +223,8 @@ def tower_model(turbine, case, time_step: float, added_roll_inertia: float = 0.0
     tower_mass = scipy.linalg.block_diag(*[b.mass for b in blocks])
     tower_stiffness = scipy.linalg.block_diag(*[b.stiffness for b in blocks])
     mass, stiffness = np.diag(tower_mass).copy(), np.diag(tower_stiffness).copy()
-    damping = 2.0 * tower.damping_ratio * np.sqrt(stiffness * mass)
+    damping = np.concatenate([tower_dampers(tower, d, b) for d, b in zip(("fore_aft", "side_side"), blocks,
+                                                                         strict=True)])  # fmt: skip
     mass_matrix, stiffness_matrix = _rigid_body_matrices(direction, slope, tower_mass, tower_stiffness, body)
     mass_inverse = np.linalg.inv(mass_matrix)
     state_matrix, input_matrix = modal_state_space(mass_inverse, stiffness_matrix, damping)

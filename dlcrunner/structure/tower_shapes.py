@@ -32,8 +32,19 @@ height ``z``, the assumed-mode method gives, for ``i, j`` of one direction,
 The integrals are Gauss–Legendre with 8 points on each interval between stations: exact to
 rounding for the polynomial shapes and linear properties (degree ≤ 13; ``N`` is quadratic on an
 interval). ElastoDyn sums the same integrands at ``TwrNodes`` element midpoints (20 for the
-NREL 5 MW); its structural damping is not taken over: both settings damp each coordinate with
-``2 ζ √(K_jj M_jj)``.
+NREL 5 MW).
+
+Structural damping (:func:`tower_dampers`), with ``ζ`` the template's ``tower.damping_ratio``:
+
+* ``beam``: ``c_j = 2 ζ √(K_jj M_jj)``, the ratio ``ζ`` of each mode with the top mass and gravity;
+* ``polynomial``: ElastoDyn's definition of ``TwrFADmp``/``TwrSSDmp``, the ratio of the tower alone
+  (no top mass, no gravity), applied as a stiffness-proportional damper,
+  ``c_j = 2 ζ K⁰_jj / ω⁰_j``, ``ω⁰_j = √(K⁰_jj / M⁰_jj)``, ``K⁰``, ``M⁰`` the bending stiffness and
+  the tower's own mass (ElastoDyn's ``CTSS(I,L) = 0.01 TwrSSDmp(L) KTSS(I,L) / (π FreqTSS(L,1))``,
+  ``Coeff`` in ``ElastoDyn.f90``; its off-diagonal terms are left out, 0.1 % of the 1st mode's
+  dissipation). With the rotor-nacelle assembly on top the 1st mode's damping ratio is then about
+  ``ζ f / f⁰``: 0.35 % for the NREL 5 MW (0.31 Hz with the top against 0.93 Hz alone), which a
+  free decay in OpenFAST v5.0.0 shows (tests/simulation/test_tower_side_side_free_decay.py).
 
 References
 ----------
@@ -61,6 +72,7 @@ __all__ = [
     "beam_shapes",
     "polynomial_shape",
     "polynomial_tower_shapes",
+    "tower_dampers",
     "tower_shapes",
 ]
 
@@ -212,3 +224,36 @@ def tower_shapes(tower, top_mass, direction):
     return polynomial_tower_shapes(
         tower.height, tower.station_fraction, tower.mass_density, stiffness, top_mass, coefficients
     )
+
+
+def tower_dampers(tower, direction, shapes):
+    """Structural damper ``c_j`` of each coordinate of ``shapes`` [N s/m].
+
+    Parameters
+    ----------
+    tower, direction
+        The validated ``[tower]`` [-] and ``"fore_aft"`` or ``"side_side"`` [-].
+    shapes : TowerShapes
+        Its coordinates in that direction with the top mass (:func:`tower_shapes`; the beam's may
+        hold more than two modes) [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        ``c_j`` [N s/m], one per coordinate of ``shapes``.
+
+    Notes
+    -----
+    ``beam``: ``c_j = 2 ζ √(K_jj M_jj)`` of the modes with the top mass and gravity;
+    ``polynomial``: ElastoDyn's ``c_j = 2 ζ K⁰_jj / ω⁰_j``, ``ω⁰_j = √(K⁰_jj / M⁰_jj)`` of the tower
+    alone, without top mass or gravity (module notes; ``Coeff`` of ElastoDyn.f90, OpenFAST v5.0.0).
+    """
+    if tower.mode_shapes == "beam":
+        return 2.0 * tower.damping_ratio * np.sqrt(np.diag(shapes.stiffness) * np.diag(shapes.mass))
+    stiffness = tower.fore_aft_stiffness if direction == "fore_aft" else tower.side_side_stiffness
+    coefficients = [getattr(tower, key) for key in SHAPE_KEYS[direction]]
+    alone = polynomial_tower_shapes(tower.height, tower.station_fraction, tower.mass_density, stiffness, 0.0,
+                                    coefficients, gravity=False)  # fmt: skip
+    bending = np.diag(alone.stiffness)
+    n = shapes.mass.shape[0]
+    return (2.0 * tower.damping_ratio * bending / np.sqrt(bending / np.diag(alone.mass)))[:n]
