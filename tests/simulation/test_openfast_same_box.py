@@ -10,9 +10,10 @@ the 1 Hz damage-equivalent loads (600 equivalent cycles, Wöhler m = 10 for the 
 otherwise) are compared with OpenFAST's statistics. Held at the issue's targets (3 % for the
 means, 5 % for the tower-top displacement, 10 % for the DELs) where dlcrunner meets them; the rest
 at today's distance plus a margin, so that they cannot grow unseen (docs/openfast-reference.md
-names the causes: the beam's tower modes for the displacement; the 1st side-to-side band of TwrBsMxt
-with ElastoDyn's shapes). YawBrMxp's 3P to 6P bands, the rotor's yaw moment turned into roll by the
-shaft tilt, are held against OpenFAST's (tests/data/openfast_reference/turbulent_8_bands.csv).
+names the causes: the beam's tower modes for the displacement). TwrBsMxt's band at the 1st
+side-to-side mode is held against OpenFAST's with ElastoDyn's shapes and damping. YawBrMxp's 3P
+to 6P bands, the rotor's yaw moment turned into roll by the shaft tilt, are held against
+OpenFAST's (tests/data/openfast_reference/turbulent_8_bands.csv).
 """
 
 import pathlib
@@ -53,9 +54,8 @@ LIMITS = {
     "tower_top_fa_displacement": ("TTDspFA", 0.075, 0.10),
 }
 POLYNOMIAL = {  # with ElastoDyn's tower shapes, where the limit differs from the beam's
-    # today: mean −0.7 %, DEL −12.1 % (−9.0 % before the yaw moment's roll: its forcing of the 1st side-to-side
-    # mode, whose band is 0.80 of OpenFAST's, 0.85 before; not explained, docs/tower-top-loads.md)
-    "tower_base_ss_moment": ("TwrBsMxt", 0.03, 0.13),
+    # TwrBsMxt today: mean −0.7 %, DEL +1.4 % since the tower takes ElastoDyn's damping (the tower alone's 1 %,
+    # 0.35 % with the top mass); −12.1 % before, its 1st side-to-side band 0.80 of OpenFAST's, now 1.01
     "tower_top_fa_displacement": ("TTDspFA", 0.015, 0.10),  # today: mean +0.8 % (beam +6.9 %)
 }
 LIMITS_OF = {"beam": LIMITS, "polynomial": LIMITS | POLYNOMIAL}
@@ -136,11 +136,24 @@ BAND_LIMITS = {
 GLOSSARY_OF = {limit[0]: name for name, limit in LIMITS.items()}
 
 
-@pytest.mark.parametrize(("channel", "band"), list(BAND_LIMITS))
-def test_band_amplitude_in_the_same_box_as_openfast(ours, mode_shapes, channel, band):
+def _band(ours, channel, band):
+    """dlcrunner's and OpenFAST's amplitude of ``channel`` in ``band`` (turbulent_8_bands.csv), OpenFAST's unit."""
     bands = pd.read_csv(DATA / "turbulent_8_bands.csv", comment="#").set_index(["channel", "band"])
     row = bands.loc[(channel, band)]
     name = GLOSSARY_OF[channel]
     assert row["unit"] == OPENFAST[name].openfast_unit, name
-    value = band_amplitudes(ours[name], 1.0 / OUTPUT_STEP, [(row["f_low"], row["f_high"])])[0]
-    assert value == pytest.approx(row["amplitude"], rel=BAND_LIMITS[(channel, band)])
+    return band_amplitudes(ours[name], 1.0 / OUTPUT_STEP, [(row["f_low"], row["f_high"])])[0], row["amplitude"]
+
+
+@pytest.mark.parametrize(("channel", "band"), list(BAND_LIMITS))
+def test_band_amplitude_in_the_same_box_as_openfast(ours, mode_shapes, channel, band):
+    value, reference = _band(ours, channel, band)
+    assert value == pytest.approx(reference, rel=BAND_LIMITS[(channel, band)])
+
+
+def test_first_side_to_side_band_with_elastodyns_tower(ours, mode_shapes):
+    """TwrBsMxt at the 1st side-to-side mode (0.25–0.37 Hz): with ElastoDyn's shapes and damping 1.01 of OpenFAST's
+    (0.80 with the loaded tower damped at 1 %); the beam's modes keep the 1 % on the loaded tower (today 0.88)."""
+    value, reference = _band(ours, "TwrBsMxt", "tower_ss1")
+    allowed = {"polynomial": 0.10, "beam": 0.15}[mode_shapes]
+    assert value == pytest.approx(reference, rel=allowed)
