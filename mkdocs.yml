@@ -49,6 +49,7 @@ nav:
       - Control and aero switches: control-and-aero-switches.md
       - Skewed wake: skewed-wake.md
       - Tower mode shapes: tower-mode-shapes.md
+      - Tower damping: tower-damping.md
       - Blade structural twist: blade-structural-twist.md
       - Minimum-pitch schedule: min-pitch-schedule.md
       - Low-wind operation: low-wind-operation.md
