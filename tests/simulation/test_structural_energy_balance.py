@@ -66,6 +66,8 @@ SMALL_EXCHANGES = {"tower_from_blade_yaw": 1e2}
 moment on the roll is sin τ of it on a roll of microradians, 12–43 J over the 100 s (260–900 × the rounding)."""
 ROOM_BALANCE_CASES = [("rigid", "beam"), ("2dof", "beam"), ("4dof", "beam"), ("2dof", "polynomial")]
 """(gearbox, tower.mode_shapes): with ElastoDyn's polynomial tower shapes the tower's M and K are full 2 × 2."""
+TOWER_DISSIPATION = {"beam": 2e3, "polynomial": 1.2e3}
+"""The tower's dissipation over the 100 s must exceed [J] (the run moved it)."""
 
 
 @pytest.mark.parametrize(("gearbox", "mode_shapes"), ROOM_BALANCE_CASES)
@@ -87,8 +89,9 @@ def test_every_room_balances_its_energy_to_rounding(gearbox, mode_shapes, run_2d
     # the structure really moved and dissipated; the rooms' damping power at the samples, integrated
     # by the trapezoid, is the integrators' exact dissipation to second order in the step
     # (J over 100 s; the tower's is smaller since the rotor sees the top's rotation: more aerodynamic
-    # damping, and since the flap modes are coupled to its tilt: 2.8 kJ)
-    assert book.dissipation_tower > 2e3 and book.dissipation_blades > 1e4
+    # damping, and since the flap modes are coupled to its tilt: 2.8 kJ; 1.7 kJ with ElastoDyn's shapes, whose
+    # damping is the tower alone's ratio, 0.35 % of the 1st modes with the top mass, docs/tower-damping.md)
+    assert book.dissipation_tower > TOWER_DISSIPATION[mode_shapes] and book.dissipation_blades > 1e4
     for exact, sampled in zip((book.dissipation_tower, book.dissipation_blades), book.dissipation_sampled, strict=True):
         assert sampled == pytest.approx(exact, rel=3e-3)
 
