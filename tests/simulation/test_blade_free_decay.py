@@ -34,10 +34,11 @@ MODE_INDEX = {"flap1": 0, "flap2": 1, "edge1": 2}
 DURATION = 300.0
 
 
-def parked_in_still_air(duration=DURATION, overrides=()):
+def parked_in_still_air(duration=DURATION, overrides=(), gearbox=None):
     """Kernel inputs of the parked, locked turbine in still air, at rest: drivetrain, tower and generator zeroed."""
     turbine = load_turbine("nrel_5mw", RUN + LOCKED + list(overrides))
-    case = SimulationCase.from_dict({"wind_speed": 8.0, "ti": 0.0, "duration": duration, "event_size": 0.0})
+    fields = {"wind_speed": 8.0, "ti": 0.0, "duration": duration, "event_size": 0.0}
+    case = SimulationCase.from_dict(fields if gearbox is None else {**fields, "gearbox": gearbox})
     inputs = kernel_inputs(turbine, case)
     models = inputs.models
     still_air = models.rotor._replace(blades=with_air_density(models.rotor.blades, 1e-9))

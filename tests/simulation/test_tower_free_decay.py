@@ -12,10 +12,13 @@ against OpenFAST's 0.352 %.
 The fore-aft mode decays at 0.3528 % at the default 10 ms step (0.3527 % at 5 ms). The
 side-to-side mode has a numerical damping of first order in the step on top: 0.4329, 0.3924 and
 0.3722 % at 10, 5 and 2.5 ms (the differences halve with the step), whose Richardson extrapolation
-to Δt → 0 is 0.3520 %, OpenFAST's. Only the roll has it; the roll's exchange between the drivetrain
-and the tower is explicit, once per step (the nacelle's roll acceleration into the drivetrain, the
-drivetrain's roll reaction into the tower, ``simulation/kernel.py`` steps 5 and 6), the likely
-source, not isolated here. It is held at the default step as measured.
+to Δt → 0 is 0.3520 %, OpenFAST's. Only the roll has it, and it comes from the roll's exchanges
+that are explicit, once per step: with a rigid gearbox and rigid blades the mode decays at
+0.3524 % at 10 and at 5 ms; the 2-DOF drivetrain alone (rigid blades) makes it 0.4258 / 0.3899 %
+(the nacelle's roll acceleration into the drivetrain and its roll reaction into the tower,
+``simulation/kernel.py`` steps 5 and 6), the flexible blades alone (rigid gearbox) 0.3974 /
+0.3738 %. It is held at the default step as measured; in the same-box run it moves TwrBsMxt's
+1st side-to-side band by 0.2 % (571 kN·m at 5 ms against 570 at 10 ms).
 """
 
 import numpy as np
@@ -52,10 +55,10 @@ def damped_cosine_fit(time, signal, start):
     return frequency, sigma / np.hypot(sigma, 2.0 * np.pi * frequency)
 
 
-def free_decay(channel, overrides=(), duration=120.0):
+def free_decay(channel, overrides=(), duration=120.0, gearbox=None):
     """Time [s] and the top displacement [m] of the parked free decay from the 1st mode in ``channel``'s direction."""
     index, name = CASES[channel]
-    inputs = parked_in_still_air(duration, [("tower.mode_shapes", "polynomial"), *overrides])
+    inputs = parked_in_still_air(duration, [("tower.mode_shapes", "polynomial"), *overrides], gearbox)
     models, state = inputs.models, inputs.initial_state
     state.tower[:, index] = KICK
     state.blades[:] = blade_initial_state(models.blades, np.zeros(models.rotor.n_loads), 0.0, 0.0)
@@ -82,3 +85,13 @@ def test_the_side_to_side_damping_converges_to_openfasts_with_the_step():
         ratios.append(damped_cosine_fit(time, displacement, reference["window_start_s"])[1])
     assert ratios[1] < ratios[0]  # the step's share shrinks
     assert 2.0 * ratios[1] - ratios[0] == pytest.approx(reference["damping_ratio"], rel=0.02)
+
+
+@pytest.mark.parametrize("step", [0.01, 0.005])
+def test_without_the_explicit_roll_exchanges_the_side_to_side_decay_is_openfasts_at_any_step(step):
+    """A rigid gearbox and rigid blades leave the tower and the rotor-nacelle body alone: exact at either step."""
+    reference = DECAY.loc["TTDspSS"]
+    time, displacement = free_decay("TTDspSS", [("solver.time_step", step), ("blade.flexible", False)], gearbox="rigid")
+    frequency, damping = damped_cosine_fit(time, displacement, reference["window_start_s"])
+    assert frequency == pytest.approx(reference["frequency_hz"], rel=0.01)  # 0.3169 Hz: no blade or shaft flexibility
+    assert damping == pytest.approx(reference["damping_ratio"], rel=0.01)
