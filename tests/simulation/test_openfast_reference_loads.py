@@ -121,10 +121,11 @@ def test_tower_base_side_to_side_moment_against_openfast(case):
 # the tower-base fore-aft std against OpenFAST's, the (lowest, highest) ratio allowed: today 0.92 at
 # 13 m/s (131 against 142 kN m; 2.8x before the flap modes were coupled to the top's tilt, 7.6x before
 # the rotor saw the top's rotation) and 0.81 at 8 m/s (124 against 154 kN m; it was 1.5x); with ElastoDyn's
-# tower shapes 1.02 and 1.01 (the stiffer 1st fore-aft mode, 0.325 against the beam's 0.315 Hz)
+# tower shapes 1.08 and 1.05 since they take ElastoDyn's damping (0.35 % for the 1st modes; 1.02 and 1.01 at 1 %;
+# 1.04 and 1.05 over 340-400 s of 400 s, OpenFAST's window: the settling's transient decays more slowly)
 TOWER_BASE_FA_STD = {
     "beam": {8.0: (0.74, 0.88), 13.0: (0.85, 1.0)},
-    "polynomial": {8.0: (0.93, 1.09), 13.0: (0.94, 1.10)},
+    "polynomial": {8.0: (0.97, 1.13), 13.0: (0.99, 1.16)},
 }
 
 
