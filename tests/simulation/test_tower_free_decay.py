@@ -21,6 +21,8 @@ that are explicit, once per step: with a rigid gearbox and rigid blades the mode
 1st side-to-side band by 0.2 % (571 kN·m at 5 ms against 570 at 10 ms).
 """
 
+import pathlib
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -31,7 +33,8 @@ from dlcrunner.channels import CHANNEL_LAYOUT
 from dlcrunner.simulation.run import run_kernel
 from dlcrunner.structure.blades import blade_initial_state
 
-DECAY = pd.read_csv("tests/data/openfast_reference/tower_free_decay.csv", comment="#").set_index("channel")
+DECAY = pd.read_csv(pathlib.Path(__file__).parents[1] / "data" / "openfast_reference" / "tower_free_decay.csv",
+                    comment="#").set_index("channel")  # fmt: skip
 KICK = 0.5  # [m] of the coordinate (unit top displacement)
 # OpenFAST channel -> (tower state index of the 1st mode's displacement, glossary channel)
 CASES = {"TTDspSS": (4, "tower_top_ss_displacement"), "TTDspFA": (0, "tower_top_fa_displacement")}

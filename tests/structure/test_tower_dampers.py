@@ -10,6 +10,7 @@ OpenFAST's, which held down TwrBsMxt's 1st side-to-side band in the same-box run
 """
 
 import math
+import pathlib
 
 import numpy as np
 import pandas as pd
@@ -20,7 +21,8 @@ from dlcrunner.structure.system_modes import system_modes
 from dlcrunner.structure.tower_shape_names import SHAPE_KEYS
 from dlcrunner.structure.tower_shapes import polynomial_tower_shapes, tower_dampers, tower_shapes
 
-DECAY = pd.read_csv("tests/data/openfast_reference/tower_free_decay.csv", comment="#").set_index("channel")
+DECAY = pd.read_csv(pathlib.Path(__file__).parents[1] / "data" / "openfast_reference" / "tower_free_decay.csv",
+                    comment="#").set_index("channel")  # fmt: skip
 MODE = {"side_side": ("tower 1st side-to-side", "TTDspSS"), "fore_aft": ("tower 1st fore-aft", "TTDspFA")}
 
 
