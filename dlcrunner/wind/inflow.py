@@ -49,7 +49,7 @@ __all__ = [
 ]
 
 
-_NO_BOX = np.zeros((2, 2, 2), dtype=np.float32)
+_NO_BOX = np.zeros(8, dtype=np.float32)
 _NO_BOX.setflags(write=False)
 
 
@@ -63,9 +63,12 @@ class WindModel(NamedTuple):
     shear_step: float = 1e3  # [m] its spacing
     shear_factors: np.ndarray = np.ones(2)  # [-] V(z)/V_hub (wind.shear.shear_table); default: no shear
     has_box: int = 0  # [-] 1: the point sampler interpolates the box below
-    box_u: np.ndarray = _NO_BOX  # [m/s] float32 (nt, ny, nz) fluctuations, plane i at t = i box_time_step
-    box_v: np.ndarray = _NO_BOX  # [m/s]
+    box_u: np.ndarray = _NO_BOX  # [m/s] float32 (nt ny nz,) fluctuations, the (nt, ny, nz) box in C order
+    box_v: np.ndarray = _NO_BOX  # [m/s]   (plane i at t = i box_time_step; flat: one offset per point, below)
     box_w: np.ndarray = _NO_BOX  # [m/s]
+    box_nt: int = 2  # [-] planes
+    box_ny: int = 2  # [-] columns (y)
+    box_nz: int = 2  # [-] rows (z)
     box_time_step: float = 1.0  # [s] between planes
     time_step: float = 0.01  # [s] mechanical step (step n is t = n time_step)
     box_y0: float = 0.0  # [m] lateral offset of the box's first column from the hub
@@ -129,9 +132,12 @@ def box_wind_model(turbine, case, time_step: float, box) -> WindModel:
         mean_speed=float(case.wind_speed),
         **shear_fields(turbine),
         has_box=1,
-        box_u=box.u,
-        box_v=box.v,
-        box_w=box.w,
+        box_u=_flat(box.u),
+        box_v=_flat(box.v),
+        box_w=_flat(box.w),
+        box_nt=int(nt),
+        box_ny=int(ny),
+        box_nz=int(nz),
         box_time_step=float(box.time_step),
         time_step=float(time_step),
         box_y0=float(box.y0),
@@ -140,6 +146,11 @@ def box_wind_model(turbine, case, time_step: float, box) -> WindModel:
         box_dz=float(box.dz),
         box_periodic=int(bool(box.periodic)),
     )
+
+
+def _flat(component: np.ndarray) -> np.ndarray:
+    """One box component as the sampler reads it: float32, C order, flat (a view when it already is)."""
+    return np.ascontiguousarray(component, dtype=np.float32).reshape(-1)
 
 
 def _generated_box_model(name: str):
@@ -232,12 +243,14 @@ def wind_speed_at(wind, step, instance):
 
 @njit(cache=True, inline="always")
 def wind_plane_position(wind, step):
-    """Where ``step`` falls between the box's planes: ``(i0, i1, ft, 1/Δy, 1/Δz)`` [-], [1/m].
+    """Where ``step`` falls between the box's planes: ``(o0, o1, ft, 1/Δy, 1/Δz)`` [-], [1/m].
 
     The part of :func:`wind_velocity_at` that depends on the step only: the per-blade rotor takes
-    it once per step and samples its elements with :func:`wind_velocity_in_plane`.
+    it once per step and samples its elements with :func:`wind_velocity_in_plane`. ``o0``, ``o1``
+    are the flat offsets of the planes ``i0``, ``i1`` either side of the step (``i ny nz``), ``ft``
+    the step's fraction of the way from ``i0`` to ``i1``.
     """
-    nt = wind.box_u.shape[0]
+    nt = wind.box_nt
     s = step * wind.time_step / wind.box_time_step
     if wind.box_periodic != 0:
         s = s - nt * math.floor(s / nt)
@@ -247,7 +260,8 @@ def wind_plane_position(wind, step):
         s = min(max(s, 0.0), nt - 1.0)
         i0 = min(int(s), nt - 2)
         i1 = i0 + 1
-    return i0, i1, s - i0, 1.0 / wind.box_dy, 1.0 / wind.box_dz
+    plane = wind.box_ny * wind.box_nz
+    return i0 * plane, i1 * plane, s - i0, 1.0 / wind.box_dy, 1.0 / wind.box_dz
 
 
 @njit(cache=True, inline="always")
@@ -263,8 +277,8 @@ def wind_velocity_in_plane(wind, plane, step, instance, y, z):
         return u, 0.0, 0.0
     if wind.has_box == 0:
         return u + wind.speed[step] - wind.mean_speed, 0.0, 0.0
-    i0, i1, ft, inverse_dy, inverse_dz = plane
-    ny, nz = wind.box_u.shape[1], wind.box_u.shape[2]
+    o0, o1, ft, inverse_dy, inverse_dz = plane
+    ny, nz = wind.box_ny, wind.box_nz
     py = min(max((y - wind.box_y0) * inverse_dy, 0.0), ny - 1.0)
     pz = min(max((z - wind.box_z0) * inverse_dz, 0.0), nz - 1.0)
     j0 = min(int(py), ny - 2)
@@ -276,18 +290,28 @@ def wind_velocity_in_plane(wind, plane, step, instance, y, z):
     w00, w01, w10, w11 = gy * gz, gy * fz, fy * gz, fy * fz
     a00, a01, a10, a11 = gt * w00, gt * w01, gt * w10, gt * w11
     b00, b01, b10, b11 = ft * w00, ft * w01, ft * w10, ft * w11
-    u += _weighted(wind.box_u, i0, i1, j0, k0, a00, a01, a10, a11, b00, b01, b10, b11)
-    v = _weighted(wind.box_v, i0, i1, j0, k0, a00, a01, a10, a11, b00, b01, b10, b11)
-    w = _weighted(wind.box_w, i0, i1, j0, k0, a00, a01, a10, a11, b00, b01, b10, b11)
+    # the corner (j0, k0)'s flat offset in plane i0 and in plane i1, shared by the three components
+    corner = j0 * nz + k0
+    a = np.uint64(o0 + corner)  # unsigned: non-negative by the clamps above, so no negative-index wrap
+    b = np.uint64(o1 + corner)
+    row = np.uint64(nz)
+    u += _weighted(wind.box_u, a, b, row, a00, a01, a10, a11, b00, b01, b10, b11)
+    v = _weighted(wind.box_v, a, b, row, a00, a01, a10, a11, b00, b01, b10, b11)
+    w = _weighted(wind.box_w, a, b, row, a00, a01, a10, a11, b00, b01, b10, b11)
     return u, v, w
 
 
 @njit(cache=True, inline="always")
-def _weighted(box, i0, i1, j0, k0, a00, a01, a10, a11, b00, b01, b10, b11):
-    """Trilinear interpolation of ``box`` with the corner weights of planes i0 (a) and i1 (b)."""
-    return (
-        a00 * box[i0, j0, k0] + a01 * box[i0, j0, k0 + 1] + a10 * box[i0, j0 + 1, k0] + a11 * box[i0, j0 + 1, k0 + 1]
-    ) + (b00 * box[i1, j0, k0] + b01 * box[i1, j0, k0 + 1] + b10 * box[i1, j0 + 1, k0] + b11 * box[i1, j0 + 1, k0 + 1])
+def _weighted(box, a, b, row, a00, a01, a10, a11, b00, b01, b10, b11):
+    """Trilinear interpolation of the flat ``box`` with the corner weights of the planes at ``a`` and ``b``.
+
+    ``a``, ``b``: flat offsets of the corner ``(j0, k0)`` in the two planes; ``row`` = ``nz``, the
+    offset of ``j0 + 1`` (unsigned, all three).
+    """
+    one = np.uint64(1)
+    return (a00 * box[a] + a01 * box[a + one] + a10 * box[a + row] + a11 * box[a + row + one]) + (
+        b00 * box[b] + b01 * box[b + one] + b10 * box[b + row] + b11 * box[b + row + one]
+    )
 
 
 @njit(cache=True, inline="always")
