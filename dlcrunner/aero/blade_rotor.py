@@ -53,6 +53,7 @@ from dlcrunner.aero.unsteady_bem import (
     quasi_steady_induction_of,
     second_time_constant_factor,
 )
+from dlcrunner.numerics.azimuth import azimuth_offsets, blade_trig_of
 from dlcrunner.wind.inflow import wind_plane_position, wind_velocity_in_plane
 
 __all__ = [
@@ -151,6 +152,7 @@ class BladeRotor(NamedTuple):
     induction_weight: np.ndarray  # [-] r dr (active) over B Σ r dr: the rotor-mean induction's weights
     radius_ratio: np.ndarray  # [-] r/R of the skewed-wake correction
     alpha_inverse_step: float  # [1/rad] 1/alpha_step of the polar grid
+    azimuth_offsets: np.ndarray  # [-] (sin, cos) of each blade's azimuth offset 2π b / B (numerics.azimuth)
 
 
 def turbine_blade_aerodynamics(turbine):
@@ -238,6 +240,7 @@ def blade_rotor(turbine, out_of_plane_shape=None, in_plane_shape=None) -> BladeR
         induction_weight=np.ascontiguousarray(weights / (rotor.n_blades * np.sum(weights))),
         radius_ratio=np.ascontiguousarray(radius / (float(rotor.tip_radius) * math.cos(cone))),
         alpha_inverse_step=1.0 / tables.alpha_step,
+        azimuth_offsets=azimuth_offsets(rotor.n_blades),
     )
 
 
@@ -421,10 +424,9 @@ def _inflow_pass(rotor, state, wind, step, instance, rotor_speed, hub_velocity, 
     # the roll's component about the tilted hub's z axis (ω_x sin τ) moves an element at r sin ψ downwind
     normal_roll = roll_rate * sin_tilt * cos_cone
     spin = rotor_speed + roll_rate * cos_tilt  # the rotor's speed in space: relative to the nacelle plus its roll
+    sin_first, cos_first = math.sin(state[AZIMUTH]), math.cos(state[AZIMUTH])  # blade 1's; the others rotated
     for b in range(rotor.n_blades):
-        psi = state[AZIMUTH] + 2.0 * math.pi * b / rotor.n_blades
-        s = math.sin(psi)
-        c = math.cos(psi)
+        s, c = blade_trig_of(sin_first, cos_first, rotor.azimuth_offsets, b)
         scratch[S_BLADE_SIN, b] = s
         scratch[S_BLADE_COS, b] = c
         flap1_rate, flap2_rate, edge_rate = blade_rates[b, 0], blade_rates[b, 1], blade_rates[b, 2]

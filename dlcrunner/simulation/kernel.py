@@ -333,7 +333,7 @@ def _advance(models, state, settings, channels, work, output, drivetrain_states)
             u[1] = step_generator(generator_state[k], demand, generator_speed, deviation, generator)
             u[2] = collective_edge_force(loads, angles, blades)
             # the drivetrain's reaction about the shaft and the hub's yaw moment, which the shaft tilt turns into roll
-            yaw_load = loads[LOAD_YAW] + blade_hub_yaw(blade_state[k], azimuth, rotor_speed, blades)
+            yaw_load = loads[LOAD_YAW] + blade_hub_yaw(blade_state[k], angles, rotor_speed, blades)
             roll_moment = hub_roll_moment(tower, nacelle_roll_moment(x, u, drivetrain), yaw_load)
             # hub loads on the tower: the rotor's aerodynamics and the blades' modal inertia, solved
             # with the blades' response to the tower top's motion over the step (implicit); the tilt

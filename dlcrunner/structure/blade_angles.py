@@ -8,7 +8,9 @@ differ. Each function takes blade 1's azimuth ``ψ`` [rad] as a float, as before
 of :func:`blade_angles_of` in its place: :func:`blade_trig` and :func:`blade_end_trig` give the
 same values either way (the table holds what they compute from the float, bit for bit), so the
 time loop takes the table once per instance and step and the tests and the energy ledger keep
-passing the azimuth.
+passing the azimuth. Either way the other blades' values come from blade 1's by the rotation
+of :func:`dlcrunner.numerics.azimuth.blade_trig_of`: one sine and cosine per azimuth, the
+same bits as the rotor room's.
 """
 
 from __future__ import annotations
@@ -17,6 +19,8 @@ import math
 
 from numba import njit, types
 from numba.extending import overload
+
+from dlcrunner.numerics.azimuth import blade_trig_of
 
 __all__ = ["ANGLE_COLUMNS", "blade_angles_of", "blade_end_trig", "blade_trig"]
 
@@ -50,23 +54,24 @@ def blade_angles_of(azimuth, rotor_speed, blades, dt, out):
     if not blades.flexible:  # rigid blades: the room's functions return before any angle
         return
     end = azimuth + rotor_speed * dt
+    s, c = math.sin(azimuth), math.cos(azimuth)
+    s_end, c_end = math.sin(end), math.cos(end)
     for b in range(out.shape[0]):
-        psi = _blade_azimuth(azimuth, b, blades)
-        psi_end = _blade_azimuth(end, b, blades)
-        out[b, 0] = math.sin(psi)
-        out[b, 1] = math.cos(psi)
-        out[b, 2] = math.sin(psi_end)
-        out[b, 3] = math.cos(psi_end)
+        out[b, 0], out[b, 1] = blade_trig_of(s, c, blades.azimuth_offsets, b)
+        out[b, 2], out[b, 3] = blade_trig_of(s_end, c_end, blades.azimuth_offsets, b)
 
 
 def blade_trig(azimuth, blade, blades):
     """``(sin ψ_b, cos ψ_b)`` [-] of ``blade``: from blade 1's ``azimuth`` [rad] or read from the step's table."""
-    psi = azimuth + 2.0 * math.pi * blade / blades.n_blades
-    return math.sin(psi), math.cos(psi)
+    if not isinstance(azimuth, float | int):
+        return azimuth[blade, 0], azimuth[blade, 1]
+    return blade_trig_of(math.sin(azimuth), math.cos(azimuth), blades.azimuth_offsets, blade)
 
 
 def blade_end_trig(azimuth, rotor_speed, dt, blade, blades):
     """``(sin, cos)`` [-] of ``blade``'s azimuth at the step's end, ``(ψ + Ω Δt) + 2π b / B`` (or from the table)."""
+    if not isinstance(azimuth, float | int):
+        return azimuth[blade, 2], azimuth[blade, 3]
     return blade_trig(azimuth + rotor_speed * dt, blade, blades)
 
 
@@ -76,8 +81,7 @@ def _blade_trig(azimuth, blade, blades):
         return lambda azimuth, blade, blades: (azimuth[blade, 0], azimuth[blade, 1])
 
     def compute(azimuth, blade, blades):
-        psi = _blade_azimuth(azimuth, blade, blades)
-        return math.sin(psi), math.cos(psi)
+        return blade_trig_of(math.sin(azimuth), math.cos(azimuth), blades.azimuth_offsets, blade)
 
     return compute
 
@@ -88,7 +92,7 @@ def _blade_end_trig(azimuth, rotor_speed, dt, blade, blades):
         return lambda azimuth, rotor_speed, dt, blade, blades: (azimuth[blade, 2], azimuth[blade, 3])
 
     def compute(azimuth, rotor_speed, dt, blade, blades):
-        psi = _blade_azimuth(azimuth + rotor_speed * dt, blade, blades)
-        return math.sin(psi), math.cos(psi)
+        end = azimuth + rotor_speed * dt
+        return blade_trig_of(math.sin(end), math.cos(end), blades.azimuth_offsets, blade)
 
     return compute

@@ -22,8 +22,6 @@ References
 
 from __future__ import annotations
 
-import math
-
 from numba import njit
 
 from dlcrunner.structure.blades import ACCELERATION, DISPLACEMENT, N_BLADE_MODES, _index, blade_axis_moment
@@ -80,7 +78,7 @@ def blade_hub_yaw(state, azimuth, rotor_speed, blades):
     ----------
     state, azimuth, rotor_speed, blades
         As :func:`.blades.blade_centrifugal_tilt`: one instance's blade state [m, m/s, m/s^2],
-        blade 1's azimuth [rad], Ω [rad/s], the record [SI].
+        blade 1's azimuth [rad] (or the step's table of its sines and cosines), Ω [rad/s], the record [SI].
 
     Returns
     -------
@@ -88,7 +86,6 @@ def blade_hub_yaw(state, azimuth, rotor_speed, blades):
         The yaw moment on the hub [N m], the sign of the rotor's aerodynamic yaw moment
         (``Σ p_n r sin ψ_b``, positive about the hub's z axis).
     """
-    quarter = azimuth - 0.5 * math.pi  # sin ψ_b = cos(ψ_b − π/2): the tilt's sums a quarter turn on
     spin = rotor_speed * rotor_speed * blades.cone_cos * blades.cone_cos
-    inertial = blade_axis_moment(state, quarter, ACCELERATION, blades)
-    return -(inertial + spin * blade_axis_moment(state, quarter, DISPLACEMENT, blades))
+    inertial = blade_axis_moment(state, azimuth, ACCELERATION, blades, 0)  # Σ_b sin ψ_b …: the tilt's, along z
+    return -(inertial + spin * blade_axis_moment(state, azimuth, DISPLACEMENT, blades, 0))

@@ -53,6 +53,7 @@ from numba import njit
 
 from dlcrunner.aero.blade_rotor import BLADE_Q_EDGE1, BLADE_Q_FLAP1, blade_load_index
 from dlcrunner.drivetrain.edge_coupling import CollectiveEdge
+from dlcrunner.numerics.azimuth import azimuth_offsets
 from dlcrunner.structure.blade_angles import blade_end_trig, blade_trig
 from dlcrunner.structure.blade_modes import blade_modes_of, mode_components_at, mode_shape_at, uncoupling_basis
 from dlcrunner.structure.tower_modes import GRAVITY
@@ -105,6 +106,7 @@ class BladeModel(NamedTuple):
     cone_sin: float  # [-] sin β of the precone β (negative: coned upwind)
     cone_cos: float  # [-] cos β
     length: float  # [m] blade length, for the deflection bound
+    azimuth_offsets: np.ndarray  # [-] (sin, cos) of each blade's azimuth offset 2π b / B (numerics.azimuth)
 
 
 def _rigid(turbine) -> BladeModel:
@@ -137,6 +139,7 @@ def _rigid(turbine) -> BladeModel:
         cone_sin=math.sin(math.radians(turbine.rotor.precone)),
         cone_cos=math.cos(math.radians(turbine.rotor.precone)),
         length=float(length),
+        azimuth_offsets=azimuth_offsets(turbine.rotor.n_blades),
     )
 
 
@@ -436,11 +439,13 @@ def blade_centrifugal_tilt(state, azimuth, rotor_speed, blades):
 
 
 @njit(cache=True, inline="always")
-def blade_axis_moment(state, azimuth, quantity, blades):
+def blade_axis_moment(state, azimuth, quantity, blades, trig=1):
     """``Σ_b cos ψ_b Σ_j S_j x_bj`` of the modes' ``quantity`` (DISPLACEMENT, VELOCITY or ACCELERATION) [kg m^2 …].
 
     The modes' first moment about the rotor axis seen along the hub's z axis (``S_j`` =
-    ``axis_participation``); at ``azimuth − π/2`` along its y axis. Rigid blades: 0.
+    ``axis_participation``); with ``trig`` = 0, ``Σ_b sin ψ_b …``, along its y axis. ``azimuth``:
+    blade 1's [rad] or the step's table (:func:`dlcrunner.structure.blade_angles.blade_angles_of`).
+    Rigid blades: 0.
     """
     total = 0.0
     if blades.flexible:
@@ -448,7 +453,7 @@ def blade_axis_moment(state, azimuth, quantity, blades):
             moment = 0.0  # the collective edge's share sums to zero over the blades (Σ cos ψ_b = 0)
             for j in range(N_BLADE_MODES):
                 moment += blades.axis_participation[j] * state[_index(b, j, quantity)]
-            total += blade_trig(azimuth, b, blades)[1] * moment
+            total += blade_trig(azimuth, b, blades)[trig] * moment
     return total
 
 

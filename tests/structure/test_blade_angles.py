@@ -3,7 +3,9 @@
 The time loop takes each blade's ``sin ψ_b``, ``cos ψ_b`` at the step start and end once
 (:func:`dlcrunner.structure.blade_angles.blade_angles_of`) and hands the table to the blade room's
 functions in place of blade 1's azimuth; checked here against the float azimuth: the table's
-entries against ``math.sin``/``math.cos`` of ``ψ + 2π b/B`` and ``(ψ + Ω Δt) + 2π b/B``, and every
+entries against ``math.sin``/``math.cos`` of ``ψ + 2π b/B`` and ``(ψ + Ω Δt) + 2π b/B`` (blade 1's
+exactly, the others' by the angle sum within the rounding of the direct argument ``ψ + 2π b/B``
+itself, an ulp of numbers below 8 rad), and every
 function the loop calls with it (weight moment, collective edge force, centrifugal tilt, the
 interface response, one blade step) giving the same result, on a twisted flexible NREL 5 MW
 blade state away from equilibrium.
@@ -46,7 +48,12 @@ def test_the_table_holds_each_blades_sine_and_cosine_at_the_step_start_and_end(c
     for b in range(blades.n_blades):
         psi = AZIMUTH + 2.0 * math.pi * b / blades.n_blades
         psi_end = (AZIMUTH + ROTOR_SPEED * DT) + 2.0 * math.pi * b / blades.n_blades
-        assert tuple(angles[b]) == (math.sin(psi), math.cos(psi), math.sin(psi_end), math.cos(psi_end))
+        direct = (math.sin(psi), math.cos(psi), math.sin(psi_end), math.cos(psi_end))
+        if b == 0:
+            assert tuple(angles[b]) == direct
+        else:
+            np.testing.assert_allclose(angles[b], direct, rtol=0.0, atol=np.spacing(8.0))
+    assert np.any(angles[1:] != 0.0)
 
 
 def test_the_blade_rooms_functions_give_the_same_with_the_table(case):
