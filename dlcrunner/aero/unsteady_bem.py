@@ -49,6 +49,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 __all__ = [
@@ -60,6 +61,7 @@ __all__ = [
     "inflow_time_constant",
     "second_time_constant_factor",
     "prandtl_coefficients",
+    "prandtl_factor_table",
     "prandtl_loss",
     "prandtl_loss_of",
     "quasi_steady_induction",
@@ -93,22 +95,54 @@ def decay(x):
     return math.exp(-x)
 
 
-_SERIES_EXPONENT = 3.0  # [-] beyond it (e^{-f} < 0.05) the arcsine series replaces the acos
+_PRANDTL_CUTOFF = 20.0  # [-] beyond this exponent a factor is 1 (within 1.3e-9 of it)
+_PRANDTL_INTERVALS = 512  # [-] of the factor's table in sqrt(f) over [0, sqrt(cutoff)]
+
+
+def prandtl_factor_table(intervals: int = _PRANDTL_INTERVALS, cutoff: float = _PRANDTL_CUTOFF) -> np.ndarray:
+    """Values and step-scaled slopes of ``h(x) = (2/π) acos(e^{−x²})`` at ``x_i = i sqrt(cutoff)/intervals`` [-].
+
+    ``h`` is Prandtl's factor of the exponent ``f = x²``; in ``x = sqrt(f)`` it is smooth up to
+    the tip (``h ≈ (2/π) sqrt(2) x`` near 0, where in ``f`` it has a square-root cusp), so a cubic
+    Hermite interpolant on an even grid holds it to 3e-11 with 512 intervals (the factor's own
+    cut-off at ``f`` = 20 leaves 1.3e-9). The values are taken as ``(4/π) asin(sqrt(−expm1(−x²)/2))``,
+    the same function without the cancellation of ``acos`` near 1; the slopes are
+    ``h'(x) Δx = (2/π) 2x e^{−x²} / sqrt(1 − e^{−2x²}) Δx`` (``(2/π) sqrt(2) Δx`` at 0).
+
+    Returns
+    -------
+    ndarray
+        ``(intervals + 1, 2)``: ``h(x_i)``, ``h'(x_i) Δx`` [-].
+    """
+    x = np.linspace(0.0, math.sqrt(cutoff), intervals + 1)
+    step = x[1] - x[0]
+    values = 4.0 / math.pi * np.arcsin(np.sqrt(-np.expm1(-x * x) / 2.0))
+    slopes = np.full_like(x, 2.0 / math.pi * math.sqrt(2.0))
+    inner = x > 0.0
+    xi = x[inner]
+    slopes[inner] = 2.0 / math.pi * 2.0 * xi * np.exp(-xi * xi) / np.sqrt(-np.expm1(-2.0 * xi * xi))
+    return np.ascontiguousarray(np.stack([values, slopes * step], axis=1))
+
+
+_PRANDTL_TABLE = prandtl_factor_table()
+_PRANDTL_TABLE.setflags(write=False)
+_PRANDTL_INVERSE_STEP = _PRANDTL_INTERVALS / math.sqrt(_PRANDTL_CUTOFF)  # [-] 1/Δx of the table
 
 
 @njit(cache=True, inline="always")
 def _prandtl_factor(exponent):
-    # (2/π) acos(e^{-f}) = 1 − (2/π) asin(e^{-f}); 1 within 2e-9 beyond f = 20, where it is skipped.
-    # Beyond f = 3 the arcsine's Taylor series to e^11 (remainder < 2e-19) is cheaper than the acos
-    if exponent > 20.0:
+    # (2/π) acos(e^{-f}) for f > 0: 1 beyond the cut-off, else the cubic Hermite interpolant of
+    # prandtl_factor_table in x = sqrt(f) (one square root where the closed form takes an exp and an acos)
+    if exponent > _PRANDTL_CUTOFF:
         return 1.0
-    e = math.exp(-exponent)
-    if exponent > _SERIES_EXPONENT:
-        e2 = e * e
-        series = 35.0 / 1152.0 + e2 * (63.0 / 2816.0)
-        series = 1.0 + e2 * (1.0 / 6.0 + e2 * (3.0 / 40.0 + e2 * (5.0 / 112.0 + e2 * series)))
-        return 1.0 - 2.0 / math.pi * e * series
-    return 2.0 / math.pi * math.acos(e)
+    p = math.sqrt(exponent) * _PRANDTL_INVERSE_STEP
+    i = min(int(p), _PRANDTL_INTERVALS - 1)
+    t = p - i
+    s = 1.0 - t
+    table = _PRANDTL_TABLE
+    return s * s * ((1.0 + 2.0 * t) * table[i, 0] + t * table[i, 1]) + t * t * (
+        (3.0 - 2.0 * t) * table[i + 1, 0] - s * table[i + 1, 1]
+    )
 
 
 def prandtl_coefficients(radius, hub_radius, tip_radius, n_blades):
@@ -154,7 +188,8 @@ def prandtl_loss(radius, hub_radius, tip_radius, n_blades, sin_inflow):
 
     Notes
     -----
-    ``F = (2/π) acos(e^{−B(R−r)/(2r sin φ)}) · (2/π) acos(e^{−B(r−R_h)/(2R_h sin φ)})`` (Hansen 2015, §6).
+    ``F = (2/π) acos(e^{−B(R−r)/(2r sin φ)}) · (2/π) acos(e^{−B(r−R_h)/(2R_h sin φ)})`` (Hansen 2015, §6),
+    each factor from :func:`prandtl_factor_table`'s interpolant (within 3e-11; 1 beyond an exponent of 20).
     """
     tip = 0.5 * n_blades * (tip_radius - radius) / radius
     hub = 0.5 * n_blades * (radius - hub_radius) / hub_radius

@@ -1,4 +1,4 @@
-"""Prandtl's tip and hub loss of the per-blade rotor against its closed form (both sides of the series switch)."""
+"""Prandtl's tip and hub loss of the per-blade rotor against its closed form (the table's interpolant, the cut-off)."""
 
 import math
 
@@ -28,19 +28,21 @@ def _losses(radius, hub_radius, tip_radius, n_blades, sin_inflow, tip, hub):
     return out
 
 
-def test_prandtl_factor_is_the_closed_form_across_the_series_switch():
+def test_prandtl_factor_is_the_closed_form_to_the_tables_accuracy():
     # NREL 5 MW-like rotor: the tip exponent f_tip = B (R − r)/(2 r sin φ) sweeps 0.02 … 2000,
-    # through the arcsine series' start at f = 3 and the cut-off at f = 20
+    # across the table in sqrt(f) (cubic Hermite, 512 intervals) and the cut-off at f = 20
     hub_radius, tip_radius, n_blades = 1.5, 63.0, 3
     sin_inflow = np.geomspace(1e-3, 1.0, 4001)
     for radius in (2.0, 10.0, 40.0, 55.0, 62.0):
         tip, hub = prandtl_coefficients(np.array([radius]), hub_radius, tip_radius, n_blades)
         direct, precomputed = _losses(radius, hub_radius, tip_radius, n_blades, sin_inflow, tip[0], hub[0])
-        # beyond f = 20 a factor is taken as 1 (it is within 2e-9 of it); below, the closed form to rounding
+        # beyond f = 20 a factor is taken as 1 (it is within 2e-9 of it); below, the closed form within
+        # the interpolant's 3e-11 (relative 4e-11 where F is small, near the tip)
         np.testing.assert_allclose(direct, closed_form(radius, hub_radius, tip_radius, n_blades, sin_inflow),
                                    rtol=0.0, atol=3e-9)  # fmt: skip
         truncated = closed_form(radius, hub_radius, tip_radius, n_blades, sin_inflow, cutoff=20.0)
-        np.testing.assert_allclose(direct, truncated, rtol=1e-14, atol=1e-16)
+        np.testing.assert_allclose(direct, truncated, rtol=5e-11, atol=4e-11)
+        assert np.abs(direct - truncated).max() > 0.0  # the table, not the closed form
         np.testing.assert_allclose(precomputed, direct, rtol=1e-14, atol=0.0)
 
 
