@@ -85,8 +85,13 @@ def shear_table(hub_height, half_span, model, exponent, roughness_length):
 
 @njit(cache=True, inline="always")
 def shear_from_table(start, step, factors, height):
-    """The tabulated shear factor [-] at ``height`` [m] (linear; held at the table's ends)."""
-    position = (height - start) / step
+    """The tabulated shear factor [-] at ``height`` [m] (linear; held at the table's ends).
+
+    The position is taken with the reciprocal of ``step``, which the compiled time loop takes once
+    for all its points; for the table's :data:`SHEAR_TABLE_STEP`, a power of two, that is the
+    division exactly.
+    """
+    position = (height - start) * (1.0 / step)
     i = int(position)
     if position < 0.0:
         return factors[0]
