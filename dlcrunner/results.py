@@ -212,14 +212,22 @@ REDUCTION_COLUMNS = {
     "event_del": ("job_id", "channel", "m", "n_eq", "del"),
 }
 """Columns of the kinds reduced from each done job: ``stats`` (min, max, mean, std [channel unit], after
-the transient), ``ldd`` (level [channel unit], time_at_or_above it [s], :data:`LDD_LEVELS` rows per job
-and channel), ``del`` (Wöhler exponent m [-], equivalent cycles n_eq = analysed duration [-], DEL
-[channel unit]), ``lrd`` (torque level [channel unit], revolutions of the shaft at ``speed_channel``
-at or above it [-], the analysed record_time [s]), ``markov`` (range and mean class edges [channel
-unit], cycles in the cell [-], non-empty cells only, :data:`MARKOV_BINS` classes per axis), ``damage``
-(Miner damage on the channel's ``[fatigue.sn_curves]`` curve [-], the analysed record_time [s]) and
-``kpi`` (:data:`KPI_UNITS`, event jobs only); the ``event_`` kinds are the same reductions of the event
-window of each event job (n_eq = the window's length [s])."""
+the transient), ``ldd`` (level [channel unit], time_at_or_above it [s]: one row per job and channel,
+both lists of :data:`LDD_LEVELS` values, :data:`LIST_COLUMNS`), ``del`` (Wöhler exponent m [-],
+equivalent cycles n_eq = analysed duration [-], DEL [channel unit]), ``lrd`` (torque level [channel
+unit], revolutions of the shaft at ``speed_channel`` at or above it [-], the analysed record_time [s]),
+``markov`` (range and mean class edges [channel unit], cycles in the cell [-], non-empty cells only,
+:data:`MARKOV_BINS` classes per axis), ``damage`` (Miner damage on the channel's ``[fatigue.sn_curves]``
+curve [-], the analysed record_time [s]) and ``kpi`` (:data:`KPI_UNITS`, event jobs only); the
+``event_`` kinds are the same reductions of the event window of each event job (n_eq = the window's
+length [s])."""
+
+LIST_COLUMNS = {"ldd": ("level", "time_at_or_above"), "event_ldd": ("level", "time_at_or_above")}
+"""Kinds of :data:`REDUCTION_COLUMNS` written one row per job and channel with these columns as lists (a
+distribution's :data:`LDD_LEVELS` levels [channel unit] and times [s], in order): ``ldd.parquet`` and
+``event_ldd.parquet``. A row per level (the layout before) repeated the job id and channel 50 times, 95 %
+of a campaign's result rows; ``pandas.DataFrame.explode`` of both columns gives that long layout back.
+Readers take either (:func:`dlcrunner.post.ldd.job_distributions`)."""
 
 LIFETIME_DAMAGE_FIGURE_COLUMNS = ("lifetime_damage", "lifetime_years", "n_jobs", "n_failed_jobs")
 """Columns of ``lifetime_damage.parquet`` after channel and the configuration: Miner's lifetime damage

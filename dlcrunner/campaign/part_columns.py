@@ -19,7 +19,7 @@ import pandas as pd
 from dlcrunner.io.codecs import class_edges, times_of
 from dlcrunner.io.job_parts import COUNTED_KINDS, LEVEL_KINDS, LEVEL_RANGE, TIME_COUNTS  # rows holding lists
 from dlcrunner.post.markov import batch_cell_edges
-from dlcrunner.results import REDUCTION_COLUMNS
+from dlcrunner.results import LIST_COLUMNS, REDUCTION_COLUMNS
 
 MARKOV_KIND = "markov"
 """The kind whose rows hold compact cells (:func:`dlcrunner.post.markov.cell_edges`) [-]."""
@@ -316,7 +316,7 @@ def _flat(kind: str, column, ids, names: Sequence[str] | None = None):
     jobs = ids.take(pc.list_parent_indices(column))
     if kind == MARKOV_KIND:
         return _markov(names, items, jobs)
-    if kind == NESTED_PREFIX:
+    if kind == NESTED_PREFIX or kind in LIST_COLUMNS:  # a row per job and channel, the lists as they are
         return _assemble(names, {"job_id": jobs}, items, len(items))
     if kind in LEVEL_KINDS:
         lists = LEVEL_KINDS[kind]

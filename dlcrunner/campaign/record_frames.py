@@ -11,11 +11,12 @@ import math
 from collections.abc import Sequence
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from dlcrunner.channels import CHANNEL_UNITS
 from dlcrunner.post.markov import cell_edges
-from dlcrunner.results import EVENT_PREFIX, REDUCTION_COLUMNS
+from dlcrunner.results import EVENT_PREFIX, LIST_COLUMNS, REDUCTION_COLUMNS
 
 
 class _Columns:
@@ -82,9 +83,11 @@ def add_reductions(kinds: dict[str, _Columns], record: dict[str, Any]) -> None:
     job = {"job_id": record["job_id"]}
     for prefix in ("", EVENT_PREFIX):
         kinds[f"{prefix}stats"].rows(job, record.get(f"{prefix}stats") or ())
-        for row in record.get(f"{prefix}ldd") or ():
-            columns = {"level": row["level"], "time_at_or_above": row["time_at_or_above"]}
-            kinds[f"{prefix}ldd"].block({**job, "channel": row["channel"]}, columns)
+        kind = f"{prefix}ldd"  # a row per channel, its levels and times as arrays (LIST_COLUMNS)
+        arrays = LIST_COLUMNS[kind]
+        lists = [{"channel": row["channel"], **{name: np.asarray(row[name], dtype=float) for name in arrays}}
+                 for row in record.get(kind) or ()]  # fmt: skip
+        kinds[kind].rows(job, lists)
         kinds[f"{prefix}del"].rows(job, record.get(f"{prefix}del") or ())
     for row in record.get("lrd") or ():
         fixed = {**job, "channel": row["channel"], "speed_channel": row["speed_channel"]}

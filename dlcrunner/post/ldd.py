@@ -126,3 +126,30 @@ def level_at_share(levels: np.ndarray, duration: np.ndarray, share: float) -> fl
     target = share * float(duration[0])
     # duration decreases with level: interpolate the level on the reversed, increasing duration
     return float(np.interp(target, duration[::-1], levels[::-1]))
+
+
+def job_distributions(ldd) -> dict[tuple[str, str], tuple[np.ndarray, np.ndarray]]:
+    """Each job's and channel's load-duration distribution of an ``ldd`` (or ``event_ldd``) table.
+
+    Parameters
+    ----------
+    ldd : pandas.DataFrame
+        ``job_id``, ``channel``, ``level`` [channel unit], ``time_at_or_above`` [s]: one row per job and
+        channel with both as lists (:data:`dlcrunner.results.LIST_COLUMNS`: ``dlc run`` from 2026-12-25 on), or
+        one row per level, a distribution's rows consecutive (the layout of the folders before) [-].
+
+    Returns
+    -------
+    dict of (str, str) to (numpy.ndarray, numpy.ndarray)
+        ``(job_id, channel)`` to its levels [channel unit] and times at or above them [s], in table order [-].
+    """
+    jobs, channels = ldd["job_id"].to_numpy(object), ldd["channel"].to_numpy(object)
+    levels, times = ldd["level"].to_numpy(), ldd["time_at_or_above"].to_numpy()
+    if levels.dtype == object:  # lists: a row per distribution
+        return {
+            (job, channel): (np.asarray(level, dtype=float), np.asarray(time, dtype=float))
+            for job, channel, level, time in zip(jobs, channels, levels, times, strict=True)
+        }
+    positions = ldd.groupby(["job_id", "channel"], sort=False).indices
+    levels, times = levels.astype(float), times.astype(float)
+    return {key: (levels[index], times[index]) for key, index in positions.items()}

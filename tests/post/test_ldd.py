@@ -69,3 +69,26 @@ def test_level_at_share_reads_the_distribution_backwards():
     levels = np.array([0.0, 1.0, 2.0])
     duration = np.array([100.0, 50.0, 0.0])
     assert level_at_share(levels, duration, 0.25) == pytest.approx(1.5)
+
+
+def test_job_distributions_are_the_same_from_the_list_layout_and_the_long_layout_before():
+    import pandas as pd
+
+    from dlcrunner.post.ldd import job_distributions
+
+    rng = np.random.default_rng(3)
+    rows = [
+        (job, channel, np.sort(rng.normal(size=50)), np.sort(rng.uniform(0, 600, 50))[::-1])
+        for job in ("a", "b", "c")
+        for channel in ("lss_torque", "pitch")
+    ]
+    lists = pd.DataFrame(rows, columns=["job_id", "channel", "level", "time_at_or_above"])
+    long = lists.explode(["level", "time_at_or_above"], ignore_index=True).astype(
+        {"level": float, "time_at_or_above": float}
+    )
+    from_lists, from_long = job_distributions(lists), job_distributions(long)
+    assert list(from_lists) == list(from_long) == [(job, channel) for job, channel, _, _ in rows]
+    for (*_, levels, times), key in zip(rows, from_lists, strict=True):
+        for got in (from_lists[key], from_long[key]):
+            assert got[0].dtype == got[1].dtype == np.float64
+            assert np.array_equal(got[0], levels) and np.array_equal(got[1], times)

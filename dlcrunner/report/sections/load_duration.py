@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections import defaultdict
 
-from dlcrunner.post.ldd import SUMMED_LDD_LEVELS, level_at_share, summed_load_duration
+from dlcrunner.post.ldd import SUMMED_LDD_LEVELS, job_distributions, level_at_share, summed_load_duration
 from dlcrunner.report import figures
 from dlcrunner.report.context import TOWER_TOP_SIDE_MOMENT, JobRow, ReportContext, Variant
 from dlcrunner.report.document import FAILED, Block, Figure, Note, Section
@@ -33,10 +33,7 @@ def load_duration_section(context: ReportContext) -> Section:
     channels = _ldd_channels(context)
     if ldd.empty or not channels:
         return Section("load-duration", title, "No load-duration data in this campaign (no job finished).")
-    ldd = ldd[ldd["channel"].isin(channels)]
-    positions = ldd.groupby(["job_id", "channel"], sort=False).indices
-    levels_all = ldd["level"].to_numpy(float)
-    durations_all = ldd["time_at_or_above"].to_numpy(float)
+    distributions_of = job_distributions(ldd[ldd["channel"].isin(channels)])
 
     cases_by_group: dict[tuple, dict[tuple, dict[Variant, list[JobRow]]]] = defaultdict(
         lambda: defaultdict(lambda: defaultdict(list))
@@ -65,9 +62,9 @@ def load_duration_section(context: ReportContext) -> Section:
                     jobs = cases[case][variant]
                     distributions = []
                     for job in jobs:
-                        index = positions.get((job.job_id, channel)) if job.done else None
-                        if index is not None and len(index):
-                            distributions.append((levels_all[index], durations_all[index]))
+                        distribution = distributions_of.get((job.job_id, channel)) if job.done else None
+                        if distribution is not None and len(distribution[0]):
+                            distributions.append(distribution)
                     if not distributions:
                         failed = [job for job in jobs if not job.done]
                         missing.append(context.missing_message(failed[0] if failed else jobs[0]))
