@@ -111,9 +111,7 @@ def aggregate(folder: Path, profile: str | None = None) -> dict:
 
     def run():
         contents = job_contents(folder, records, tables=True) if arrow else job_contents(folder, records)
-        readers = os.environ.get("DLC_BENCH_READERS")  # reader processes (0: none); unset: the aggregation's choice
-        options = {"readers": int(readers)} if readers else {}
-        write_campaign(folder, campaign_tables(jobs, contents, base, **options), context, records)
+        write_campaign(folder, campaign_tables(jobs, contents, base), context, records)
 
     start = time.perf_counter()
     if profile:  # a cProfile of the aggregation, to the file ``profile``

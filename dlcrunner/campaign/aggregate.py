@@ -2,8 +2,7 @@
 
 Rows follow the job-matrix order and, within a job, the channel-glossary order, so the same table
 gives the same bytes whatever the worker count or completion order. The pass reads the parts and
-flattens them a batch of jobs at a time (:func:`batch_items`), in this process or, for a large campaign,
-in reader processes (:mod:`dlcrunner.campaign.aggregate_readers`) while this one writes and spools; the
+flattens them a batch of jobs at a time (:func:`batch_items`) while a thread writes the previous batch; the
 reductions over all jobs then read the spool (:mod:`dlcrunner.campaign.channel_reductions`).
 """
 
@@ -15,17 +14,12 @@ from typing import Any
 
 import pandas as pd
 
-from dlcrunner.campaign.aggregate_readers import (
-    BATCHES_AHEAD,
+from dlcrunner.campaign.aggregate_batches import (
     JOB_SCALARS,
     LARGE_KINDS,  # noqa: F401
-    READER_JOBS,
-    READERS,
     SPOOLED_SERIES,
     STREAMED_KINDS,
-    ReaderPool,
     batch_items,
-    opened_items,
     record_scalars,
     release_free_memory,
 )
@@ -85,7 +79,6 @@ def campaign_tables(
     turbine,
     batch_jobs: int | None = None,
     scratch: Path | None = None,
-    readers: int | None = None,
 ) -> Iterator[tuple[str, pd.DataFrame]]:
     """All result tables of a campaign as ``(kind, frame)`` pairs, from one pass over the records.
 
@@ -113,12 +106,6 @@ def campaign_tables(
     scratch : Path, optional
         Folder of the spool (the campaign's output folder: on the disk the results go to, not a
         cluster node's small or memory-backed temporary folder); None: the system's temporary folder [-].
-    readers : int, optional
-        Reader processes that read and flatten the batches (:class:`dlcrunner.campaign.aggregate_readers.ReaderPool`)
-        when ``records`` are :func:`dlcrunner.io.job_parts.job_contents` of part tables; 0: in this process;
-        None: :data:`READERS` (none) from :data:`READER_JOBS` jobs, in this process below. The same tables
-        either way. The script that calls this with readers must guard its own work with
-        ``if __name__ == "__main__"`` (a reader is spawned and imports it) [-].
     """
     from dlcrunner.io.spool import SeriesSpool, TableSpool, sweep_stale
 
@@ -126,13 +113,13 @@ def campaign_tables(
     tables, series, loads = TableSpool(scratch), SeriesSpool(scratch), SeriesSpool(scratch)
     try:
         spools = (tables, series, loads)
-        yield from _campaign_tables(jobs, records, turbine, batch_jobs or BATCH_JOBS, spools, readers)
+        yield from _campaign_tables(jobs, records, turbine, batch_jobs or BATCH_JOBS, spools)
     finally:
         for spool in (tables, series, loads):
             spool.close()
 
 
-def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools, readers: int | None):
+def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools):
     """:func:`campaign_tables` with its spools (per-job tables, KPI series, load series) open."""
     tables, series, loads = spools
     job_table = jobs_frame(jobs)
@@ -161,12 +148,7 @@ def _campaign_tables(jobs, records, turbine, batch_jobs: int, spools, readers: i
             yield kind, table if arrow else table.to_pandas()
             written.add(kind)
 
-    pooled = getattr(records, "tables", False) and readers != 0
-    if pooled and (readers or (len(jobs) >= READER_JOBS and READERS)):
-        batches = _pooled_batches(records, lookup, batch_jobs, readers or READERS, tables.path / "batches")
-    else:
-        batches = _batches(records, lookup, batch_jobs)
-    for batch_scalars, batch_series, items in batches:
+    for batch_scalars, batch_series, items in _batches(records, lookup, batch_jobs):
         scalars += batch_scalars
         for job_id, *values in batch_series:
             for spool, value in zip((series, loads), values, strict=True):
@@ -214,22 +196,3 @@ def _batches(records, lookup, batch_jobs: int) -> Iterator[tuple[list, list, Ite
             scalars, series, done_ids, done_tables = [], [], [], []
             start = index + 1
     yield scalars, series, batch_items(done_ids, done_tables, lookup.iloc[start:])
-
-
-def _pooled_batches(contents, lookup, batch_jobs: int, readers: int, folder: Path):
-    """:func:`_batches` made by reader processes (:class:`dlcrunner.campaign.aggregate_readers.ReaderPool`)
-    from the records of ``contents`` (:func:`dlcrunner.io.job_parts.job_contents`), taken back in order."""
-    records = list(contents.records)
-    bounds = [(start, min(start + batch_jobs, len(records))) for start in range(0, len(records), batch_jobs)]
-    pool = ReaderPool(contents.outdir, folder, readers)
-    try:
-        for _ in bounds:
-            while pool.in_flight() < readers * BATCHES_AHEAD and pool.submitted < len(bounds):
-                first, last = bounds[pool.submitted]
-                pool.submit(records[first:last], lookup.iloc[first:last])
-            message = pool.take()
-            yield message["scalars"], message["series"], opened_items(message, folder)
-    except BaseException:
-        pool.kill()
-        raise
-    pool.close()

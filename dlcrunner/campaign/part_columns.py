@@ -277,8 +277,7 @@ def channel_runs(table) -> tuple[Any, list[tuple[str, int, int]]]:
     """``table``'s rows ordered by channel (stable) and each channel's run of them, as :func:`channel_slices`
     gives them: the table and ``(channel, first row, rows)`` per channel in order of first row [-].
 
-    One channel: the table itself. A reader process (:mod:`dlcrunner.campaign.aggregate_readers`) hands the
-    ordered table and its runs on as they are, its slices made where they are spooled.
+    One channel: the table itself. The slices are made where they are spooled.
     """
     import pyarrow as pa
 

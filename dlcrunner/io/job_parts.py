@@ -286,9 +286,8 @@ READER_THREADS = 2
 
 
 class JobContents:
-    """:func:`job_contents` of ``records`` in ``outdir``: iterated, the records with their parts' reductions;
-    its ``outdir``, ``records`` and ``tables`` tell a reader process what to read (the aggregation's
-    :class:`dlcrunner.campaign.aggregate_readers.ReaderPool`)."""
+    """:func:`job_contents` of ``records`` in ``outdir``: iterated (each time anew), the records with their parts'
+    reductions."""
 
     def __init__(self, outdir: Path, records, tables: bool):
         self.outdir, self.records, self.tables = Path(outdir), records, tables
