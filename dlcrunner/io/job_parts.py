@@ -323,18 +323,26 @@ def _job_contents(outdir: Path, records, tables: bool) -> Iterator[dict[str, Any
 
     from dlcrunner.errors import InputError
 
+    def read(path: Path, checksum: str) -> tuple[dict[str, Any] | None, str | None]:
+        """A part's values, made in a reader thread (the Python objects of its values: 0.15 ms a part, a
+        sixth of the pass at 100 000 jobs when made in the aggregation's thread, which then waited on these)."""
+        table, problem = read_part_table(path, checksum)
+        if problem is not None:
+            return None, problem
+        if not tables:
+            return full_content(table.to_pylist()[0]), None
+        flat = [name for name in table.column_names if name in TABLE_COLUMNS]
+        rest = [name for name in table.column_names if name not in TABLE_COLUMNS]
+        return {**table.select(rest).to_pylist()[0], TABLE_KEY: table.select(flat)}, None
+
     def content(record, future):
         if future is None:
             return record
-        table, problem = future.result()
+        values, problem = future.result()
         if problem is not None:
             path = Path(outdir) / PARTS_FOLDER / record[PART_KEY]
             raise InputError(str(path), "", f"{problem}: run dlc run again")
-        if not tables:
-            return {**record, **full_content(table.to_pylist()[0])}
-        flat = [name for name in table.column_names if name in TABLE_COLUMNS]
-        rest = [name for name in table.column_names if name not in TABLE_COLUMNS]
-        return {**record, **table.select(rest).to_pylist()[0], TABLE_KEY: table.select(flat)}
+        return {**record, **values}
 
     with ThreadPoolExecutor(max_workers=READER_THREADS, thread_name_prefix="dlc-parts") as pool:
         pending: deque = deque()
@@ -342,7 +350,7 @@ def _job_contents(outdir: Path, records, tables: bool) -> Iterator[dict[str, Any
             future = None
             if record["status"] == "done" and PART_KEY in record:
                 path = Path(outdir) / PARTS_FOLDER / record[PART_KEY]
-                future = pool.submit(read_part_table, path, record[CHECKSUM_KEY])
+                future = pool.submit(read, path, record[CHECKSUM_KEY])
             pending.append((record, future))
             if len(pending) > PREFETCH_PARTS:
                 yield content(*pending.popleft())
