@@ -378,14 +378,13 @@ def tables_frame(kind: str, tables: Sequence) -> pd.DataFrame:
     return table.to_pandas()
 
 
-def extreme_frame(
-    job_ids: Sequence[str], tables: Sequence, channels: Sequence[str], merged=None
-) -> pd.DataFrame | None:
+def extreme_frame(job_ids: Sequence[str], tables: Sequence, channels: Sequence[str], merged=None):
     """The extreme events of a batch of done jobs, one row per (job, channel, extreme), in Arrow.
 
     Columns ``job_id``, ``channel``, ``extreme``, ``time`` [s], then one per name of ``channels`` (the
     concurrent value [channel unit]; NaN for a channel a job did not record), as the frame of
-    :func:`dlcrunner.campaign.aggregate.extreme_event_rows` gives them. None when the jobs' parts do not
+    :func:`dlcrunner.campaign.aggregate.extreme_event_rows` gives them, as a ``pyarrow.Table`` (its
+    ``to_pandas`` that frame; an empty frame when no job has events). None when the jobs' parts do not
     all name the same channels (the caller then takes the row-by-row path).
 
     ``merged``, the batch's parts concatenated as they are (:func:`merged_batch` of parts of one schema, the
@@ -426,7 +425,7 @@ def _merged_extremes(job_ids: Sequence[str], merged, channels: Sequence[str]):
     return _extreme_table(job_ids, column.take(pa.array(owners)), owners, names, channels)
 
 
-def _part_extremes(job_ids: Sequence[str], tables: Sequence, channels: Sequence[str]) -> pd.DataFrame | None:
+def _part_extremes(job_ids: Sequence[str], tables: Sequence, channels: Sequence[str]):
     """:func:`extreme_frame` a part at a time."""
     import pyarrow as pa
 
@@ -452,7 +451,7 @@ def _part_extremes(job_ids: Sequence[str], tables: Sequence, channels: Sequence[
 
 
 def _extreme_table(job_ids: Sequence[str], column, owners, names: Sequence[str], channels: Sequence[str]):
-    """The frame of :func:`extreme_frame` of the parts' concatenated ``extreme_events`` (``owners``: their
+    """The table of :func:`extreme_frame` of the parts' concatenated ``extreme_events`` (``owners``: their
     indices in the batch), whose values are of the channels ``names``; None when a row has other than
     ``len(names)`` values."""
     import pyarrow as pa
@@ -472,7 +471,7 @@ def _extreme_table(job_ids: Sequence[str], column, owners, names: Sequence[str],
     out["time"] = items.field("time")
     for name in channels:
         out[name] = values[:, position[name]] if name in position else np.full(len(items), np.nan)
-    return pa.table({name: out[name] for name in columns}).to_pandas()
+    return pa.table({name: out[name] for name in columns})
 
 
 def _own_values(values: np.ndarray, items, names: Sequence[str]) -> None:
