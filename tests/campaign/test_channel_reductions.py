@@ -11,7 +11,7 @@ all channels in one run.
 import pandas as pd
 import pytest
 
-from dlcrunner.campaign import aggregate
+from dlcrunner.campaign import aggregate, channel_reductions
 from dlcrunner.campaign.tables import expand_tables
 from dlcrunner.io.templates import load_turbine
 from dlcrunner.post.comparison import comparison_table
@@ -65,7 +65,7 @@ def test_reductions_of_runs_of_channels_equal_those_of_all_rows(
             record["damage"] = damage
         records.append(record)
     turbine = load_turbine("windpact_1.5mw")
-    monkeypatch.setattr(aggregate, "CHUNK_ROWS", chunk_rows)
+    monkeypatch.setattr(channel_reductions, "CHUNK_ROWS", chunk_rows)  # the default of the aggregation's call
     got = aggregate.campaign_frames(jobs, records, turbine)  # batches of BATCH_JOBS: one here
     streamed: dict[str, list] = {}
     for kind, frame in aggregate.campaign_tables(jobs, records, turbine, batch_jobs=3):
