@@ -22,6 +22,7 @@ from dlcrunner.campaign.aggregate_batches import (
     batch_items,
     record_scalars,
     release_free_memory,
+    use_jemalloc_pool,
 )
 from dlcrunner.campaign.channel_reductions import (  # noqa: F401  (their names, kept importable from here)
     CHANNEL_KINDS,
@@ -110,6 +111,7 @@ def campaign_tables(
     from dlcrunner.io.spool import SeriesSpool, TableSpool, sweep_stale
 
     sweep_stale(scratch)  # what a killed aggregation left
+    use_jemalloc_pool()  # Arrow's pool that gives freed memory back (the process's peak, not its results)
     tables, series, loads = TableSpool(scratch), SeriesSpool(scratch), SeriesSpool(scratch)
     try:
         spools = (tables, series, loads)
