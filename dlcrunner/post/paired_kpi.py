@@ -149,6 +149,10 @@ def series_figures(support, baseline, event_time: float, nadir_time: float) -> d
     }
 
 
+DELTA_FIGURES = {"delta_nadir": "frequency_nadir", "delta_rocof_500ms": "rocof_500ms", "delta_max_rocof": "max_rocof"}
+"""The paired figures that are the support job's KPI minus its baseline's: figure → KPI of ``kpi.parquet``."""
+
+
 def paired_kpi_table(
     jobs: pd.DataFrame,
     kpi: pd.DataFrame,
@@ -187,27 +191,29 @@ def paired_kpi_table(
     if events.empty:
         return pd.DataFrame(columns=columns)
     pairs = pair_with_baseline(events, baseline_controller)
-    figures = kpi.set_index("job_id")
+    jobs_of_kpi = pd.Index(kpi["job_id"])  # one row per event job
+    own_rows = jobs_of_kpi.get_indexer(pairs["job_id"])
+    reference_rows = jobs_of_kpi.get_indexer(pairs["baseline_job_id"])
+    both = (own_rows >= 0) & (reference_rows >= 0)  # the pairs whose two jobs have figures
+    own_rows, reference_rows = own_rows[both], reference_rows[both]
+    deltas = {  # the figure of the support job minus its baseline's, per pair (a row of kpi each: ``loc``, 50 µs)
+        delta: kpi[name].to_numpy(float)[own_rows] - kpi[name].to_numpy(float)[reference_rows]
+        for delta, name in DELTA_FIGURES.items()
+    }
+    nadir_times = kpi["nadir_time"].to_numpy(float)[own_rows]
     event_times = dict(zip(jobs["job_id"], jobs["event_time"], strict=True))
     order = {job_id: index for index, job_id in enumerate(jobs["job_id"])}
     rows = []
-    for job_id, baseline_id in zip(pairs["job_id"], pairs["baseline_job_id"], strict=True):
-        if job_id not in figures.index or baseline_id not in figures.index:
-            continue
-        own, reference = figures.loc[job_id], figures.loc[baseline_id]
-        row = {
-            "job_id": job_id,
-            "baseline_job_id": baseline_id,
-            "delta_nadir": float(own["frequency_nadir"] - reference["frequency_nadir"]),
-            "delta_rocof_500ms": float(own["rocof_500ms"] - reference["rocof_500ms"]),
-            "delta_max_rocof": float(own["max_rocof"] - reference["max_rocof"]),
-        }
+    paired = zip(pairs["job_id"].to_numpy()[both], pairs["baseline_job_id"].to_numpy()[both], strict=True)
+    for index, (job_id, baseline_id) in enumerate(paired):
+        row = {"job_id": job_id, "baseline_job_id": baseline_id}
+        row |= {name: float(deltas[name][index]) for name in deltas}
         if job_id in series and baseline_id in series:
             row |= series_figures(
                 decode_series(series[job_id]),
                 decode_series(series[baseline_id]),
                 float(event_times[job_id]),
-                float(own["nadir_time"]),
+                float(nadir_times[index]),
             )
         rows.append(row)
     rows.sort(key=lambda row: order[row["job_id"]])
