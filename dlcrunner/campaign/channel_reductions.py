@@ -17,12 +17,16 @@ from dlcrunner.post.comparison import comparison_table, pair_with_baseline
 from dlcrunner.post.extremes import characteristic_extremes, done_attributes
 from dlcrunner.post.lifetime import wind_class_mean_speed
 from dlcrunner.post.lifetime_spectra import lifetime_damage_table, lifetime_lrd_table
-from dlcrunner.post.lifetime_table import lifetime_table
+from dlcrunner.post.lifetime_table import lifetime_table, weighted_jobs
 
 EVENT_ANALYSES = ("fatigue", "ultimate")
 """Analyses whose events per year enter the lifetime: an event classed ``ultimate`` for its extremes still
 does its fatigue damage N times a year; the lifetime's event groups (with the normal production of the same
 controller and gearbox) tell what the support costs against the same events without it."""
+
+WEIBULL_SHAPE = 2.0
+"""Weibull shape of the lifetimes' wind-speed distribution (Rayleigh, the lifetime tables' default) [-]."""
+
 
 def channel_reductions(
     job_table: pd.DataFrame, spool, turbine, chunk_rows: int | None = None
@@ -51,79 +55,53 @@ def channel_reductions(
         "lifetime_years": turbine.fatigue.lifetime_years,
         "combine_with_normal_production": True,
         "event_analyses": EVENT_ANALYSES,
+        "shape": WEIBULL_SHAPE,
     }
     cycles = turbine.fatigue.lifetime_equivalent_cycles
-    text = job_table["job_id"].dtype
-    job_table, job_ids = coded_jobs(job_table)
     attributes = done_attributes(job_table)  # the same jobs for every run: made once, not per run and window
     pairs = pair_with_baseline(job_table)
+    lifetime["weighted"] = weighted_jobs(job_table, lifetime["mean_speed"], WEIBULL_SHAPE, EVENT_ANALYSES)
 
     def reductions(of):
         """The reductions of one channel's frames (``of(kind)``), in the order of their result kinds."""
         extremes = characteristic_extremes(job_table, of("stats"), attributes)
         event_extremes = characteristic_extremes(job_table, of("event_stats"), attributes)
-        event = {"window": "event", "pairs": pairs}
+        shared = {"pairs": pairs, "attributes": attributes}
         return {
             "extremes": extremes,
             "event_extremes": event_extremes,
             "lifetime": lifetime_table(job_table, of("del"), lifetime_equivalent_cycles=cycles, **lifetime),
             "lifetime_damage": lifetime_damage_table(job_table, of("damage"), **lifetime),
             "lifetime_lrd": lifetime_lrd_table(job_table, of(LRD_KIND), **lifetime),
-            "run": comparison_table(job_table, of("stats"), of("del"), extremes, window="run", pairs=pairs),
-            "event": comparison_table(job_table, of("event_stats"), of("event_del"), event_extremes, **event),
+            "run": comparison_table(job_table, of("stats"), of("del"), extremes, window="run", **shared),
+            "event": comparison_table(
+                job_table, of("event_stats"), of("event_del"), event_extremes, window="event", **shared
+            ),
         }
 
     kinds = (*CHANNEL_KINDS, LRD_KIND)
     empty = {kind: tables_frame(kind, []) for kind in kinds}
     parts: dict[str, list[pd.DataFrame]] = {}
     for chunk in channel_chunks(spool, kinds, chunk_rows or CHUNK_ROWS):
-        frames = {kind: coded_frame(tables_frame(kind, chunk.pop(kind)), job_ids) for kind in kinds}  # Arrow freed
+        frames = {kind: tables_frame(kind, chunk.pop(kind)) for kind in kinds}  # the Arrow tables freed
         for name, frame in reductions(frames.__getitem__).items():
             parts.setdefault(name, []).append(frame)
     if not parts:  # no channel of any job: the reductions of the empty tables
         parts = {name: [frame] for name, frame in reductions(empty.__getitem__).items()}
-    out = {name: decoded_frame(_joined(frames), text) for name, frames in parts.items()}
+    out = {name: _joined(frames) for name, frames in parts.items()}
     comparisons = [out.pop("run"), out.pop("event")]
     out["comparison"] = pd.concat([c for c in comparisons if not c.empty] or comparisons[:1], ignore_index=True)
     return out
 
 
-def coded_jobs(job_table: pd.DataFrame) -> tuple[pd.DataFrame, pd.CategoricalDtype]:
-    """``job_table`` with its job ids as a categorical of every job id, sorted, and that dtype.
-
-    The reductions merge every run's rows with the job table on ``job_id`` (about 40 merges a run): on
-    string keys each merge hashes both sides' ids (118 ms for 250 000 rows against 100 000 jobs), on one
-    categorical dtype it compares codes (4 ms). The categories sorted, a sort or group by job id keeps
-    the order of the strings.
-    """
-    ids = pd.CategoricalDtype(sorted(set(job_table["job_id"].astype(str))))
-    return job_table.assign(job_id=job_table["job_id"].astype(ids)), ids
-
-
-def coded_frame(frame: pd.DataFrame, ids: pd.CategoricalDtype) -> pd.DataFrame:
-    """A spooled run's ``frame`` with its job ids of the categorical ``ids`` (:func:`coded_jobs`)."""
-    if "job_id" not in frame.columns:
-        return frame
-    codes = ids.categories.get_indexer(frame["job_id"].astype(str))
-    if (codes < 0).any():  # a row of a job not in the job table: as strings, the merges then drop it
-        return frame
-    return frame.assign(job_id=pd.Categorical.from_codes(codes, dtype=ids))
-
-
-def decoded_frame(frame: pd.DataFrame, text) -> pd.DataFrame:
-    """A reduction's ``frame`` with its categorical columns (job ids of :func:`coded_jobs`) back as ``text``."""
-    coded = [name for name, dtype in frame.dtypes.items() if isinstance(dtype, pd.CategoricalDtype)]
-    return frame.assign(**{name: frame[name].astype(text) for name in coded}) if coded else frame
-
-
 CHUNK_ROWS = 100_000
 """Spooled rows (of every kind of :data:`CHANNEL_KINDS` and the LRDs together) the final reductions take
-at once, a run of whole channels (:func:`channel_chunks`): a 10 000-job campaign of the table rotor has
-845 000 (9 runs), one of 100 000 jobs 8.45 million (85 runs). Fewer calls of the reductions cost less
-(each merges the job table, on categorical job ids since :func:`coded_jobs`: a few ms a merge); fewer rows,
-less memory (at 100 000 jobs, runs of 1 000 000 rows peaked at 1.35 GB, 450 MB above the pass; runs of
-250 000 rows at 1 053 MB, 215 MB above it; runs of 100 000 rows at 1 004 MB, 167 MB above it, and with
-Arrow's jemalloc pool, :func:`dlcrunner.campaign.aggregate_batches.use_jemalloc_pool`, at 922 MB) [-]."""
+at once, a run of whole channels (:func:`channel_chunks`; a channel is never split): a 100 000-job
+campaign of the table rotor has 8.45 million, 44 runs (a channel each). Fewer calls of the reductions
+cost less (each merges the job table); fewer rows, less memory. At 100 000 synthetic parts, runs of
+1 000 000 rows peaked at 1.35 GB, 450 MB above the pass; of 250 000 rows at 1 053 MB, 215 MB above it;
+of 100 000 rows, with Arrow's jemalloc pool (:func:`dlcrunner.campaign.aggregate_batches.use_jemalloc_pool`),
+at 922-982 MB. Their CPU there: 20.7 s in runs of 250 000 rows, 23.7 s in runs of 100 000 (best of 2) [-]."""
 
 
 def channel_chunks(spool, kinds: Sequence[str], chunk_rows: int) -> Iterator[dict[str, list]]:

@@ -87,6 +87,7 @@ def comparison_table(
     window: str = "run",
     threshold: float = CHANGE_THRESHOLD,
     pairs: pd.DataFrame | None = None,
+    attributes: pd.DataFrame | None = None,
 ) -> pd.DataFrame:
     """Each frequency-support controller against the baseline, on identical wind: paired and pooled changes.
 
@@ -113,6 +114,9 @@ def comparison_table(
     pairs : pandas.DataFrame or None
         :func:`pair_with_baseline` of ``jobs`` and ``baseline_controller``, when the caller has it (the
         aggregation calls this function for runs of channels of the same jobs); None: made here [-].
+    attributes : pandas.DataFrame or None
+        :func:`dlcrunner.post.extremes.done_attributes` of ``jobs``, when the caller has it (as ``pairs``);
+        None: made here [-].
 
     Returns
     -------
@@ -150,7 +154,7 @@ def comparison_table(
     The rows are per wind speed because a support law can raise a load below rated and lower it
     above: a figure pooled over wind speeds would report the wind speed with the largest value.
     """
-    done = done_jobs(jobs)
+    attributes = done_jobs(jobs)[job_attributes(jobs)] if attributes is None else attributes
     templates = template_key_columns(jobs)
     summary_keys = ["channel", *COMPARISON_COLUMNS, *templates]
     columns = [*summary_keys, "window", *COMPARISON_FIGURE_COLUMNS]
@@ -165,8 +169,8 @@ def comparison_table(
     rows = []
     if not paired_stats.empty:
         paired_stats["group"] = paired_stats.groupby(summary_keys, sort=True, dropna=False).ngroup()
-        baseline_extremes = _paired_extremes(paired_stats, "baseline_job_id", stats, done, jobs, extremes)
-        variant_extremes = _paired_extremes(paired_stats, "job_id", stats, done, jobs, extremes)
+        baseline_extremes = _paired_extremes(paired_stats, "baseline_job_id", stats, attributes, jobs, extremes)
+        variant_extremes = _paired_extremes(paired_stats, "job_id", stats, attributes, jobs, extremes)
         for group_id, group in paired_stats.groupby("group", sort=True):
             where = group[summary_keys].iloc[0].to_dict()
             rows.append(_figure_row(where, LARGEST_MAX, group["baseline_max"], group["max"], np.max))
@@ -253,14 +257,15 @@ def _paired_extremes(
     paired_stats: pd.DataFrame,
     side_job: str,
     stats: pd.DataFrame,
-    done: pd.DataFrame,
+    attributes: pd.DataFrame,
     jobs: pd.DataFrame,
     extremes: pd.DataFrame | None,
 ) -> pd.DataFrame:
-    """Governing design extremes of one side (``side_job``: "job_id" or "baseline_job_id") per group."""
+    """Governing design extremes of one side (``side_job``: "job_id" or "baseline_job_id") per group;
+    ``attributes`` the done jobs' :func:`dlcrunner.post.variants.job_attributes` columns."""
     variants = variant_columns(jobs)
     side = paired_stats[["group", "channel", side_job]].rename(columns={side_job: "job_id"})
-    side = side.merge(done[job_attributes(jobs)], on="job_id")
+    side = side.merge(attributes, on="job_id")
     if extremes is None:
         side = side.merge(stats[["job_id", "channel", "unit", "min", "max"]], on=["job_id", "channel"])
         characteristic = characteristic_extremes_by(side, ["group", "channel", *variants])

@@ -22,7 +22,7 @@ import pandas as pd
 from dlcrunner.channels import CHANNEL_UNITS
 from dlcrunner.post.ldd import SUMMED_LDD_LEVELS, summed_load_duration
 from dlcrunner.post.lifetime import wind_class_mean_speed
-from dlcrunner.post.lifetime_table import LIFETIME_COLUMNS, weighted_groups
+from dlcrunner.post.lifetime_table import LIFETIME_COLUMNS, WeightedJobs, weighted_groups
 from dlcrunner.post.variants import template_key_columns
 from dlcrunner.results import LIFETIME_DAMAGE_FIGURE_COLUMNS, LIFETIME_LRD_FIGURE_COLUMNS
 
@@ -35,6 +35,7 @@ def lifetime_damage_table(
     shape: float = 2.0,
     combine_with_normal_production: bool = False,
     event_analyses: tuple[str, ...] = ("fatigue",),
+    weighted: WeightedJobs | None = None,
 ) -> pd.DataFrame:
     """Lifetime Miner damage per channel and configuration.
 
@@ -46,8 +47,8 @@ def lifetime_damage_table(
         Per-job damage, the ``damage`` kind (job_id, channel, damage, record_time) [-, -, -, s].
     mean_speed : str or float
         Wind class or V_ave [- or m/s].
-    lifetime_years, shape, combine_with_normal_production, event_analyses
-        As :func:`dlcrunner.post.lifetime_table.lifetime_table` [year, -, -, -].
+    lifetime_years, shape, combine_with_normal_production, event_analyses, weighted
+        As :func:`dlcrunner.post.lifetime_table.lifetime_table` [year, -, -, -, -].
 
     Returns
     -------
@@ -59,7 +60,7 @@ def lifetime_damage_table(
     mean_speed = wind_class_mean_speed(mean_speed)
     configuration = [*LIFETIME_COLUMNS, *template_key_columns(jobs)]
     rows = []
-    weighting = (mean_speed, lifetime_years, shape, combine_with_normal_production, event_analyses)
+    weighting = (mean_speed, lifetime_years, shape, combine_with_normal_production, event_analyses, weighted)
     groups = weighted_groups(jobs, damage, [], "record_time", *weighting)
     for where, group, n_failed, _ in groups:
         occurrences = group["occurrences"].to_numpy(float)
@@ -85,6 +86,7 @@ def lifetime_lrd_table(
     shape: float = 2.0,
     combine_with_normal_production: bool = False,
     event_analyses: tuple[str, ...] = ("fatigue",),
+    weighted: WeightedJobs | None = None,
     n_levels: int = SUMMED_LDD_LEVELS,
 ) -> pd.DataFrame:
     """Lifetime load-revolution distribution per torque channel and configuration.
@@ -99,8 +101,8 @@ def lifetime_lrd_table(
         pair with ``level`` and ``revolutions`` arrays, as a part file holds them (the same table).
     mean_speed : str or float
         Wind class or V_ave [- or m/s].
-    lifetime_years, shape, combine_with_normal_production, event_analyses
-        As :func:`dlcrunner.post.lifetime_table.lifetime_table` [year, -, -, -].
+    lifetime_years, shape, combine_with_normal_production, event_analyses, weighted
+        As :func:`dlcrunner.post.lifetime_table.lifetime_table` [year, -, -, -, -].
     n_levels : int
         Common torque levels of each lifetime, from the smallest to the largest job level [-].
 
@@ -124,6 +126,7 @@ def lifetime_lrd_table(
         shape,
         combine_with_normal_production,
         event_analyses,
+        weighted,
     )
     for where, group, n_failed, _ in groups:
         if group["occurrences"].isna().any():

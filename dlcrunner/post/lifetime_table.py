@@ -6,6 +6,8 @@ this module weights the jobs of the job table and sums them per channel, slope a
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 import pandas as pd
 
@@ -63,6 +65,7 @@ def lifetime_table(
     lifetime_equivalent_cycles: float = 1e7,
     combine_with_normal_production: bool = False,
     event_analyses: tuple[str, ...] = ("fatigue",),
+    weighted: WeightedJobs | None = None,
 ) -> pd.DataFrame:
     """Lifetime damage-equivalent loads per channel, S-N slope and configuration.
 
@@ -89,6 +92,9 @@ def lifetime_table(
         Analyses whose event jobs (counted in events per year) enter the lifetime: ``("fatigue",)``
         by default; ``("fatigue", "ultimate")`` also counts the fatigue damage of events classed for
         their extremes, which N events a year do whatever their analysis (the price of the service) [-].
+    weighted : WeightedJobs, optional
+        :func:`weighted_jobs` of these jobs, ``mean_speed`` (as V_ave), ``shape`` and ``event_analyses``, when
+        the caller has it (the aggregation, for runs of channels of the same jobs); None: made here [-].
 
     Returns
     -------
@@ -128,7 +134,8 @@ def lifetime_table(
     configuration = [*LIFETIME_COLUMNS, *template_key_columns(jobs)]
     rows = []
     for where, group, n_failed, binned in weighted_groups(
-        jobs, dels, ["m"], "n_eq", mean_speed, lifetime_years, shape, combine_with_normal_production, event_analyses
+        jobs, dels, ["m"], "n_eq", mean_speed, lifetime_years, shape, combine_with_normal_production, event_analyses,
+        weighted,
     ):
         rows.append(
             {
@@ -157,50 +164,36 @@ def lifetime_table(
     return pd.DataFrame(rows, columns=columns)
 
 
-def weighted_groups(
-    jobs: pd.DataFrame,
-    per_job: pd.DataFrame,
-    figure_keys: list[str],
-    duration_column: str,
-    mean_speed: float,
-    lifetime_years: float,
-    shape: float,
-    combine_with_normal_production: bool,
-    event_analyses: tuple[str, ...],
-):
-    """Each lifetime's rows of a per-job table with every job's occurrences in the lifetime.
+class WeightedJobs(NamedTuple):
+    """The jobs of the lifetimes with their weights (:func:`weighted_jobs`), and what they were made for."""
+
+    jobs: pd.DataFrame
+    """The counted jobs with ``is_event``, ``bin_probability`` and ``weight`` [-, -, 1/year or -]."""
+    binned_probability: dict
+    """Summed wind-bin probability of each (controller, gearbox, template keys) [-]."""
+    attributes: pd.DataFrame
+    """The done counted jobs' case columns, ``is_event`` and ``weight``, what the per-job rows are merged with."""
+    mean_speed: float
+    shape: float
+    event_analyses: tuple
+
+
+def weighted_jobs(jobs: pd.DataFrame, mean_speed: float, shape: float, event_analyses: tuple[str, ...]) -> WeightedJobs:
+    """The jobs that enter a lifetime and the weight of each (:func:`lifetime_table`'s Notes), made once for
+    every per-job table of the same jobs (:func:`weighted_groups`).
 
     Parameters
     ----------
     jobs : pandas.DataFrame
         One row per job [column units].
-    per_job : pandas.DataFrame
-        Per-job figures with ``job_id``, ``channel``, the ``figure_keys`` and ``duration_column``
-        (the analysed duration T_i of the job [s]); several rows per job allowed (e.g. the levels of
-        an LRD) [-].
-    figure_keys : list of str
-        Columns that split a channel's lifetimes besides the configuration (``["m"]`` for DELs) [-].
-    duration_column : str
-        Column of ``per_job`` holding T_i [s].
     mean_speed : float
         Annual mean wind speed V_ave [m/s].
-    lifetime_years, shape, combine_with_normal_production, event_analyses
-        As :func:`lifetime_table` [year, -, -, -].
-
-    Yields
-    ------
-    (dict, pandas.DataFrame, int, float)
-        The group's key (``channel``, the figure keys, the configuration), its rows with an
-        ``occurrences`` column (NaN for normal production without wind bins), the failed jobs of its
-        configuration, and its summed wind-bin probability (NaN without normal production).
-
-    Notes
-    -----
-    The selection, wind-bin probabilities, seed counts and occurrences are those described in
-    :func:`lifetime_table`; seeds are counted as distinct jobs of a case.
+    shape : float
+        Weibull shape k [-].
+    event_analyses : tuple of str
+        As :func:`lifetime_table` [-].
     """
     templates = template_key_columns(jobs)
-    configuration = [*LIFETIME_COLUMNS, *templates]
     wind_configuration = ["controller", "gearbox", *templates]
     counted = (jobs["analysis"] == "fatigue") | (lifetime_weights(jobs)[0] & jobs["analysis"].isin(event_analyses))
     jobs = jobs[counted.to_numpy(bool)].reset_index(drop=True)
@@ -223,7 +216,65 @@ def weighted_groups(
     jobs["weight"] = weight * jobs["bin_probability"].to_numpy(float)
 
     attributes = ["job_id", *CASE_COLUMNS, *templates, "is_event", "weight"]
-    long = per_job.merge(done_jobs(jobs)[attributes], on="job_id", how="inner")
+    done = done_jobs(jobs)[attributes]
+    return WeightedJobs(jobs, binned_probability, done, mean_speed, shape, tuple(event_analyses))
+
+
+def weighted_groups(
+    jobs: pd.DataFrame,
+    per_job: pd.DataFrame,
+    figure_keys: list[str],
+    duration_column: str,
+    mean_speed: float,
+    lifetime_years: float,
+    shape: float,
+    combine_with_normal_production: bool,
+    event_analyses: tuple[str, ...],
+    weighted: WeightedJobs | None = None,
+):
+    """Each lifetime's rows of a per-job table with every job's occurrences in the lifetime.
+
+    Parameters
+    ----------
+    jobs : pandas.DataFrame
+        One row per job [column units].
+    per_job : pandas.DataFrame
+        Per-job figures with ``job_id``, ``channel``, the ``figure_keys`` and ``duration_column``
+        (the analysed duration T_i of the job [s]); several rows per job allowed (e.g. the levels of
+        an LRD) [-].
+    figure_keys : list of str
+        Columns that split a channel's lifetimes besides the configuration (``["m"]`` for DELs) [-].
+    duration_column : str
+        Column of ``per_job`` holding T_i [s].
+    mean_speed : float
+        Annual mean wind speed V_ave [m/s].
+    lifetime_years, shape, combine_with_normal_production, event_analyses
+        As :func:`lifetime_table` [year, -, -, -].
+    weighted : WeightedJobs, optional
+        :func:`weighted_jobs` of ``jobs``, ``mean_speed``, ``shape`` and ``event_analyses``, when the caller
+        has it (the aggregation calls this for runs of channels of the same jobs); None: made here [-].
+
+    Yields
+    ------
+    (dict, pandas.DataFrame, int, float)
+        The group's key (``channel``, the figure keys, the configuration), its rows with an
+        ``occurrences`` column (NaN for normal production without wind bins), the failed jobs of its
+        configuration, and its summed wind-bin probability (NaN without normal production).
+
+    Notes
+    -----
+    The selection, wind-bin probabilities, seed counts and occurrences are those described in
+    :func:`lifetime_table`; seeds are counted as distinct jobs of a case.
+    """
+    if weighted is None:
+        weighted = weighted_jobs(jobs, mean_speed, shape, event_analyses)
+    elif (weighted.mean_speed, weighted.shape, weighted.event_analyses) != (mean_speed, shape, tuple(event_analyses)):
+        raise ValueError("the weighted jobs were made for another mean wind speed, Weibull shape or event analyses")
+    templates = template_key_columns(jobs)  # of the jobs given (the weighted ones have three columns more)
+    jobs, binned_probability = weighted.jobs, weighted.binned_probability
+    configuration = [*LIFETIME_COLUMNS, *templates]
+    wind_configuration = ["controller", "gearbox", *templates]
+    long = per_job.merge(weighted.attributes, on="job_id", how="inner")
     case = ["channel", *figure_keys, *configuration, "dlc", "wind_speed"]
     seeds = long.groupby(case, dropna=False)["job_id"].transform("nunique")
     long["occurrences"] = occurrences(

@@ -74,3 +74,17 @@ def test_events_classed_ultimate_enter_the_lifetime_when_asked():
     )
     # the same damage as the events classed fatigue: N events a year damage the shaft whatever their analysis
     pd.testing.assert_frame_equal(counted, as_fatigue)
+
+
+def test_weighted_jobs_made_once_give_the_same_lifetimes_and_refuse_other_assumptions():
+    from dlcrunner.post.lifetime_table import weighted_jobs
+
+    jobs, dels = make_jobs(), make_dels()
+    options = {"combine_with_normal_production": True, "event_analyses": ("fatigue", "ultimate")}
+    weighted = weighted_jobs(jobs, 8.5, 2.0, ("fatigue", "ultimate"))
+    expected = lifetime_table(jobs, dels, 8.5, **options)
+    got = lifetime_table(jobs, dels, 8.5, weighted=weighted, **options)
+    pd.testing.assert_frame_equal(got, expected, check_exact=True)
+    assert np.isfinite(got["lifetime_del"]).any()
+    with pytest.raises(ValueError, match="another mean wind speed"):
+        lifetime_table(jobs, dels, 8.5, shape=3.0, weighted=weighted, **options)
