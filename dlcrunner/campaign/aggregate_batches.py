@@ -97,10 +97,11 @@ def batch_items(done_ids: Sequence[str], done_tables: Sequence, lookup) -> Itera
 def use_jemalloc_pool() -> None:
     """Make Arrow's jemalloc pool the default one, where this pyarrow has it (Linux and macOS wheels).
 
-    pyarrow's default pool (mimalloc) keeps more of the memory the pass frees than jemalloc does:
-    at 100 000 synthetic parts the pass left 837 MB resident and the final reductions (runs of 100 000 rows)
-    peaked at 1 004 MB; with jemalloc 728 and 922 MB (20 000 parts: 643 → 570 MB; the system allocator 842 MB); the same
-    results, bit for bit (``benchmarks/aggregate_scale.py``). The buffers already made keep their own pool.
+    pyarrow's default pool (mimalloc) keeps more of the memory the pass frees than jemalloc does: at
+    100 000 synthetic parts the pass left 837 MB resident, with jemalloc 728-761 MB, and the whole
+    aggregation (runs of one channel) peaked at 922-992 MB in seven runs, main's at 1 022-1 061 MB
+    (20 000 parts: 643-671 → 570-612 MB; the system allocator 842 MB); the same results, bit for bit
+    (``benchmarks/aggregate_scale.py``, docs/campaigns-at-scale.md). The buffers already made keep their pool.
     """
     import pyarrow as pa
 

@@ -101,7 +101,7 @@ campaign of the table rotor has 8.45 million, 44 runs (a channel each). Fewer ca
 cost less (each merges the job table); fewer rows, less memory. At 100 000 synthetic parts, runs of
 1 000 000 rows peaked at 1.35 GB, 450 MB above the pass; of 250 000 rows at 1 053 MB, 215 MB above it;
 of 100 000 rows, with Arrow's jemalloc pool (:func:`dlcrunner.campaign.aggregate_batches.use_jemalloc_pool`),
-at 922-982 MB. Their CPU there: 20.7 s in runs of 250 000 rows, 23.7 s in runs of 100 000 (best of 2) [-]."""
+at 922-992 MB. Their CPU there: 20.7 s in runs of 250 000 rows, 23.7 s in runs of 100 000 (best of 2) [-]."""
 
 
 def channel_chunks(spool, kinds: Sequence[str], chunk_rows: int) -> Iterator[dict[str, list]]:
