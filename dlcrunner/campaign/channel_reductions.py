@@ -60,7 +60,8 @@ def channel_reductions(
     cycles = turbine.fatigue.lifetime_equivalent_cycles
     attributes = done_attributes(job_table)  # the same jobs for every run: made once, not per run and window
     pairs = pair_with_baseline(job_table)
-    lifetime["weighted"] = weighted_jobs(job_table, lifetime["mean_speed"], WEIBULL_SHAPE, EVENT_ANALYSES)
+    weighting = (lifetime["mean_speed"], lifetime["shape"], lifetime["event_analyses"])
+    lifetime["weighted"] = weighted_jobs(job_table, *weighting)  # likewise the lifetimes' job weights
 
     def reductions(of):
         """The reductions of one channel's frames (``of(kind)``), in the order of their result kinds."""

@@ -6,14 +6,13 @@ import numpy as np
 import pandas as pd
 
 from dlcrunner.channels import CHANNEL_UNITS
-from dlcrunner.post.extremes import characteristic_extremes_by
+from dlcrunner.post.extremes import characteristic_extremes_by, done_attributes
 from dlcrunner.post.lifetime import pooled_damage_equivalent_load
 from dlcrunner.post.paired_stats import CHANGE_THRESHOLD, PAIRED_COLUMNS, near_zero_floor, paired_changes
 from dlcrunner.post.variants import (
     BASELINE_CONTROLLER,
     COMPARISON_COLUMNS,
     done_jobs,
-    job_attributes,
     key_dict,
     template_key_columns,
     variant_columns,
@@ -154,7 +153,7 @@ def comparison_table(
     The rows are per wind speed because a support law can raise a load below rated and lower it
     above: a figure pooled over wind speeds would report the wind speed with the largest value.
     """
-    attributes = done_jobs(jobs)[job_attributes(jobs)] if attributes is None else attributes
+    attributes = done_attributes(jobs) if attributes is None else attributes
     templates = template_key_columns(jobs)
     summary_keys = ["channel", *COMPARISON_COLUMNS, *templates]
     columns = [*summary_keys, "window", *COMPARISON_FIGURE_COLUMNS]
