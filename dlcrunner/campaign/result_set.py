@@ -74,24 +74,28 @@ def campaign_id(records: Sequence[dict[str, Any]], context: dict[str, Any]) -> s
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def write_campaign(outdir: Path, frames, context: dict[str, Any], records: Sequence[dict[str, Any]] = ()) -> list[Path]:
+def write_campaign(outdir: Path, frames, context: dict[str, Any], records=()) -> list[Path]:
     """Write every table of :data:`dlcrunner.results.RESULT_KINDS` to ``outdir/<kind>.parquet`` with channel
     and KPI units and the campaign id (:func:`campaign_id` of ``records``) in the metadata, as one set
     that a kill leaves old or new (:func:`dlcrunner.io.campaign.write_result_set`).
 
     ``frames`` is a dict of frames by kind, or :func:`campaign_tables`' ``(kind, frame)`` pairs, written
-    as they come (the streamed kinds batch by batch).
+    as they come (the streamed kinds batch by batch). ``records`` is the jobs' records, or a callable that
+    gives them once the last of ``frames`` is written (the records of jobs still running while the tables
+    are written: :func:`dlcrunner.campaign.streamed_run.run_and_aggregate`).
     """
     from dlcrunner.io.campaign import CAMPAIGN_ID_KEY, write_result_set
 
-    metadata = {
-        "channel_units": CHANNEL_UNITS,
-        "kpi_units": KPI_UNITS,
-        "paired_kpi_units": PAIRED_KPI_UNITS,
-        "dlcrunner_version": __version__,
-        **context,
-        CAMPAIGN_ID_KEY: campaign_id(records, context),
-    }
+    def metadata() -> dict[str, Any]:
+        return {
+            "channel_units": CHANNEL_UNITS,
+            "kpi_units": KPI_UNITS,
+            "paired_kpi_units": PAIRED_KPI_UNITS,
+            "dlcrunner_version": __version__,
+            **context,
+            CAMPAIGN_ID_KEY: campaign_id(records() if callable(records) else records, context),
+        }
+
     if isinstance(frames, dict):
         frames = {kind: frames[kind] for kind in RESULT_KINDS}
     else:

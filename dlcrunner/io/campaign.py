@@ -177,7 +177,7 @@ COMMIT_FILE = "COMMIT"
 """File of the staging folder written once every staged table is complete: the set may be moved in."""
 
 
-def write_result_set(outdir: Path, frames, metadata: dict[str, Any]) -> list[Path]:
+def write_result_set(outdir: Path, frames, metadata) -> list[Path]:
     """Write a campaign's result tables so that a kill at any moment leaves the old set or the new one.
 
     Each table is first written to ``OUTDIR/.staging/<kind>.parquet``; then ``.staging/COMMIT`` (the
@@ -195,8 +195,16 @@ def write_result_set(outdir: Path, frames, metadata: dict[str, Any]) -> list[Pat
         Tables by kind, written in this order; as pairs, a kind given again is more rows of the same
         table (the row groups of a table streamed in batches of jobs; the first batch's schema: a later
         batch may be a ``pyarrow.Table`` of the same columns, cast to it) [-].
-    metadata : dict
-        The dlcrunner metadata of every file; must hold :data:`CAMPAIGN_ID_KEY` [-].
+    metadata : dict or callable
+        The dlcrunner metadata of every file; must hold :data:`CAMPAIGN_ID_KEY`. A callable is called once,
+        after the last of ``frames``: the campaign id of a set whose tables are written while its jobs
+        still run is known only then (:func:`dlcrunner.campaign.streamed_run.run_and_aggregate`) [-].
+
+    Notes
+    -----
+    The metadata goes into each file's footer when it is closed (:func:`close_with_metadata`), so the
+    row groups can be written before it is known; the files are the bytes ``pyarrow.parquet.ParquetWriter``
+    writes with the metadata given at the start.
     """
     import pyarrow.parquet as pq
 
@@ -204,31 +212,55 @@ def write_result_set(outdir: Path, frames, metadata: dict[str, Any]) -> list[Pat
     staging = outdir / STAGING_FOLDER
     _remove_staging(staging)
     staging.mkdir(parents=True)
-    writers: dict[str, tuple[Any, pq.ParquetWriter]] = {}
+    writers: dict[str, tuple[Any, pq.ParquetWriter, dict]] = {}
     with _BackgroundWrites() as background:  # the compression and writing overlap the next table's making
         try:  # no atomic writes needed inside the staging folder: nothing of it is used before COMMIT
             for kind, frame in frames.items() if isinstance(frames, dict) else frames:
                 if isinstance(frame, pa.Table) and kind in writers:
                     table = frame  # a later batch of a streamed table: the first one's schema, below
-                else:
-                    table = frame_table(frame if not isinstance(frame, pa.Table) else frame.to_pandas(), metadata)
+                else:  # its schema's metadata (pandas', ours) goes into the footer at the end, ours complete
+                    table = frame_table(frame if not isinstance(frame, pa.Table) else frame.to_pandas())
                 if kind not in writers:
                     # a Python file, not the path: Arrow cannot encode a file name that is not UTF-8 (surrogates)
                     stream = open(staging / result_path(outdir, kind).name, "wb")  # noqa: SIM115 (closed below)
-                    writers[kind] = (stream, pq.ParquetWriter(stream, table.schema, compression="zstd"))
+                    schema = table.schema.remove_metadata()  # the footer's metadata only when closed
+                    writer = pq.ParquetWriter(stream, schema, compression="zstd", store_schema=False)
+                    writers[kind] = (stream, writer, dict(table.schema.metadata or {}))
                 writer = writers[kind][1]
                 background.submit(writer.write_table, table.cast(writer.schema))
+            background.wait()
+            metadata = metadata() if callable(metadata) else metadata
+            for _, writer, own in writers.values():
+                close_with_metadata(writer, {**own, METADATA_KEY: json.dumps(metadata, sort_keys=True).encode()})
         finally:
             try:
-                background.wait()
+                background.wait()  # after an error: the writes handed over end before their files close
             finally:
-                for stream, writer in writers.values():
+                for stream, writer, _ in writers.values():
                     writer.close()
                     stream.close()
     names = [result_path(outdir, kind).name for kind in writers]
     with replacing(staging / COMMIT_FILE) as temporary:
         temporary.write_text(json.dumps({CAMPAIGN_ID_KEY: metadata[CAMPAIGN_ID_KEY], "files": names}))
     return commit_staged(outdir)
+
+
+def close_with_metadata(writer, metadata: dict) -> None:
+    """Put a table's schema metadata into the footer of a Parquet ``writer`` opened with ``store_schema=False``
+    and its schema without metadata, as the writer opened with that metadata puts it: the serialised Arrow
+    schema (``ARROW:schema``, base64 of the IPC schema message, the fields' units in it) and each key, one
+    at a time in sorted order (the order Arrow's writer gives them). The file is then the same bytes as one
+    written with the metadata known from the start; ``writer`` must still be closed."""
+    import base64
+
+    schema = writer.schema.with_metadata(metadata)
+    entries = {ARROW_SCHEMA_KEY: base64.b64encode(schema.serialize().to_pybytes()), **metadata}
+    for key in sorted(entries, key=lambda key: key.encode() if isinstance(key, str) else key):
+        writer.add_key_value_metadata({key: entries[key]})
+
+
+ARROW_SCHEMA_KEY = b"ARROW:schema"
+"""Key of a Parquet footer holding the serialised Arrow schema, which pyarrow reads the schema from [-]."""
 
 
 WRITES_AHEAD = 1

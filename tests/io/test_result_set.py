@@ -147,3 +147,38 @@ def test_dlc_run_completes_a_set_its_killed_predecessor_had_begun_moving_in(camp
     assert code == 0, output
     assert "discarded" in output and "2 skipped" in output
     assert result_bytes(out) == result_bytes(second) and not staging.exists()
+
+
+def test_metadata_known_only_after_the_last_table_gives_the_bytes_of_metadata_known_at_the_start(campaigns, tmp_path):
+    """The footer written at the close (``store_schema=False``, the schema and keys added then) against
+    pyarrow's own writer opened with the metadata: the same file, byte for byte, row groups and all."""
+    import pyarrow.parquet as pq
+
+    _, second, _ = campaigns
+    frames, metadata = staged_write_of(second)
+    stats = frames["stats"]
+    halves = [("stats", stats.iloc[: len(stats) // 2]), ("stats", stats.iloc[len(stats) // 2 :].reset_index(drop=True))]
+    calls = []
+
+    def pairs():  # stats in two row groups, then every other kind
+        yield from halves
+        yield from ((kind, frame) for kind, frame in frames.items() if kind != "stats")
+        calls.append("frames done")
+
+    def late():
+        calls.append("metadata")
+        return metadata
+
+    out = tmp_path / "out"
+    out.mkdir()
+    campaign_io.write_result_set(out, pairs(), late)
+    assert calls == ["frames done", "metadata"]
+    for kind, frame in frames.items():
+        expected = tmp_path / f"{kind}.expected.parquet"
+        parts = [part for name, part in halves] if kind == "stats" else [frame]
+        first = campaign_io.frame_table(parts[0], metadata)
+        with pq.ParquetWriter(expected, first.schema, compression="zstd") as writer:
+            for part in parts:
+                writer.write_table(campaign_io.frame_table(part, metadata).cast(first.schema))
+        assert (out / f"{kind}.parquet").read_bytes() == expected.read_bytes(), kind
+    assert campaign_io.read_frame(out / "stats.parquet")[1] == metadata
