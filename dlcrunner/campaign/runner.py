@@ -328,6 +328,7 @@ def run_campaign(
     on_progress: Callable[[Progress], None] | None = None,
     on_warning: Callable[[str], None] | None = None,
     on_start: Callable[[str], None] | None = None,
+    on_record: Callable[[dict[str, Any]], None] | None = None,
 ) -> list[dict[str, Any]]:
     """Run every job not already finished and return all records in job-matrix order.
 
@@ -360,6 +361,9 @@ def run_campaign(
     on_start : callable, optional
         Called once with where the jobs run (``"in-process"``, ``"loky, 2 workers"``, a scheduler),
         before the first ``on_progress`` when jobs run [-].
+    on_record : callable, optional
+        Called with each job's record as it is known, the one this function returns: the reused ones in
+        job order before any job runs, then each as its job ends (after its file is written) [-].
 
     Returns
     -------
@@ -427,6 +431,8 @@ def run_campaign(
             on_warning(f"{job_record_path(outdir, job.job_id)}: {problem}; the job runs again")
         if reusable:
             records[job.job_id] = {**existing, "skipped": True}
+            if on_record:
+                on_record(records[job.job_id])
         else:
             pending.append(job)
     if older and on_warning:
@@ -459,6 +465,8 @@ def run_campaign(
                         on_warning(f"job {record['job_id']}: {line}")
                 write_job_record(job_record_path(outdir, record["job_id"]), record)
                 records[record["job_id"]] = {**record, "skipped": False}
+                if on_record:
+                    on_record(records[record["job_id"]])
                 if record["status"] == "done":
                     done += 1
                 else:

@@ -240,8 +240,8 @@ def run(
     max_jobs,
 ):
     """Run load-case tables as a campaign and write the aggregated Parquet results to OUTDIR."""
-    from dlcrunner.campaign.aggregate import campaign_tables, write_campaign
-    from dlcrunner.campaign.runner import CampaignOptions, check_campaign, run_campaign
+    from dlcrunner.campaign.runner import CampaignOptions, check_campaign
+    from dlcrunner.campaign.streamed_run import run_and_aggregate
     from dlcrunner.io.outdir_lock import outdir_lock
 
     jobs = _expand(tables, max_jobs)
@@ -284,10 +284,18 @@ def run(
         outdir_lock(outdir, wait=wait, on_wait=waiting),
         explaining_compiles(announce_early=backend == "loky"),
     ):
-        records = run_campaign(
+        from dlcrunner.io.paths import path_text
+
+        context = {"tables": [path_text(t) for t in tables], "turbine": path_text(turbine)}
+        context["overrides"] = [list(o) for o in parsed]
+        # the aggregation's pass reads each part as its job ends (in job order, a thread of this process); the
+        # largest tables written batch by batch as it reaches them; at the last job the reductions over all jobs
+        records = run_and_aggregate(
             jobs,
             outdir,
             options,
+            base,
+            context,
             turbines=turbines,
             n_workers=dask_workers if dask_workers is not None else n_workers,
             backend=backend,
@@ -297,14 +305,6 @@ def run(
             on_warning=lambda line: click.echo(f"warning: {line}", err=True),
             on_start=lambda where: click.echo(f"running {len(jobs)} jobs: {where}", err=True),
         )
-        from dlcrunner.io.job_parts import job_contents
-        from dlcrunner.io.paths import path_text
-
-        context = {"tables": [path_text(t) for t in tables], "turbine": path_text(turbine)}
-        context["overrides"] = [list(o) for o in parsed]
-        # one part at a time, its tables as Arrow; the largest tables written batch by batch as the pass reaches them
-        contents = job_contents(outdir, records, tables=True)
-        write_campaign(outdir, campaign_tables(jobs, contents, base, scratch=outdir), context, records)
     failed = [(job, record) for job, record in zip(jobs, records, strict=True) if record["status"] != "done"]
     skipped = sum(1 for record in records if record.get("skipped"))
     click.echo(
