@@ -10,6 +10,10 @@ seeds, its ``job_id`` replaced by its own, written as the real writer
 table made once, its ``job_id`` column replaced per job: the same bytes, at a tenth of the time). Then,
 in a fresh process, the aggregation of ``dlc run`` (:func:`campaign_tables` over :func:`job_contents`, written by
 :func:`write_campaign`) and its wall time and peak resident set (``ru_maxrss``) are printed.
+
+``aggregate_scale.py aggregate FOLDER`` aggregates such a folder again, after the run as before;
+``aggregate_scale.py streamed FOLDER [GAP_MS] [job|dispatch]`` as ``dlc run`` does it, alongside the jobs: their
+records handed over one every ``GAP_MS`` (2 ms), and what is left after the last one is timed (:func:`streamed`).
 """
 
 from __future__ import annotations
@@ -126,9 +130,53 @@ def aggregate(folder: Path, profile: str | None = None) -> dict:
     return {"jobs": len(jobs), "wall": wall, "peak": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024}
 
 
+def streamed(folder: Path, gap: float, order: str) -> dict:
+    """The aggregation of ``dlc run`` alongside its jobs (:class:`dlcrunner.campaign.streamed_run.Aggregation`):
+    the synthetic campaign's records handed over one every ``gap`` seconds, in job order (``order = "job"``)
+    or in the order loky's workers are given them (``"dispatch"``, :func:`dlcrunner.campaign.executors.dispatch_order`:
+    the first job of each wind box first, so the pass waits for the last round); the time from the last
+    record to the set written (what is left when the last job ends) [s], the whole [s], peak RSS [B]."""
+    from dlcrunner.campaign.executors import dispatch_order
+    from dlcrunner.campaign.streamed_run import Aggregation
+    from dlcrunner.campaign.tables import expand_tables
+    from dlcrunner.io.templates import load_turbine
+
+    jobs = expand_tables([folder / "table.csv"], max_jobs=10**6)
+    records = json.loads((folder / "records.json").read_text())
+    base = load_turbine("windpact_1.5mw", OVERRIDES)
+    context = {"tables": ["table.csv"], "turbine": "windpact_1.5mw", "overrides": [list(o) for o in OVERRIDES]}
+    by_id = {record["job_id"]: record for record in records}
+    if order == "dispatch":
+        payloads = [{"case": job.case, "job_id": job.job_id} for job in jobs]
+        arriving = [by_id[payload["job_id"]] for payload in dispatch_order(payloads)]
+    else:
+        arriving = records
+    start = time.perf_counter()
+    aggregation = Aggregation(jobs, folder, base, context)
+    for index, record in enumerate(arriving):  # the run: a record every ``gap`` seconds
+        delay = start + (index + 1) * gap - time.perf_counter()
+        if delay > 0:
+            time.sleep(delay)
+        aggregation.feed.put(record)
+    last = time.perf_counter()
+    aggregation.finish(records)
+    end = time.perf_counter()
+    return {
+        "jobs": len(jobs),
+        "tail": end - last,
+        "run": last - start,
+        "wall": end - start,
+        "peak": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024,
+    }
+
+
 def main() -> None:
     if len(sys.argv) >= 3 and sys.argv[1] == "aggregate":
         print(json.dumps(aggregate(Path(sys.argv[2]), sys.argv[3] if len(sys.argv) > 3 else None)))
+        return
+    if len(sys.argv) >= 3 and sys.argv[1] == "streamed":  # streamed FOLDER [GAP_MS] [job|dispatch]
+        gap = float(sys.argv[3]) / 1e3 if len(sys.argv) > 3 else 0.002
+        print(json.dumps(streamed(Path(sys.argv[2]), gap, sys.argv[4] if len(sys.argv) > 4 else "job")))
         return
     n_jobs = int(sys.argv[1]) if len(sys.argv) > 1 else 10_000
     keep = os.environ.get("DLC_BENCH_KEEP")  # a folder to write the campaign into and keep (aggregate it again)
