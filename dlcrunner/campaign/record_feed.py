@@ -55,13 +55,16 @@ class RecordFeed:
     def wait_started(self) -> bool:
         """Wait for the first record, the end or a stop; True when there are records to take."""
         with self._ready:
-            self._ready.wait_for(lambda: self._arrived or self._finished or self._stopped is not None)
-            return self._stopped is None
+            self._ready.wait_for(lambda: self._arrived or self._finished or self._halted())
+            return not self._halted()
+
+    def _halted(self) -> bool:
+        return self._stopped is not None
 
     def __iter__(self) -> Iterator[dict[str, Any]]:
         for job_id in self._order:
             with self._ready:
-                self._ready.wait_for(lambda job_id=job_id: job_id in self._arrived or self._finished or self._stopped)
+                self._ready.wait_for(lambda job_id=job_id: job_id in self._arrived or self._finished or self._halted())
                 if self._stopped is not None:
                     raise FeedStopped(self._stopped)
                 if job_id not in self._arrived:

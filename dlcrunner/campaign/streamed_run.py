@@ -58,10 +58,10 @@ def run_and_aggregate(
     aggregation = Aggregation(jobs, outdir, base, context)
     try:
         records = run_campaign(jobs, outdir, options, on_record=aggregation.feed.put, **run_options)
-    except BaseException:
-        aggregation.stop("the run stopped")
+        aggregation.finish(records)
+    except BaseException:  # a stop or an error: the pass stopped, or waited for once it has every record
+        aggregation.close("the run stopped")
         raise
-    aggregation.finish(records)
     return records
 
 
@@ -85,6 +85,7 @@ class Aggregation:
         self._records: list[dict[str, Any]] = []  # every job's, for the campaign id (:meth:`_all_records`)
         self._ended = threading.Event()  # the run has returned them
         self._failure: list[BaseException] = []
+        self._done = threading.Event()  # the pass's end (its thread's: an interrupted join is not waited again)
         self._outdir = Path(outdir)
         self._thread = threading.Thread(target=self._run, args=(jobs, base, context), name="dlc-aggregate")
         self._thread.daemon = True  # a second stop while it winds down must not keep the process alive
@@ -98,18 +99,33 @@ class Aggregation:
         self._records += records
         self._ended.set()
         self.feed.finish()
-        self._thread.join()
+        self._wait()
         if self._failure:
             raise self._failure[0]
 
-    def stop(self, reason: str) -> None:
-        """Stop the aggregation and remove the set it had begun (never used, so not left for the next run)."""
+    def close(self, reason: str) -> None:
+        """After a stop or an error: stop the pass and remove the set it had begun (never used, so not left
+        for the next run), or, once :meth:`finish` has the run's records, wait for the set to be written (the
+        last reductions end before the caller lets the folder go; a second stop ends the process, as a kill,
+        whose staged set the next run completes or discards)."""
         from dlcrunner.io.campaign import recover_result_set
 
+        if self._ended.is_set():
+            self._wait()
+            return
         self.feed.stop(reason)
         self._ended.set()
+        self._wait()
+        try:
+            recover_result_set(self._outdir)
+        except OSError:  # a folder the run could not use: its own error is the one to report
+            pass
+
+    def _wait(self) -> None:
+        """Wait for the pass to end. On Python 3.11 a ``Thread.join`` interrupted by a signal marks the thread
+        ended, and a second join returns at once while it still runs; an event is waited again."""
+        self._done.wait()
         self._thread.join()
-        recover_result_set(self._outdir)
 
     def _all_records(self) -> list[dict[str, Any]]:
         """Every job's record, once the run has returned them: the pass may have taken the last job's record
@@ -133,3 +149,5 @@ class Aggregation:
             return
         except BaseException as error:  # raised in the caller's thread when the jobs have ended
             self._failure.append(error)
+        finally:
+            self._done.set()

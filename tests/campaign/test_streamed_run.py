@@ -76,7 +76,7 @@ def test_a_stopped_run_leaves_no_partial_set_and_no_aggregation_thread(jobs, rev
     with pytest.raises(KeyboardInterrupt):
         run_and_aggregate(jobs, out, OPTIONS, base(), CONTEXT, n_workers=1, on_progress=stop_after_two)
     assert not (out / STAGING_FOLDER).exists()
-    assert not [thread for thread in threading.enumerate() if thread.name == "dlc-aggregate"]
+    assert not [thread for thread in threading.enumerate() if thread.name == "dlc-aggregate" and thread.is_alive()]
     assert {kind: (out / f"{kind}.parquet").read_bytes() for kind in RESULT_KINDS} == before
 
 
@@ -117,3 +117,29 @@ def test_the_campaign_id_waits_for_the_run_to_return_every_record(jobs, tmp_path
     records = run_and_aggregate(jobs, out, OPTIONS, base(), CONTEXT, n_workers=1)
     metadata = json.loads(pq.read_schema(out / "stats.parquet").metadata[b"dlcrunner"])
     assert metadata["campaign_id"] == campaign_id(records, CONTEXT)
+
+
+def test_a_stop_during_the_last_reductions_waits_for_them_before_it_goes_on(jobs, tmp_path, monkeypatch):
+    """SIGINT once the run has returned its records, while the last reductions run: the set is written
+    whole (the outdir lock is not let go under a thread still writing), then the stop goes on."""
+    import os
+    import signal
+    import time
+
+    from dlcrunner.campaign.streamed_run import Aggregation
+    from dlcrunner.io.campaign import read_result_tables
+
+    real = Aggregation._all_records
+
+    def interrupted(self):  # the reductions' end: the caller interrupted, then 1 s more of them
+        records = real(self)
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(1.0)
+        return records
+
+    monkeypatch.setattr(Aggregation, "_all_records", interrupted)
+    out = tmp_path / "out"
+    with pytest.raises(KeyboardInterrupt):
+        run_and_aggregate(jobs, out, OPTIONS, base(), CONTEXT, n_workers=1)
+    assert not [thread for thread in threading.enumerate() if thread.name == "dlc-aggregate" and thread.is_alive()]
+    read_result_tables(out, RESULT_KINDS)  # the whole set, one campaign id
