@@ -1,13 +1,14 @@
 """`python benchmarks/run.py scale` (`make bench-scale`): what the `dlc` process itself costs per job.
 
 Issue 21's figures for campaigns of many short jobs: the peak memory (resident set) of the `dlc`
-process alone (not its workers), its own CPU time per job (user + system of that process, start-up
-and aggregation included), the aggregation time (from the last job's progress line to the end of
-the command: reading the parts, building and writing the tables), the bytes per job left in OUTDIR
-outside the wind cache, and the CPU per job and peak until the last job's progress line (the run:
-what feeding the workers costs, start-up included, before the aggregation). Jobs: the table rotor
-(`rotor.model = table`) of the WindPACT 1.5 MW, 10 s each, half with a 5 % generation loss (event
-reductions, a representative window for the first seed), half fatigue; two loky workers.
+process alone (not its workers), its own CPU time per job (user + system of that process, start-up and
+aggregation included), the aggregation time (from the last job's progress line to the end of the
+command: what is left of the aggregation then, its pass made alongside the jobs since 2026-12-25), the
+bytes per job left in OUTDIR outside the wind cache, and the CPU per job and peak until the last job's
+progress line (the run: what feeding the workers costs, start-up included, and the aggregation's pass
+made alongside). Jobs: the table rotor (`rotor.model = table`) of the WindPACT 1.5 MW, 10 s each, half
+with a 5 % generation loss (event reductions, a representative window for the first seed), half
+fatigue; two loky workers.
 
 Sizes: ``DLC_BENCH_SCALE_JOBS`` (comma-separated, default ``10000,100000``). A 100 000-job run takes
 hours on two cores: run it once, not in every ``make bench`` (it is not in the default sections).
