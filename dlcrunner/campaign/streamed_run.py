@@ -104,15 +104,12 @@ class Aggregation:
             raise self._failure[0]
 
     def close(self, reason: str) -> None:
-        """After a stop or an error: stop the pass and remove the set it had begun (never used, so not left
-        for the next run), or, once :meth:`finish` has the run's records, wait for the set to be written (the
-        last reductions end before the caller lets the folder go; a second stop ends the process, as a kill,
-        whose staged set the next run completes or discards)."""
+        """After a stop or an error: stop the pass at its next record and wait for it to end, then remove the
+        set it had begun (never used, so not left for the next run). A pass that had taken every record is
+        in its last reductions: they end and the set is written before the caller lets the folder go (a
+        second stop ends the process, as a kill, whose staged set the next run completes or discards)."""
         from dlcrunner.io.campaign import recover_result_set
 
-        if self._ended.is_set():
-            self._wait()
-            return
         self.feed.stop(reason)
         self._ended.set()
         self._wait()

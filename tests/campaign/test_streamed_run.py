@@ -120,26 +120,36 @@ def test_the_campaign_id_waits_for_the_run_to_return_every_record(jobs, tmp_path
 
 
 def test_a_stop_during_the_last_reductions_waits_for_them_before_it_goes_on(jobs, tmp_path, monkeypatch):
-    """SIGINT once the run has returned its records, while the last reductions run: the set is written
-    whole (the outdir lock is not let go under a thread still writing), then the stop goes on."""
-    import os
-    import signal
+    """A stop (here a KeyboardInterrupt out of the caller's first wait, as SIGINT gives) once the run has
+    returned its records, while the last reductions run: the set is written whole before the stop goes
+    on (the outdir lock is not let go under a thread still writing)."""
     import time
 
     from dlcrunner.campaign.streamed_run import Aggregation
     from dlcrunner.io.campaign import read_result_tables
 
-    real = Aggregation._all_records
+    real_records, real_wait, waits = Aggregation._all_records, Aggregation._wait, []
+    last_reductions = threading.Event()
 
-    def interrupted(self):  # the reductions' end: the caller interrupted, then 1 s more of them
-        records = real(self)
-        os.kill(os.getpid(), signal.SIGINT)
+    def slow(self):  # the reductions' end (every record taken), 1 s long
+        last_reductions.set()
+        records = real_records(self)
         time.sleep(1.0)
         return records
 
-    monkeypatch.setattr(Aggregation, "_all_records", interrupted)
+    def interrupted_once(self):
+        if not waits:
+            last_reductions.wait(30)
+        waits.append(self._done.is_set())
+        if len(waits) == 1:
+            raise KeyboardInterrupt
+        real_wait(self)
+
+    monkeypatch.setattr(Aggregation, "_all_records", slow)
+    monkeypatch.setattr(Aggregation, "_wait", interrupted_once)
     out = tmp_path / "out"
     with pytest.raises(KeyboardInterrupt):
         run_and_aggregate(jobs, out, OPTIONS, base(), CONTEXT, n_workers=1)
+    assert waits == [False, False]  # interrupted while the pass still ran, then waited for
     assert not [thread for thread in threading.enumerate() if thread.name == "dlc-aggregate" and thread.is_alive()]
     read_result_tables(out, RESULT_KINDS)  # the whole set, one campaign id
