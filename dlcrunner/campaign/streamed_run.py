@@ -83,7 +83,8 @@ class Aggregation:
     def __init__(self, jobs: Sequence, outdir: Path, base, context: dict[str, Any]):
         self.feed = RecordFeed([job.job_id for job in jobs])
         self._records: list[dict[str, Any]] = []  # every job's, for the campaign id (:meth:`_all_records`)
-        self._ended = threading.Event()  # the run has returned them
+        self._ended = threading.Event()  # the run has returned them, or has stopped
+        self._given = False  # the run returned them (:meth:`finish`)
         self._failure: list[BaseException] = []
         self._done = threading.Event()  # the pass's end (its thread's: an interrupted join is not waited again)
         self._outdir = Path(outdir)
@@ -97,6 +98,7 @@ class Aggregation:
         Raises what the aggregation raised.
         """
         self._records += records
+        self._given = True
         self._ended.set()
         self.feed.finish()
         self._wait()
@@ -126,8 +128,13 @@ class Aggregation:
 
     def _all_records(self) -> list[dict[str, Any]]:
         """Every job's record, once the run has returned them: the pass may have taken the last job's record
-        (and made its tables) while the run still winds down (its executor closing) [-]."""
+        (and made its tables) while the run still winds down (its executor closing) [-].
+
+        Raises :class:`FeedStopped` when the run stopped instead (after the last record, before it returned
+        them): the set, whose campaign id they make, is then not committed."""
         self._ended.wait()
+        if not self._given:
+            raise FeedStopped("the run stopped before it returned its records")
         return self._records
 
     def _run(self, jobs, base, context) -> None:

@@ -153,3 +153,21 @@ def test_a_stop_during_the_last_reductions_waits_for_them_before_it_goes_on(jobs
     assert waits == [False, False]  # interrupted while the pass still ran, then waited for
     assert not [thread for thread in threading.enumerate() if thread.name == "dlc-aggregate" and thread.is_alive()]
     read_result_tables(out, RESULT_KINDS)  # the whole set, one campaign id
+
+
+def test_a_stop_after_the_last_record_before_the_run_returns_commits_no_set(jobs, tmp_path, monkeypatch):
+    """Every record put, then the run stops while it winds down (its executor closing): the pass has all it
+    needs for the tables but not the records that make the campaign id, so no set is committed."""
+    from dlcrunner.io.campaign import STAGING_FOLDER
+
+    real = runner.run_campaign
+
+    def stopped_while_closing(*arguments, **options):
+        real(*arguments, **options)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(runner, "run_campaign", stopped_while_closing)
+    out = tmp_path / "out"
+    with pytest.raises(KeyboardInterrupt):
+        run_and_aggregate(jobs, out, OPTIONS, base(), CONTEXT, n_workers=1)
+    assert not (out / "stats.parquet").exists() and not (out / STAGING_FOLDER).exists()
