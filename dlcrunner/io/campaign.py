@@ -151,9 +151,12 @@ def frame_table(frame: pd.DataFrame, metadata: dict[str, Any] | None = None) -> 
     """``frame`` as an Arrow table with the unit of every column in its field's metadata and dlcrunner
     metadata (units, …) in the schema: what :func:`write_frame` writes."""
     table = with_field_units(pa.Table.from_pandas(frame, preserve_index=False))
-    merged = dict(table.schema.metadata or {})
-    merged[METADATA_KEY] = json.dumps(metadata or {}, sort_keys=True).encode()
-    return table.replace_schema_metadata(merged)
+    return table.replace_schema_metadata(with_dlcrunner_metadata(table.schema.metadata, metadata))
+
+
+def with_dlcrunner_metadata(schema_metadata, metadata: dict[str, Any] | None) -> dict:
+    """A schema's metadata (``pandas``', …) with the dlcrunner ``metadata`` as JSON under :data:`METADATA_KEY`."""
+    return {**(schema_metadata or {}), METADATA_KEY: json.dumps(metadata or {}, sort_keys=True).encode()}
 
 
 def write_frame(frame: pd.DataFrame, path: Path, metadata: dict[str, Any] | None = None) -> Path:
@@ -231,7 +234,7 @@ def write_result_set(outdir: Path, frames, metadata) -> list[Path]:
             background.wait()
             metadata = metadata() if callable(metadata) else metadata
             for _, writer, own in writers.values():
-                close_with_metadata(writer, {**own, METADATA_KEY: json.dumps(metadata, sort_keys=True).encode()})
+                close_with_metadata(writer, with_dlcrunner_metadata(own, metadata))
         finally:
             try:
                 background.wait()  # after an error: the writes handed over end before their files close
