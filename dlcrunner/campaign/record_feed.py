@@ -65,7 +65,7 @@ class RecordFeed:
         for job_id in self._order:
             with self._ready:
                 self._ready.wait_for(lambda job_id=job_id: job_id in self._arrived or self._finished or self._halted())
-                if self._stopped is not None:
+                if self._halted():
                     raise FeedStopped(self._stopped)
                 if job_id not in self._arrived:
                     raise FeedStopped(f"the run ended without a record of job {job_id}")

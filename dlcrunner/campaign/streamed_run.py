@@ -82,9 +82,8 @@ class Aggregation:
 
     def __init__(self, jobs: Sequence, outdir: Path, base, context: dict[str, Any]):
         self.feed = RecordFeed([job.job_id for job in jobs])
-        self._records: list[dict[str, Any]] = []  # every job's, for the campaign id (:meth:`_all_records`)
+        self._records: list[dict[str, Any]] | None = None  # every job's, for the campaign id (:meth:`finish`)
         self._ended = threading.Event()  # the run has returned them, or has stopped
-        self._given = False  # the run returned them (:meth:`finish`)
         self._failure: list[BaseException] = []
         self._done = threading.Event()  # the pass's end (its thread's: an interrupted join is not waited again)
         self._outdir = Path(outdir)
@@ -97,8 +96,7 @@ class Aggregation:
 
         Raises what the aggregation raised.
         """
-        self._records += records
-        self._given = True
+        self._records = list(records)
         self._ended.set()
         self.feed.finish()
         self._wait()
@@ -133,7 +131,7 @@ class Aggregation:
         Raises :class:`FeedStopped` when the run stopped instead (after the last record, before it returned
         them): the set, whose campaign id they make, is then not committed."""
         self._ended.wait()
-        if not self._given:
+        if self._records is None:
             raise FeedStopped("the run stopped before it returned its records")
         return self._records
 
