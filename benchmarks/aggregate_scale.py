@@ -100,17 +100,25 @@ def write_synthetic(n_jobs: int, source: Path, folder: Path) -> None:
     (folder / "records.json").write_text(json.dumps(records))
 
 
-def aggregate(folder: Path, profile: str | None = None) -> dict:
-    """Aggregate the synthetic campaign in ``folder`` as ``dlc run`` does; wall time [s], peak RSS [B]."""
-    from dlcrunner.campaign.aggregate import campaign_tables, write_campaign
+def synthetic_campaign(folder: Path) -> tuple:
+    """The job matrix, the records, the base turbine and the command context of the synthetic campaign in
+    ``folder``, as ``dlc run`` has them for its aggregation."""
     from dlcrunner.campaign.tables import expand_tables
-    from dlcrunner.io.job_parts import job_contents
     from dlcrunner.io.templates import load_turbine
 
     jobs = expand_tables([folder / "table.csv"], max_jobs=10**6)
     records = json.loads((folder / "records.json").read_text())
     base = load_turbine("windpact_1.5mw", OVERRIDES)
     context = {"tables": ["table.csv"], "turbine": "windpact_1.5mw", "overrides": [list(o) for o in OVERRIDES]}
+    return jobs, records, base, context
+
+
+def aggregate(folder: Path, profile: str | None = None) -> dict:
+    """Aggregate the synthetic campaign in ``folder`` as ``dlc run`` does; wall time [s], peak RSS [B]."""
+    from dlcrunner.campaign.aggregate import campaign_tables, write_campaign
+    from dlcrunner.io.job_parts import job_contents
+
+    jobs, records, base, context = synthetic_campaign(folder)
     arrow = "tables" in inspect.signature(job_contents).parameters  # dlcrunner before it: Python objects
 
     def run():
@@ -138,13 +146,8 @@ def streamed(folder: Path, gap: float, order: str) -> dict:
     record to the set written (what is left when the last job ends) [s], the whole [s], peak RSS [B]."""
     from dlcrunner.campaign.executors import dispatch_order
     from dlcrunner.campaign.streamed_run import Aggregation
-    from dlcrunner.campaign.tables import expand_tables
-    from dlcrunner.io.templates import load_turbine
 
-    jobs = expand_tables([folder / "table.csv"], max_jobs=10**6)
-    records = json.loads((folder / "records.json").read_text())
-    base = load_turbine("windpact_1.5mw", OVERRIDES)
-    context = {"tables": ["table.csv"], "turbine": "windpact_1.5mw", "overrides": [list(o) for o in OVERRIDES]}
+    jobs, records, base, context = synthetic_campaign(folder)
     by_id = {record["job_id"]: record for record in records}
     if order == "dispatch":
         payloads = [{"case": job.case, "job_id": job.job_id} for job in jobs]
