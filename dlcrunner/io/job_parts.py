@@ -33,7 +33,7 @@ from typing import Any
 
 import numpy as np
 
-from dlcrunner.io.atomic import replacing
+from dlcrunner.io.atomic import write_atomically
 from dlcrunner.io.codecs import byte_planes, class_edges, sample_counts, series_text, times_of
 from dlcrunner.results import PARTS_FOLDER, REDUCTION_COLUMNS
 
@@ -208,8 +208,7 @@ def write_part(path: Path, content: dict[str, Any]) -> str:
         The SHA-256 (hex) of the bytes written, for the job record [-].
     """
     data = part_bytes(content)
-    with replacing(path) as temporary, temporary.open("wb") as stream:
-        stream.write(data)
+    write_atomically(path, data)
     return hashlib.sha256(data).hexdigest()
 
 

@@ -12,7 +12,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-from dlcrunner.io.atomic import replacing
+from dlcrunner.io.atomic import write_atomically
 from dlcrunner.results import EVENT_PREFIX, LOAD_SPECTRUM_KINDS
 from dlcrunner.results import job_record_path as job_record_path  # where the runner looks for it
 
@@ -28,9 +28,7 @@ __all__ = [
 
 def write_job_record(path: Path, record: dict[str, Any]) -> None:
     """Write a job record atomically (temporary file in the same folder, then rename), as JSON with sorted keys."""
-    text = json.dumps(record, sort_keys=True, allow_nan=True)
-    with replacing(path) as temporary, temporary.open("w") as stream:
-        stream.write(text)
+    write_atomically(path, json.dumps(record, sort_keys=True, allow_nan=True).encode("utf-8"))
 
 
 FINISHED_RECORD_REDUCTIONS = ("stats", "ldd", "del")

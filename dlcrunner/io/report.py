@@ -12,7 +12,7 @@ from importlib.resources.abc import Traversable
 from pathlib import Path
 
 from dlcrunner.errors import InputError
-from dlcrunner.io.atomic import replacing
+from dlcrunner.io.atomic import write_atomically
 from dlcrunner.io.campaign import read_result_tables
 from dlcrunner.report.data import CampaignResults, RepresentativeSeries
 from dlcrunner.results import REPRESENTATIVE_FOLDER, RESULT_KINDS, RESULT_SUFFIX
@@ -88,6 +88,5 @@ def write_text_atomic(path: Path, text: str) -> Path:
         ``\\udcff`` escape instead of failing [-].
     """
     path = Path(path)
-    with replacing(path) as temporary:
-        temporary.write_text(text, encoding="utf-8", errors="backslashreplace")
+    write_atomically(path, text.encode("utf-8", errors="backslashreplace"))
     return path

@@ -45,8 +45,74 @@ def test_a_refused_write_names_the_target_not_the_temporary_file(tmp_path, monke
 
     monkeypatch.setattr(tempfile, "mkstemp", refuse)
     with pytest.raises(PermissionError) as error:
+        write_timeseries(tmp_path / "result.out", {"time": np.arange(3.0)}, {"time": "s"}, {})
+    assert error.value.filename == str(tmp_path / "result.out")
+
+
+def test_a_refused_one_call_write_names_the_target_not_the_temporary_file(tmp_path, monkeypatch):
+    from dlcrunner.io import atomic
+
+    opened = os.open
+
+    def refuse(name, flags, mode=0o777, **kwargs):
+        if str(name).endswith(atomic.TEMPORARY_SUFFIX):
+            raise PermissionError(13, "Permission denied", str(name))
+        return opened(name, flags, mode, **kwargs)
+
+    monkeypatch.setattr(atomic.os, "open", refuse)
+    with pytest.raises(PermissionError) as error:
         write_text_atomic(tmp_path / "result.out", "text")
     assert error.value.filename == str(tmp_path / "result.out")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_one_call_write_replaces_the_old_file_whole(tmp_path):
+    from dlcrunner.io.atomic import write_atomically
+
+    target = tmp_path / "record.json"
+    target.write_bytes(b"old")
+    write_atomically(target, b"new content")
+    assert target.read_bytes() == b"new content"
+    assert [p.name for p in tmp_path.iterdir()] == ["record.json"]
+
+
+def test_a_one_call_write_makes_its_folder_but_names_the_target_when_it_cannot(tmp_path):
+    from dlcrunner.io.atomic import write_atomically
+
+    write_atomically(tmp_path / "a" / "b" / "part.bin", b"x")
+    assert (tmp_path / "a" / "b" / "part.bin").read_bytes() == b"x"
+    (tmp_path / "file").write_text("not a folder")
+    with pytest.raises(OSError) as error:
+        write_atomically(tmp_path / "file" / "part.bin", b"x")
+    assert error.value.filename == str(tmp_path / "file" / "part.bin")
+
+
+def test_a_one_call_write_interrupted_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
+    from dlcrunner.io import atomic
+
+    target = tmp_path / "record.json"
+    target.write_bytes(b"old")
+
+    def interrupted(handle, data):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(atomic.os, "write", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        atomic.write_atomically(target, b"new")
+    assert target.read_bytes() == b"old"
+    assert [p.name for p in tmp_path.iterdir()] == ["record.json"]
+
+
+def test_a_taken_temporary_name_is_not_overwritten(tmp_path, monkeypatch):
+    from dlcrunner.io import atomic
+
+    names = iter([bytes(6), bytes(6), b"\x01" * 6])
+    monkeypatch.setattr(atomic.os, "urandom", lambda n: next(names))
+    taken = tmp_path / f".record.json.{bytes(6).hex()}{atomic.TEMPORARY_SUFFIX}"
+    taken.write_bytes(b"another writer's")
+    atomic.write_atomically(tmp_path / "record.json", b"mine")
+    assert taken.read_bytes() == b"another writer's"
+    assert (tmp_path / "record.json").read_bytes() == b"mine"
 
 
 def test_a_full_disk_names_the_target_and_leaves_no_temporary_file(tmp_path):

@@ -16,7 +16,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from dlcrunner.errors import InputError
-from dlcrunner.io.atomic import replacing
+from dlcrunner.io.atomic import write_atomically
 
 TIME_NAMES = ("time", "t")
 """Names (any case) of the column taken as time when ``--time-column`` is not given."""
@@ -111,8 +111,7 @@ def unique_names(names: list[str]) -> list[str]:
 def write_bytes_atomic(path: Path, data: bytes) -> Path:
     """Write ``data`` to ``path`` through a temporary file in the same folder, then rename."""
     path = Path(path)
-    with replacing(path) as temporary:
-        temporary.write_bytes(data)
+    write_atomically(path, data)
     return path
 
 
