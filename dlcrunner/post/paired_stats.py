@@ -16,7 +16,7 @@ such a figure gets its absolute change in the channel's unit only.
 from __future__ import annotations
 
 import numpy as np
-from scipy import stats as scipy_stats
+from scipy import special
 
 from dlcrunner.results import NEAR_ZERO_SHARE as RELATIVE_FLOOR_SHARE
 from dlcrunner.results import PAIRED_COLUMNS
@@ -53,7 +53,9 @@ def t_interval(values, confidence: float = CONFIDENCE) -> tuple[float, float, fl
     mean = float(np.mean(values))
     if values.size < 2:
         return mean, np.nan, np.nan
-    half = float(scipy_stats.t.ppf(0.5 + 0.5 * confidence, values.size - 1)) * float(np.std(values, ddof=1))
+    # Student's t quantile: special.stdtrit is what scipy.stats.t.ppf calls (the same bits), without the
+    # 40 MB that importing scipy.stats adds to the dlc process
+    half = float(special.stdtrit(values.size - 1, 0.5 + 0.5 * confidence)) * float(np.std(values, ddof=1))
     half /= np.sqrt(values.size)
     return mean, mean - half, mean + half
 

@@ -63,3 +63,16 @@ def test_comparison_paired_columns_equal_the_hand_computation():
     assert fatigue["share_above_threshold"] == 0.5
     # a design extreme is one figure of all seeds together: no paired columns
     assert np.isnan(row(table, dlc="1.2", metric="extreme_max", wind_speed=10.0)["paired_mean_change"])
+
+
+def test_t_interval_is_scipy_stats_student_t_bit_for_bit():
+    """The quantile from scipy.special (no scipy.stats import in the dlc process) is scipy.stats.t's."""
+    from scipy import stats
+
+    rng = np.random.default_rng(7)
+    for n in (2, 3, 6, 12, 40, 250):
+        values = rng.normal(1e6, 3e4, n)
+        for confidence in (0.9, 0.95, 0.99):
+            mean, low, high = t_interval(values, confidence)
+            half = stats.t.ppf(0.5 + 0.5 * confidence, n - 1) * np.std(values, ddof=1) / np.sqrt(n)
+            assert (low, high) == (mean - half, mean + half)
