@@ -201,41 +201,43 @@ def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:
     template_keys = sorted({key for job in jobs for key, _ in job.overrides})
     if any(job.event_time_spread for job in jobs):
         base_columns.append("event_time_spread")
-    records = []
-    for job in jobs:
-        case = job.case
-        record: dict[str, Any] = {
-            "job_id": job.job_id,
-            "name": job.name,
-            "dlc": job.dlc,
-            "description": job.description,
-            "source": job.source,
-            "wind_speed": case["wind_speed"],
-            "seed": case["seed"],
-            "seed_index": job.seed_index,
-            "ti": np.nan if case["ti"] is None else case["ti"],
-            "event_size": case["event_size"],
-            "event_time": case["event_time"],
-            "controller": case["controller"],
-            "gearbox": case["gearbox"],
-            "duration": case["duration"],
-            "transient": job.transient,
-            "analysis": job.analysis,
-            "psf": job.psf,
-            "probability": job.probability,
-            "events_per_year": job.events_per_year,
-            "turbulence_class": job.turbulence_class,
-            "event_time_spread": job.event_time_spread or _short_number(case["event_time"]),
-        }
-        overrides = dict(job.overrides)
-        for key in template_keys:
-            value = overrides.get(key, np.nan)
-            # a list or table value as its JSON text: one hashable, readable cell per variant
-            record[key] = json.dumps(value, sort_keys=True) if isinstance(value, list | dict) else value
-        records.append(record)
     import pandas as pd
 
-    return pd.DataFrame.from_records(records, columns=base_columns + template_keys)
+    # column by column, not a dict per row: at 100 000 jobs the rows' dicts were 108 MB at once for a
+    # 37 MB table, memory the dlc process then kept through its aggregation
+    cases = [job.case for job in jobs]
+    columns: dict[str, list] = {
+        "job_id": [job.job_id for job in jobs],
+        "name": [job.name for job in jobs],
+        "dlc": [job.dlc for job in jobs],
+        "description": [job.description for job in jobs],
+        "source": [job.source for job in jobs],
+        "wind_speed": [case["wind_speed"] for case in cases],
+        "seed": [case["seed"] for case in cases],
+        "seed_index": [job.seed_index for job in jobs],
+        "ti": [np.nan if case["ti"] is None else case["ti"] for case in cases],
+        "event_size": [case["event_size"] for case in cases],
+        "event_time": [case["event_time"] for case in cases],
+        "controller": [case["controller"] for case in cases],
+        "gearbox": [case["gearbox"] for case in cases],
+        "duration": [case["duration"] for case in cases],
+        "transient": [job.transient for job in jobs],
+        "analysis": [job.analysis for job in jobs],
+        "psf": [job.psf for job in jobs],
+        "probability": [job.probability for job in jobs],
+        "events_per_year": [job.events_per_year for job in jobs],
+        "turbulence_class": [job.turbulence_class for job in jobs],
+    }
+    if "event_time_spread" in base_columns:
+        columns["event_time_spread"] = [
+            job.event_time_spread or _short_number(case["event_time"]) for job, case in zip(jobs, cases, strict=True)
+        ]
+    for key in template_keys:
+        values = [dict(job.overrides).get(key, np.nan) for job in jobs]
+        # a list or table value as its JSON text: one hashable, readable cell per variant
+        columns[key] = [json.dumps(v, sort_keys=True) if isinstance(v, list | dict) else v for v in values]
+    del cases
+    return pd.DataFrame(columns, columns=base_columns + template_keys)
 
 
 EVENT_TIME_RESOLUTION = 0.01
