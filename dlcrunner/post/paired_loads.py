@@ -112,7 +112,9 @@ def paired_load_table(
     pairs = pair_with_baseline(events, baseline_controller)
     event_times = dict(zip(jobs["job_id"], jobs["event_time"], strict=True))
     order = {job_id: index for index, job_id in enumerate(jobs["job_id"])}
-    rows = []
+    # column by column, not a dict per row: at 100 000 jobs the 175 000 rows' dicts took 100 MB at the
+    # aggregation's peak
+    table: dict[str, list] = {name: [] for name in columns}
     ordered = sorted(zip(pairs["job_id"], pairs["baseline_job_id"], strict=True), key=lambda pair: order[pair[0]])
     for job_id, baseline_id in ordered:
         if job_id not in series or baseline_id not in series:
@@ -120,8 +122,10 @@ def paired_load_table(
         support, baseline = decode_series(series[job_id]), decode_series(series[baseline_id])
         # only the schema's channels, whatever an older record carried (blade channels were dropped)
         support = (support[0], {name: v for name, v in support[1].items() if name in PAIRED_LOAD_CHANNELS})
-        pulse = load_pulse(support, baseline, float(event_times[job_id]))
-        pair = {"job_id": job_id, "baseline_job_id": baseline_id}
-        rows += [{**pair, "channel": name, **row} for name, row in pulse.items()]
-    frame = pd.DataFrame(rows, columns=columns)
+        for name, figures in load_pulse(support, baseline, float(event_times[job_id])).items():
+            for column, value in zip(columns, (job_id, baseline_id, name), strict=False):
+                table[column].append(value)
+            for column in columns[3:]:
+                table[column].append(figures[column])
+    frame = pd.DataFrame(table, columns=columns) if table["job_id"] else pd.DataFrame(columns=columns)
     return frame.astype({name: float for name in columns[3:]})
