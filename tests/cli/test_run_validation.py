@@ -1,6 +1,7 @@
 """dlc run refuses an uncontrollable turbine before any job, takes list-valued template columns, names a full disk."""
 
 import errno
+import os
 import warnings
 from pathlib import Path
 
@@ -64,26 +65,24 @@ def test_a_disk_that_fills_up_mid_campaign_is_one_line_naming_the_file(tmp_path,
     rows = "".join(f"1.2,{v},1,0.1,10,5,0,baseline,2dof,fatigue\n" for v in range(6, 12))
     table.write_text(SMOKE_ROW.format(extra_header="") + rows)
     out = tmp_path / "out"
-    opened = Path.open
+    full = set()  # descriptors of the job records' temporary files, whose first write finds the disk full
+    opened, written = os.open, os.write
 
-    class Full:
-        def __init__(self, stream):
-            self.stream = stream
+    def open_tracked(path, flags, mode=0o777, *args, **kwargs):
+        handle = opened(path, flags, mode, *args, **kwargs)
+        if Path(path).parent.name == "jobs" and str(path).endswith(".tmp"):
+            full.add(handle)
+        return handle
 
-        def __enter__(self):
-            return self
-
-        def __exit__(self, *exception):
-            self.stream.close()
-
-        def write(self, text):
+    def write_full(handle, data):
+        if handle in full:
+            full.discard(handle)  # its number is free for another file once closed
             raise OSError(errno.ENOSPC, "No space left on device")  # as a write to a full disk: no file name
+        return written(handle, data)
 
-    def open_full(path, mode="r", *args, **kwargs):
-        stream = opened(path, mode, *args, **kwargs)
-        return Full(stream) if "w" in mode and path.parent.name == "jobs" else stream
-
-    monkeypatch.setattr(Path, "open", open_full)  # the dlc process writes the records; the workers only compute
+    # the dlc process writes the records (dlcrunner.io.atomic.write_atomically); the workers only compute
+    monkeypatch.setattr(os, "open", open_tracked)
+    monkeypatch.setattr(os, "write", write_full)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         code, text = invoke("run", table, "-o", out, "-j", workers)
