@@ -232,11 +232,12 @@ def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:
         columns["event_time_spread"] = [
             job.event_time_spread or _short_number(case["event_time"]) for job, case in zip(jobs, cases, strict=True)
         ]
+    overrides = [dict(job.overrides) for job in jobs] if template_keys else []
     for key in template_keys:
-        values = [dict(job.overrides).get(key, np.nan) for job in jobs]
+        values = [settings.get(key, np.nan) for settings in overrides]
         # a list or table value as its JSON text: one hashable, readable cell per variant
         columns[key] = [json.dumps(v, sort_keys=True) if isinstance(v, list | dict) else v for v in values]
-    del cases
+    del cases, overrides
     return pd.DataFrame(columns, columns=base_columns + template_keys)
 
 
