@@ -76,8 +76,8 @@ def write_atomically(path: Path, data: bytes) -> None:
     """Write ``data`` to ``path`` as :func:`replacing` does, in one call: the file a job record or a part is.
 
     The same contract (a reader never sees half a file; a failed write leaves the old file or none and no
-    temporary file; the mode a plain ``open`` gives; an ``OSError`` names ``path``) with a quarter of the
-    CPU (0.10 ms instead of 0.36 for a job record here): the temporary file is created with
+    temporary file; the mode a plain ``open`` gives; an ``OSError`` names ``path``) with less CPU (a job
+    record: 0.28 ms instead of 0.39–0.42, alternated, beside the test suite): the temporary file is created with
     ``os.open(O_CREAT | O_EXCL, 0o666)``, whose mode the kernel filters through the umask itself, so
     neither ``mkstemp``'s 0600 nor its ``fchmod`` and umask reads are needed, and the folder is made only
     when the first try finds it missing.
