@@ -237,7 +237,6 @@ def jobs_frame(jobs: Sequence[Job]) -> pd.DataFrame:
         values = [settings.get(key, np.nan) for settings in overrides]
         # a list or table value as its JSON text: one hashable, readable cell per variant
         columns[key] = [json.dumps(v, sort_keys=True) if isinstance(v, list | dict) else v for v in values]
-    del cases, overrides
     return pd.DataFrame(columns, columns=base_columns + template_keys)
 
 

@@ -123,9 +123,9 @@ def paired_load_table(
         # only the schema's channels, whatever an older record carried (blade channels were dropped)
         support = (support[0], {name: v for name, v in support[1].items() if name in PAIRED_LOAD_CHANNELS})
         for name, figures in load_pulse(support, baseline, float(event_times[job_id])).items():
-            for column, value in zip(columns, (job_id, baseline_id, name), strict=False):
+            row = (job_id, baseline_id, name, *(figures[column] for column in columns[3:]))
+            for column, value in zip(columns, row, strict=True):
                 table[column].append(value)
-            for column in columns[3:]:
-                table[column].append(figures[column])
+    # no rows: object columns, as a frame of no records has (empty lists would make them float64)
     frame = pd.DataFrame(table, columns=columns) if table["job_id"] else pd.DataFrame(columns=columns)
     return frame.astype({name: float for name in columns[3:]})
