@@ -166,18 +166,56 @@ def worker_environment(n_workers: int) -> dict[str, str]:
     return {name: os.environ.get(name, threads) for name in WORKER_THREAD_VARIABLES}
 
 
+BATCH_TIME = 1.0
+"""Expected work of one loky task, a batch of short jobs sent to a worker together [s]: each task costs the
+``dlc`` process its messages (the pickled payloads out, the records back, the pool's threads woken), so
+a campaign of jobs of a few tens of milliseconds sends them a second's worth at a time (at most 20 jobs,
+a job's expected fixed cost :data:`JOB_OVERHEAD` being 0.05 s)."""
+
+
+def batch_size(durations: Sequence[float], n_workers: int) -> int:
+    """Jobs per loky task: about :data:`BATCH_TIME` of expected work.
+
+    Parameters
+    ----------
+    durations : sequence of float
+        Simulated time of each pending job [s].
+    n_workers : int
+        Worker processes [-].
+
+    Returns
+    -------
+    int
+        ``floor(BATCH_TIME / t)`` for the mean :func:`expected_job_time` ``t``, and never more than a
+        quarter of each worker's share of the jobs, so the last batches still spread over the workers;
+        1 for jobs of a second or more (or few of them) [-].
+    """
+    if not durations:
+        return 1
+    mean = math.fsum(expected_job_time(d) for d in durations) / len(durations)
+    share = len(durations) // (4 * max(n_workers, 1))
+    return max(1, min(int(BATCH_TIME / mean), share))
+
+
+def execute_batch(execute: Callable[[dict], dict], payloads: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
+    """In a worker: ``execute`` each payload in order; their records, in the same order."""
+    return [execute(payload) for payload in payloads]
+
+
 def loky_records(
-    execute: Callable[[dict], dict], payloads: Sequence[dict[str, Any]], n_workers: int
+    execute: Callable[[dict], dict], payloads: Sequence[dict[str, Any]], n_workers: int, batch: int = 1
 ) -> Iterator[dict[str, Any]]:
     """Run the payloads on ``n_workers`` loky processes; records in completion order, one per payload.
 
-    A worker process that dies under its job (``kill -9``, the out-of-memory killer, a crash in
-    compiled code) breaks the whole pool: every job then in flight is lost with it, and the pool
-    is started again. Each lost job is a suspect: it runs again *alone* (nothing else in flight),
-    so a second death is its own; a job lost :data:`KILLED_WORKER_ATTEMPTS` times comes back as a
-    failed record (:func:`dlcrunner.campaign.records.failed_record`) with the workers' exit codes,
-    and the campaign goes on. Only as many jobs as workers are in flight, so a death never takes
-    a job that had not started with it.
+    The payloads go ``batch`` at a time to a worker (:func:`execute_batch`, :func:`batch_size`), whose
+    records come back together. A worker process that dies under its job (``kill -9``, the
+    out-of-memory killer, a crash in compiled code) breaks the whole pool: every batch then in flight
+    is lost with it, and the pool is started again. Each job of a lost batch is a suspect: it runs
+    again *alone* (nothing else in flight), so a second death is its own; a job lost
+    :data:`KILLED_WORKER_ATTEMPTS` times comes back as a failed record
+    (:func:`dlcrunner.campaign.records.failed_record`) with the workers' exit codes, and the campaign
+    goes on. Only as many batches as workers are in flight, so a death never takes a job that was not
+    in a batch already on a worker.
 
     Each worker watches the ``dlc`` process from its start (:func:`watch_parent`, the pool's
     initializer), not from its first job: a ``dlc`` killed while its workers still start leaves
@@ -198,18 +236,19 @@ def loky_records(
 
     executor = start()
     waiting, suspects = list(reversed(payloads)), []
-    in_flight: dict[Any, dict[str, Any]] = {}
+    in_flight: dict[Any, list[dict[str, Any]]] = {}
     deaths: dict[str, int] = {}
 
-    def fill():  # as many jobs in flight as workers; a suspect alone
+    def submit(jobs: list[dict[str, Any]]) -> None:
+        in_flight[executor.submit(execute_batch, execute, jobs)] = jobs
+
+    def fill():  # as many batches in flight as workers; a suspect alone
         if suspects:
             if not in_flight:
-                payload = suspects.pop()
-                in_flight[executor.submit(execute, payload)] = payload
+                submit([suspects.pop()])
             return
         while waiting and len(in_flight) < n_workers:
-            payload = waiting.pop()
-            in_flight[executor.submit(execute, payload)] = payload
+            submit([waiting.pop() for _ in range(min(batch, len(waiting)))])
 
     try:
         fill()
@@ -221,22 +260,23 @@ def loky_records(
                 if isinstance(error, BrokenProcessPool):
                     broken = error
                     continue
-                payload = in_flight.pop(future)
-                records.append(future.result() if error is None else failed_record(payload, f"{error!r}"))
+                jobs = in_flight.pop(future)
+                records += future.result() if error is None else [failed_record(job, f"{error!r}") for job in jobs]
             if broken is None:
                 fill()  # before handing the records over: the workers need not wait for their writing
                 yield from records
                 continue
             executor.shutdown(wait=True, kill_workers=True)
-            for future, payload in in_flight.items():
+            for future, jobs in in_flight.items():
                 if future.done() and future.exception() is None:  # finished before the pool broke
-                    records.append(future.result())
+                    records += future.result()
                     continue
-                deaths[payload["job_id"]] = deaths.get(payload["job_id"], 0) + 1
-                if deaths[payload["job_id"]] < KILLED_WORKER_ATTEMPTS:
-                    suspects.insert(0, payload)
-                else:
-                    records.append(failed_record(payload, killed_reason(broken, deaths[payload["job_id"]])))
+                for payload in jobs:
+                    deaths[payload["job_id"]] = deaths.get(payload["job_id"], 0) + 1
+                    if deaths[payload["job_id"]] < KILLED_WORKER_ATTEMPTS:
+                        suspects.insert(0, payload)
+                    else:
+                        records.append(failed_record(payload, killed_reason(broken, deaths[payload["job_id"]])))
             in_flight.clear()
             executor = start()
             fill()

@@ -514,7 +514,8 @@ def _records(payloads, backend, n_workers, scheduler, on_start):
             n_workers=workers if scheduler is None else (0 if n_workers in (None, -1) else n_workers),
             on_cluster=(lambda address: on_start(f"dask, scheduler {address}")) if on_start else None,
         )
-    workers = executors.choose_workers([p["case"]["duration"] for p in payloads], n_workers)
+    durations = [p["case"]["duration"] for p in payloads]
+    workers = executors.choose_workers(durations, n_workers)
     if workers > 1:
         from dlcrunner.simulation.compiled import kernel_compiled
 
@@ -524,7 +525,8 @@ def _records(payloads, backend, n_workers, scheduler, on_start):
         on_start("in-process" if workers == 1 else f"loky, {workers} workers")
     if workers == 1:
         return executors.in_process_records(execute_job, payloads)
-    return executors.loky_records(execute_job, executors.dispatch_order(payloads), workers)
+    batch = executors.batch_size(durations, workers)
+    return executors.loky_records(execute_job, executors.dispatch_order(payloads), workers, batch)
 
 
 def campaign_wind_cache(outdir: Path, options: CampaignOptions) -> Path | None:

@@ -1,8 +1,9 @@
-"""The worker count: chosen from the job count and the expected job time, tiny campaigns in-process."""
+"""The worker count: chosen from the job count and the expected job time, tiny campaigns in-process; short
+jobs go to loky a batch at a time."""
 
 import pytest
 
-from dlcrunner.campaign.executors import WORKER_START_UP, choose_workers, expected_job_time
+from dlcrunner.campaign.executors import BATCH_TIME, WORKER_START_UP, batch_size, choose_workers, expected_job_time
 
 
 def test_a_campaign_of_seconds_runs_in_process():
@@ -55,3 +56,20 @@ def test_the_first_jobs_dispatched_need_different_stencils_and_boxes(tmp_path):
     for key in set(box):  # a box's users keep their job-matrix order
         users = [p["job_id"] for p in ordered if (p["case"]["wind_speed"], p["case"]["seed"]) == key]
         assert users == [p["job_id"] for p in payloads if (p["case"]["wind_speed"], p["case"]["seed"]) == key]
+
+
+def test_a_batch_is_about_a_second_of_expected_work():
+    # the scale bench's 10 s jobs of the table rotor: 0.07 s expected each, 14 to a batch
+    assert batch_size([10.0] * 10_000, 2) == int(BATCH_TIME / expected_job_time(10.0)) == 14
+
+
+def test_jobs_of_a_second_or_more_go_alone():
+    assert expected_job_time(600.0) > BATCH_TIME
+    assert batch_size([600.0] * 10_000, 2) == 1
+
+
+def test_a_batch_never_exceeds_a_quarter_of_a_workers_share():
+    assert batch_size([0.0] * 100_000, 2) == 20  # a job's expected overhead alone, 0.05 s, bounds the batch
+    assert batch_size([10.0] * 40, 2) == 5  # 40 jobs on 2 workers: 20 each, batches of 5
+    assert batch_size([10.0] * 7, 2) == 1
+    assert batch_size([], 2) == 1

@@ -1,4 +1,6 @@
-"""A loky worker killed under its job (out of memory): the job runs once more, alone, then fails; the rest go on."""
+"""A loky worker killed under its job (out of memory): the job runs once more, alone, then fails; the rest go on.
+
+With short jobs sent a batch at a time, a death takes its batch: each job of it runs again alone."""
 
 import os
 import signal
@@ -66,3 +68,21 @@ def test_the_pool_is_gone_when_the_records_are(tmp_path):
     while time.monotonic() < deadline and any(Path(f"/proc/{pid}").exists() for pid in pids):
         time.sleep(0.1)
     assert not [pid for pid in pids if Path(f"/proc/{pid}").exists()]
+
+
+@pytest.mark.parametrize("batch", [3, 7])
+def test_every_job_of_a_batched_campaign_runs_once_and_has_one_record(tmp_path, batch):
+    payloads = _payloads(tmp_path, [0] * 14)
+    records = list(loky_records(_job, payloads, 2, batch))
+    assert sorted(record["job_id"] for record in records) == sorted(p["job_id"] for p in payloads)
+    assert all(attempts(tmp_path, p["job_id"]) == 1 for p in payloads)
+    assert len({path.read_text() for path in tmp_path.iterdir()}) == 2  # both workers took batches
+
+
+def test_a_killed_batch_reruns_its_jobs_alone_and_blames_only_the_one_that_dies_again(tmp_path):
+    payloads = _payloads(tmp_path, [0, 0, 0, 0, 99, 0, 0, 0, 0, 0])
+    records = {record["job_id"]: record for record in loky_records(_job, payloads, 2, 4)}
+    assert sorted(records) == sorted(p["job_id"] for p in payloads)
+    assert records["j4"]["status"] == "failed" and "died 2 times" in records["j4"]["error"]
+    assert all(records[p["job_id"]]["status"] == "done" for p in payloads if p["job_id"] != "j4")
+    assert all(attempts(tmp_path, p["job_id"]) <= 2 for p in payloads)
