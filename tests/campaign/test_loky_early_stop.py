@@ -16,7 +16,12 @@ cloudpickle.register_pickle_by_value(sys.modules[__name__])  # the workers canno
 
 def _slow_job(payload):
     """A toy job that notes its worker's pid and takes a while, so jobs are queued when the stream closes."""
-    (Path(payload["folder"]) / payload["job_id"]).write_text(str(os.getpid()))
+    # through a rename: a worker killed inside a plain write_text leaves an empty file (the test's own
+    # flake, seen twice: "invalid literal for int() with base 10: ''")
+    note = Path(payload["folder"]) / payload["job_id"]
+    temporary = note.with_name(f".{note.name}.{os.getpid()}.tmp")
+    temporary.write_text(str(os.getpid()))
+    os.replace(temporary, note)
     time.sleep(0.05)
     return {"job_id": payload["job_id"], "status": "done", "error": None}
 
