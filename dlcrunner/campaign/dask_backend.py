@@ -14,9 +14,9 @@ task, recomputed if the worker holding it dies) instead of travelling with every
 submission is windowed (:data:`IN_FLIGHT_PER_WORKER`), so neither the client nor the scheduler
 holds a 100 000-job campaign at once.
 
-No shared file system is assumed: a job's payload carries the resolved turbine and case, the
-worker returns the record with every series it produced, and the client writes ``OUTDIR``.
-Records are plain data; job records on disk stay JSON.
+A job's payload carries the resolved turbine and case; the worker writes the job's part, series and
+record into ``OUTDIR``, so ``OUTDIR`` must be a folder every worker sees (a shared file system), and
+returns only the small status record (``docs/campaigns-at-scale.md``).
 """
 
 from __future__ import annotations

@@ -1,8 +1,9 @@
 """Where a campaign's jobs run: in the ``dlc`` process, on loky worker processes, or on Dask.
 
 Every executor takes the same plain job payloads (:func:`dlcrunner.campaign.runner.job_payload`)
-and yields the same records (:func:`dlcrunner.campaign.worker.execute_job`) in completion order;
-the runner alone writes them, so the result files do not depend on where a job ran.
+and yields the same records (:func:`dlcrunner.campaign.worker.execute_job`) in completion order.
+The worker writes its job's files, the job record last; the runner writes only the records no
+worker wrote (a lost job's, one whose write failed), so the files do not depend on where a job ran.
 
 * ``in-process`` (``-j 1``, and campaigns too small to pay for worker start-up): the jobs run one
   after the other in the calling process;

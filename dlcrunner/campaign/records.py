@@ -19,6 +19,11 @@ WARNINGS_KEY = "warnings"
 that failed its checksum, …); never part of a job record on disk."""
 
 
+WRITTEN_KEY = "written"
+"""Key of a worker's record that is True when the worker wrote the job record itself
+(:func:`dlcrunner.campaign.worker.execute_job`); never part of a job record on disk."""
+
+
 def failed_record(payload: dict[str, Any], reason: str) -> dict[str, Any]:
     """The record of a job that never came back from its worker (killed, lost with its cluster).
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from dlcrunner.campaign.records import RESULT_VERSION, WARNINGS_KEY
+from dlcrunner.campaign.records import RESULT_VERSION, WARNINGS_KEY, WRITTEN_KEY
 from dlcrunner.campaign.worker import execute_job
 from dlcrunner.errors import InputError
 
@@ -463,7 +463,8 @@ def run_campaign(
                 for line in record.pop(WARNINGS_KEY, None) or ():
                     if on_warning:
                         on_warning(f"job {record['job_id']}: {line}")
-                write_job_record(job_record_path(outdir, record["job_id"]), record)
+                if not record.pop(WRITTEN_KEY, False):  # a failed record of a lost job, or a worker's write failed
+                    write_job_record(job_record_path(outdir, record["job_id"]), record)
                 records[record["job_id"]] = {**record, "skipped": False}
                 if on_record:
                     on_record(records[record["job_id"]])

@@ -13,7 +13,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from typing import Any
 
-from dlcrunner.campaign.records import RESULT_VERSION, WARNINGS_KEY
+from dlcrunner.campaign.records import RESULT_VERSION, WARNINGS_KEY, WRITTEN_KEY
 from dlcrunner.errors import DlcError, SimulationError
 
 REPRESENTATIVE_CHANNELS = (
@@ -66,9 +66,10 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
 
     With ``payload["outdir"]`` the worker writes the job's series (``payload["series_paths"]``:
     ``representative``, the window around the event; ``timeseries``, every channel with
-    ``--timeseries``) and then its reductions as the part file ``OUTDIR/parts/<job_id>.arrow.zst``
-    (:func:`dlcrunner.io.job_parts.write_part`), each atomically, and returns only the small status
-    record; without it (the warm-up) nothing is written and the reductions are returned in the record.
+    ``--timeseries``), then its reductions as the part file ``OUTDIR/parts/<job_id>.arrow.zst``
+    (:func:`dlcrunner.io.job_parts.write_part`) and last its job record (:func:`write_record`), each
+    atomically, and returns only the small status record; without it (the warm-up) nothing is written
+    and the reductions are returned in the record.
 
     Returns
     -------
@@ -77,7 +78,7 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
         reason or None), ``wall_time`` [s] and, when done, ``part`` (the part file's name) and
         ``part_sha256`` (the SHA-256 of its bytes), or the reductions of
         :func:`dlcrunner.campaign.reduce.reduce_simulation` without ``outdir``; under :data:`WARNINGS_KEY`
-        the lines the ``dlc`` process reports.
+        the lines the ``dlc`` process reports; under :data:`WRITTEN_KEY` whether the job record is on disk.
     """
     from dlcrunner.campaign.reduce import reduce_simulation
     from dlcrunner.config import SimulationCase
@@ -126,7 +127,27 @@ def execute_job(payload: dict[str, Any]) -> dict[str, Any]:
     except Exception as error:  # a job must never stop the campaign: record why it failed
         record["error"] = f"{type(error).__name__}: {error}"
     record["wall_time"] = time.perf_counter() - start
+    if payload.get("outdir") is not None:
+        record[WRITTEN_KEY] = write_record(payload, record)
     return record
+
+
+def write_record(payload: dict[str, Any], record: dict[str, Any]) -> bool:
+    """Write the job record (``record`` without the keys for the ``dlc`` process alone) to ``OUTDIR/jobs/``, after
+    the job's part, so a record on disk means its part is complete; whether it was written.
+
+    The ``dlc`` process writes the records its workers could not (a full disk, a read-only folder), and
+    so stops the campaign with the reason; written here, a record costs it nothing (issue 21: the JSON
+    encoding, the file and its rename were a tenth of its CPU per job of a campaign of short jobs).
+    """
+    from dlcrunner.io.job_records import job_record_path, write_job_record
+
+    kept = {key: value for key, value in record.items() if key not in (WARNINGS_KEY, WRITTEN_KEY)}
+    try:
+        write_job_record(job_record_path(payload["outdir"], payload["job_id"]), kept)
+    except OSError:
+        return False
+    return True
 
 
 def write_series(payload: dict[str, Any], result, case, event_window: tuple[float, float]) -> None:

@@ -1,5 +1,6 @@
 """Job records: one small JSON file per job (status, fingerprint, its part file's name and checksum),
-written atomically by the ``dlc`` process, read on resume; the job's reductions are in its part file
+written atomically by the job's worker after its part (by the ``dlc`` process when the worker could not, or
+for a lost job), read on resume; the job's reductions are in its part file
 (:mod:`dlcrunner.io.job_parts`), checked here (:func:`record_content_problem`).
 
 Plain ``json`` only (no pandas, no pyarrow).

@@ -44,7 +44,10 @@ def test_a_worker_writes_its_part_and_returns_a_small_record_without_importing_t
     result = json.loads(output.strip().splitlines()[-1])
     record = result["record"]
     assert record["status"] == "done", record["error"]
-    assert sorted(record) == ["error", "fingerprint", "job_id", "part", "part_sha256", "status", "version", "wall_time"]
+    keys = ["error", "fingerprint", "job_id", "part", "part_sha256", "status", "version", "wall_time", "written"]
+    assert sorted(record) == keys
+    assert record.pop("written") is True  # the worker wrote the job record: the dlc process has only to read it
+    assert json.loads((tmp_path / "out" / "jobs" / f"{job.job_id}.json").read_text()) == record
     part = tmp_path / "out" / "parts" / record["part"]
     assert hashlib.sha256(part.read_bytes()).hexdigest() == record["part_sha256"]
     assert (tmp_path / "out" / "representative" / f"{job.job_id}.parquet").is_file()  # the first seed's event

@@ -2,14 +2,18 @@
 
 import errno
 import os
+import sys
 import warnings
 from pathlib import Path
 
+import cloudpickle
 import pandas as pd
 import pytest
 from click.testing import CliRunner
 
 from dlcrunner.cli import main
+
+cloudpickle.register_pickle_by_value(sys.modules[__name__])  # the loky workers run _job_on_a_full_disk by value
 
 SMOKE_ROW = "dlc,wind_speed,seeds,ti,duration,event_time,event_size,controller,gearbox,analysis{extra_header}\n"
 
@@ -59,12 +63,8 @@ def test_min_pitch_above_max_pitch_is_bad_input_before_any_job(tmp_path, where):
     assert not (out / "jobs").exists() or not any((out / "jobs").iterdir())
 
 
-@pytest.mark.parametrize("workers", [1, 2])
-def test_a_disk_that_fills_up_mid_campaign_is_one_line_naming_the_file(tmp_path, monkeypatch, workers):
-    table = tmp_path / "t.csv"
-    rows = "".join(f"1.2,{v},1,0.1,10,5,0,baseline,2dof,fatigue\n" for v in range(6, 12))
-    table.write_text(SMOKE_ROW.format(extra_header="") + rows)
-    out = tmp_path / "out"
+def fill_the_disk_of_job_records(monkeypatch) -> None:
+    """Make every job record's write (:func:`dlcrunner.io.atomic.write_atomically`) in this process find a full disk."""
     full = set()  # descriptors of the job records' temporary files, whose first write finds the disk full
     opened, written = os.open, os.write
 
@@ -80,9 +80,31 @@ def test_a_disk_that_fills_up_mid_campaign_is_one_line_naming_the_file(tmp_path,
             raise OSError(errno.ENOSPC, "No space left on device")  # as a write to a full disk: no file name
         return written(handle, data)
 
-    # the dlc process writes the records (dlcrunner.io.atomic.write_atomically); the workers only compute
     monkeypatch.setattr(os, "open", open_tracked)
     monkeypatch.setattr(os, "write", write_full)
+
+
+def _job_on_a_full_disk(payload):
+    """A loky worker's job whose record finds the disk full (sent by value: the patch is made in the worker)."""
+    from dlcrunner.campaign.worker import execute_job
+
+    with pytest.MonkeyPatch.context() as monkeypatch:
+        fill_the_disk_of_job_records(monkeypatch)
+        return execute_job(payload)
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_a_disk_that_fills_up_mid_campaign_is_one_line_naming_the_file(tmp_path, monkeypatch, workers):
+    table = tmp_path / "t.csv"
+    rows = "".join(f"1.2,{v},1,0.1,10,5,0,baseline,2dof,fatigue\n" for v in range(6, 12))
+    table.write_text(SMOKE_ROW.format(extra_header="") + rows)
+    out = tmp_path / "out"
+    # the worker writes its job's record; one it could not write, the dlc process writes, and so stops
+    fill_the_disk_of_job_records(monkeypatch)
+    if workers > 1:
+        from dlcrunner.campaign import runner
+
+        monkeypatch.setattr(runner, "execute_job", _job_on_a_full_disk)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         code, text = invoke("run", table, "-o", out, "-j", workers)
