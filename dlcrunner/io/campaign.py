@@ -21,7 +21,13 @@ from dlcrunner.io.job_records import (  # noqa: F401  (the job records' own modu
     read_job_record,
     write_job_record,
 )
-from dlcrunner.io.timeseries import METADATA_KEY, read_parquet_table, table_metadata, write_table_atomic
+from dlcrunner.io.timeseries import (
+    METADATA_KEY,
+    parquet_options,
+    read_parquet_table,
+    table_metadata,
+    write_table_atomic,
+)
 from dlcrunner.results import (
     CHANNEL_UNIT,
     COLUMN_DESCRIPTIONS,
@@ -227,7 +233,7 @@ def write_result_set(outdir: Path, frames, metadata) -> list[Path]:
                     # a Python file, not the path: Arrow cannot encode a file name that is not UTF-8 (surrogates)
                     stream = open(staging / result_path(outdir, kind).name, "wb")  # noqa: SIM115 (closed below)
                     schema = table.schema.remove_metadata()  # the footer's metadata only when closed
-                    writer = pq.ParquetWriter(stream, schema, compression="zstd", store_schema=False)
+                    writer = pq.ParquetWriter(stream, schema, store_schema=False, **parquet_options(schema))
                     writers[kind] = (stream, writer, dict(table.schema.metadata or {}))
                 writer = writers[kind][1]
                 background.submit(writer.write_table, table.cast(writer.schema))

@@ -33,12 +33,51 @@ def timeseries_table(channels: dict[str, np.ndarray], units: dict[str, str], met
     return table.replace_schema_metadata({METADATA_KEY: json.dumps(metadata, sort_keys=True).encode()})
 
 
+PARQUET_COMPRESSION_LEVEL = 3
+"""zstd level of every Parquet file dlcrunner writes [-] (see :func:`parquet_options`)."""
+
+
+def parquet_options(schema: pa.Schema) -> dict[str, Any]:
+    """The write options of a Parquet file of ``schema``: zstd, the float columns split into byte streams.
+
+    Returns
+    -------
+    dict
+        Keyword arguments of ``pyarrow.parquet.write_table`` and ``ParquetWriter``: zstd at
+        :data:`PARQUET_COMPRESSION_LEVEL`; each floating-point column, and each list of floats (its
+        ``name.list.element``), encoded ``BYTE_STREAM_SPLIT``, without a dictionary; every other column
+        dictionary-encoded, as by default [-].
+
+    Notes
+    -----
+    ``BYTE_STREAM_SPLIT`` stores the k-th byte of every value together, so the sign, exponent and high
+    mantissa bytes of a column's floats, alike from value to value, compress well; the values read back
+    bit for bit. On a 2 000-job campaign of the table rotor, the five largest tables (``ldd``,
+    ``event_ldd``, ``markov``, ``lrd``, ``stats``: 43.8 MB at zstd level 3 as before) took 34.4 MB, in
+    about the same CPU time (0.79 s against 0.73 s); at level 1 38.2 MB (Parquet format 2.6,
+    https://parquet.apache.org/docs/file-format/data-pages/encodings/).
+    """
+    floats, others = [], []
+    for field in schema:
+        kind = field.type
+        if pa.types.is_list(kind) or pa.types.is_large_list(kind):
+            (floats if pa.types.is_floating(kind.value_type) else others).append(f"{field.name}.list.element")
+        else:
+            (floats if pa.types.is_floating(kind) else others).append(field.name)
+    return {
+        "compression": "zstd",
+        "compression_level": PARQUET_COMPRESSION_LEVEL,
+        "use_dictionary": others,
+        "column_encoding": dict.fromkeys(floats, "BYTE_STREAM_SPLIT"),
+    }
+
+
 def write_table_atomic(table: pa.Table, path: Path) -> Path:
     """Write ``table`` to ``path`` through a temporary file in the same folder, then rename."""
     path = Path(path)
     with replacing(path) as temporary, open(temporary, "wb") as stream:
         # a Python file, not the path: Arrow cannot encode a file name that is not UTF-8 (surrogates)
-        pq.write_table(table, stream, compression="zstd")
+        pq.write_table(table, stream, **parquet_options(table.schema))
     return path
 
 

@@ -177,7 +177,7 @@ def test_metadata_known_only_after_the_last_table_gives_the_bytes_of_metadata_kn
         expected = tmp_path / f"{kind}.expected.parquet"
         parts = [part for name, part in halves] if kind == "stats" else [frame]
         first = campaign_io.frame_table(parts[0], metadata)
-        with pq.ParquetWriter(expected, first.schema, compression="zstd") as writer:
+        with pq.ParquetWriter(expected, first.schema, **campaign_io.parquet_options(first.schema)) as writer:
             for part in parts:
                 writer.write_table(campaign_io.frame_table(part, metadata).cast(first.schema))
         assert (out / f"{kind}.parquet").read_bytes() == expected.read_bytes(), kind
