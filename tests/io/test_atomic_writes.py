@@ -37,19 +37,15 @@ def test_written_files_respect_the_umask(tmp_path, umask, writer):
     assert [p.name for p in path.parent.iterdir()] == ["result.out"]  # no temporary file left
 
 
-def test_a_refused_write_names_the_target_not_the_temporary_file(tmp_path, monkeypatch):
-    import tempfile
-
-    def refuse(*args, dir=None, **kwargs):
-        raise PermissionError(13, "Permission denied", str(tmp_path / ".result.out.x.tmp"))
-
-    monkeypatch.setattr(tempfile, "mkstemp", refuse)
-    with pytest.raises(PermissionError) as error:
-        write_timeseries(tmp_path / "result.out", {"time": np.arange(3.0)}, {"time": "s"}, {})
-    assert error.value.filename == str(tmp_path / "result.out")
-
-
-def test_a_refused_one_call_write_names_the_target_not_the_temporary_file(tmp_path, monkeypatch):
+@pytest.mark.parametrize(
+    "write",
+    [
+        lambda path: write_timeseries(path, {"time": np.arange(3.0)}, {"time": "s"}, {}),  # replacing, streamed
+        lambda path: write_text_atomic(path, "text"),  # write_atomically, in one call
+    ],
+    ids=["replacing", "write_atomically"],
+)
+def test_a_refused_write_names_the_target_not_the_temporary_file(tmp_path, monkeypatch, write):
     from dlcrunner.io import atomic
 
     opened = os.open
@@ -61,7 +57,7 @@ def test_a_refused_one_call_write_names_the_target_not_the_temporary_file(tmp_pa
 
     monkeypatch.setattr(atomic.os, "open", refuse)
     with pytest.raises(PermissionError) as error:
-        write_text_atomic(tmp_path / "result.out", "text")
+        write(tmp_path / "result.out")
     assert error.value.filename == str(tmp_path / "result.out")
     assert list(tmp_path.iterdir()) == []
 
