@@ -10,6 +10,7 @@ receive a case as a dictionary and rebuild the objects.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import types
 import typing
@@ -200,7 +201,7 @@ def from_dict(cls: type[T], data: Mapping[str, Any], *, source: str, prefix: str
     InputError
         Unknown, missing, mistyped or out-of-range key, naming ``source`` and the dotted key.
     """
-    hints = typing.get_type_hints(cls)
+    hints = field_types(cls)
     fields = {f.name: f for f in dataclasses.fields(cls)}
     for key in data:
         if key not in fields:
@@ -232,6 +233,18 @@ def from_dict(cls: type[T], data: Mapping[str, Any], *, source: str, prefix: str
     return instance
 
 
+@functools.cache
+def field_types(cls: type) -> dict[str, Any]:
+    """The resolved type of each field of the dataclass ``cls`` (``typing.get_type_hints``), once per class.
+
+    The annotations are strings (``from __future__ import annotations``), evaluated anew by every
+    ``get_type_hints`` call: 0.14 ms of each ``SimulationCase.from_dict``, which a table of 10 000 jobs
+    makes twice a job (expanding it, checking its cases), 2.7 s of the `dlc` process's CPU. A class's
+    hints do not change, so they are evaluated once; callers only read the dict.
+    """
+    return typing.get_type_hints(cls)
+
+
 def to_dict(instance: Any) -> Any:
     """Turn a dataclass (recursively) into plain dicts, lists and scalars for TOML/JSON."""
     if dataclasses.is_dataclass(instance):
@@ -250,7 +263,7 @@ def to_dict(instance: Any) -> Any:
 def describe(cls: type) -> list[tuple[str, str, str, str]]:
     """List ``(dotted key, type, unit, description)`` of every field of ``cls``, recursively."""
     rows = []
-    hints = typing.get_type_hints(cls)
+    hints = field_types(cls)
     for field in dataclasses.fields(cls):
         tp = hints[field.name]
         if dataclasses.is_dataclass(tp):
@@ -293,7 +306,7 @@ def field_rows(cls: type, instance: Any = None, prefix: str = "", full: bool = F
         ``"required"`` for a key without one, ``allowed`` the range or the choices.
     """
     rows = []
-    hints = typing.get_type_hints(cls)
+    hints = field_types(cls)
     for field in dataclasses.fields(cls):
         tp = hints[field.name]
         key = f"{prefix}{field.name}"
