@@ -53,8 +53,8 @@ def parquet_options(schema: pa.Schema) -> dict[str, Any]:
     ``BYTE_STREAM_SPLIT`` stores the k-th byte of every value together, so the sign, exponent and high
     mantissa bytes of a column's floats, alike from value to value, compress well; the values read back
     bit for bit. On a 2 000-job campaign of the table rotor, the five largest tables (``ldd``,
-    ``event_ldd``, ``markov``, ``lrd``, ``stats``: 43.8 MB at zstd level 3 as before) took 34.4 MB, in
-    about the same CPU time (0.79 s against 0.73 s); at level 1 38.2 MB (Parquet format 2.6,
+    ``event_ldd``, ``markov``, ``lrd``, ``stats``: 43.8 MB as before, dictionaries and zstd level 1) took
+    34.4 MB, in about the same CPU time (0.79 s against 0.73 s); at level 1 38.2 MB (the encoding: Apache Parquet,
     https://parquet.apache.org/docs/file-format/data-pages/encodings/).
     """
     floats, others = [], []
