@@ -14,7 +14,6 @@ import functools
 import hashlib
 import os
 import sys
-import tempfile
 import zipfile
 from collections.abc import Callable
 from pathlib import Path
@@ -105,13 +104,12 @@ def cached_arrays(key: str, compute: Callable[[], dict[str, np.ndarray]]) -> dic
             return {name: stored[name] for name in stored.files}
     except (OSError, ValueError, EOFError, zipfile.BadZipFile):
         pass
+    from dlcrunner.io.atomic import replacing
+
     arrays = compute()
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        with os.fdopen(handle, "wb") as stream:
+    try:  # whole or not at all, for a concurrent worker reading it; no temporary left when it fails
+        with replacing(path) as temporary, open(temporary, "wb") as stream:
             np.savez(stream, **arrays)
-        os.replace(temporary, path)  # whole or not at all, for a concurrent worker reading it
     except OSError:
         pass
     return arrays

@@ -37,3 +37,33 @@ def test_editing_a_wing_keeps_the_digest(tmp_path):
 def test_numba_caches_into_the_digest_folder():
     assert numba.config.CACHE_DIR == str(cache_folder())
     assert cache_folder().name == f"numba-{kernel_source_digest()}"
+
+
+def test_cached_arrays_are_stored_whole_and_read_back_without_computing(tmp_path, monkeypatch):
+    import numpy as np
+
+    from dlcrunner import _kernel_cache
+
+    monkeypatch.setattr(_kernel_cache, "table_cache_folder", lambda: tmp_path / "tables")
+    calls = []
+
+    def compute():
+        calls.append(1)
+        return {"a": np.arange(5.0)}
+
+    first = _kernel_cache.cached_arrays("k", compute)
+    again = _kernel_cache.cached_arrays("k", compute)
+    assert calls == [1] and np.array_equal(first["a"], again["a"])
+    assert [path.name for path in (tmp_path / "tables").iterdir()] == ["k.npz"]  # no temporary file left
+
+
+def test_a_cache_that_cannot_be_written_leaves_no_temporary_and_still_gives_the_arrays(tmp_path, monkeypatch):
+    import numpy as np
+
+    from dlcrunner import _kernel_cache
+
+    monkeypatch.setattr(_kernel_cache, "table_cache_folder", lambda: tmp_path / "tables")
+    monkeypatch.setattr(np, "savez", lambda *args, **kwargs: (_ for _ in ()).throw(OSError(28, "No space left")))
+    arrays = _kernel_cache.cached_arrays("k", lambda: {"a": np.arange(3.0)})
+    assert np.array_equal(arrays["a"], np.arange(3.0))
+    assert list((tmp_path / "tables").iterdir()) == []  # the temporary file removed (mkstemp's stayed)
